@@ -1,0 +1,66 @@
+// core/fields.hpp — the one list of parameters.
+//
+// Every parameter struct has a free function `visit(V& v, Params& p)` that
+// names each field once: key, dimension (SI unit), meaning and source, with
+// its bounds; the default is the struct member's initialiser. Visitors walk
+// that list to read scenario files strictly (io/toml_reader), echo the
+// resolved scenario (io/toml_writer), print `labrador params`
+// (io/param_reference) and, later, build GUI forms. The pattern is Drake's
+// Serialize/Visit; see docs/architecture.md.
+//
+// A visitor provides:
+//   quantity(double&, const Field&, Bounds)          a number in SI (units accepted at the edge)
+//   integer(int&, const Field&, int min, int max)
+//   flag(bool&, const Field&)
+//   text(std::string&, const Field&)
+//   text_list(std::vector<std::string>&, const Field&)
+//   choice(E&, const Field&, std::span<const Choice<E>>)
+//   table(T&, const Field&)                          a nested struct with its own visit()
+//   table_list(std::vector<T>&, const Field&)        an array of such structs
+//   optional_quantity(std::optional<double>&, const Field&, Bounds)   absent unless given
+//   quantity_list(std::vector<double>&, const Field&, Bounds)
+//   integer_list(std::vector<int>&, const Field&, int min, int max)
+//   check(bool ok, std::string_view key, std::string_view expected)   a cross-field rule
+#pragma once
+
+#include <limits>
+#include <string_view>
+
+#include "core/units.hpp"
+
+namespace labrador {
+
+struct Field {
+  std::string_view key;
+  Dimension dim = Dimension::dimensionless;
+  std::string_view meaning;
+  std::string_view source;
+};
+
+// Admissible interval of a quantity; open ends exclude the bound itself.
+struct Bounds {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false;
+  bool max_open = false;
+
+  [[nodiscard]] bool contains(double x) const noexcept {
+    return (min_open ? x > min : x >= min) && (max_open ? x < max : x <= max);
+  }
+};
+
+inline constexpr Bounds any_value{};
+inline constexpr Bounds positive{0.0, std::numeric_limits<double>::infinity(), true, false};
+inline constexpr Bounds non_negative{0.0, std::numeric_limits<double>::infinity(), false, false};
+inline constexpr Bounds unit_interval{0.0, 1.0, false, false};
+inline constexpr Bounds open_unit_interval{0.0, 1.0, true, false};  // (0, 1]
+constexpr Bounds between(double lo, double hi) noexcept { return {lo, hi, false, false}; }
+
+template <class E>
+struct Choice {
+  std::string_view name;
+  E value;
+  std::string_view meaning;
+};
+
+}  // namespace labrador

@@ -1,0 +1,114 @@
+// environment/environment.hpp — Environment layer, paper §2.1.
+//
+// Provides the train module with its initial conditions (position and speed),
+// the driver's brake demand, the adhesion along the track that each contact
+// patch reads at its own position, and the gradient along the track.
+// Positions are absolute track positions [m]; the train runs towards +x.
+// Track data are contiguous segments [from, to) that together cover the whole
+// line (the first starts at −∞, the last ends at +∞): a gap or an overlap is
+// an input error, never silently filled.
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/fields.hpp"
+#include "environment/adhesion_condition.hpp"
+#include "environment/brake_demand.hpp"
+
+namespace labrador {
+
+inline constexpr double track_start = -std::numeric_limits<double>::infinity();
+inline constexpr double track_end = std::numeric_limits<double>::infinity();
+
+// One stretch of rail with one condition: a named set ("dry", "wet" or one of
+// the scenario's [adhesion_conditions]), optionally with some of its Polach
+// parameters overridden (e.g. condition = "wet", mu0 = 0.05).
+struct AdhesionSegmentParams {
+  double from = track_start;
+  double to = track_end;
+  std::string condition = "dry";
+  std::optional<double> mu0, A, B, kA, kS;
+};
+
+struct GradientSegmentParams {
+  double from = track_start;
+  double to = track_end;
+  double gradient = 0.0;  // rise per unit length, positive rising in the direction of travel
+};
+
+// A user-defined adhesion condition, usable by name in adhesion segments.
+struct NamedConditionParams {
+  std::string name;
+  AdhesionCondition condition;
+};
+
+struct EnvironmentParams {
+  double initial_speed = 40.2336;  // 90 mph
+  double initial_position = 0.0;   // position of the leading wheelset, x(0)
+  BrakeDemandParams brake_demand;
+  std::vector<AdhesionSegmentParams> adhesion{AdhesionSegmentParams{}};
+  std::vector<GradientSegmentParams> gradient{GradientSegmentParams{}};
+};
+
+template <class V>
+void visit_polach(V& v, AdhesionCondition& c) {
+  constexpr std::string_view src = "paper eqs. (8)–(10); Polach 2005";
+  v.quantity(c.mu0, {"mu0", Dimension::dimensionless, "Maximum friction coefficient μ0", src}, positive);
+  v.quantity(c.A, {"A", Dimension::dimensionless, "Ratio of friction coefficients μ∞/μ0", src}, open_unit_interval);
+  v.quantity(c.B, {"B", Dimension::inverse_speed, "Coefficient of exponential friction decrease", src}, non_negative);
+  v.quantity(c.kA, {"kA", Dimension::dimensionless, "Reduction factor in the area of adhesion", src}, open_unit_interval);
+  v.quantity(c.kS, {"kS", Dimension::dimensionless, "Reduction factor in the area of slip", src}, open_unit_interval);
+  v.check(c.kS <= c.kA, "kS", "kS ≤ kA (paper §3.3)");
+}
+
+template <class V>
+void visit(V& v, NamedConditionParams& p) {
+  v.text(p.name, {"name", Dimension::dimensionless, "Name used by adhesion segments", "user"});
+  visit_polach(v, p.condition);
+}
+
+template <class V>
+void visit(V& v, AdhesionSegmentParams& p) {
+  constexpr std::string_view src = "paper §2.1 item 5";
+  v.quantity(p.from, {"from", Dimension::length, "Start of the segment (omit on the first: −∞)", src}, any_value);
+  v.quantity(p.to, {"to", Dimension::length, "End of the segment (omit on the last: +∞)", src}, any_value);
+  v.text(p.condition, {"condition", Dimension::dimensionless,
+                       "Adhesion condition: \"dry\", \"wet\" or a name from [[adhesion_conditions]]", src});
+  constexpr std::string_view over = "overrides the condition's value";
+  v.optional_quantity(p.mu0, {"mu0", Dimension::dimensionless, "μ0 for this segment", over}, positive);
+  v.optional_quantity(p.A, {"A", Dimension::dimensionless, "A for this segment", over}, open_unit_interval);
+  v.optional_quantity(p.B, {"B", Dimension::inverse_speed, "B for this segment", over}, non_negative);
+  v.optional_quantity(p.kA, {"kA", Dimension::dimensionless, "kA for this segment", over}, open_unit_interval);
+  v.optional_quantity(p.kS, {"kS", Dimension::dimensionless, "kS for this segment", over}, open_unit_interval);
+  v.check(p.to > p.from, "to", "to > from");
+}
+
+template <class V>
+void visit(V& v, GradientSegmentParams& p) {
+  constexpr std::string_view src = "paper §3.4, eq. (13)";
+  v.quantity(p.from, {"from", Dimension::length, "Start of the segment (omit on the first: −∞)", src}, any_value);
+  v.quantity(p.to, {"to", Dimension::length, "End of the segment (omit on the last: +∞)", src}, any_value);
+  v.quantity(p.gradient, {"gradient", Dimension::gradient,
+                          "Gradient i, positive rising in the direction of travel (\"1 in 70 falling\", \"5 ‰\")", src},
+             between(-0.2, 0.2));
+  v.check(p.to > p.from, "to", "to > from");
+}
+
+template <class V>
+void visit(V& v, EnvironmentParams& p) {
+  v.quantity(p.initial_speed, {"initial_speed", Dimension::speed, "Train speed when braking begins", "paper §2.1 item 2"},
+             positive);
+  v.quantity(p.initial_position, {"initial_position", Dimension::length,
+                                  "Position of the leading wheelset when braking begins", "paper §2.1 item 2, §3 eq. (1)"},
+             any_value);
+  v.table(p.brake_demand, {"brake_demand", Dimension::dimensionless, "Driver's brake demand", "paper §3.5"});
+  v.table_list(p.adhesion, {"adhesion", Dimension::dimensionless,
+                            "Adhesion segments along the track, contiguous, covering the whole line", "paper §2.1"});
+  v.table_list(p.gradient, {"gradient", Dimension::dimensionless,
+                            "Gradient segments along the track, contiguous, covering the whole line", "paper §2.1 item 6"});
+}
+
+}  // namespace labrador

@@ -1,0 +1,141 @@
+#include "io/param_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <span>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/fields.hpp"
+#include "simulation/scenario.hpp"
+#include "simulation/signals.hpp"
+
+namespace labrador::io {
+namespace {
+
+std::string number(double x) {
+  if (std::isinf(x)) return x < 0 ? "-inf" : "inf";
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+std::string unit_of(Dimension d) {
+  return d == Dimension::dimensionless ? "" : std::string(si_unit(d));
+}
+
+class Lister {
+ public:
+  Lister(std::vector<ParamRow>& rows, std::string path) : rows_(rows), path_(std::move(path)) {}
+
+  void quantity(double& x, const Field& f, Bounds) { add(f, "quantity", number(x)); }
+  void optional_quantity(std::optional<double>&, const Field& f, Bounds) { add(f, "quantity", "(not set)"); }
+  void integer(int& x, const Field& f, int, int) { add(f, "integer", std::to_string(x)); }
+  void flag(bool& x, const Field& f) { add(f, "flag", x ? "true" : "false"); }
+  void text(std::string& x, const Field& f) { add(f, "text", "\"" + x + "\""); }
+  void text_list(std::vector<std::string>& x, const Field& f) {
+    std::string s;
+    for (const std::string& e : x) s += (s.empty() ? "" : ", ") + ("\"" + e + "\"");
+    add(f, "list", "[" + s + "]");
+  }
+  void quantity_list(std::vector<double>& x, const Field& f, Bounds) {
+    std::string s;
+    for (const double e : x) s += (s.empty() ? "" : ", ") + number(e);
+    add(f, "list", "[" + s + "]");
+  }
+  void integer_list(std::vector<int>& x, const Field& f, int, int) {
+    std::string s;
+    for (const int e : x) s += (s.empty() ? "" : ", ") + std::to_string(e);
+    add(f, "list", "[" + s + "]");
+  }
+  void check(bool, std::string_view, std::string_view) {}
+
+  template <class E>
+  void choice(E& x, const Field& f, std::span<const Choice<E>> choices) {
+    std::string names;
+    std::string current;
+    for (const Choice<E>& c : choices) {
+      names += (names.empty() ? "" : " | ") + std::string(c.name);
+      if (c.value == x) current = c.name;
+    }
+    add(f, "choice", "\"" + current + "\"");
+    rows_.back().meaning += " (" + names + ")";
+  }
+  template <class T>
+  void table(T& x, const Field& f) {
+    Lister sub(rows_, join(f.key));
+    visit(sub, x);
+  }
+  template <class T>
+  void table_list(std::vector<T>&, const Field& f) {
+    T item{};
+    Lister sub(rows_, join(f.key) + "[]");
+    visit(sub, item);
+  }
+
+ private:
+  [[nodiscard]] std::string join(std::string_view key) const {
+    return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+  }
+  void add(const Field& f, std::string kind, std::string def) {
+    rows_.push_back({join(f.key), std::move(kind), unit_of(f.dim), std::move(def), std::string(f.meaning),
+                     std::string(f.source)});
+  }
+
+  std::vector<ParamRow>& rows_;
+  std::string path_;
+};
+
+}  // namespace
+
+std::vector<ParamRow> parameter_reference() {
+  std::vector<ParamRow> rows;
+  Scenario defaults;
+  Lister lister(rows, "");
+  visit(lister, defaults);
+  return rows;
+}
+
+std::string parameter_reference_text() {
+  const std::vector<ParamRow> rows = parameter_reference();
+  std::size_t path_w = 4;
+  std::size_t unit_w = 4;
+  std::size_t def_w = 7;
+  for (const ParamRow& r : rows) {
+    path_w = std::max(path_w, r.path.size());
+    unit_w = std::max(unit_w, r.unit.size());
+    def_w = std::max(def_w, r.default_value.size());
+  }
+  const auto pad = [](const std::string& s, std::size_t w) { return s + std::string(w > s.size() ? w - s.size() : 0, ' '); };
+  std::ostringstream out;
+  out << "Scenario parameters (TOML keys). Quantities are SI; a string with a unit is also accepted (\"90 mph\").\n\n";
+  out << pad("key", path_w) << "  " << pad("unit", unit_w) << "  " << pad("default", def_w) << "  meaning [source]\n";
+  for (const ParamRow& r : rows) {
+    out << pad(r.path, path_w) << "  " << pad(r.unit, unit_w) << "  " << pad(r.default_value, def_w) << "  " << r.meaning
+        << " [" << r.source << "]\n";
+  }
+  out << "\nScenario conveniences (expanded before reading; the resolved echo lists the result):\n"
+      << "  train.preset        name of a built-in train: class153, class158-tare, class158-crush\n"
+      << "  train.units         number of coupled units: the preset's vehicles repeated\n"
+      << "  train.all_vehicles  a table of vehicle keys applied to every vehicle\n";
+  out << "\nTime-series signals (simulation.outputs):\n";
+  for (const Signal& s : signals()) {
+    const char* scope = s.scope == SignalScope::train ? "train" : s.scope == SignalScope::vehicle ? "vehicle" : "wheelset";
+    out << "  " << pad(std::string(s.name), 22) << pad(std::string(s.unit), 7) << pad(scope, 9) << s.meaning << "\n";
+  }
+  return out.str();
+}
+
+std::string parameter_reference_json() {
+  nlohmann::json j = nlohmann::json::array();
+  for (const ParamRow& r : parameter_reference()) {
+    j.push_back({{"key", r.path}, {"kind", r.kind}, {"unit", r.unit}, {"default", r.default_value},
+                 {"meaning", r.meaning}, {"source", r.source}});
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace labrador::io

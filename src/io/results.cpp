@@ -1,0 +1,150 @@
+#include "io/results.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <random>
+#include <system_error>
+
+#include <fmt/format.h>
+
+namespace labrador::io {
+namespace fs = std::filesystem;
+
+nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r) {
+  const Model& m = s.model;
+  const State& f = r.final_state;
+  const double distance = f.position - m.initial_position;
+  const double time = f.time;
+  const EnergyLedger& e = r.statistics.energy;
+  const double final_kinetic = kinetic_energy(m, f);
+  const double dissipated = e.work.friction_brake + e.work.dynamic_brake + e.work.drag + e.work.gradient + e.work.slip;
+
+  nlohmann::json j;
+  j["scenario"] = s.scenario.name;
+  j["source"] = s.source;
+  j["end"] = end_reason_name(r.reason);
+  if (!r.failure.empty()) j["failure"] = r.failure;
+  j["initial_speed_m_s"] = m.initial_speed;
+  j["stopped"] = r.reason == EndReason::standstill;
+  j["stopping_distance_m"] = distance;
+  j["stopping_time_s"] = time;
+  j["final_speed_m_s"] = f.speed;
+  // Mean deceleration by time (Δv/t) and by distance (v0²/2s, EN 14531-1's mean-value convention).
+  j["mean_deceleration_m_s2"] = time > 0 ? (m.initial_speed - f.speed) / time : 0.0;
+  j["mean_deceleration_distance_m_s2"] =
+      distance > 0 ? (m.initial_speed * m.initial_speed - f.speed * f.speed) / (2.0 * distance) : 0.0;
+  j["energy_J"] = {{"initial_kinetic", e.initial_kinetic},
+                   {"final_kinetic", final_kinetic},
+                   {"friction_brake", e.work.friction_brake},
+                   {"dynamic_brake", e.work.dynamic_brake},
+                   {"drag", e.work.drag},
+                   {"gradient", e.work.gradient},
+                   {"wheel_rail_slip", e.work.slip},
+                   {"balance_residual", e.initial_kinetic - final_kinetic - dissipated}};
+  nlohmann::json ws = nlohmann::json::array();
+  double max_temperature = 0.0;
+  for (std::size_t j2 = 0; j2 < r.statistics.wheelsets.size(); ++j2) {
+    const WheelsetStatistics& w = r.statistics.wheelsets[j2];
+    max_temperature = std::max(max_temperature, w.max_temperature);
+    ws.push_back({{"wheelset", j2 + 1},
+                  {"vehicle", m.wheelsets[j2].vehicle + 1},
+                  {"max_creepage", w.max_creepage},
+                  {"slide_time_s", w.slide_time},
+                  {"slide_distance_m", w.slide_distance},
+                  {"locked_time_s", w.locked_time},
+                  {"max_temperature_K", w.max_temperature}});
+  }
+  j["max_temperature_K"] = max_temperature;
+  j["slide_creepage_threshold"] = m.slide_creepage;
+  j["wheelsets"] = ws;
+  j["time_step_s"] = m.time_step;
+  return j;
+}
+
+void write_timeseries_csv(const Recorder& rec, std::ostream& out) {
+  out << "time [s]";
+  for (const Column& c : rec.columns()) out << ',' << c.name << " [" << c.signal->unit << ']';
+  out << '\n';
+  for (std::size_t row = 0; row < rec.rows(); ++row) {
+    out << fmt::format("{}", rec.time(row));
+    for (std::size_t c = 0; c < rec.columns().size(); ++c) out << ',' << fmt::format("{}", rec.value(row, c));
+    out << '\n';
+  }
+}
+
+void check_output_directory(const fs::path& dir, bool force) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw OutputError("output path " + dir.string() + " exists and is not a directory");
+    if (!fs::is_empty(dir, ec) && !force) {
+      throw OutputError("output directory " + dir.string() +
+                        " exists and is not empty; choose another with -o, or pass --force to replace it");
+    }
+  }
+  // The temporary directory is created beside `dir`: its parent must be writable.
+  const fs::path parent = fs::absolute(dir, ec).parent_path();
+  const fs::path probe = parent / (".labrador-probe-" + std::to_string(std::random_device{}()));
+  if (!fs::create_directories(parent, ec) && ec) {
+    throw OutputError("cannot create output directory " + parent.string() + ": " + ec.message());
+  }
+  if (!fs::create_directory(probe, ec)) {
+    throw OutputError("cannot write in " + parent.string() + ": " + (ec ? ec.message() : "not writable"));
+  }
+  fs::remove(probe, ec);
+}
+
+void write_results(const fs::path& dir, bool force, const LoadedScenario& s, const RunResult& r) {
+  check_output_directory(dir, force);
+  const fs::path target = fs::absolute(dir);
+  const fs::path temp = target.parent_path() / (".labrador-tmp-" + std::to_string(std::random_device{}()));
+  fs::create_directory(temp);
+  try {
+    const auto write = [&temp](const char* name, const auto& writer) {
+      std::ofstream out(temp / name, std::ios::binary);
+      writer(out);
+      out.flush();
+      if (!out) throw OutputError(std::string("cannot write ") + (temp / name).string());
+    };
+    if (r.recording) write("timeseries.csv", [&](std::ostream& o) { write_timeseries_csv(*r.recording, o); });
+    write("summary.json", [&](std::ostream& o) { o << run_summary(s, r).dump(2) << '\n'; });
+    write("scenario.resolved.toml", [&](std::ostream& o) { o << resolved_scenario_toml(s.scenario, s.source); });
+    if (fs::exists(target)) fs::remove_all(target);  // only reached when empty or --force
+    fs::rename(temp, target);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(temp, ec);
+    throw;
+  }
+}
+
+std::string summary_text(const LoadedScenario& s, const RunResult& r) {
+  const nlohmann::json j = run_summary(s, r);
+  const Model& m = s.model;
+  std::string out;
+  out += fmt::format("{}\n", s.scenario.name);
+  out += fmt::format("  train: {} vehicle(s), {} wheelsets, {:.1f} t; from {:.1f} mph ({:.2f} m/s)\n", m.vehicles.size(),
+                     m.wheelsets.size(), m.mass / 1000.0, m.initial_speed / 0.44704, m.initial_speed);
+  out += fmt::format("  end: {}\n", j["end"].get<std::string>());
+  if (!r.failure.empty()) out += fmt::format("  failure: {}\n", r.failure);
+  out += fmt::format("  stopping distance  {:10.2f} m\n", j["stopping_distance_m"].get<double>());
+  out += fmt::format("  stopping time      {:10.2f} s\n", j["stopping_time_s"].get<double>());
+  out += fmt::format("  mean deceleration  {:10.3f} m/s² ({:.2f} %g) by time; {:.3f} m/s² by distance\n",
+                     j["mean_deceleration_m_s2"].get<double>(), 100.0 * j["mean_deceleration_m_s2"].get<double>() / 9.80665,
+                     j["mean_deceleration_distance_m_s2"].get<double>());
+  const auto& e = j["energy_J"];
+  out += fmt::format("  energy [MJ]: initial {:.3f}; friction brake {:.3f}, dynamic brake {:.3f}, drag {:.3f}, "
+                     "gradient {:.3f}, slip {:.4f}; residual {:.2e}\n",
+                     e["initial_kinetic"].get<double>() / 1e6, e["friction_brake"].get<double>() / 1e6,
+                     e["dynamic_brake"].get<double>() / 1e6, e["drag"].get<double>() / 1e6,
+                     e["gradient"].get<double>() / 1e6, e["wheel_rail_slip"].get<double>() / 1e6,
+                     e["balance_residual"].get<double>() / 1e6);
+  out += "  wheelset  max creepage  slide time [s]  locked [s]  max temp [K]\n";
+  for (const auto& w : j["wheelsets"]) {
+    out += fmt::format("  {:>8}  {:12.4f}  {:14.2f}  {:10.2f}  {:12.1f}\n", w["wheelset"].get<int>(),
+                       w["max_creepage"].get<double>(), w["slide_time_s"].get<double>(), w["locked_time_s"].get<double>(),
+                       w["max_temperature_K"].get<double>());
+  }
+  return out;
+}
+
+}  // namespace labrador::io

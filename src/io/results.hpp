@@ -1,0 +1,38 @@
+// io/results.hpp — what `labrador run` writes: timeseries.csv, summary.json and
+// the resolved scenario, into a temporary directory renamed into place, so an
+// interrupted or failed run leaves no partial output and an existing
+// non-empty directory is never overwritten unless asked (`--force`).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "io/scenario_loader.hpp"
+#include "simulation/run.hpp"
+
+namespace labrador::io {
+
+// Stopping distance and time, decelerations, energies, per-wheelset slide.
+nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r);
+
+void write_timeseries_csv(const Recorder& rec, std::ostream& out);
+
+// A directory that cannot be written, or one that exists and is not empty.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Checks that `dir` may be written (before running, so bad output paths fail
+// fast). Throws OutputError.
+void check_output_directory(const std::filesystem::path& dir, bool force);
+
+// Writes all results into `dir` atomically (temporary sibling, then rename).
+void write_results(const std::filesystem::path& dir, bool force, const LoadedScenario& s, const RunResult& r);
+
+// The one-screen summary printed by `labrador run`.
+std::string summary_text(const LoadedScenario& s, const RunResult& r);
+
+}  // namespace labrador::io

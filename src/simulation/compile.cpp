@@ -1,0 +1,250 @@
+// Scenario → Model: resolve presets' geometry, validate what the field list
+// cannot express, and flatten everything into per-wheelset arrays.
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "core/constants.hpp"
+#include "driver/brake_controller.hpp"
+#include "simulation/model.hpp"
+#include "simulation/signals.hpp"
+#include "vehicle/vehicle.hpp"
+#include "wheelset/hertz.hpp"
+#include "wheelset/kalker.hpp"
+
+namespace labrador {
+namespace {
+
+std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+std::string metres(double x) {
+  if (std::isinf(x)) return x < 0 ? "−∞" : "+∞";
+  std::ostringstream s;
+  s << x << " m";
+  return s.str();
+}
+
+// Contiguous segments [from, to) that cover the whole line; returns the starts.
+template <class Segment>
+std::vector<double> segment_starts(const std::vector<Segment>& segments, const std::string& path) {
+  if (segments.empty()) throw ScenarioError(path, "at least one segment, covering the whole line");
+  std::vector<double> starts;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const Segment& seg = segments[i];
+    if (i == 0 && !std::isinf(seg.from)) {
+      throw ScenarioError(indexed(path, 0) + ".from",
+                          "the first segment to start at −∞ (omit `from`), got " + metres(seg.from));
+    }
+    if (i > 0 && seg.from != segments[i - 1].to) {
+      const char* what = seg.from > segments[i - 1].to ? "a gap" : "an overlap";
+      throw ScenarioError(indexed(path, i) + ".from",
+                          std::string("segments to be contiguous: there is ") + what + " between " +
+                              metres(segments[i - 1].to) + " (end of segment " + std::to_string(i) + ") and " +
+                              metres(seg.from));
+    }
+    if (i + 1 == segments.size() && !std::isinf(seg.to)) {
+      throw ScenarioError(indexed(path, i) + ".to", "the last segment to end at +∞ (omit `to`), got " + metres(seg.to));
+    }
+    starts.push_back(seg.from);
+  }
+  return starts;
+}
+
+AdhesionCondition resolve_condition(const Scenario& sc, const AdhesionSegmentParams& seg, const std::string& path) {
+  AdhesionCondition c;
+  bool found = false;
+  for (const NamedConditionParams& user : sc.adhesion_conditions) {
+    if (user.name == seg.condition) {
+      c = user.condition;
+      found = true;
+    }
+  }
+  if (!found) {
+    if (const auto builtin = find_builtin_adhesion_condition(seg.condition)) {
+      c = *builtin;
+      found = true;
+    }
+  }
+  if (!found) {
+    std::string names = "\"dry\", \"wet\"";
+    for (const NamedConditionParams& user : sc.adhesion_conditions) names += ", \"" + user.name + "\"";
+    throw ScenarioError(path + ".condition", "a known adhesion condition (" + names + "), got \"" + seg.condition + "\"");
+  }
+  if (seg.mu0) c.mu0 = *seg.mu0;
+  if (seg.A) c.A = *seg.A;
+  if (seg.B) c.B = *seg.B;
+  if (seg.kA) c.kA = *seg.kA;
+  if (seg.kS) c.kS = *seg.kS;
+  if (c.kS > c.kA) {
+    throw ScenarioError(path + ".kS", "kS ≤ kA (paper §3.3) after the segment's overrides");
+  }
+  return c;
+}
+
+BrakeDemandSchedule compile_brake_demand(const Scenario& sc) {
+  const BrakeDemandParams& p = sc.environment.brake_demand;
+  const std::string path = "environment.brake_demand";
+  const auto demand = [&](const std::string& text, const std::string& field) {
+    try {
+      return brake_demand_from_text(sc.brake_controller, text);
+    } catch (const UnitError& e) {
+      throw ScenarioError(field, e.what());
+    }
+  };
+  const double initial = demand(p.demand, path + ".demand");
+  std::vector<double> at;
+  std::vector<double> values;
+  ScheduleBasis basis = ScheduleBasis::time;
+  for (std::size_t i = 0; i < p.schedule.size(); ++i) {
+    const BrakeDemandStep& st = p.schedule[i];
+    const std::string step_path = indexed(path + ".schedule", i);
+    const ScheduleBasis b = st.time ? ScheduleBasis::time : ScheduleBasis::position;
+    if (i == 0) basis = b;
+    if (b != basis) throw ScenarioError(step_path, "every step of the schedule by time, or every step by position");
+    const double key = st.time ? *st.time : *st.position;
+    if (!at.empty() && key <= at.back()) {
+      throw ScenarioError(step_path, "schedule steps in increasing order");
+    }
+    at.push_back(key);
+    values.push_back(demand(st.demand, step_path + ".demand"));
+  }
+  return {basis, initial, std::move(at), std::move(values)};
+}
+
+// Contact ellipse (given or Hertz) and Kalker's c11 for one wheel.
+ContactGeometry contact_geometry(const VehicleParams& vp, double wheel_load, const std::string& path) {
+  const ContactParams& c = vp.wheelset.contact;
+  ContactGeometry g;
+  try {
+    if (c.semi_axis_a > 0.0) {
+      g.a = c.semi_axis_a;
+      g.b = c.semi_axis_b;
+    } else {
+      const HertzContact h =
+          hertz_contact(wheel_load, vp.wheelset.wheel.radius, c.rail_crown_radius, c.youngs_modulus, c.poisson_ratio);
+      g.a = h.a;
+      g.b = h.b;
+    }
+    g.c11 = kalker_c11(g.a / g.b, c.poisson_ratio);
+  } catch (const std::domain_error& e) {
+    throw ScenarioError(path, std::string("a contact ellipse within Kalker's table: ") + e.what());
+  }
+  return g;
+}
+
+void compile_vehicles(const Scenario& sc, Model& m) {
+  const std::vector<double> vehicle_offsets_m = vehicle_offsets(sc.train);
+  if (sc.train.vehicles.empty()) throw ScenarioError("train.vehicles", "at least one vehicle");
+  for (std::size_t vi = 0; vi < sc.train.vehicles.size(); ++vi) {
+    const VehicleParams& vp = sc.train.vehicles[vi];
+    const std::string path = indexed("train.vehicles", vi);
+    const std::vector<double> offsets = wheelset_offsets(vp);
+    if (offsets.front() != 0.0) throw ScenarioError(path + ".wheelset_positions", "the first position to be 0");
+    for (std::size_t k = 1; k < offsets.size(); ++k) {
+      if (!(offsets[k] > offsets[k - 1])) {
+        throw ScenarioError(path + ".wheelset_positions", "positions strictly increasing from 0");
+      }
+    }
+    const double n = static_cast<double>(offsets.size());
+    const WheelParams& wheel = vp.wheelset.wheel;
+
+    VehicleModel vm;
+    vm.name = vp.name;
+    vm.mass = vp.mass;
+    vm.brake_mass = vp.mass + (sc.train.rotating_mass_in_demand ? n * wheel.inertia / (wheel.radius * wheel.radius) : 0.0);
+    vm.centre_offset = vehicle_offsets_m[vi] + centre_offset(vp);
+    vm.first_wheelset = m.wheelsets.size();
+    vm.wheelset_count = offsets.size();
+    vm.dynamic_brake = vp.dynamic_brake;
+
+    std::set<int> motored(vp.dynamic_brake.motored_wheelsets.begin(), vp.dynamic_brake.motored_wheelsets.end());
+    for (const int k : motored) {
+      if (k > static_cast<int>(offsets.size())) {
+        throw ScenarioError(path + ".dynamic_brake.motored_wheelsets",
+                            "wheelset numbers from 1 to " + std::to_string(offsets.size()) + ", got " + std::to_string(k));
+      }
+    }
+    const double motored_count = motored.empty() ? n : static_cast<double>(motored.size());
+
+    // Static loads: the weight shared equally (load transfer: next issue).
+    const double wheel_load = vp.mass * standard_gravity / n / 2.0;
+    const ContactGeometry geometry = contact_geometry(vp, wheel_load, path + ".wheelset.contact");
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      WheelsetModel wm;
+      wm.wheel = wheel;
+      wm.friction_brake = vp.wheelset.friction_brake;
+      wm.thermal = vp.wheelset.contact.thermal;
+      wm.geometry = geometry;
+      wm.shear_modulus = vp.wheelset.contact.shear_modulus;
+      wm.min_reference_speed = vp.wheelset.contact.min_reference_speed;
+      wm.wheel_load = wheel_load;
+      wm.max_pressure = max_contact_pressure(wheel_load, geometry.a, geometry.b);
+      wm.vehicle = static_cast<int>(vi);
+      wm.offset = vehicle_offsets_m[vi] + offsets[k];
+      const bool is_motored = motored.empty() || motored.count(static_cast<int>(k) + 1) > 0;
+      wm.dynamic_brake_share = is_motored ? 1.0 / motored_count : 0.0;
+      // §2.7 dead time as a whole number of steps.
+      wm.delay_length = static_cast<std::size_t>(std::llround(wm.friction_brake.dead_time / sc.simulation.time_step));
+      wm.delay_begin = m.delay_line_size;
+      m.delay_line_size += wm.delay_length;
+      m.wheelsets.push_back(wm);
+    }
+    m.mass += vp.mass;
+    m.vehicles.push_back(vm);
+  }
+}
+
+}  // namespace
+
+Model compile(const Scenario& sc) {
+  Model m;
+  compile_vehicles(sc, m);
+  m.davis = sc.train.davis;
+
+  // Adhesion conditions: names must be unique and must not hide the built-ins.
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < sc.adhesion_conditions.size(); ++i) {
+    const std::string& name = sc.adhesion_conditions[i].name;
+    const std::string path = indexed("adhesion_conditions", i) + ".name";
+    if (name.empty()) throw ScenarioError(path, "a non-empty name");
+    if (find_builtin_adhesion_condition(name)) throw ScenarioError(path, "a name other than the built-in \"" + name + "\"");
+    if (!names.insert(name).second) throw ScenarioError(path, "a unique name, got \"" + name + "\" twice");
+  }
+
+  const auto& adhesion = sc.environment.adhesion;
+  std::vector<double> adhesion_starts = segment_starts(adhesion, "environment.adhesion");
+  std::vector<AdhesionCondition> conditions;
+  for (std::size_t i = 0; i < adhesion.size(); ++i) {
+    conditions.push_back(resolve_condition(sc, adhesion[i], indexed("environment.adhesion", i)));
+  }
+  m.adhesion = SegmentMap<AdhesionCondition>(std::move(adhesion_starts), std::move(conditions));
+
+  const auto& gradient = sc.environment.gradient;
+  std::vector<double> gradient_starts = segment_starts(gradient, "environment.gradient");
+  std::vector<double> gradients;
+  for (const GradientSegmentParams& g : gradient) gradients.push_back(g.gradient);
+  m.gradient = SegmentMap<double>(std::move(gradient_starts), std::move(gradients));
+
+  m.brake_demand = compile_brake_demand(sc);
+  m.initial_speed = sc.environment.initial_speed;
+  m.initial_position = sc.environment.initial_position;
+
+  const SimulationParams& sim = sc.simulation;
+  m.time_step = sim.time_step;
+  m.output_interval = sim.output_interval;
+  m.time_limit = sim.time_limit;
+  m.distance_limit = sim.distance_limit;
+  m.slide_creepage = sim.slide_creepage;
+  for (std::size_t i = 0; i < sim.outputs.size(); ++i) {
+    if (!find_signal(sim.outputs[i])) {
+      std::string known;
+      for (const Signal& s : signals()) known += (known.empty() ? "" : ", ") + std::string(s.name);
+      throw ScenarioError(indexed("simulation.outputs", i), "a signal name (" + known + "), got \"" + sim.outputs[i] + "\"");
+    }
+  }
+  m.outputs = sim.outputs;
+  return m;
+}
+
+}  // namespace labrador

@@ -1,0 +1,68 @@
+// simulation/model.hpp — a compiled, immutable model: the scenario resolved
+// into flat per-vehicle and per-wheelset arrays in SI, ready to step.
+//
+// One Model serves any number of runs (sweeps, threads): a run is
+// (const Model&, State&) — see simulation/state.hpp.
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "environment/adhesion_condition.hpp"
+#include "environment/brake_demand.hpp"
+#include "environment/segment_map.hpp"
+#include "simulation/scenario.hpp"
+#include "train/train.hpp"
+#include "wheelset/dynamic_brake.hpp"
+#include "wheelset/wheelset.hpp"
+
+namespace labrador {
+
+struct VehicleModel {
+  std::string name;
+  double mass = 0.0;            // M [kg]
+  double brake_mass = 0.0;      // mass the %g demand is multiplied by [kg]
+  double centre_offset = 0.0;   // geometric centre behind the train's leading wheelset [m], eq. (4)
+  std::size_t first_wheelset = 0;
+  std::size_t wheelset_count = 0;
+  DynamicBrakeParams dynamic_brake;
+};
+
+struct Model {
+  std::vector<VehicleModel> vehicles;
+  std::vector<WheelsetModel> wheelsets;
+  double mass = 0.0;            // Σ M [kg]
+  DavisParams davis;
+  SegmentMap<AdhesionCondition> adhesion;
+  SegmentMap<double> gradient;
+  BrakeDemandSchedule brake_demand;
+  double initial_speed = 0.0;
+  double initial_position = 0.0;
+  double time_step = 0.0;
+  double output_interval = 0.0;
+  double time_limit = 0.0;
+  double distance_limit = 0.0;
+  double slide_creepage = 0.0;
+  std::vector<std::string> outputs;
+  std::size_t delay_line_size = 0;  // total dead-time slots over all wheelsets
+};
+
+// A scenario that cannot be compiled: `path` names the field
+// ("environment.adhesion[2].from"), `message` what was expected.
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string path, const std::string& message)
+      : std::runtime_error(message), path_(std::move(path)) {}
+  [[nodiscard]] const std::string& path() const noexcept { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// Validates what the field list cannot (segments contiguous, names known,
+// demands readable) and builds the Model. Throws ScenarioError.
+Model compile(const Scenario& scenario);
+
+}  // namespace labrador

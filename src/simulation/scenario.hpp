@@ -1,0 +1,67 @@
+// simulation/scenario.hpp — a scenario: everything a run needs, in SI.
+//
+// A Scenario is the user-facing description after unit conversion and preset
+// expansion (io/), before validation and compilation into a Model
+// (simulation/compile.hpp). Its visit() is the root of the parameter list.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/fields.hpp"
+#include "driver/brake_controller.hpp"
+#include "environment/environment.hpp"
+#include "train/train.hpp"
+
+namespace labrador {
+
+struct SimulationParams {
+  double time_step = 2e-3;        // [s]; justified by the convergence study (docs/model.md §numerics)
+  double output_interval = 0.05;  // time-series sample interval [s] (20 Hz)
+  double time_limit = 600.0;      // a run ends here if not stopped [s]
+  double distance_limit = 20000.0;  // a run ends after this distance if not stopped [m]
+  double slide_creepage = 0.10;   // creepage above which a wheelset counts as sliding in the summary [1]
+  std::vector<std::string> outputs;  // time-series signals to record (empty: all)
+};
+
+template <class V>
+void visit(V& v, SimulationParams& p) {
+  v.quantity(p.time_step, {"time_step", Dimension::time, "Integration time step",
+                           "convergence study, docs/model.md §numerics"},
+             between(1e-6, 0.1));
+  v.quantity(p.output_interval, {"output_interval", Dimension::time, "Interval between time-series samples", "user"},
+             positive);
+  v.quantity(p.time_limit, {"time_limit", Dimension::time, "End the run after this time if not at standstill", "user"},
+             positive);
+  v.quantity(p.distance_limit, {"distance_limit", Dimension::length,
+                                "End the run after this distance if not at standstill", "user"},
+             positive);
+  v.quantity(p.slide_creepage, {"slide_creepage", Dimension::dimensionless,
+                                "Creepage above which a wheelset counts as sliding (summary)", "choice, docs/model.md"},
+             open_unit_interval);
+  v.text_list(p.outputs, {"outputs", Dimension::dimensionless,
+                          "Time-series signals to record, by name (empty: all; see `labrador params`)", "paper §5"});
+  v.check(p.output_interval >= p.time_step, "output_interval", "output_interval ≥ time_step");
+}
+
+struct Scenario {
+  std::string name = "unnamed scenario";
+  TrainParams train;
+  EnvironmentParams environment;
+  BrakeControllerParams brake_controller;
+  std::vector<NamedConditionParams> adhesion_conditions;
+  SimulationParams simulation;
+};
+
+template <class V>
+void visit(V& v, Scenario& s) {
+  v.text(s.name, {"name", Dimension::dimensionless, "Title of the scenario", "user"});
+  v.table(s.train, {"train", Dimension::dimensionless, "Train module", "paper §2.2"});
+  v.table(s.environment, {"environment", Dimension::dimensionless, "Environment layer", "paper §2.1"});
+  v.table(s.brake_controller, {"brake_controller", Dimension::dimensionless, "Driver's brake controller", "paper §3.5"});
+  v.table_list(s.adhesion_conditions, {"adhesion_conditions", Dimension::dimensionless,
+                                       "User-defined adhesion conditions (Polach parameter sets)", "paper §3.3"});
+  v.table(s.simulation, {"simulation", Dimension::dimensionless, "Time step, outputs and stop conditions", "labrador"});
+}
+
+}  // namespace labrador

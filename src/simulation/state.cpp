@@ -1,0 +1,29 @@
+#include "simulation/state.hpp"
+
+namespace labrador {
+
+State initial_state(const Model& m) {
+  State s;
+  s.position = m.initial_position;
+  s.speed = m.initial_speed;
+  s.wheelsets.resize(m.wheelsets.size());
+  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+    s.wheelsets[j].angular_speed = m.initial_speed / m.wheelsets[j].wheel.radius;
+  }
+  s.delay_line.assign(m.delay_line_size, 0.0);
+  return s;
+}
+
+StepOutputs make_step_outputs(const Model& m) {
+  StepOutputs o;
+  const std::size_t n = m.wheelsets.size();
+  o.vehicle_gradient.assign(m.vehicles.size(), 0.0);
+  o.friction_force_demand.assign(n, 0.0);
+  o.dynamic_force_demand.assign(n, 0.0);
+  o.adhesion_segment.assign(n, 0);
+  o.adhesion_in.assign(n, 0.0);
+  o.wheelsets.assign(n, WheelsetOutputs{});
+  return o;
+}
+
+}  // namespace labrador

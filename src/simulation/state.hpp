@@ -1,0 +1,44 @@
+// simulation/state.hpp — the state of one run, and what a step reports.
+//
+// State holds what is integrated (train position and speed, each wheelset's
+// ω and brake-cylinder torque) and the dead-time delay line; StepOutputs holds
+// what a step computes from it for recorders and statistics. Both are sized
+// once from the Model, so stepping never allocates.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "simulation/model.hpp"
+#include "wheelset/wheelset.hpp"
+
+namespace labrador {
+
+struct State {
+  double time = 0.0;       // t [s]
+  double position = 0.0;   // x, leading wheelset [m]
+  double speed = 0.0;      // ẋ [m/s]
+  std::uint64_t step_count = 0;
+  std::vector<WheelsetState> wheelsets;
+  std::vector<double> delay_line;  // friction torque demands awaiting their dead time [N·m]
+};
+
+struct StepOutputs {
+  double brake_demand = 0.0;    // driver's demand [m/s²]
+  double acceleration = 0.0;    // ẍ, eq. (5) [m/s²]
+  double drag = 0.0;            // F_w, eq. (12) [N]
+  double gradient_force = 0.0;  // Σ F_grad, eq. (13) [N]
+  std::vector<double> vehicle_gradient;           // i at each vehicle centre [1]
+  std::vector<double> friction_force_demand;      // per wheelset, at the rail [N]
+  std::vector<double> dynamic_force_demand;       // per wheelset, at the rail [N]
+  std::vector<std::size_t> adhesion_segment;      // incoming adhesion: segment of m.adhesion per wheelset
+  std::vector<double> adhesion_in;                // μ0 of the incoming adhesion per wheelset [1]
+  std::vector<WheelsetOutputs> wheelsets;
+};
+
+// Initial conditions of paper §3.1: ẋ(0) = ẋ0, θ̇(0) = ẋ0/R, brakes released.
+State initial_state(const Model& m);
+StepOutputs make_step_outputs(const Model& m);
+
+}  // namespace labrador

@@ -1,0 +1,49 @@
+// simulation/statistics.hpp — what a run adds up: energy and wheel slide.
+//
+// Energy: the work of each force is the trapezoidal integral of its
+// instantaneous power at the step ends, independent of the update scheme, so
+// the balance ½Mẋ0² + ½ΣJθ̇0² = final kinetic energy + Σ work closes only as
+// well as the integration is accurate (checked in tests to 0.5 %).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "simulation/model.hpp"
+#include "simulation/state.hpp"
+
+namespace labrador {
+
+struct EnergyPowers {
+  double friction_brake = 0.0;  // Σ T_f·θ̇
+  double dynamic_brake = 0.0;   // Σ T_d·θ̇
+  double drag = 0.0;            // F_w·ẋ
+  double gradient = 0.0;        // Σ F_grad·ẋ (energy into height)
+  double slip = 0.0;            // Σ F·(ẋ − θ̇R), dissipated in the contacts
+};
+
+struct EnergyLedger {
+  double initial_kinetic = 0.0;  // ½Mẋ0² + ½ΣJθ̇0² [J]
+  EnergyPowers work;             // accumulated [J]
+  EnergyPowers power;            // at the last step end [W]
+};
+
+struct WheelsetStatistics {
+  double max_creepage = 0.0;     // max |s|
+  double slide_time = 0.0;       // time with |s| > slide_creepage [s]
+  double slide_distance = 0.0;   // train distance run while sliding [m]
+  double locked_time = 0.0;      // time held at θ̇ = 0 [s]
+  double max_temperature = 0.0;  // [K]
+};
+
+struct RunStatistics {
+  EnergyLedger energy;
+  std::vector<WheelsetStatistics> wheelsets;
+};
+
+double kinetic_energy(const Model& m, const State& s) noexcept;
+RunStatistics make_statistics(const Model& m, const State& initial);
+// After a step of length h that produced `o` and left the state at `s`.
+void statistics_update(const Model& m, const State& s, const StepOutputs& o, double h, RunStatistics& r) noexcept;
+
+}  // namespace labrador

@@ -1,0 +1,44 @@
+// simulation/step.hpp — one fixed time step of the whole train.
+//
+// The stages follow the paper's data flow (Figs. 2–3):
+//   §2.1 environment: brake demand at (t, x); adhesion at each wheelset;
+//        gradient at each vehicle centre (eq. 4)
+//   §2.2 train: demand allocated to vehicles by mass
+//   §2.3 vehicle: demand per wheelset, split dynamic / friction
+//   §2.7 dead time of the friction brake demand
+//   §2.4 wheelset: brakes → wheel + contact patch (backward Euler on ω)
+//   §2.2 train: drag (eq. 12), eq. (5) for ẍ; ẋ and x advanced
+// The wheels see the train speed at the start of the step and the train sees
+// the wheel–rail forces at its end (a one-step lag of the slow train state,
+// first order in Δt — see docs/model.md §numerics).
+#pragma once
+
+#include <cstddef>
+
+#include "simulation/model.hpp"
+#include "simulation/state.hpp"
+
+namespace labrador {
+
+enum class StepStatus {
+  running,     // advanced by a full step
+  standstill,  // ẋ reached 0 within the step; state is at the stopping point
+  non_finite,  // a quantity became NaN or infinite; see StepResult
+};
+
+struct StepResult {
+  StepStatus status = StepStatus::running;
+  double step_fraction = 1.0;  // part of Δt that was used (< 1 at standstill)
+  // For non_finite: the offending quantity and wheelset (npos for train-level).
+  const char* quantity = nullptr;
+  std::size_t wheelset = static_cast<std::size_t>(-1);
+};
+
+// §2.1: what the environment layer provides at the state's time and place —
+// brake demand, gradient per vehicle, incoming adhesion per wheelset.
+void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcept;
+
+// Advances `s` by m.time_step. Allocates nothing; noexcept.
+StepResult step(const Model& m, State& s, StepOutputs& out) noexcept;
+
+}  // namespace labrador

@@ -1,0 +1,46 @@
+// wheelset/friction_brake.hpp — friction brake of the WSP & friction brake module, paper §2.7 item 3.
+//
+// The paper lumps the pneumatic system into delays. Here the brake-cylinder
+// torque follows the demanded torque after a pure dead time (brake pipe /
+// EP valve response) and then a first-order lag whose time constant differs
+// between application and release. The dead time is a delay line of demand
+// samples, one per time step (its length is fixed when the model is
+// compiled); the lag is integrated exactly for a demand held over the step.
+// WSP (§3.6) acts on the same cylinder (next issue) — here it is off.
+#pragma once
+
+#include <cmath>
+
+#include "core/fields.hpp"
+
+namespace labrador {
+
+struct FrictionBrakeParams {
+  double dead_time = 0.3;           // pure delay from demand to first cylinder response [s]
+  double apply_time_constant = 0.6;  // first-order lag while the torque rises [s]
+  double release_time_constant = 0.4;  // first-order lag while the torque falls [s]
+};
+
+template <class V>
+void visit(V& v, FrictionBrakeParams& p) {
+  constexpr std::string_view src = "estimate (EP brake; physics.md §5, §6)";
+  v.quantity(p.dead_time, {"dead_time", Dimension::time, "Pneumatic dead time before the cylinder responds", src},
+             between(0.0, 10.0));
+  v.quantity(p.apply_time_constant, {"apply_time_constant", Dimension::time,
+                                     "First-order time constant of brake application", src},
+             between(0.0, 20.0));
+  v.quantity(p.release_time_constant, {"release_time_constant", Dimension::time,
+                                       "First-order time constant of brake release", src},
+             between(0.0, 20.0));
+}
+
+// The lag's response over one step of length dt to a target held constant:
+// exact solution of τ·Ṫ = T_target − T (τ = 0: instantaneous).
+[[nodiscard]] inline double friction_brake_lag(const FrictionBrakeParams& p, double torque, double target,
+                                               double dt) noexcept {
+  const double tau = target >= torque ? p.apply_time_constant : p.release_time_constant;
+  if (tau <= 0.0) return target;
+  return target + (torque - target) * std::exp(-dt / tau);
+}
+
+}  // namespace labrador

@@ -1,0 +1,75 @@
+#include "wheelset/wheel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace labrador {
+namespace {
+
+struct Residual {
+  double g = 0.0;       // g(ω)
+  double dg = 0.0;      // ∂g/∂ω
+  double creepage = 0.0;
+  CreepForce creep;
+};
+
+}  // namespace
+
+WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train_speed, double angular_speed,
+                       double brake_torque, double dt) noexcept {
+  const double R = p.radius;
+  const double n = static_cast<double>(c.contacts);
+  const double v_ref = std::max(train_speed, c.min_reference_speed);
+  const double inertia_rate = p.inertia / dt;
+
+  const auto residual = [&](double omega) {
+    Residual r;
+    r.creepage = (train_speed - omega * R) / v_ref;
+    r.creep = polach_creep_force(*c.condition, *c.geometry, c.shear_modulus, c.wheel_load, r.creepage, v_ref);
+    r.g = inertia_rate * (omega - angular_speed) + brake_torque - n * r.creep.force * R;
+    // ∂s/∂ω = −R/V_ref, so −n·R·∂F/∂ω = n·R²/V_ref·∂F/∂s.
+    r.dg = inertia_rate + n * R * R / v_ref * r.creep.dforce_dcreepage;
+    return r;
+  };
+
+  WheelStep out;
+  // The brake holds the wheel if it can absorb the creep torque and the
+  // remaining angular momentum at ω = 0.
+  const Residual at_rest = residual(0.0);
+  if (at_rest.g >= 0.0) {
+    out.locked = true;
+    out.angular_speed = 0.0;
+    out.creepage = at_rest.creepage;
+    out.wheel_rail_force = n * at_rest.creep.force;
+    out.friction_coefficient = at_rest.creep.friction_coefficient;
+    out.brake_torque = n * at_rest.creep.force * R + inertia_rate * angular_speed;
+    return out;
+  }
+
+  // g(0) < 0 ≤ g(hi): at hi the wheel rolls at least freely, F ≤ 0.
+  double lo = 0.0;
+  double hi = std::max(angular_speed, train_speed / R);
+  double omega = std::clamp(angular_speed, lo, hi);
+  Residual r = residual(omega);
+  const double tolerance = 1e-13 * std::max(hi, 1.0);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    if (r.g == 0.0) break;
+    (r.g < 0.0 ? lo : hi) = omega;
+    double next = omega - r.g / r.dg;
+    // Newton where it stays inside the bracket and moves downhill; else bisect.
+    if (!(r.dg > 0.0) || !(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const bool converged = std::abs(next - omega) <= tolerance || hi - lo <= tolerance;
+    omega = next;
+    r = residual(omega);
+    if (converged) break;
+  }
+
+  out.angular_speed = omega;
+  out.creepage = r.creepage;
+  out.wheel_rail_force = n * r.creep.force;
+  out.friction_coefficient = r.creep.friction_coefficient;
+  out.brake_torque = brake_torque;
+  return out;
+}
+
+}  // namespace labrador

@@ -1,0 +1,35 @@
+#include "wheelset/wheelset.hpp"
+
+#include <cmath>
+
+namespace labrador {
+
+WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt, WheelsetState& s) noexcept {
+  // §2.7: brake-cylinder torque follows the (already delayed) demand through the lag.
+  s.friction_torque = friction_brake_lag(m.friction_brake, s.friction_torque, in.friction_torque_demand, dt);
+  // §2.6: the dynamic brake follows its demand without delay.
+  const double dynamic_torque = in.dynamic_torque_demand;
+  const double total_torque = s.friction_torque + dynamic_torque;
+
+  // §2.9 with §2.5: backward-Euler wheel update through the Polach contact.
+  const WheelContact contact{in.adhesion, &m.geometry, m.shear_modulus, m.wheel_load, 2, m.min_reference_speed};
+  const WheelStep w = wheel_update(m.wheel, contact, in.train_speed, s.angular_speed, total_torque, dt);
+  s.angular_speed = w.angular_speed;
+
+  WheelsetOutputs out;
+  out.wheel_rail_force = w.wheel_rail_force;
+  out.creepage = w.creepage;
+  out.adhesion = w.wheel_rail_force / (2.0 * m.wheel_load);
+  out.friction_coefficient = w.friction_coefficient;
+  out.locked = w.locked;
+  // When the wheel is held, the transmitted torque is shared in proportion to demand.
+  const double transmitted_fraction = total_torque > 0.0 ? w.brake_torque / total_torque : 0.0;
+  out.friction_torque = s.friction_torque * transmitted_fraction;
+  out.dynamic_torque = dynamic_torque * transmitted_fraction;
+  // §3.9, eq. (14): heating by the adhesion actually transmitted (docs/model.md).
+  out.temperature = contact_temperature(m.thermal, m.max_pressure, std::abs(out.adhesion), m.geometry.a, in.train_speed,
+                                        w.creepage);
+  return out;
+}
+
+}  // namespace labrador

@@ -1,0 +1,126 @@
+// wheelset/wheelset.hpp — Wheelset module, paper §2.4 (Fig. 3).
+//
+// The wheelset has no function of its own: it holds the dynamic brake (§2.6),
+// the WSP & friction brake (§2.7), the sander (§2.8) and the wheel (§2.9)
+// with its contact patch (§2.5), passes the vehicle's friction and dynamic
+// brake demands and the train speed to them, and wires their outputs in the
+// paper's order: brakes → wheel and contact patch → temperature.
+// WSP and the sander are not fitted in this version (their outputs are 0).
+#pragma once
+
+#include <cstddef>
+
+#include "core/fields.hpp"
+#include "wheelset/contact_patch.hpp"
+#include "wheelset/friction_brake.hpp"
+#include "wheelset/wheel.hpp"
+
+namespace labrador {
+
+// Contact between each wheel and its rail: the ellipse given, or from Hertz.
+struct ContactParams {
+  double semi_axis_a = 0.0;  // longitudinal semi-axis a [m]; 0: from Hertz theory
+  double semi_axis_b = 0.0;  // lateral semi-axis b [m]; 0: from Hertz theory
+  double rail_crown_radius = 0.30;  // rail head crown radius [m] (Hertz)
+  double youngs_modulus = 210e9;    // E of wheel and rail steel [Pa] (Hertz)
+  double poisson_ratio = 0.30;      // ν of wheel and rail steel (Hertz, Kalker c11)
+  double shear_modulus = 8.4e10;    // G [Pa], eq. (10)
+  double min_reference_speed = 0.01;  // V_min of the creepage regularisation [m/s]
+  ContactThermalParams thermal;
+};
+
+struct WheelsetParams {
+  WheelParams wheel;
+  ContactParams contact;
+  FrictionBrakeParams friction_brake;
+};
+
+template <class V>
+void visit(V& v, ContactThermalParams& p) {
+  v.quantity(p.conductivity, {"conductivity", Dimension::thermal_conductivity, "Thermal conductivity K of steel", "paper §3.9"},
+             positive);
+  v.quantity(p.diffusivity, {"diffusivity", Dimension::thermal_diffusivity, "Thermal diffusivity α of steel", "paper §3.9"},
+             positive);
+  v.quantity(p.cap, {"cap", Dimension::temperature_difference,
+                     "Upper limit of the contact temperature of eq. (14)", "choice, docs/model.md §3.9"},
+             positive);
+}
+
+template <class V>
+void visit(V& v, ContactParams& p) {
+  v.quantity(p.semi_axis_a, {"semi_axis_a", Dimension::length, "Longitudinal contact semi-axis a (0: Hertz)", "paper §3.3"},
+             non_negative);
+  v.quantity(p.semi_axis_b, {"semi_axis_b", Dimension::length, "Lateral contact semi-axis b (0: Hertz)", "paper §3.3"},
+             non_negative);
+  v.check((p.semi_axis_a == 0.0) == (p.semi_axis_b == 0.0), "semi_axis_b",
+          "semi_axis_a and semi_axis_b both given, or both 0 (Hertz)");
+  v.quantity(p.rail_crown_radius, {"rail_crown_radius", Dimension::length, "Rail head crown radius (Hertz)",
+                                   "estimate: UIC60 ≈ 300 mm (physics.md §3.2)"},
+             positive);
+  v.quantity(p.youngs_modulus, {"youngs_modulus", Dimension::pressure, "Young's modulus of steel (Hertz)", "physics.md §3.2"},
+             positive);
+  v.quantity(p.poisson_ratio, {"poisson_ratio", Dimension::dimensionless, "Poisson's ratio of steel (Hertz, c11)",
+                               "physics.md §3.2"},
+             between(0.0, 0.49));
+  v.quantity(p.shear_modulus, {"shear_modulus", Dimension::pressure, "Shear modulus G of eq. (10)", "paper §3.3"}, positive);
+  v.quantity(p.min_reference_speed, {"min_reference_speed", Dimension::speed,
+                                     "Lower limit of the speed dividing the creepage (regularisation as V → 0)",
+                                     "choice, docs/model.md §2.5"},
+             positive);
+  v.table(p.thermal, {"thermal", Dimension::dimensionless, "Contact temperature (Tanvir)", "paper §3.9"});
+}
+
+template <class V>
+void visit(V& v, WheelsetParams& p) {
+  v.table(p.wheel, {"wheel", Dimension::dimensionless, "Wheel module", "paper §2.9"});
+  v.table(p.contact, {"contact", Dimension::dimensionless, "Contact patch module", "paper §2.5"});
+  v.table(p.friction_brake, {"friction_brake", Dimension::dimensionless, "Friction brake (pneumatic model)", "paper §2.7"});
+}
+
+// A wheelset as compiled for a run: geometry resolved, loads static.
+struct WheelsetModel {
+  WheelParams wheel;
+  FrictionBrakeParams friction_brake;
+  ContactThermalParams thermal;
+  ContactGeometry geometry;
+  double shear_modulus = 8.4e10;
+  double min_reference_speed = 0.01;
+  double wheel_load = 0.0;      // Q of one wheel [N] (static: half the wheelset load)
+  double max_pressure = 0.0;    // P_m, eq. (15) [Pa]
+  int vehicle = 0;              // index of its vehicle
+  double offset = 0.0;          // distance behind the leading wheelset of the train [m]
+  double dynamic_brake_share = 0.0;  // its share of the vehicle's F_max,dynamic [1]
+  std::size_t delay_begin = 0;  // its slots in the run's dead-time delay line
+  std::size_t delay_length = 0;
+};
+
+// Continuous and discrete state of one wheelset.
+struct WheelsetState {
+  double angular_speed = 0.0;   // ω [rad/s]
+  double friction_torque = 0.0; // brake-cylinder torque after dead time and lag [N·m]
+};
+
+struct WheelsetInputs {
+  double train_speed = 0.0;             // V [m/s]
+  double friction_torque_demand = 0.0;  // after the dead time [N·m]
+  double dynamic_torque_demand = 0.0;   // [N·m]
+  const AdhesionCondition* adhesion = nullptr;  // incoming adhesion at its position
+};
+
+struct WheelsetOutputs {
+  double wheel_rail_force = 0.0;  // braking force on the train, both wheels [N]
+  double creepage = 0.0;          // [1]
+  double adhesion = 0.0;          // utilised adhesion F/(n·Q), eq. (11) [1]
+  double friction_coefficient = 0.0;  // μ(w), eq. (8)
+  double temperature = 0.0;       // contact temperature θ_w, eq. (14) [K above rail]
+  double friction_torque = 0.0;   // transmitted by the friction brake [N·m]
+  double dynamic_torque = 0.0;    // transmitted by the dynamic brake [N·m]
+  bool locked = false;
+};
+
+// One step of the wheelset: §2.7 friction brake lag → §2.6 dynamic brake →
+// §2.9 wheel with §2.5 contact patch → §3.9 temperature.
+[[nodiscard]] WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt,
+                                            WheelsetState& s) noexcept;
+
+}  // namespace labrador
