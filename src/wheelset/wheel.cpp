@@ -51,17 +51,16 @@ WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train
   double hi = std::max(angular_speed, train_speed / R);
   double omega = std::clamp(angular_speed, lo, hi);
   Residual r = residual(omega);
-  const double tolerance = 1e-13 * std::max(hi, 1.0);
-  for (int iteration = 0; iteration < 100; ++iteration) {
-    if (r.g == 0.0) break;
+  const double tolerance = 1e-12 * std::max(hi, 1.0);
+  for (int iteration = 0; iteration < 100 && r.g != 0.0; ++iteration) {
     (r.g < 0.0 ? lo : hi) = omega;
-    double next = omega - r.g / r.dg;
-    // Newton where it stays inside the bracket and moves downhill; else bisect.
-    if (!(r.dg > 0.0) || !(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const bool converged = std::abs(next - omega) <= tolerance || hi - lo <= tolerance;
-    omega = next;
+    const double newton_step = r.dg > 0.0 ? -r.g / r.dg : 0.0;
+    if (r.dg > 0.0 && std::abs(newton_step) <= tolerance) break;  // converged
+    // Newton where it stays inside the bracket; otherwise bisect.
+    const double newton = omega + newton_step;
+    omega = r.dg > 0.0 && newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
     r = residual(omega);
-    if (converged) break;
+    if (hi - lo <= tolerance) break;
   }
 
   out.angular_speed = omega;
