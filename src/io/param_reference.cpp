@@ -119,7 +119,7 @@ std::string parameter_reference_text() {
   }
   out << "\nScenario conveniences (expanded before reading; the resolved echo lists the result):\n"
       << "  train.preset        name of a built-in train: class153, class158-tare, class158-crush\n"
-      << "  train.units         number of coupled units: the preset's vehicles repeated\n"
+      << "  train.units         number of coupled units: the vehicles and Davis coefficients given are per unit\n"
       << "  train.all_vehicles  a table of vehicle keys applied to every vehicle\n";
   out << "\nTime-series signals (simulation.outputs):\n";
   for (const Signal& s : signals()) {

@@ -1,5 +1,6 @@
 #include "io/scenario_loader.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -112,18 +113,31 @@ LoadedScenario load(toml::table root, const std::string& source) {
   reader.finish();
 
   if (all_vehicles) {
-    // Report problems of the overlay once, not once per vehicle.
-    std::vector<InputProblem> repeated;
+    // Report problems of the overlay once, not once per vehicle; a problem
+    // that only some vehicle after the first has (a cross-field check with
+    // that vehicle's own values) is still reported, naming the vehicle.
+    std::vector<InputProblem> first;
     for (std::size_t i = 0; i < sc.train.vehicles.size(); ++i) {
-      TomlReader overlay(*all_vehicles, "train.all_vehicles", i == 0 ? problems : repeated);
+      std::vector<InputProblem> found;
+      TomlReader overlay(*all_vehicles, "train.all_vehicles", found);
       visit(overlay, sc.train.vehicles[i]);
       overlay.finish();
+      for (InputProblem& p : found) {
+        const auto same = [&p](const InputProblem& q) { return q.message() == p.message(); };
+        if (std::any_of(first.begin(), first.end(), same)) continue;
+        if (i > 0) p.problem = "applied to train.vehicles[" + std::to_string(i) + "]";
+        if (i == 0) first.push_back(p);
+        problems.push_back(std::move(p));
+      }
     }
   }
   if (!problems.empty()) throw InputError(std::move(problems));
 
+  // Coupled units: the vehicles and the Davis resistance given are per unit.
   const std::vector<VehicleParams> unit = sc.train.vehicles;
   for (std::int64_t u = 1; u < units; ++u) sc.train.vehicles.insert(sc.train.vehicles.end(), unit.begin(), unit.end());
+  const auto unit_count = static_cast<double>(units);
+  sc.train.davis = {unit_count * sc.train.davis.A, unit_count * sc.train.davis.B, unit_count * sc.train.davis.C};
 
   try {
     Model model = compile(sc);

@@ -1,5 +1,6 @@
 #include "io/toml_reader.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -26,6 +27,15 @@ std::string describe_bounds(const Bounds& b, Dimension dim) {
 }
 
 std::string node_text(const toml::node& n) {
+  // A float in its shortest round-trip form ("0.3", not toml++'s
+  // "0.29999999999999999"), so the value reads as the user wrote it.
+  if (const toml::value<double>* f = n.as_floating_point(); f && std::isfinite(f->get())) {
+    char buf[32];
+    const auto end = std::to_chars(buf, buf + sizeof buf, f->get()).ptr;
+    std::string text(buf, end);
+    if (text.find_first_of(".e") == std::string::npos) text += ".0";
+    return text;
+  }
   std::ostringstream s;
   n.visit([&s](const auto& v) { s << v; });
   return s.str();

@@ -36,7 +36,8 @@ CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry&
   const double dmu_du = -c.B * V * c.mu0 * (1.0 - c.A) * decay;
 
   // No load or no friction: no tangential force (and no 0/0 in eq. 10).
-  if (!(Q > 0.0) || !(mu > 0.0)) return CreepForce{0.0, 0.0, mu};
+  // Written so that NaN inputs propagate: a run must see them, not a 0.
+  if (Q <= 0.0 || mu <= 0.0) return CreepForce{0.0, 0.0, mu};
 
   // eq. (10): ε = Gπab·c11·s/(4Qμ). At ε = 1e150 the bracket of eq. (9) is
   // π/2 to the last bit and h' ≈ 1e-300, so capping ε there changes nothing

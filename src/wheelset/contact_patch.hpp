@@ -34,7 +34,7 @@ double polach_friction_coefficient(const AdhesionCondition& c, double slip_veloc
 
 // eqs. (8)–(10): F_x and ∂F_x/∂s for creepage s at reference speed V ≥ 0.
 // G is the shear modulus [Pa]. Q > 0; Q ≤ 0 (an unloaded wheel) gives F = 0
-// rather than NaN. Well defined at s = 0 and V = 0; F(−s) = −F(s) bit for bit.
+// rather than NaN; a NaN input gives a NaN force, for the caller to report. Well defined at s = 0 and V = 0; F(−s) = −F(s) bit for bit.
 CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g,
                               double shear_modulus, double normal_load, double creepage,
                               double reference_speed) noexcept;
