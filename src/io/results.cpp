@@ -72,8 +72,30 @@ void write_timeseries_csv(const Recorder& rec, std::ostream& out) {
   }
 }
 
+namespace {
+
+// The directory `dir` names, absolute and without a trailing "/" or "/.":
+// "out/" is "out", so its parent (where the temporary directory goes) is its
+// real parent and not the directory itself.
+fs::path output_target(const fs::path& dir) {
+  std::error_code ec;
+  fs::path target = fs::absolute(dir, ec).lexically_normal();
+  if (ec) throw OutputError("cannot resolve output path " + dir.string() + ": " + ec.message());
+  if (!target.has_filename() && target.has_relative_path()) target = target.parent_path();
+  return target;
+}
+
+}  // namespace
+
 void check_output_directory(const fs::path& dir, bool force) {
   std::error_code ec;
+  const fs::path target = output_target(dir);
+  // Replacing it would delete the directory labrador runs in ("-o .", "-o ..", "-o /").
+  const fs::path cwd = fs::current_path(ec);
+  const fs::path real = fs::weakly_canonical(target, ec);
+  if (!ec && std::mismatch(real.begin(), real.end(), cwd.begin(), cwd.end()).first == real.end()) {
+    throw OutputError("output directory " + dir.string() + " is or contains the current directory; choose another with -o");
+  }
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) throw OutputError("output path " + dir.string() + " exists and is not a directory");
     if (!fs::is_empty(dir, ec) && !force) {
@@ -82,7 +104,7 @@ void check_output_directory(const fs::path& dir, bool force) {
     }
   }
   // The temporary directory is created beside `dir`: its parent must be writable.
-  const fs::path parent = fs::absolute(dir, ec).parent_path();
+  const fs::path parent = target.parent_path();
   const fs::path probe = parent / (".labrador-probe-" + std::to_string(std::random_device{}()));
   if (!fs::create_directories(parent, ec) && ec) {
     throw OutputError("cannot create output directory " + parent.string() + ": " + ec.message());
@@ -95,7 +117,7 @@ void check_output_directory(const fs::path& dir, bool force) {
 
 void write_results(const fs::path& dir, bool force, const LoadedScenario& s, const RunResult& r) {
   check_output_directory(dir, force);
-  const fs::path target = fs::absolute(dir);
+  const fs::path target = output_target(dir);
   const fs::path temp = target.parent_path() / (".labrador-tmp-" + std::to_string(std::random_device{}()));
   fs::create_directory(temp);
   try {

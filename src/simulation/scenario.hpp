@@ -16,7 +16,7 @@
 namespace labrador {
 
 struct SimulationParams {
-  double time_step = 2e-3;        // [s]; justified by the convergence study (docs/model.md §numerics)
+  double time_step = 5e-3;        // [s]; justified by the convergence study (docs/model.md §numerics)
   double output_interval = 0.05;  // time-series sample interval [s] (20 Hz)
   double time_limit = 600.0;      // a run ends here if not stopped [s]
   double distance_limit = 20000.0;  // a run ends after this distance if not stopped [m]

@@ -16,7 +16,7 @@ struct Residual {
 }  // namespace
 
 WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train_speed, double angular_speed,
-                       double brake_torque, double dt) noexcept {
+                       double brake_torque, double dt, double creepage_guess) noexcept {
   const double R = p.radius;
   const double n = static_cast<double>(c.contacts);
   const double v_ref = std::max(train_speed, c.min_reference_speed);
@@ -34,8 +34,9 @@ WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train
 
   WheelStep out;
   // The brake holds the wheel if it can absorb the creep torque and the
-  // remaining angular momentum at ω = 0.
-  const Residual at_rest = residual(0.0);
+  // remaining angular momentum at ω = 0, i.e. g(0) ≥ 0. Since F(s(0)) ≥ 0,
+  // that needs T_b > J·ω₀/Δt: only then is g(0) worth evaluating.
+  const Residual at_rest = brake_torque > inertia_rate * angular_speed ? residual(0.0) : Residual{-1.0, 0.0, 0.0, {}};
   if (at_rest.g >= 0.0) {
     out.locked = true;
     out.angular_speed = 0.0;
@@ -49,9 +50,10 @@ WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train
   // g(0) < 0 ≤ g(hi): at hi the wheel rolls at least freely, F ≤ 0.
   double lo = 0.0;
   double hi = std::max(angular_speed, train_speed / R);
-  double omega = std::clamp(angular_speed, lo, hi);
+  // Start from the last step's creepage: it changes far less than ω.
+  double omega = std::clamp((train_speed - creepage_guess * v_ref) / R, lo, hi);
   Residual r = residual(omega);
-  const double tolerance = 1e-12 * std::max(hi, 1.0);
+  const double tolerance = 1e-10 * std::max(hi, 1.0);
   for (int iteration = 0; iteration < 100 && r.g != 0.0; ++iteration) {
     (r.g < 0.0 ? lo : hi) = omega;
     const double newton_step = r.dg > 0.0 ? -r.g / r.dg : 0.0;

@@ -59,8 +59,11 @@ struct WheelStep {
   bool locked = false;
 };
 
-// Advances ω over dt with backward Euler at train speed V (held over the step).
+// Advances ω over dt with backward Euler at train speed V (held over the
+// step). The iteration starts where the creepage is `creepage_guess` (the
+// last step's), and converges to |Δω| ≤ 1e-10·max(ω, 1 rad/s).
 [[nodiscard]] WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train_speed,
-                                     double angular_speed, double brake_torque, double dt) noexcept;
+                                     double angular_speed, double brake_torque, double dt,
+                                     double creepage_guess) noexcept;
 
 }  // namespace labrador

@@ -13,8 +13,9 @@ WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, 
 
   // §2.9 with §2.5: backward-Euler wheel update through the Polach contact.
   const WheelContact contact{in.adhesion, &m.geometry, m.shear_modulus, m.wheel_load, 2, m.min_reference_speed};
-  const WheelStep w = wheel_update(m.wheel, contact, in.train_speed, s.angular_speed, total_torque, dt);
+  const WheelStep w = wheel_update(m.wheel, contact, in.train_speed, s.angular_speed, total_torque, dt, s.creepage);
   s.angular_speed = w.angular_speed;
+  s.creepage = w.creepage;
 
   WheelsetOutputs out;
   out.wheel_rail_force = w.wheel_rail_force;

@@ -98,6 +98,7 @@ struct WheelsetModel {
 struct WheelsetState {
   double angular_speed = 0.0;   // ω [rad/s]
   double friction_torque = 0.0; // brake-cylinder torque after dead time and lag [N·m]
+  double creepage = 0.0;        // of the last step: the wheel solver's starting point [1]
 };
 
 struct WheelsetInputs {

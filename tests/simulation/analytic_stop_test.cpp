@@ -94,9 +94,11 @@ TEST(AnalyticStop, FirstOrderLagAddsSpeedTimesTimeConstant) {
   const auto lagged = load(text);
   const double extra = stopping_distance(lagged, run(lagged.model, {false})) -
                        stopping_distance(instant, run(instant.model, {false}));
-  // v0·τ minus the second-order term a·τ²/2 (speed falls during the lag).
+  // v0·τ minus the second-order term a·τ²/2 (speed falls during the lag),
+  // to within the scheme's first-order error: the train feels each step's
+  // end-of-step force, at most v0·Δt of distance.
   const double a = 0.09 * standard_gravity;
-  EXPECT_NEAR(extra, mph90 * 0.6 - 0.5 * a * 0.6 * 0.6, 0.05);
+  EXPECT_NEAR(extra, mph90 * 0.6 - 0.5 * a * 0.6 * 0.6, mph90 * lagged.model.time_step);
 }
 
 }  // namespace

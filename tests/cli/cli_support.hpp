@@ -1,0 +1,133 @@
+// tests/cli/cli_support.hpp — running the real `labrador` executable from tests.
+//
+// The executable is $LABRADOR_EXE (set by CTest). Each test gets its own
+// directory under the system temporary directory, so tests may run in
+// parallel (ctest -j):
+//   <root>/in/    scenario files written by the test
+//   <root>/work/  the command's working directory, and where outputs go
+//   <root>/stdout.txt, <root>/stderr.txt
+// and the whole tree is removed when the test ends.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace labrador::cli_test {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code = -1;  // -1: did not exit normally
+  std::string out;
+  std::string err;
+};
+
+inline std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+// Single-quoted for /bin/sh.
+inline std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) {
+    if (c == '\'') {
+      q += "'\\''";
+    } else {
+      q += c;
+    }
+  }
+  return q + "'";
+}
+
+// Names of the entries of a directory (not recursive).
+inline std::set<std::string> entries(const fs::path& dir) {
+  std::set<std::string> names;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) names.insert(e.path().filename().string());
+  return names;
+}
+
+// Lines of `text` that contain `needle`.
+inline std::vector<std::string> lines_with(const std::string& text, const std::string& needle) {
+  std::vector<std::string> found;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.find(needle) != std::string::npos) found.push_back(line);
+  }
+  return found;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* exe = std::getenv("LABRADOR_EXE");
+    ASSERT_NE(exe, nullptr) << "LABRADOR_EXE is not set (run the tests through ctest)";
+    exe_ = exe;
+    ASSERT_TRUE(fs::is_regular_file(exe_)) << exe_;
+
+    static std::atomic<int> counter{0};
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "-" + info->name();
+    for (char& c : name) {
+      if (c == '/') c = '_';
+    }
+    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
+    root_ = fs::temp_directory_path() / ("labrador-" + name + "-" + std::to_string(::getpid()) + "-" +
+                                         std::to_string(counter++) + "-" + std::to_string(stamp));
+    fs::create_directories(root_ / "in");
+    fs::create_directories(root_ / "work");
+  }
+
+  void TearDown() override {
+    std::error_code ec;
+    if (!root_.empty()) fs::remove_all(root_, ec);
+  }
+
+  [[nodiscard]] fs::path in() const { return root_ / "in"; }
+  [[nodiscard]] fs::path work() const { return root_ / "work"; }
+
+  // Writes a scenario file into in/ and returns its absolute path.
+  fs::path scenario(const std::string& name, const std::string& text) const {
+    const fs::path p = in() / name;
+    write_text(p, text);
+    return p;
+  }
+
+  // Runs `labrador <args>` in work/, capturing stdout and stderr.
+  CommandResult labrador(const std::string& args) const {
+    const fs::path out = root_ / "stdout.txt";
+    const fs::path err = root_ / "stderr.txt";
+    const std::string cmd = "cd " + quoted(work().string()) + " && " + quoted(exe_.string()) + " " + args + " >" +
+                            quoted(out.string()) + " 2>" + quoted(err.string());
+    const int status = std::system(cmd.c_str());
+    CommandResult r;
+    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    r.out = read_text(out);
+    r.err = read_text(err);
+    return r;
+  }
+
+  fs::path exe_;
+  fs::path root_;
+};
+
+}  // namespace labrador::cli_test
