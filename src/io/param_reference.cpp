@@ -23,6 +23,11 @@ std::string number(double x) {
   return s.str();
 }
 
+// Display width of UTF-8 text: code points, not bytes ("kg·m²" is 5 wide).
+std::size_t width(const std::string& s) {
+  return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
 std::string unit_of(Dimension d) {
   return d == Dimension::dimensionless ? "" : std::string(si_unit(d));
 }
@@ -105,11 +110,11 @@ std::string parameter_reference_text() {
   std::size_t unit_w = 4;
   std::size_t def_w = 7;
   for (const ParamRow& r : rows) {
-    path_w = std::max(path_w, r.path.size());
-    unit_w = std::max(unit_w, r.unit.size());
-    def_w = std::max(def_w, r.default_value.size());
+    path_w = std::max(path_w, width(r.path));
+    unit_w = std::max(unit_w, width(r.unit));
+    def_w = std::max(def_w, width(r.default_value));
   }
-  const auto pad = [](const std::string& s, std::size_t w) { return s + std::string(w > s.size() ? w - s.size() : 0, ' '); };
+  const auto pad = [](const std::string& s, std::size_t w) { return s + std::string(w > width(s) ? w - width(s) : 0, ' '); };
   std::ostringstream out;
   out << "Scenario parameters (TOML keys). Quantities are SI; a string with a unit is also accepted (\"90 mph\").\n\n";
   out << pad("key", path_w) << "  " << pad("unit", unit_w) << "  " << pad("default", def_w) << "  meaning [source]\n";
