@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct BadInputCase {
   std::string value;                  // value as written (quotes removed); empty when none is shown
   std::vector<std::string> expected;  // fragments that say what is wrong and what was expected
 };
+
+// Test names and failure messages show the case's name, not its bytes.
+void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
 
 std::vector<BadInputCase> bad_input_cases() {
   return {
@@ -298,7 +302,7 @@ TEST_P(BadInput, RunWithTheDefaultOutputDirectoryWritesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cli, BadInput, ::testing::ValuesIn(bad_input_cases()),
-                         [](const ::testing::TestParamInfo<BadInputCase>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<BadInputCase>& param_info) { return param_info.param.name; });
 
 // ---- output directory -------------------------------------------------------
 

@@ -79,7 +79,7 @@ std::string without_source_line(const std::string& text) {
   return out;
 }
 
-class RunOutputs : public CliTest {
+class CliRunOutputs : public CliTest {
  protected:
   void SetUp() override {
     CliTest::SetUp();
@@ -91,12 +91,12 @@ class RunOutputs : public CliTest {
   fs::path out_;
 };
 
-TEST_F(RunOutputs, WritesTheThreeFilesAndNothingElse) {
+TEST_F(CliRunOutputs, WritesTheThreeFilesAndNothingElse) {
   EXPECT_EQ(entries(out_), (std::set<std::string>{"scenario.resolved.toml", "summary.json", "timeseries.csv"}));
   EXPECT_EQ(entries(work()), std::set<std::string>{"default"}) << "no temporary directory may be left";
 }
 
-TEST_F(RunOutputs, TimeSeriesHasNamedColumnsAndRunsFromInitialSpeedToStandstill) {
+TEST_F(CliRunOutputs, TimeSeriesHasNamedColumnsAndRunsFromInitialSpeedToStandstill) {
   const Csv csv = read_csv(out_ / "timeseries.csv");
   ASSERT_FALSE(csv.header.empty());
   EXPECT_EQ(csv.header.front(), "time [s]");
@@ -122,7 +122,7 @@ TEST_F(RunOutputs, TimeSeriesHasNamedColumnsAndRunsFromInitialSpeedToStandstill)
   }
 }
 
-TEST_F(RunOutputs, SummaryAgreesWithTheTimeSeries) {
+TEST_F(CliRunOutputs, SummaryAgreesWithTheTimeSeries) {
   const Csv csv = read_csv(out_ / "timeseries.csv");
   ASSERT_GE(csv.rows.size(), 2u);
   const nlohmann::json s = nlohmann::json::parse(read_text(out_ / "summary.json"));
@@ -157,7 +157,7 @@ TEST_F(RunOutputs, SummaryAgreesWithTheTimeSeries) {
   EXPECT_LT(std::abs(e.at("balance_residual").get<double>()) / initial, 0.005);
 }
 
-TEST_F(RunOutputs, ResolvedScenarioReproducesTheRunBitForBit) {
+TEST_F(CliRunOutputs, ResolvedScenarioReproducesTheRunBitForBit) {
   const fs::path again = work() / "again";
   const CommandResult r =
       labrador("run -q " + quoted((out_ / "scenario.resolved.toml").string()) + " -o " + quoted(again.string()));
@@ -178,9 +178,9 @@ TEST_F(RunOutputs, ResolvedScenarioReproducesTheRunBitForBit) {
             without_source_line(read_text(out_ / "scenario.resolved.toml")));
 }
 
-using RunOutputSelection = CliTest;
+using CliRunOutputSelection = CliTest;
 
-TEST_F(RunOutputSelection, OnlyTheSelectedSignalsAreRecorded) {
+TEST_F(CliRunOutputSelection, OnlyTheSelectedSignalsAreRecorded) {
   const fs::path file = scenario("selected.toml",
                                  "[train]\n"
                                  "preset = \"class158-tare\"\n"
