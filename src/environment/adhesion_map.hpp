@@ -1,0 +1,102 @@
+// environment/adhesion_map.hpp — the adhesion map fed back by each wheelset, paper §2.1 items 4–5.
+//
+// The base rail condition is exact, piecewise constant in position
+// (environment.hpp). On top of it the map keeps, in cells of length
+// `resolution`, what the wheelsets that have passed left on the rail head:
+//   sand      — the increment of μ0 due to sand (§3.7);
+//   cleaning  — the increment of μ0 due to frictional cleaning (optional).
+// A wheelset reads the cell at its own position and, as it leaves a cell,
+// writes what it leaves behind. The conditioning law decides that:
+//   sand_only (default, the paper): only sand changes what follows —
+//     sand left = residual × (sand found + own sander's boost) (Lawton:
+//     residual 0.5, giving +0.06, +0.03, +0.015, +0.0075 behind a sander);
+//   cleaning: as sand_only, and frictional work in the contact cleans the
+//     rail — cleaning left = found + (max − found)(1 − e^(−E/E0)), E the
+//     slip energy per metre of rail of this wheelset [J/m], saturating at
+//     `cleaning_max`. Its parameters are placeholders for calibration.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "core/fields.hpp"
+
+namespace labrador {
+
+enum class ConditioningLaw { sand_only, cleaning };
+
+inline constexpr Choice<ConditioningLaw> conditioning_law_choices[] = {
+    {"sand_only", ConditioningLaw::sand_only, "only sand changes the adhesion that follows (paper)"},
+    {"cleaning", ConditioningLaw::cleaning, "sand, and rail-head cleaning by slip energy"},
+};
+
+struct ConditioningParams {
+  ConditioningLaw law = ConditioningLaw::sand_only;
+  double resolution = 0.5;          // map cell length [m]
+  double sand_residual = 0.5;       // fraction of the sand increment left for the next wheelset [1]
+  double cleaning_max = 0.03;       // largest rise of μ0 by cleaning [1]
+  double cleaning_energy = 5000.0;  // slip energy per metre of rail that gives 63 % of it [J/m]
+};
+
+template <class V>
+void visit(V& v, ConditioningParams& p) {
+  v.choice(p.law, {"law", Dimension::dimensionless, "What a wheelset leaves behind on the rail head", "paper §2.1 items 4–5"},
+           std::span<const Choice<ConditioningLaw>>(conditioning_law_choices));
+  v.quantity(p.resolution, {"resolution", Dimension::length, "Length of an adhesion map cell",
+                            "choice: converged, docs/model.md §2.1"},
+             between(0.01, 10.0));
+  v.quantity(p.sand_residual, {"sand_residual", Dimension::dimensionless,
+                               "Fraction of the sand increment passed to each following wheelset", "paper §3.7 (Lawton)"},
+             unit_interval);
+  v.quantity(p.cleaning_max, {"cleaning_max", Dimension::dimensionless, "Largest rise of μ0 by rail-head cleaning",
+                              "placeholder for calibration"},
+             non_negative);
+  v.quantity(p.cleaning_energy, {"cleaning_energy", Dimension::force,
+                                 "Slip energy per metre of rail (J/m = N) giving 63 % of cleaning_max",
+                                 "placeholder for calibration"},
+             positive);
+}
+
+// What a wheelset finds at, or leaves behind on, the rail head.
+struct RailConditioning {
+  double sand = 0.0;
+  double cleaning = 0.0;
+};
+
+// The conditioning law: what a wheelset leaves, given what it found (with its
+// own sander's boost included in found.sand) and its slip energy per metre.
+[[nodiscard]] inline RailConditioning conditioning_left_behind(const ConditioningParams& p, RailConditioning found,
+                                                               double slip_energy_per_metre) noexcept {
+  RailConditioning left{p.sand_residual * found.sand, found.cleaning};
+  if (p.law == ConditioningLaw::cleaning) {
+    left.cleaning += (p.cleaning_max - found.cleaning) * (1.0 - std::exp(-slip_energy_per_metre / p.cleaning_energy));
+  }
+  return left;
+}
+
+// The cells of a run's map (in its State), over [origin, origin + n·cell).
+struct AdhesionMapState {
+  double origin = 0.0;
+  double cell = 0.5;
+  std::vector<RailConditioning> cells;
+
+  [[nodiscard]] std::ptrdiff_t index(double x) const noexcept {
+    return static_cast<std::ptrdiff_t>(std::floor((x - origin) / cell));
+  }
+  [[nodiscard]] RailConditioning read(double x) const noexcept {
+    const std::ptrdiff_t i = index(x);
+    return i >= 0 && i < static_cast<std::ptrdiff_t>(cells.size()) ? cells[static_cast<std::size_t>(i)] : RailConditioning{};
+  }
+  // Writes `left` into the cells a wheelset left while moving from `from` to
+  // `to` (those wholly behind it now), never the cell it is in.
+  void write_behind(double from, double to, RailConditioning left) noexcept {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(cells.size());
+    for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(index(from), 0); i < std::min(index(to), n); ++i) {
+      cells[static_cast<std::size_t>(i)] = left;
+    }
+  }
+};
+
+}  // namespace labrador

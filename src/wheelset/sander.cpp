@@ -1,0 +1,40 @@
+#include "wheelset/sander.hpp"
+
+#include <algorithm>
+
+namespace labrador {
+
+SanderOutputs sander_delivery(const SanderParams& p, double speed) noexcept {
+  SanderOutputs out;
+  out.laying = true;
+  if (p.mode == SandRateMode::fixed) {
+    out.rate = p.rate;
+    out.boost = p.boost;
+    return out;
+  }
+  // Variable rate: proportional to speed within limits; the boost follows the
+  // sand laid per metre, calibrated to (V_cal, rate) → boost.
+  out.rate = std::clamp(p.rate * speed / p.calibration_speed, p.min_rate, p.max_rate);
+  const double per_metre = out.rate / std::max(speed, 0.1);
+  const double calibration_per_metre = p.rate / p.calibration_speed;
+  const double rho0 = -calibration_per_metre / std::log(1.0 - 1.0 / p.saturation);
+  out.boost = p.saturation * p.boost * (1.0 - std::exp(-per_metre / rho0));
+  return out;
+}
+
+SanderOutputs sander_update(const SanderParams& p, const SanderInputs& in, double dt, SanderState& s) noexcept {
+  s.since_request = in.request ? s.since_request + dt : 0.0;
+  const bool allowed = in.brake_demand >= p.min_demand && in.speed < p.max_speed;
+  const double left = p.hopper_capacity - s.sand_used;
+  s.laying = in.request && s.since_request > p.lag && allowed && left > 0.0;
+  if (!s.laying) return SanderOutputs{};
+
+  SanderOutputs out = sander_delivery(p, in.speed);
+  // The last of the hopper runs out within the step.
+  const double laid = std::min(out.rate * dt, left);
+  s.sand_used += laid;
+  s.sanding_time += laid / out.rate;
+  return out;
+}
+
+}  // namespace labrador

@@ -1,0 +1,109 @@
+// wheelset/sander.hpp — Sander module, paper §2.8 and §3.7.
+//
+// Lawton's model [11]: a sander lays sand at a fixed 2 kg/min once the
+// WSP & FB module requests it, after a lag (sand reaching the rail); the
+// sanded wheelset sees its input adhesion raised by `boost` (0.06), and each
+// following wheelset a fraction `residual` (50 %) of what the one before it
+// saw — that residual is the rail-head conditioning law's
+// (environment/adhesion_map.hpp), since it applies to every wheelset that
+// passes over sand, sanded or not. Sanding may be restricted to brake demands of
+// at least `min_demand` (e.g. step 2) and to speeds below `max_speed`; an
+// empty hopper lays no sand.
+//
+// Variable-rate option (RSSB's variable-rate sanders, physics.md §5): the rate
+// rises with speed, rate = fixed rate × V / V_cal within [min_rate, max_rate],
+// and the boost follows the sand laid per metre of rail ρ = rate/V through the
+// saturating law boost = B∞(1 − e^(−ρ/ρ0)). It is calibrated to Lawton's
+// point: at V_cal with the fixed rate, ρ = ρ_cal and boost = `boost`;
+// B∞ = saturation × boost and ρ0 = −ρ_cal / ln(1 − 1/saturation).
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/constants.hpp"
+#include "core/fields.hpp"
+
+namespace labrador {
+
+enum class SandRateMode { fixed, variable };
+
+inline constexpr Choice<SandRateMode> sand_rate_choices[] = {
+    {"fixed", SandRateMode::fixed, "Lawton's fixed rate and boost (paper §3.7)"},
+    {"variable", SandRateMode::variable, "rate rising with speed; boost from sand laid per metre"},
+};
+
+struct SanderParams {
+  std::vector<int> wheelsets;            // 1-based wheelsets of the vehicle fitted with a sander (empty: none)
+  double rate = 2.0 / 60.0;              // sand rate [kg/s] (2 kg/min)
+  double boost = 0.06;                   // adhesion increment at the sanded wheelset [1]
+  double lag = 0.5;                      // from request to sand on the rail [s]
+  double min_demand = 0.06 * standard_gravity;  // sand only at this brake demand or more (step 2) [m/s²]
+  double max_speed = std::numeric_limits<double>::infinity();  // sand only below this speed [m/s]
+  double hopper_capacity = 30.0;         // sand per sander [kg]
+  SandRateMode mode = SandRateMode::fixed;
+  double calibration_speed = 20.0;       // V_cal: speed of Lawton's fixed-rate calibration point [m/s]
+  double min_rate = 0.5 / 60.0;          // variable rate limits [kg/s]
+  double max_rate = 4.0 / 60.0;
+  double saturation = 2.0;               // B∞ / boost of the variable-rate boost law [1]
+};
+
+template <class V>
+void visit(V& v, SanderParams& p) {
+  constexpr std::string_view lawton = "paper §3.7 (Lawton [11])";
+  constexpr std::string_view est = "estimate, docs/model.md §3.7";
+  v.integer_list(p.wheelsets, {"wheelsets", Dimension::dimensionless,
+                               "Wheelsets of this vehicle fitted with a sander, 1-based (empty: none)", "vehicle make-up"},
+                 1, 64);
+  v.quantity(p.rate, {"rate", Dimension::mass_rate, "Sand rate (fixed mode; calibration point of variable mode)", lawton},
+             positive);
+  v.quantity(p.boost, {"boost", Dimension::dimensionless, "Adhesion increment at the sanded wheelset", lawton},
+             non_negative);
+  v.quantity(p.lag, {"lag", Dimension::time, "Delay from sanding request to sand on the rail", "paper §2.8"},
+             non_negative);
+  v.quantity(p.min_demand, {"min_demand", Dimension::acceleration, "Sand only at this brake demand or above (\"6 %g\": step 2)",
+                            "physics.md §5 (sanding in step 2+)"},
+             non_negative);
+  v.quantity(p.max_speed, {"max_speed", Dimension::speed, "Sand only below this speed", "user"}, positive);
+  v.quantity(p.hopper_capacity, {"hopper_capacity", Dimension::mass, "Sand in the hopper at the start", est},
+             non_negative);
+  v.choice(p.mode, {"mode", Dimension::dimensionless, "Sand rate model", "paper §3.7; RSSB variable-rate sanders"},
+           std::span<const Choice<SandRateMode>>(sand_rate_choices));
+  v.quantity(p.calibration_speed, {"calibration_speed", Dimension::speed,
+                                   "Speed at which the variable-rate model equals Lawton's fixed-rate point", est},
+             positive);
+  v.quantity(p.min_rate, {"min_rate", Dimension::mass_rate, "Lowest rate of the variable-rate sander", est}, non_negative);
+  v.quantity(p.max_rate, {"max_rate", Dimension::mass_rate, "Highest rate of the variable-rate sander", est}, positive);
+  v.quantity(p.saturation, {"saturation", Dimension::dimensionless,
+                            "Variable mode: largest boost as a multiple of `boost`", est},
+             between(1.0001, 100.0));
+  v.check(p.min_rate <= p.max_rate, "min_rate", "min_rate ≤ max_rate");
+}
+
+struct SanderState {
+  double since_request = 0.0;  // time since the current request began [s]
+  double sand_used = 0.0;      // [kg]
+  double sanding_time = 0.0;   // time spent laying sand [s]
+  bool laying = false;         // sand on the rail at this step
+};
+
+struct SanderInputs {
+  bool request = false;        // from the WSP & FB module
+  double brake_demand = 0.0;   // driver's demand [m/s²]
+  double speed = 0.0;          // train speed [m/s]
+};
+
+struct SanderOutputs {
+  bool laying = false;
+  double rate = 0.0;   // [kg/s]
+  double boost = 0.0;  // adhesion increment at this wheelset [1]
+};
+
+// Rate and boost at speed V while laying sand (both modes).
+SanderOutputs sander_delivery(const SanderParams& p, double speed) noexcept;
+
+// Advances the sander over dt; returns what it lays during the step.
+SanderOutputs sander_update(const SanderParams& p, const SanderInputs& in, double dt, SanderState& s) noexcept;
+
+}  // namespace labrador

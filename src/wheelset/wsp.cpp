@@ -1,0 +1,52 @@
+#include "wheelset/wsp.hpp"
+
+namespace labrador {
+namespace {
+
+// Time for which `condition` has held, reset as soon as it fails.
+double held_for(bool condition, double held, double period) noexcept { return condition ? held + period : 0.0; }
+
+}  // namespace
+
+void wsp_update(const WspParams& p, double slide, double period, WspState& s) noexcept {
+  // §3.6: the two-state controller.
+  if (!s.releasing) {
+    s.above_release = held_for(slide > p.release_slide, s.above_release, period);
+    if (p.enabled && s.above_release > p.release_time) {
+      s.releasing = true;
+      s.reapply_pending = false;
+      s.below_reapply = 0.0;
+      ++s.releases;
+    }
+  } else if (!s.reapply_pending) {
+    s.below_reapply = held_for(slide < p.reapply_slide, s.below_reapply, period);
+    if (s.below_reapply > p.reapply_time) {
+      s.reapply_pending = true;
+      s.reapply_timer = 0.0;
+    }
+  } else {
+    s.reapply_timer += period;
+    if (s.reapply_timer >= p.reapply_delay) {
+      s.releasing = false;
+      s.reapply_pending = false;
+      s.above_release = 0.0;
+      ++s.reapplications;
+    }
+  }
+
+  // §3.7: sanding request — on after a sustained slide, off as soon as the
+  // creepage has fallen below the stop threshold.
+  if (!s.sanding_request) {
+    s.above_sand = held_for(slide > p.sand_trigger_slide, s.above_sand, period);
+    s.sanding_request = s.above_sand > p.sand_trigger_time;
+  } else if (slide < p.sand_stop_slide) {
+    s.sanding_request = false;
+    s.above_sand = 0.0;
+  }
+
+  // §2.6: excessive slide isolates the dynamic brake until the train stops.
+  s.above_isolation = held_for(slide > p.isolation_slide, s.above_isolation, period);
+  if (s.above_isolation > p.isolation_time) s.dynamic_brake_isolated = true;
+}
+
+}  // namespace labrador

@@ -1,0 +1,124 @@
+// wheelset/wsp.hpp — Wheel slide protection of the WSP & friction brake module, paper §2.7, §3.6.
+//
+// One controller channel per wheelset, or per bogie (both wheelsets of a bogie
+// share a channel and act on the largest slide). Each controller sample it
+//   - measures wheel slide s = (V_ref − ωR)/V_ref from its wheel speed and a
+//     reference train speed: the true speed (the paper's "perfect
+//     knowledge") or an estimate from the vehicle's wheels (estimator below);
+//   - runs the paper's two-state controller: RELEASE when the slide exceeds
+//     `release_slide` for longer than `release_time`; once it is below
+//     `reapply_slide` for longer than `reapply_time`, re-APPLY to the demanded
+//     level after `reapply_delay`. The brake cylinder follows through the
+//     pneumatic lags of friction_brake.hpp;
+//   - requests sanding (sand_trigger_slide for sand_trigger_time; off as soon
+//     as the slide falls below sand_stop_slide, §3.7) and isolates the
+//     dynamic brake on excessive slide (isolation_slide for isolation_time;
+//     latched until the train stops, §2.6).
+// Slide monitoring always runs (it drives the sander and the isolation);
+// `enabled` says whether WSP acts on the friction brake.
+#pragma once
+
+#include <algorithm>
+
+#include "core/fields.hpp"
+
+namespace labrador {
+
+enum class WspReference { true_speed, estimated };
+enum class WspChannel { wheelset, bogie };
+
+inline constexpr Choice<WspReference> wsp_reference_choices[] = {
+    {"true", WspReference::true_speed, "perfect knowledge of train speed (paper §3.6)"},
+    {"estimated", WspReference::estimated, "from the vehicle's wheel speeds (fastest wheel, deceleration-limited)"},
+};
+inline constexpr Choice<WspChannel> wsp_channel_choices[] = {
+    {"wheelset", WspChannel::wheelset, "one channel per wheelset"},
+    {"bogie", WspChannel::bogie, "one channel per bogie (largest slide of its two wheelsets)"},
+};
+
+struct WspParams {
+  bool enabled = false;
+  WspReference reference = WspReference::true_speed;
+  WspChannel channel = WspChannel::wheelset;
+  double sample_period = 0.01;      // controller sample period [s]
+  double release_slide = 0.12;      // [1]
+  double release_time = 0.05;       // [s]
+  double reapply_slide = 0.06;      // [1]
+  double reapply_time = 0.05;       // [s]
+  double reapply_delay = 0.1;       // [s]
+  double sand_trigger_slide = 0.10; // [1]
+  double sand_trigger_time = 0.2;   // [s]
+  double sand_stop_slide = 0.03;    // [1]
+  double isolation_slide = 0.15;    // [1]
+  double isolation_time = 0.3;      // [s]
+  double estimator_deceleration = 1.5;  // fastest fall of the estimated reference speed [m/s²]
+};
+
+template <class V>
+void visit(V& v, WspParams& p) {
+  constexpr std::string_view src = "paper §3.6; values estimates (physics.md §5)";
+  v.flag(p.enabled, {"enabled", Dimension::dimensionless, "WSP releases and re-applies the friction brake", "paper §2.7"});
+  v.choice(p.reference, {"reference", Dimension::dimensionless, "Reference train speed for the slide", "paper §3.6"},
+           std::span<const Choice<WspReference>>(wsp_reference_choices));
+  v.choice(p.channel, {"channel", Dimension::dimensionless, "Controller channels", "UIC 541-05 practice"},
+           std::span<const Choice<WspChannel>>(wsp_channel_choices));
+  v.quantity(p.sample_period, {"sample_period", Dimension::time, "Controller sample period", src}, between(1e-4, 1.0));
+  v.quantity(p.release_slide, {"release_slide", Dimension::dimensionless, "Slide above which the brake is released", src},
+             open_unit_interval);
+  v.quantity(p.release_time, {"release_time", Dimension::time, "… for longer than this", src}, non_negative);
+  v.quantity(p.reapply_slide, {"reapply_slide", Dimension::dimensionless, "Slide below which the brake is re-applied", src},
+             open_unit_interval);
+  v.quantity(p.reapply_time, {"reapply_time", Dimension::time, "… for longer than this", src}, non_negative);
+  v.quantity(p.reapply_delay, {"reapply_delay", Dimension::time, "Delay before re-applying to the demanded level", src},
+             non_negative);
+  v.check(p.reapply_slide <= p.release_slide, "reapply_slide", "reapply_slide ≤ release_slide");
+  v.quantity(p.sand_trigger_slide, {"sand_trigger_slide", Dimension::dimensionless, "Slide that requests sanding",
+                                    "paper §3.7"},
+             open_unit_interval);
+  v.quantity(p.sand_trigger_time, {"sand_trigger_time", Dimension::time, "… for longer than this", "paper §3.7"},
+             non_negative);
+  v.quantity(p.sand_stop_slide, {"sand_stop_slide", Dimension::dimensionless, "Creepage below which sanding stops",
+                                 "paper §3.7"},
+             open_unit_interval);
+  v.quantity(p.isolation_slide, {"isolation_slide", Dimension::dimensionless,
+                                 "Excessive slide that isolates the dynamic brake until the stop", "paper §2.6"},
+             open_unit_interval);
+  v.quantity(p.isolation_time, {"isolation_time", Dimension::time, "… for longer than this", "paper §2.6"}, non_negative);
+  v.quantity(p.estimator_deceleration, {"estimator_deceleration", Dimension::acceleration,
+                                        "Fastest fall of the estimated reference speed while all wheels slide",
+                                        "choice, docs/model.md §3.6"},
+             positive);
+}
+
+// Discrete state of one controller channel.
+struct WspState {
+  bool releasing = false;
+  bool reapply_pending = false;
+  bool sanding_request = false;
+  bool dynamic_brake_isolated = false;  // latched until standstill
+  double above_release = 0.0;  // time the slide has exceeded release_slide [s]
+  double below_reapply = 0.0;  // time the slide has been under reapply_slide [s]
+  double reapply_timer = 0.0;  // time since re-application was decided [s]
+  double above_sand = 0.0;
+  double above_isolation = 0.0;
+  int releases = 0;            // WSP cycles: brake releases
+  int reapplications = 0;
+};
+
+// Wheel slide measured against the reference speed; 0 at standstill.
+[[nodiscard]] inline double wsp_slide(double reference_speed, double wheel_speed) noexcept {
+  return reference_speed > 0.0 ? (reference_speed - wheel_speed) / reference_speed : 0.0;
+}
+
+// One controller sample of length `period` with the channel's slide.
+void wsp_update(const WspParams& p, double slide, double period, WspState& s) noexcept;
+
+// The estimated reference speed of a vehicle: the fastest wheel, but falling
+// no faster than `estimator_deceleration` (when every wheel slides, the
+// fastest wheel too is slow; real WSP extrapolates the same way).
+[[nodiscard]] inline double estimated_reference_speed(const WspParams& p, double previous, double fastest_wheel,
+                                                      double dt) noexcept {
+  return std::max(fastest_wheel, previous - p.estimator_deceleration * dt);
+}
+
+}  // namespace labrador
