@@ -16,6 +16,7 @@
 
 #include "core/fields.hpp"
 #include "environment/adhesion_condition.hpp"
+#include "environment/adhesion_map.hpp"
 #include "environment/brake_demand.hpp"
 
 namespace labrador {
@@ -51,6 +52,7 @@ struct EnvironmentParams {
   BrakeDemandParams brake_demand;
   std::vector<AdhesionSegmentParams> adhesion{AdhesionSegmentParams{}};
   std::vector<GradientSegmentParams> gradient{GradientSegmentParams{}};
+  ConditioningParams conditioning;
 };
 
 template <class V>
@@ -109,6 +111,8 @@ void visit(V& v, EnvironmentParams& p) {
                             "Adhesion segments along the track, contiguous, covering the whole line", "paper §2.1"});
   v.table_list(p.gradient, {"gradient", Dimension::dimensionless,
                             "Gradient segments along the track, contiguous, covering the whole line", "paper §2.1 item 6"});
+  v.table(p.conditioning, {"conditioning", Dimension::dimensionless,
+                           "Adhesion map fed back by the wheelsets (sand, cleaning)", "paper §2.1 items 4–5"});
 }
 
 }  // namespace labrador

@@ -52,9 +52,37 @@ nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r) {
                   {"slide_time_s", w.slide_time},
                   {"slide_distance_m", w.slide_distance},
                   {"locked_time_s", w.locked_time},
+                  {"longest_lock_s", w.longest_lock},
                   {"max_temperature_K", w.max_temperature}});
   }
   j["max_temperature_K"] = max_temperature;
+
+  // §3.6: WSP cycles per channel; §3.7: sand used per sander.
+  nlohmann::json channels = nlohmann::json::array();
+  int releases = 0;
+  for (std::size_t c = 0; c < f.wsp.size(); ++c) {
+    nlohmann::json wheelsets = nlohmann::json::array();
+    for (std::size_t k = 0; k < m.wheelsets.size(); ++k) {
+      if (m.wheelsets[k].wsp_channel == c) wheelsets.push_back(k + 1);
+    }
+    channels.push_back({{"channel", c + 1},
+                        {"wheelsets", wheelsets},
+                        {"releases", f.wsp[c].releases},
+                        {"reapplications", f.wsp[c].reapplications},
+                        {"dynamic_brake_isolated", f.wsp[c].dynamic_brake_isolated}});
+    releases += f.wsp[c].releases;
+  }
+  j["wsp"] = {{"cycles", releases}, {"channels", channels}};
+  nlohmann::json sanders = nlohmann::json::array();
+  double sand = 0.0;
+  for (std::size_t k = 0; k < f.sanders.size(); ++k) {
+    sanders.push_back({{"wheelset", m.sanders[k].wheelset + 1},
+                       {"sand_used_kg", f.sanders[k].sand_used},
+                       {"sanding_time_s", f.sanders[k].sanding_time},
+                       {"sand_left_kg", m.sanders[k].params.hopper_capacity - f.sanders[k].sand_used}});
+    sand += f.sanders[k].sand_used;
+  }
+  j["sanding"] = {{"sand_used_kg", sand}, {"sanders", sanders}};
   j["slide_creepage_threshold"] = m.slide_creepage;
   j["wheelsets"] = ws;
   j["time_step_s"] = m.time_step;
@@ -160,6 +188,8 @@ std::string summary_text(const LoadedScenario& s, const RunResult& r) {
                      e["dynamic_brake"].get<double>() / 1e6, e["drag"].get<double>() / 1e6,
                      e["gradient"].get<double>() / 1e6, e["wheel_rail_slip"].get<double>() / 1e6,
                      e["balance_residual"].get<double>() / 1e6);
+  out += fmt::format("  WSP cycles {}; sand used {:.2f} kg\n", j["wsp"]["cycles"].get<int>(),
+                     j["sanding"]["sand_used_kg"].get<double>());
   out += "  wheelset  max creepage  slide time [s]  locked [s]  max temp [K]\n";
   for (const auto& w : j["wheelsets"]) {
     out += fmt::format("  {:>8}  {:12.4f}  {:14.2f}  {:10.2f}  {:12.1f}\n", w["wheelset"].get<int>(),

@@ -1,6 +1,8 @@
 // Scenario → Model: resolve presets' geometry, validate what the field list
 // cannot express, and flatten everything into per-wheelset arrays.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -158,19 +160,51 @@ void compile_vehicles(const Scenario& sc, Model& m) {
     vm.wheelset_count = offsets.size();
     vm.dynamic_brake = vp.dynamic_brake;
 
-    std::set<int> motored(vp.dynamic_brake.motored_wheelsets.begin(), vp.dynamic_brake.motored_wheelsets.end());
-    for (const int k : motored) {
-      if (k > static_cast<int>(offsets.size())) {
-        throw ScenarioError(path + ".dynamic_brake.motored_wheelsets",
-                            "wheelset numbers from 1 to " + std::to_string(offsets.size()) + ", got " + std::to_string(k));
+    const auto check_wheelset_numbers = [&](const std::vector<int>& numbers, const std::string& key) {
+      for (const int k : numbers) {
+        if (k > static_cast<int>(offsets.size())) {
+          throw ScenarioError(path + "." + key, "wheelset numbers from 1 to " + std::to_string(offsets.size()) +
+                                                    ", got " + std::to_string(k));
+        }
       }
-    }
+    };
+    check_wheelset_numbers(vp.dynamic_brake.motored_wheelsets, "dynamic_brake.motored_wheelsets");
+    check_wheelset_numbers(vp.sander.wheelsets, "sander.wheelsets");
+    const std::set<int> motored(vp.dynamic_brake.motored_wheelsets.begin(), vp.dynamic_brake.motored_wheelsets.end());
+    const std::set<int> sanded(vp.sander.wheelsets.begin(), vp.sander.wheelsets.end());
     const double motored_count = motored.empty() ? n : static_cast<double>(motored.size());
 
-    // Static loads: the weight shared equally (load transfer: next issue).
+    // §3.6 channels: one per wheelset, or one per pair of wheelsets (bogie).
+    const bool per_bogie = vp.wsp.channel == WspChannel::bogie;
+    if (per_bogie && offsets.size() % 2 != 0) {
+      throw ScenarioError(path + ".wsp.channel", "\"wheelset\" channels for a vehicle with an odd number of wheelsets");
+    }
+    vm.wsp = vp.wsp;
+    vm.first_channel = m.channel_count;
+    vm.channel_count = per_bogie ? offsets.size() / 2 : offsets.size();
+    vm.wsp_sample_steps = std::max<std::uint64_t>(
+        1, static_cast<std::uint64_t>(std::llround(vp.wsp.sample_period / sc.simulation.time_step)));
+    m.channel_count += vm.channel_count;
+
+    // §2.3 load transfer: a body on two bogies of two wheelsets.
+    vm.load_transfer = vp.load_transfer;
+    vm.bogie_spacing = vp.bogie_spacing;
+    vm.wheelbase = vp.wheelset_spacing;
+    if (vp.load_transfer.enabled) {
+      if (offsets.size() != 4 || !vp.wheelset_positions.empty()) {
+        throw ScenarioError(path + ".load_transfer.enabled",
+                            "load transfer only for the four-wheelset vehicle of eqs. (2)–(3) (no wheelset_positions)");
+      }
+      if (!(2.0 * vp.load_transfer.bogie_mass < vp.mass)) {
+        throw ScenarioError(path + ".load_transfer.bogie_mass", "two bogies lighter than the vehicle");
+      }
+    }
+
+    // Static loads: the weight shared equally.
     const double wheel_load = vp.mass * standard_gravity / n / 2.0;
     const ContactGeometry geometry = contact_geometry(vp, wheel_load, path + ".wheelset.contact");
     for (std::size_t k = 0; k < offsets.size(); ++k) {
+      const int number = static_cast<int>(k) + 1;
       WheelsetModel wm;
       wm.wheel = wheel;
       wm.friction_brake = vp.wheelset.friction_brake;
@@ -182,8 +216,13 @@ void compile_vehicles(const Scenario& sc, Model& m) {
       wm.max_pressure = max_contact_pressure(wheel_load, geometry.a, geometry.b);
       wm.vehicle = static_cast<int>(vi);
       wm.offset = vehicle_offsets_m[vi] + offsets[k];
-      const bool is_motored = motored.empty() || motored.count(static_cast<int>(k) + 1) > 0;
+      const bool is_motored = motored.empty() || motored.count(number) > 0;
       wm.dynamic_brake_share = is_motored ? 1.0 / motored_count : 0.0;
+      wm.wsp_channel = vm.first_channel + (per_bogie ? k / 2 : k);
+      if (sanded.count(number) > 0) {
+        wm.sander = static_cast<int>(m.sanders.size());
+        m.sanders.push_back({vp.sander, m.wheelsets.size()});
+      }
       // §2.7 dead time as a whole number of steps.
       wm.delay_length = static_cast<std::size_t>(std::llround(wm.friction_brake.dead_time / sc.simulation.time_step));
       wm.delay_begin = m.delay_line_size;
@@ -227,6 +266,13 @@ Model compile(const Scenario& sc) {
   m.gradient = SegmentMap<double>(std::move(gradient_starts), std::move(gradients));
 
   m.brake_demand = compile_brake_demand(sc);
+  m.allocation = sc.train.allocation;
+  m.blending = sc.train.blending;
+  for (std::size_t i = 1; i < m.blending.curve.size(); ++i) {
+    if (!(m.blending.curve[i].speed > m.blending.curve[i - 1].speed)) {
+      throw ScenarioError(indexed("train.blending.curve", i) + ".speed", "blending curve speeds strictly increasing");
+    }
+  }
   m.initial_speed = sc.environment.initial_speed;
   m.initial_position = sc.environment.initial_position;
 
@@ -244,6 +290,23 @@ Model compile(const Scenario& sc) {
     }
   }
   m.outputs = sim.outputs;
+
+  // §2.1 items 4–5: the adhesion map spans the train at the start to the
+  // distance limit. A cell must be shorter than the closest wheelset spacing,
+  // so that a wheelset never reads a cell the one ahead has not yet left.
+  m.conditioning = sc.environment.conditioning;
+  const double cell = m.conditioning.resolution;
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 1; j < m.wheelsets.size(); ++j) {
+    closest = std::min(closest, m.wheelsets[j].offset - m.wheelsets[j - 1].offset);
+  }
+  if (!(cell < closest)) {
+    std::ostringstream msg;
+    msg << "a map resolution shorter than the closest wheelset spacing (" << closest << " m)";
+    throw ScenarioError("environment.conditioning.resolution", msg.str());
+  }
+  m.map_origin = m.initial_position - m.wheelsets.back().offset - cell;
+  m.map_cells = static_cast<std::size_t>(std::ceil((m.distance_limit + m.wheelsets.back().offset + 2.0 * cell) / cell));
   return m;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "environment/segment_map.hpp"
 #include "simulation/scenario.hpp"
 #include "train/train.hpp"
+#include "vehicle/vehicle.hpp"
 #include "wheelset/dynamic_brake.hpp"
 #include "wheelset/wheelset.hpp"
 
@@ -27,12 +29,32 @@ struct VehicleModel {
   double centre_offset = 0.0;   // geometric centre behind the train's leading wheelset [m], eq. (4)
   std::size_t first_wheelset = 0;
   std::size_t wheelset_count = 0;
+  std::size_t first_channel = 0;  // its WSP channels in State::wsp
+  std::size_t channel_count = 0;
   DynamicBrakeParams dynamic_brake;
+  WspParams wsp;
+  std::uint64_t wsp_sample_steps = 1;  // controller sample period in steps
+  LoadTransferParams load_transfer;
+  double bogie_spacing = 0.0;     // L of the pitch balance [m]
+  double wheelbase = 0.0;         // w of the pitch balance [m]
+};
+
+// A sander fitted on a wheelset.
+struct SanderModel {
+  SanderParams params;
+  std::size_t wheelset = 0;
 };
 
 struct Model {
   std::vector<VehicleModel> vehicles;
   std::vector<WheelsetModel> wheelsets;
+  std::vector<SanderModel> sanders;
+  std::size_t channel_count = 0;  // WSP channels over the train
+  AllocationParams allocation;
+  BlendingParams blending;
+  ConditioningParams conditioning;
+  double map_origin = 0.0;       // adhesion map: first cell starts here [m]
+  std::size_t map_cells = 0;
   double mass = 0.0;            // Σ M [kg]
   DavisParams davis;
   SegmentMap<AdhesionCondition> adhesion;

@@ -11,6 +11,12 @@ State initial_state(const Model& m) {
     s.wheelsets[j].angular_speed = m.initial_speed / m.wheelsets[j].wheel.radius;
   }
   s.delay_line.assign(m.delay_line_size, 0.0);
+  s.wsp.assign(m.channel_count, WspState{});
+  s.reference_speed.assign(m.vehicles.size(), m.initial_speed);
+  s.sanders.assign(m.sanders.size(), SanderState{});
+  s.adhesion_map.origin = m.map_origin;
+  s.adhesion_map.cell = m.conditioning.resolution;
+  s.adhesion_map.cells.assign(m.map_cells, RailConditioning{});
   return s;
 }
 
@@ -21,7 +27,13 @@ StepOutputs make_step_outputs(const Model& m) {
   o.friction_force_demand.assign(n, 0.0);
   o.dynamic_force_demand.assign(n, 0.0);
   o.adhesion_segment.assign(n, 0);
+  o.rail_found.assign(n, RailConditioning{});
   o.adhesion_in.assign(n, 0.0);
+  o.adhesion_out.assign(n, 0.0);
+  o.wheel_load.assign(n, 0.0);
+  o.wsp_slide.assign(n, 0.0);
+  o.sand_boost.assign(n, 0.0);
+  o.vehicle_demand.assign(m.vehicles.size(), 0.0);
   o.wheelsets.assign(n, WheelsetOutputs{});
   return o;
 }

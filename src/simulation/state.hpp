@@ -10,8 +10,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "environment/adhesion_map.hpp"
 #include "simulation/model.hpp"
+#include "wheelset/sander.hpp"
 #include "wheelset/wheelset.hpp"
+#include "wheelset/wsp.hpp"
 
 namespace labrador {
 
@@ -19,9 +22,14 @@ struct State {
   double time = 0.0;       // t [s]
   double position = 0.0;   // x, leading wheelset [m]
   double speed = 0.0;      // ẋ [m/s]
+  double acceleration = 0.0;  // ẍ of the last step, for the load transfer [m/s²]
   std::uint64_t step_count = 0;
   std::vector<WheelsetState> wheelsets;
-  std::vector<double> delay_line;  // friction torque demands awaiting their dead time [N·m]
+  std::vector<double> delay_line;        // friction torque demands awaiting their dead time [N·m]
+  std::vector<WspState> wsp;             // per WSP channel
+  std::vector<double> reference_speed;   // per vehicle: the WSP's train speed [m/s]
+  std::vector<SanderState> sanders;      // per fitted sander
+  AdhesionMapState adhesion_map;         // what the wheelsets have left on the rail head
 };
 
 struct StepOutputs {
@@ -33,7 +41,13 @@ struct StepOutputs {
   std::vector<double> friction_force_demand;      // per wheelset, at the rail [N]
   std::vector<double> dynamic_force_demand;       // per wheelset, at the rail [N]
   std::vector<std::size_t> adhesion_segment;      // incoming adhesion: segment of m.adhesion per wheelset
-  std::vector<double> adhesion_in;                // μ0 of the incoming adhesion per wheelset [1]
+  std::vector<RailConditioning> rail_found;        // map increments found at each wheelset
+  std::vector<double> adhesion_in;                // μ0 of the incoming adhesion, sand and cleaning included [1]
+  std::vector<double> adhesion_out;               // μ0 left behind [1]
+  std::vector<double> wheel_load;                 // normal load, both wheels [N]
+  std::vector<double> wsp_slide;                  // slide measured by its WSP channel [1]
+  std::vector<double> sand_boost;                 // its own sander's boost this step [1]
+  std::vector<double> vehicle_demand;             // brake force asked of each vehicle [N]
   std::vector<WheelsetOutputs> wheelsets;
 };
 

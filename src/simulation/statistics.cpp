@@ -49,7 +49,13 @@ void statistics_update(const Model& m, const State& s, const StepOutputs& o, dou
       ws.slide_time += h;
       ws.slide_distance += v * h;
     }
-    if (w.locked) ws.locked_time += h;
+    if (w.locked) {
+      ws.locked_time += h;
+      ws.current_lock += h;
+      ws.longest_lock = std::max(ws.longest_lock, ws.current_lock);
+    } else {
+      ws.current_lock = 0.0;
+    }
   }
   // Trapezoidal rule on each power.
   EnergyPowers& work = r.energy.work;

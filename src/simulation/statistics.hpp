@@ -33,6 +33,8 @@ struct WheelsetStatistics {
   double slide_time = 0.0;       // time with |s| > slide_creepage [s]
   double slide_distance = 0.0;   // train distance run while sliding [m]
   double locked_time = 0.0;      // time held at θ̇ = 0 [s]
+  double longest_lock = 0.0;     // longest continuous time held at θ̇ = 0 [s]
+  double current_lock = 0.0;     // the lock in progress [s]
   double max_temperature = 0.0;  // [K]
 };
 

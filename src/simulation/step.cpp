@@ -1,9 +1,14 @@
 #include "simulation/step.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "train/train.hpp"
-#include "vehicle/vehicle.hpp"
+#include "vehicle/blending.hpp"
+#include "vehicle/load_transfer.hpp"
+#include "wheelset/sander.hpp"
+#include "wheelset/wsp.hpp"
 
 namespace labrador {
 namespace {
@@ -18,6 +23,145 @@ double delayed_demand(const WheelsetModel& wm, std::uint64_t step_count, double 
   return delayed;
 }
 
+// §3.6: the train speed as each vehicle's WSP knows it — true, or estimated
+// from the wheel speeds of the last step.
+void reference_speed_stage(const Model& m, State& s, double dt) noexcept {
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    const VehicleModel& vm = m.vehicles[vi];
+    if (vm.wsp.reference == WspReference::true_speed) {
+      s.reference_speed[vi] = s.speed;
+      continue;
+    }
+    double fastest = 0.0;
+    for (std::size_t j = vm.first_wheelset; j < vm.first_wheelset + vm.wheelset_count; ++j) {
+      fastest = std::max(fastest, s.wheelsets[j].angular_speed * m.wheelsets[j].wheel.radius);
+    }
+    s.reference_speed[vi] = estimated_reference_speed(vm.wsp, s.reference_speed[vi], fastest, dt);
+  }
+}
+
+// §2.7, §3.6: each WSP channel samples the largest slide of its wheelsets.
+void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    const VehicleModel& vm = m.vehicles[vi];
+    const std::size_t end = vm.first_wheelset + vm.wheelset_count;
+    for (std::size_t j = vm.first_wheelset; j < end; ++j) {
+      out.wsp_slide[j] = wsp_slide(s.reference_speed[vi], s.wheelsets[j].angular_speed * m.wheelsets[j].wheel.radius);
+    }
+    if (s.step_count % vm.wsp_sample_steps != 0) continue;
+    const double period = static_cast<double>(vm.wsp_sample_steps) * m.time_step;
+    for (std::size_t c = vm.first_channel; c < vm.first_channel + vm.channel_count; ++c) {
+      double slide = -1.0;
+      for (std::size_t j = vm.first_wheelset; j < end; ++j) {
+        if (m.wheelsets[j].wsp_channel == c) slide = std::max(slide, out.wsp_slide[j]);
+      }
+      wsp_update(vm.wsp, slide, period, s.wsp[c]);
+    }
+  }
+}
+
+// §2.3: wheel loads, static or from the pitch balance of the last step.
+void load_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    const VehicleModel& vm = m.vehicles[vi];
+    const std::size_t first = vm.first_wheelset;
+    if (!vm.load_transfer.enabled) {
+      for (std::size_t j = first; j < first + vm.wheelset_count; ++j) out.wheel_load[j] = 2.0 * m.wheelsets[j].wheel_load;
+      continue;
+    }
+    const double i = out.vehicle_gradient[vi];
+    LoadTransferInputs in;
+    in.mass = vm.mass;
+    in.normal_gravity = standard_gravity / std::sqrt(1.0 + i * i);
+    in.deceleration = -(s.acceleration + standard_gravity * i);
+    for (std::size_t k = 0; k < 4; ++k) in.wheel_rail_force[k] = s.wheelsets[first + k].wheel_rail_force;
+    in.bogie_spacing = vm.bogie_spacing;
+    in.wheelbase = vm.wheelbase;
+    const std::array<double, 4> loads = wheelset_loads(vm.load_transfer, in);
+    for (std::size_t k = 0; k < 4; ++k) out.wheel_load[first + k] = loads[k];
+  }
+}
+
+bool vehicle_releasing(const State& s, const VehicleModel& vm) noexcept {
+  for (std::size_t c = vm.first_channel; c < vm.first_channel + vm.channel_count; ++c) {
+    if (s.wsp[c].releasing) return true;
+  }
+  return false;
+}
+
+// §2.2 item 3: the driver's demand as brake force asked of each vehicle.
+void allocation_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    out.vehicle_demand[vi] = out.brake_demand * m.vehicles[vi].brake_mass;
+  }
+  if (m.allocation.strategy != DemandAllocation::compensate_wsp) return;
+  double lost = 0.0;
+  double quiet = 0.0;
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    (vehicle_releasing(s, m.vehicles[vi]) ? lost : quiet) += out.vehicle_demand[vi];
+  }
+  if (lost == 0.0 || quiet == 0.0) return;
+  const double factor = std::min(m.allocation.max_compensation, 1.0 + lost / quiet);
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    if (!vehicle_releasing(s, m.vehicles[vi])) out.vehicle_demand[vi] *= factor;
+  }
+}
+
+// Largest dynamic brake force wheelset j can give now [N].
+double dynamic_available(const Model& m, const State& s, std::size_t j, double speed) noexcept {
+  const WheelsetModel& wm = m.wheelsets[j];
+  const DynamicBrakeParams& db = m.vehicles[static_cast<std::size_t>(wm.vehicle)].dynamic_brake;
+  if (!db.enabled || wm.dynamic_brake_share == 0.0 || s.wsp[wm.wsp_channel].dynamic_brake_isolated) return 0.0;
+  return wm.dynamic_brake_share * db.max_force * dynamic_brake_effort_fraction(db, speed);
+}
+
+// §3.8: blending of each vehicle's demand into dynamic and friction force per wheelset.
+void blending_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
+  const BlendingScope scope = m.blending.scope;
+  double train_demand = 0.0;
+  double train_available = 0.0;
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    const VehicleModel& vm = m.vehicles[vi];
+    const double speed = s.reference_speed[vi];
+    const double fraction = blending_fraction(m.blending, speed);
+    const double n = static_cast<double>(vm.wheelset_count);
+    const double vehicle_demand = out.vehicle_demand[vi];
+    double vehicle_available = 0.0;
+    for (std::size_t j = vm.first_wheelset; j < vm.first_wheelset + vm.wheelset_count; ++j) {
+      const double available = dynamic_available(m, s, j, speed);
+      out.dynamic_force_demand[j] = available;  // provisional: what it could give
+      vehicle_available += available;
+    }
+    train_demand += vehicle_demand;
+    train_available += vehicle_available;
+    if (scope == BlendingScope::train) continue;
+    const double vehicle_dynamic = std::min(fraction * vehicle_demand, vehicle_available);
+    for (std::size_t j = vm.first_wheelset; j < vm.first_wheelset + vm.wheelset_count; ++j) {
+      double& dynamic = out.dynamic_force_demand[j];
+      if (scope == BlendingScope::wheelset) {
+        dynamic = std::min(fraction * vehicle_demand / n, dynamic);
+        out.friction_force_demand[j] = vehicle_demand / n - dynamic;
+      } else {
+        dynamic = vehicle_available > 0.0 ? vehicle_dynamic * dynamic / vehicle_available : 0.0;
+        out.friction_force_demand[j] = (vehicle_demand - vehicle_dynamic) / n;
+      }
+    }
+  }
+  if (scope != BlendingScope::train) return;
+  const double fraction = blending_fraction(m.blending, s.reference_speed[0]);
+  const double train_dynamic = std::min(fraction * train_demand, train_available);
+  const double friction_share = train_demand > 0.0 ? (train_demand - train_dynamic) / train_demand : 0.0;
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    const VehicleModel& vm = m.vehicles[vi];
+    const double n = static_cast<double>(vm.wheelset_count);
+    for (std::size_t j = vm.first_wheelset; j < vm.first_wheelset + vm.wheelset_count; ++j) {
+      double& dynamic = out.dynamic_force_demand[j];
+      dynamic = train_available > 0.0 ? train_dynamic * dynamic / train_available : 0.0;
+      out.friction_force_demand[j] = friction_share * out.vehicle_demand[vi] / n;
+    }
+  }
+}
+
 }  // namespace
 
 void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
@@ -28,41 +172,57 @@ void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcep
     out.vehicle_gradient[vi] = m.gradient.at(s.position - m.vehicles[vi].centre_offset);
   }
   for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
-    // §2.1 item 5: incoming adhesion at the wheelset's own position.
-    out.adhesion_segment[j] = m.adhesion.index_at(s.position - m.wheelsets[j].offset);
-    out.adhesion_in[j] = m.adhesion.value(out.adhesion_segment[j]).mu0;
+    // §2.1 item 5: incoming adhesion at the wheelset's own position: the base
+    // condition and what the wheelsets ahead left on the rail head.
+    const double x = s.position - m.wheelsets[j].offset;
+    out.adhesion_segment[j] = m.adhesion.index_at(x);
+    out.rail_found[j] = s.adhesion_map.read(x);
+    out.adhesion_in[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + out.rail_found[j].sand + out.rail_found[j].cleaning;
   }
 }
 
 StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {
   const double dt = m.time_step;
   const double v = s.speed;
+  const double x = s.position;
 
-  // §2.1 environment layer.
+  // §2.1 environment layer; §3.6 the WSP's view of speed and slide; §2.3 loads.
   environment_stage(m, s, out);
+  reference_speed_stage(m, s, dt);
+  wsp_stage(m, s, out);
+  load_stage(m, s, out);
+  // §2.2 train: demand per vehicle; §2.3/§3.8 vehicles: dynamic and friction per wheelset.
+  allocation_stage(m, s, out);
+  blending_stage(m, s, out);
 
   double wheel_rail_force = 0.0;
   double gradient_force_sum = 0.0;
   for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
-    const VehicleModel& vm = m.vehicles[vi];
-    // eq. (13).
-    gradient_force_sum += gradient_force(vm.mass, out.vehicle_gradient[vi]);
+    gradient_force_sum += gradient_force(m.vehicles[vi].mass, out.vehicle_gradient[vi]);  // eq. (13)
+  }
+  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+    const WheelsetModel& wm = m.wheelsets[j];
+    const WspState& wsp = s.wsp[wm.wsp_channel];
 
-    // §2.2: allocation by mass; §2.3: equal share per wheelset.
-    const double wheelset_demand = out.brake_demand * vm.brake_mass / static_cast<double>(vm.wheelset_count);
-    for (std::size_t j = vm.first_wheelset; j < vm.first_wheelset + vm.wheelset_count; ++j) {
-      const WheelsetModel& wm = m.wheelsets[j];
-      const BrakeSplit split = split_brake_demand(vm.dynamic_brake, wm.dynamic_brake_share, wheelset_demand, v);
-      out.friction_force_demand[j] = split.friction_force;
-      out.dynamic_force_demand[j] = split.dynamic_force;
-
-      // §2.4: the wheelset with its brakes, wheel and contact patch.
-      const double R = wm.wheel.radius;
-      const WheelsetInputs in{v, delayed_demand(wm, s.step_count, split.friction_force * R, s),
-                              split.dynamic_force * R, &m.adhesion.value(out.adhesion_segment[j])};
-      out.wheelsets[j] = wheelset_step(wm, in, dt, s.wheelsets[j]);
-      wheel_rail_force += out.wheelsets[j].wheel_rail_force;
+    // §2.8: the sander, on request of the WSP & FB module.
+    double boost = 0.0;
+    if (wm.sander >= 0) {
+      const auto k = static_cast<std::size_t>(wm.sander);
+      boost = sander_update(m.sanders[k].params, {wsp.sanding_request, out.brake_demand, v}, dt, s.sanders[k]).boost;
     }
+    out.sand_boost[j] = boost;
+    AdhesionCondition adhesion = m.adhesion.value(out.adhesion_segment[j]);
+    adhesion.mu0 = out.adhesion_in[j] + boost;
+    out.adhesion_in[j] = adhesion.mu0;
+
+    // §2.7: dead time of the demand, then WSP release at the cylinder.
+    const double R = wm.wheel.radius;
+    const double delayed = delayed_demand(wm, s.step_count, out.friction_force_demand[j] * R, s);
+    const WheelsetInputs in{v, wsp.releasing ? 0.0 : delayed, out.dynamic_force_demand[j] * R, &adhesion,
+                            out.wheel_load[j] / (2.0 * wm.wheel_load)};
+    // §2.4: the wheelset with its brakes, wheel and contact patch.
+    out.wheelsets[j] = wheelset_step(wm, in, dt, s.wheelsets[j]);
+    wheel_rail_force += out.wheelsets[j].wheel_rail_force;
   }
 
   // eq. (12) and eq. (5): the train's acceleration.
@@ -83,8 +243,21 @@ StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {
   const double h = result.step_fraction * dt;
   s.position += 0.5 * (v + v_next) * h;
   s.speed = v_next;
+  s.acceleration = a;
   s.time += h;
   ++s.step_count;
+
+  // §2.1 item 4: each contact patch leaves its conditioning on the cells it has passed.
+  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+    const WheelsetModel& wm = m.wheelsets[j];
+    const RailConditioning found{out.rail_found[j].sand + out.sand_boost[j], out.rail_found[j].cleaning};
+    const WheelsetOutputs& w = out.wheelsets[j];
+    const double slip_speed = std::abs(v - s.wheelsets[j].angular_speed * wm.wheel.radius);
+    const double slip_energy_per_metre = v > 0.0 ? std::abs(w.wheel_rail_force) * slip_speed / v : 0.0;
+    const RailConditioning left = conditioning_left_behind(m.conditioning, found, slip_energy_per_metre);
+    out.adhesion_out[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + left.sand + left.cleaning;
+    s.adhesion_map.write_behind(x - wm.offset, s.position - wm.offset, left);
+  }
 
   // A run never goes on with NaN: name what went wrong and where.
   if (!std::isfinite(s.speed) || !std::isfinite(s.position)) {

@@ -4,15 +4,22 @@
 // computes the Davis drag (eq. 12) and the gradient force of each vehicle at
 // its geometric centre (eq. 13), the train's acceleration from eq. (5)
 // summed over all vehicles, and allocates the driver's brake demand to the
-// vehicles. Allocation here is by mass: each vehicle is asked for the
-// demanded deceleration times its own (equivalent) mass, so every vehicle
-// brakes at the same rate; state-dependent reallocation comes next.
+// vehicles (§2.2 item 3) by one of two strategies:
+//   by_mass:        each vehicle is asked for the demanded deceleration times
+//                   its own (equivalent) mass, so every vehicle brakes alike;
+//   compensate_wsp: as by_mass, but the brake force a vehicle cannot give
+//                   while its WSP is releasing (equipment state of the last
+//                   step) is asked of the vehicles whose WSP is quiet, each up
+//                   to `max_compensation` times its own share.
+// Dynamic brake isolation is accounted for by the blending (blending.hpp):
+// an isolated dynamic brake's share falls to the friction brakes.
 #pragma once
 
 #include <vector>
 
 #include "core/constants.hpp"
 #include "core/fields.hpp"
+#include "vehicle/blending.hpp"
 #include "vehicle/vehicle.hpp"
 
 namespace labrador {
@@ -24,9 +31,35 @@ struct DavisParams {
   double C = 0.0;  // [N/(m/s)²]
 };
 
+enum class DemandAllocation { by_mass, compensate_wsp };
+
+inline constexpr Choice<DemandAllocation> demand_allocation_choices[] = {
+    {"by_mass", DemandAllocation::by_mass, "each vehicle brakes at the demanded rate"},
+    {"compensate_wsp", DemandAllocation::compensate_wsp,
+     "force lost to WSP release is asked of vehicles whose WSP is quiet"},
+};
+
+struct AllocationParams {
+  DemandAllocation strategy = DemandAllocation::by_mass;
+  double max_compensation = 1.2;  // largest demand of a compensating vehicle, as a multiple of its own share [1]
+};
+
+template <class V>
+void visit(V& v, AllocationParams& p) {
+  v.choice(p.strategy, {"strategy", Dimension::dimensionless, "How the driver's demand is shared between vehicles",
+                        "paper §2.2 item 3"},
+           std::span<const Choice<DemandAllocation>>(demand_allocation_choices));
+  v.quantity(p.max_compensation, {"max_compensation", Dimension::dimensionless,
+                                  "compensate_wsp: largest demand of a vehicle as a multiple of its own share",
+                                  "choice, docs/model.md §2.2"},
+             between(1.0, 3.0));
+}
+
 struct TrainParams {
   std::vector<VehicleParams> vehicles{VehicleParams{}};
   DavisParams davis;
+  AllocationParams allocation;
+  BlendingParams blending;
   // Whether a %g demand is the deceleration of the whole train including its
   // rotating masses (brake force = demand × (M + ΣJ/R²)), or a brake force
   // per unit static mass (brake force = demand × M).
@@ -45,6 +78,8 @@ template <class V>
 void visit(V& v, TrainParams& p) {
   v.table_list(p.vehicles, {"vehicles", Dimension::dimensionless, "Vehicles from the front of the train", "paper §2.2"});
   v.table(p.davis, {"davis", Dimension::dimensionless, "Davis drag of the whole train", "paper §3.4"});
+  v.table(p.allocation, {"allocation", Dimension::dimensionless, "Allocation of the demand to vehicles", "paper §2.2"});
+  v.table(p.blending, {"blending", Dimension::dimensionless, "Dynamic / friction brake blending", "paper §3.8"});
   v.flag(p.rotating_mass_in_demand, {"rotating_mass_in_demand", Dimension::dimensionless,
                                      "A %g demand includes an allowance for rotating mass", "choice, docs/model.md §3.5"});
 }

@@ -2,17 +2,21 @@
 //
 // A vehicle carries any number of wheelsets (default 4 on two bogies). It
 // places them (eqs. 2–3, or an explicit list), finds its geometric centre for
-// the gradient (eq. 4), and splits its brake force demand between the dynamic
-// brake and the friction brake of each wheelset. Load transfer (§2.3) comes
-// with the next issue; here each wheelset carries an equal share of the weight.
+// the gradient (eq. 4), splits its brake force demand between the dynamic
+// brake and the friction brake of each wheelset (blending.hpp), and computes
+// the load transfer (load_transfer.hpp). Its WSP channels and sanders are
+// configured here for all its wheelsets.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "core/fields.hpp"
+#include "vehicle/load_transfer.hpp"
 #include "wheelset/dynamic_brake.hpp"
+#include "wheelset/sander.hpp"
 #include "wheelset/wheelset.hpp"
+#include "wheelset/wsp.hpp"
 
 namespace labrador {
 
@@ -26,6 +30,9 @@ struct VehicleParams {
   std::vector<double> wheelset_positions;  // explicit distances behind the first wheelset [m]
   WheelsetParams wheelset;
   DynamicBrakeParams dynamic_brake;
+  WspParams wsp;
+  SanderParams sander;
+  LoadTransferParams load_transfer;
 };
 
 template <class V>
@@ -46,6 +53,9 @@ void visit(V& v, VehicleParams& p) {
                   non_negative);
   v.table(p.wheelset, {"wheelset", Dimension::dimensionless, "Every wheelset of this vehicle", "paper §2.4"});
   v.table(p.dynamic_brake, {"dynamic_brake", Dimension::dimensionless, "Dynamic brake", "paper §2.6, §3.8"});
+  v.table(p.wsp, {"wsp", Dimension::dimensionless, "Wheel slide protection", "paper §2.7, §3.6"});
+  v.table(p.sander, {"sander", Dimension::dimensionless, "Sanders", "paper §2.8, §3.7"});
+  v.table(p.load_transfer, {"load_transfer", Dimension::dimensionless, "Load transfer", "paper §2.3"});
 }
 
 // Wheelset distances behind the vehicle's first wheelset, eqs. (2)–(3).
@@ -54,23 +64,5 @@ std::vector<double> wheelset_offsets(const VehicleParams& p);
 // Distance of the geometric centre behind the first wheelset, eq. (4)
 // (midway between the first and last wheelsets: (Ws + Bs)/2 for four).
 double centre_offset(const VehicleParams& p);
-
-// §2.3: a wheelset's brake force demand split between dynamic and friction
-// brake. The dynamic brake takes what its effort curve allows at speed V; the
-// friction brake supplies the remainder (§3.8, local blending).
-struct BrakeSplit {
-  double dynamic_force = 0.0;   // at the rail [N]
-  double friction_force = 0.0;  // at the rail [N]
-};
-[[nodiscard]] inline BrakeSplit split_brake_demand(const DynamicBrakeParams& db, double dynamic_share,
-                                                   double force_demand, double train_speed) noexcept {
-  BrakeSplit s;
-  if (db.enabled && dynamic_share > 0.0) {
-    const double available = dynamic_share * db.max_force * dynamic_brake_effort_fraction(db, train_speed);
-    s.dynamic_force = force_demand < available ? force_demand : available;
-  }
-  s.friction_force = force_demand - s.dynamic_force;
-  return s;
-}
 
 }  // namespace labrador

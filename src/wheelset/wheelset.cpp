@@ -12,15 +12,26 @@ WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, 
   const double total_torque = s.friction_torque + dynamic_torque;
 
   // §2.9 with §2.5: backward-Euler wheel update through the Polach contact.
-  const WheelContact contact{in.adhesion, &m.geometry, m.shear_modulus, m.wheel_load, 2, m.min_reference_speed};
+  // Hertz: with the load the semi-axes grow as Q^(1/3), a/b (so c11) stays.
+  ContactGeometry geometry = m.geometry;
+  double max_pressure = m.max_pressure;
+  if (in.load_ratio != 1.0) {
+    const double scale = std::cbrt(in.load_ratio);
+    geometry.a *= scale;
+    geometry.b *= scale;
+    max_pressure *= scale;
+  }
+  const double wheel_load = m.wheel_load * in.load_ratio;
+  const WheelContact contact{in.adhesion, &geometry, m.shear_modulus, wheel_load, 2, m.min_reference_speed};
   const WheelStep w = wheel_update(m.wheel, contact, in.train_speed, s.angular_speed, total_torque, dt, s.creepage);
   s.angular_speed = w.angular_speed;
   s.creepage = w.creepage;
+  s.wheel_rail_force = w.wheel_rail_force;
 
   WheelsetOutputs out;
   out.wheel_rail_force = w.wheel_rail_force;
   out.creepage = w.creepage;
-  out.adhesion = w.wheel_rail_force / (2.0 * m.wheel_load);
+  out.adhesion = w.wheel_rail_force / (2.0 * wheel_load);
   out.friction_coefficient = w.friction_coefficient;
   out.locked = w.locked;
   // When the wheel is held, the transmitted torque is shared in proportion to demand.
@@ -28,7 +39,7 @@ WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, 
   out.friction_torque = s.friction_torque * transmitted_fraction;
   out.dynamic_torque = dynamic_torque * transmitted_fraction;
   // §3.9, eq. (14): heating by the adhesion actually transmitted (docs/model.md).
-  out.temperature = contact_temperature(m.thermal, m.max_pressure, std::abs(out.adhesion), m.geometry.a, in.train_speed,
+  out.temperature = contact_temperature(m.thermal, max_pressure, std::abs(out.adhesion), geometry.a, in.train_speed,
                                         w.creepage);
   return out;
 }

@@ -5,7 +5,9 @@
 // with its contact patch (§2.5), passes the vehicle's friction and dynamic
 // brake demands and the train speed to them, and wires their outputs in the
 // paper's order: brakes → wheel and contact patch → temperature.
-// WSP and the sander are not fitted in this version (their outputs are 0).
+// The WSP controller and the sander are stepped by the simulation (their
+// channels may span wheelsets); the wheelset receives their effect: the
+// cylinder target with WSP release applied, and the adhesion with sand.
 #pragma once
 
 #include <cstddef>
@@ -89,7 +91,9 @@ struct WheelsetModel {
   double max_pressure = 0.0;    // P_m, eq. (15) [Pa]
   int vehicle = 0;              // index of its vehicle
   double offset = 0.0;          // distance behind the leading wheelset of the train [m]
-  double dynamic_brake_share = 0.0;  // its share of the vehicle's F_max,dynamic [1]
+  double dynamic_brake_share = 0.0;  // its share of the vehicle's F_max,dynamic [1] (0: not motored)
+  std::size_t wsp_channel = 0;  // its WSP channel (train-wide index)
+  int sander = -1;              // index of its sander in Model::sanders, or −1
   std::size_t delay_begin = 0;  // its slots in the run's dead-time delay line
   std::size_t delay_length = 0;
 };
@@ -97,15 +101,17 @@ struct WheelsetModel {
 // Continuous and discrete state of one wheelset.
 struct WheelsetState {
   double angular_speed = 0.0;   // ω [rad/s]
-  double friction_torque = 0.0; // brake-cylinder torque after dead time and lag [N·m]
+  double friction_torque = 0.0; // brake-cylinder torque after dead time, WSP and lag [N·m]
   double creepage = 0.0;        // of the last step: the wheel solver's starting point [1]
+  double wheel_rail_force = 0.0;  // of the last step: for the load transfer [N]
 };
 
 struct WheelsetInputs {
   double train_speed = 0.0;             // V [m/s]
-  double friction_torque_demand = 0.0;  // after the dead time [N·m]
+  double friction_torque_demand = 0.0;  // cylinder target after dead time and WSP [N·m]
   double dynamic_torque_demand = 0.0;   // [N·m]
-  const AdhesionCondition* adhesion = nullptr;  // incoming adhesion at its position
+  const AdhesionCondition* adhesion = nullptr;  // incoming adhesion at its position, sand included
+  double load_ratio = 1.0;              // wheel load / static wheel load (load transfer)
 };
 
 struct WheelsetOutputs {

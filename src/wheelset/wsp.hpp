@@ -41,14 +41,14 @@ struct WspParams {
   WspReference reference = WspReference::true_speed;
   WspChannel channel = WspChannel::wheelset;
   double sample_period = 0.01;      // controller sample period [s]
-  double release_slide = 0.12;      // [1]
-  double release_time = 0.05;       // [s]
-  double reapply_slide = 0.06;      // [1]
-  double reapply_time = 0.05;       // [s]
-  double reapply_delay = 0.1;       // [s]
-  double sand_trigger_slide = 0.10; // [1]
-  double sand_trigger_time = 0.2;   // [s]
-  double sand_stop_slide = 0.03;    // [1]
+  double release_slide = 0.08;      // [1]
+  double release_time = 0.02;       // [s]
+  double reapply_slide = 0.04;      // [1]
+  double reapply_time = 0.02;       // [s]
+  double reapply_delay = 0.0;       // [s]
+  double sand_trigger_slide = 0.05; // [1]
+  double sand_trigger_time = 0.1;   // [s]
+  double sand_stop_slide = 0.01;    // [1]
   double isolation_slide = 0.15;    // [1]
   double isolation_time = 0.3;      // [s]
   double estimator_deceleration = 1.5;  // fastest fall of the estimated reference speed [m/s²]
@@ -56,7 +56,7 @@ struct WspParams {
 
 template <class V>
 void visit(V& v, WspParams& p) {
-  constexpr std::string_view src = "paper §3.6; values estimates (physics.md §5)";
+  constexpr std::string_view src = "paper §3.6; values tuned, docs/model.md §3.6";
   v.flag(p.enabled, {"enabled", Dimension::dimensionless, "WSP releases and re-applies the friction brake", "paper §2.7"});
   v.choice(p.reference, {"reference", Dimension::dimensionless, "Reference train speed for the slide", "paper §3.6"},
            std::span<const Choice<WspReference>>(wsp_reference_choices));
