@@ -1,0 +1,123 @@
+// Sanding along the train (paper §3.7, Fig. 7) and the sander's sand account.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "support/recording.hpp"
+#include "support/scenarios.hpp"
+
+namespace labrador {
+namespace {
+
+using testing::value;
+using testing::ws;
+
+// A 2-car Class 158 with a sander on wheelset 3 (the third of the train, as in
+// Fig. 7), WSP on, emergency brake on μ0 = 0.05: the wheels slide and sand is laid.
+std::string fig7(const std::string& sander_extra) {
+  return "name = \"Fig. 7\"\n[train]\npreset = \"class158-tare\"\n"
+         "all_vehicles.wsp = { enabled = true }\n"
+         "vehicles = [ { name = \"DMSL\", mass = \"38.5 t\", sander = { wheelsets = [3]" + sander_extra + " } },\n"
+         "             { name = \"DMS\", mass = \"38.5 t\" } ]\n"
+         "[environment]\ninitial_speed = \"60 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
+         "[[environment.adhesion]]\ncondition = \"wet\"\nmu0 = 0.05\n"
+         "[simulation]\noutput_interval = \"5 ms\"\n";
+}
+
+TEST(Sanding, Fig7IncrementsHalveAtEachFollowingWheelset) {
+  const auto s = testing::load(fig7(""));
+  const Model& m = s.model;
+  const RunResult r = run(m);
+  const Recorder& rec = *r.recording;
+  const double base = 0.05;
+
+  // A moment when wheelset 3 lays sand, and its position then.
+  std::size_t sanding_row = 0;
+  for (std::size_t row = 1; row < rec.rows() && sanding_row == 0; ++row) {
+    if (value(rec, row, ws(3, "sand_boost")) > 0.0 && value(rec, row - 1, ws(3, "sand_boost")) > 0.0) sanding_row = row;
+  }
+  ASSERT_GT(sanding_row, 0u) << "the sander never laid sand";
+  EXPECT_NEAR(value(rec, sanding_row, ws(3, "adhesion")) - base, 0.06, 1e-12);
+
+  // The adhesion each following wheelset finds where wheelset 3 sanded. The
+  // input of a row is read at the position at the start of its step, i.e. the
+  // previous row's position.
+  const double sanded_at = value(rec, sanding_row - 1, "position") - m.wheelsets[2].offset;
+  const double expected[] = {0.03, 0.015, 0.0075};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::size_t j = 3 + k;  // 0-based wheelset 4, 5, 6
+    const double offset = m.wheelsets[j].offset;
+    std::size_t row = 1;
+    while (row < rec.rows() && value(rec, row - 1, "position") - offset < sanded_at) ++row;
+    ASSERT_LT(row, rec.rows());
+    EXPECT_NEAR(value(rec, row, ws(j + 1, "adhesion")) - base, expected[k], 1e-12) << "wheelset " << j + 1;
+  }
+  // Wheelsets 1 and 2 run ahead of the sand.
+  for (std::size_t row = 0; row < rec.rows(); ++row) {
+    ASSERT_EQ(value(rec, row, ws(1, "adhesion")), base);
+    ASSERT_EQ(value(rec, row, ws(2, "adhesion")), base);
+  }
+}
+
+TEST(Sanding, SandUsedIsRateTimesSandingTime) {
+  const auto s = testing::load(fig7(""));
+  const RunResult r = run(s.model);
+  const SanderState& sander = r.final_state.sanders.at(0);
+  EXPECT_GT(sander.sanding_time, 1.0);
+  EXPECT_NEAR(sander.sand_used, 2.0 / 60.0 * sander.sanding_time, 1e-12);
+  // And the sanding time is the time the time series shows it laying sand.
+  const Recorder& rec = *r.recording;
+  double laying = 0.0;
+  for (std::size_t row = 1; row < rec.rows(); ++row) {
+    if (value(rec, row, ws(3, "sander_status")) == 1.0) laying += rec.time(row) - rec.time(row - 1);
+  }
+  EXPECT_NEAR(laying, sander.sanding_time, 1e-9);
+}
+
+TEST(Sanding, AnEmptyHopperLaysNoSand) {
+  const auto s = testing::load(fig7(", hopper_capacity = 0"));
+  const RunResult r = run(s.model);
+  EXPECT_EQ(r.final_state.sanders.at(0).sand_used, 0.0);
+  const Recorder& rec = *r.recording;
+  for (std::size_t row = 0; row < rec.rows(); ++row) {
+    for (std::size_t j = 1; j <= 8; ++j) ASSERT_EQ(value(rec, row, ws(j, "adhesion")), 0.05);
+  }
+}
+
+TEST(Sanding, AHopperRunsOutAndSandingStops) {
+  const auto s = testing::load(fig7(", hopper_capacity = \"0.1 kg\""));
+  const RunResult r = run(s.model);
+  EXPECT_NEAR(r.final_state.sanders.at(0).sand_used, 0.1, 1e-12);
+  EXPECT_NEAR(r.final_state.sanders.at(0).sanding_time, 0.1 / (2.0 / 60.0), 1e-9);
+}
+
+TEST(Sanding, SandingShortensTheStop) {
+  const auto with_sand = testing::load(fig7(""));
+  const auto without = testing::load(fig7(", hopper_capacity = 0"));
+  EXPECT_LT(testing::stopping_distance(with_sand, run(with_sand.model, {false})),
+            testing::stopping_distance(without, run(without.model, {false})));
+}
+
+TEST(Sanding, ResultsConvergeAsTheMapIsRefined) {
+  // The sand laid converges; the stopping distance stays within the
+  // cycle-to-cycle sensitivity of the WSP (≈ 0.1 %: each release is an event
+  // whose time moves with any perturbation) over a 32-fold refinement.
+  double shortest = 1e9;
+  double longest = 0.0;
+  double finest_sand = 0.0;
+  double coarsest_sand = 0.0;
+  for (const char* resolution : {"1 m", "0.5 m", "0.25 m", "0.125 m", "0.0625 m", "0.03125 m"}) {
+    const auto s = testing::load(fig7("") + "\n[environment.conditioning]\nresolution = \"" + resolution + "\"\n");
+    const RunResult r = run(s.model, {false});
+    const double d = testing::stopping_distance(s, r);
+    shortest = std::min(shortest, d);
+    longest = std::max(longest, d);
+    (coarsest_sand == 0.0 ? coarsest_sand : finest_sand) = r.final_state.sanders.at(0).sand_used;
+  }
+  EXPECT_LT((longest - shortest) / shortest, 0.002);
+  EXPECT_NEAR(finest_sand, coarsest_sand, 0.02 * coarsest_sand);
+}
+
+}  // namespace
+}  // namespace labrador
