@@ -13,6 +13,7 @@ State initial_state(const Model& m) {
   s.delay_line.assign(m.delay_line_size, 0.0);
   s.wsp.assign(m.channel_count, WspState{});
   s.reference_speed.assign(m.vehicles.size(), m.initial_speed);
+  s.sampled_wheel_speed.assign(m.wheelsets.size(), m.initial_speed);
   s.sanders.assign(m.sanders.size(), SanderState{});
   s.adhesion_map.origin = m.map_origin;
   s.adhesion_map.cell = m.conditioning.resolution;

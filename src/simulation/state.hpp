@@ -28,6 +28,7 @@ struct State {
   std::vector<double> delay_line;        // friction torque demands awaiting their dead time [N·m]
   std::vector<WspState> wsp;             // per WSP channel
   std::vector<double> reference_speed;   // per vehicle: the WSP's train speed [m/s]
+  std::vector<double> sampled_wheel_speed;  // per wheelset: ωR at the last WSP sample [m/s]
   std::vector<SanderState> sanders;      // per fitted sander
   AdhesionMapState adhesion_map;         // what the wheelsets have left on the rail head
 };

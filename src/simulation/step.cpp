@@ -40,7 +40,8 @@ void reference_speed_stage(const Model& m, State& s, double dt) noexcept {
   }
 }
 
-// §2.7, §3.6: each WSP channel samples the largest slide of its wheelsets.
+// §2.7, §3.6: each WSP channel samples the largest slide and wheel
+// acceleration of its wheelsets.
 void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
   for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
     const VehicleModel& vm = m.vehicles[vi];
@@ -52,10 +53,15 @@ void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
     const double period = static_cast<double>(vm.wsp_sample_steps) * m.time_step;
     for (std::size_t c = vm.first_channel; c < vm.first_channel + vm.channel_count; ++c) {
       double slide = -1.0;
+      double acceleration = -1e9;
       for (std::size_t j = vm.first_wheelset; j < end; ++j) {
-        if (m.wheelsets[j].wsp_channel == c) slide = std::max(slide, out.wsp_slide[j]);
+        if (m.wheelsets[j].wsp_channel != c) continue;
+        const double wheel_speed = s.wheelsets[j].angular_speed * m.wheelsets[j].wheel.radius;
+        slide = std::max(slide, out.wsp_slide[j]);
+        acceleration = std::max(acceleration, (wheel_speed - s.sampled_wheel_speed[j]) / period);
+        s.sampled_wheel_speed[j] = wheel_speed;
       }
-      wsp_update(vm.wsp, slide, period, s.wsp[c]);
+      wsp_update(vm.wsp, slide, acceleration, period, s.wsp[c]);
     }
   }
 }

@@ -8,7 +8,7 @@ double held_for(bool condition, double held, double period) noexcept { return co
 
 }  // namespace
 
-void wsp_update(const WspParams& p, double slide, double period, WspState& s) noexcept {
+void wsp_update(const WspParams& p, double slide, double wheel_acceleration, double period, WspState& s) noexcept {
   // §3.6: the two-state controller.
   if (!s.releasing) {
     s.above_release = held_for(slide > p.release_slide, s.above_release, period);
@@ -19,7 +19,9 @@ void wsp_update(const WspParams& p, double slide, double period, WspState& s) no
       ++s.releases;
     }
   } else if (!s.reapply_pending) {
-    s.below_reapply = held_for(slide < p.reapply_slide, s.below_reapply, period);
+    const bool spun_up = p.reference == WspReference::true_speed || wheel_acceleration < p.recovery_acceleration;
+    const bool recovered = slide < p.reapply_slide && spun_up;
+    s.below_reapply = held_for(recovered, s.below_reapply, period);
     if (s.below_reapply > p.reapply_time) {
       s.reapply_pending = true;
       s.reapply_timer = 0.0;

@@ -8,8 +8,14 @@
 //   - runs the paper's two-state controller: RELEASE when the slide exceeds
 //     `release_slide` for longer than `release_time`; once it is below
 //     `reapply_slide` for longer than `reapply_time`, re-APPLY to the demanded
-//     level after `reapply_delay`. The brake cylinder follows through the
-//     pneumatic lags of friction_brake.hpp;
+//     level after `reapply_delay`. With an estimated reference, "below the
+//     slide threshold" also requires the wheel to have stopped accelerating
+//     (surface acceleration under `recovery_acceleration`), as real WSP does:
+//     when every wheel slides the estimate falls with them, and only a wheel
+//     allowed to spin up fully brings it back to train speed. (With perfect
+//     knowledge the slide alone shows re-adhesion; the extra wait would cost
+//     adhesion.) The brake cylinder follows the pneumatic lags of
+//     friction_brake.hpp;
 //   - requests sanding (sand_trigger_slide for sand_trigger_time; off as soon
 //     as the slide falls below sand_stop_slide, §3.7) and isolates the
 //     dynamic brake on excessive slide (isolation_slide for isolation_time;
@@ -46,6 +52,7 @@ struct WspParams {
   double reapply_slide = 0.04;      // [1]
   double reapply_time = 0.02;       // [s]
   double reapply_delay = 0.0;       // [s]
+  double recovery_acceleration = 0.5;  // wheel surface acceleration below which a wheel has re-adhered [m/s²]
   double sand_trigger_slide = 0.05; // [1]
   double sand_trigger_time = 0.1;   // [s]
   double sand_stop_slide = 0.01;    // [1]
@@ -71,6 +78,10 @@ void visit(V& v, WspParams& p) {
   v.quantity(p.reapply_time, {"reapply_time", Dimension::time, "… for longer than this", src}, non_negative);
   v.quantity(p.reapply_delay, {"reapply_delay", Dimension::time, "Delay before re-applying to the demanded level", src},
              non_negative);
+  v.quantity(p.recovery_acceleration, {"recovery_acceleration", Dimension::acceleration,
+                                       "Estimated reference: re-apply only once the wheel's surface acceleration is below this",
+                                       src},
+             positive);
   v.check(p.reapply_slide <= p.release_slide, "reapply_slide", "reapply_slide ≤ release_slide");
   v.quantity(p.sand_trigger_slide, {"sand_trigger_slide", Dimension::dimensionless, "Slide that requests sanding",
                                     "paper §3.7"},
@@ -110,8 +121,9 @@ struct WspState {
   return reference_speed > 0.0 ? (reference_speed - wheel_speed) / reference_speed : 0.0;
 }
 
-// One controller sample of length `period` with the channel's slide.
-void wsp_update(const WspParams& p, double slide, double period, WspState& s) noexcept;
+// One controller sample of length `period` with the channel's slide and the
+// largest surface acceleration of its wheels over the last period [m/s²].
+void wsp_update(const WspParams& p, double slide, double wheel_acceleration, double period, WspState& s) noexcept;
 
 // The estimated reference speed of a vehicle: the fastest wheel, but falling
 // no faster than `estimator_deceleration` (when every wheel slides, the

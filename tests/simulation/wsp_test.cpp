@@ -1,0 +1,150 @@
+// WSP on low adhesion (paper §3.6): locking without it, cycling with it, the
+// adhesion it uses, and the estimated reference speed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "io/embedded_files.hpp"
+#include "support/recording.hpp"
+#include "support/scenarios.hpp"
+#include "wheelset/contact_patch.hpp"
+
+namespace labrador {
+namespace {
+
+using testing::value;
+using testing::ws;
+
+std::string library(const std::string& name) { return std::string(*io::find_embedded_file("library/" + name + ".toml")); }
+
+// Class 158 2-car, 90 mph, emergency, on μ0 along the whole line (wet shape).
+std::string low_adhesion(double mu0, const std::string& wsp) {
+  return "name = \"low adhesion\"\n[train]\npreset = \"class158-tare\"\nall_vehicles.wsp = { " + wsp +
+         " }\n[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
+         "[[environment.adhesion]]\ncondition = \"wet\"\nmu0 = " + std::to_string(mu0) + "\n";
+}
+
+TEST(Wsp, WithoutWspAWheelsetLocksOnTheLowAdhesionSection) {
+  const auto s = testing::load(library("class158-low-adhesion-no-wsp"));
+  const RunResult r = run(s.model, {false});
+  double longest = 0.0;
+  for (const WheelsetStatistics& w : r.statistics.wheelsets) longest = std::max(longest, w.longest_lock);
+  EXPECT_GT(longest, 5.0);
+}
+
+TEST(Wsp, WithWspNoWheelsetStaysLockedLongerThanTheReleaseTimePlusPneumaticDelay) {
+  const auto s = testing::load(library("class158-low-adhesion-wsp"));
+  const RunResult r = run(s.model, {false});
+  const VehicleModel& vm = s.model.vehicles[0];
+  const WheelsetModel& wm = s.model.wheelsets[0];
+  // Detection (release_time, one sample) plus the cylinder venting to the
+  // point where the creep torque turns the wheel (within a release time constant).
+  const double bound = vm.wsp.release_time + vm.wsp.sample_period + wm.friction_brake.release_time_constant;
+  for (const WheelsetStatistics& w : r.statistics.wheelsets) EXPECT_LE(w.longest_lock, bound);
+}
+
+TEST(Wsp, CyclesArePresentAndCounted) {
+  const auto s = testing::load(library("class158-low-adhesion-wsp"));
+  const RunResult r = run(s.model);
+  for (const WspState& c : r.final_state.wsp) {
+    EXPECT_GT(c.releases, 5);
+    // Every release is followed by a re-application, but for one in progress.
+    EXPECT_GE(c.reapplications, c.releases - 1);
+    EXPECT_LE(c.reapplications, c.releases);
+  }
+  // The time series shows the releases the controller counted.
+  const Recorder& rec = *r.recording;
+  int rising = 0;
+  for (std::size_t row = 1; row < rec.rows(); ++row) {
+    rising += value(rec, row - 1, ws(1, "wsp_status")) == 0.0 && value(rec, row, ws(1, "wsp_status")) == 1.0;
+  }
+  EXPECT_GT(rising, 0);
+  EXPECT_LE(rising, r.final_state.wsp[0].releases);
+}
+
+// Adhesion utilisation: the wheel–rail force the train gets over the
+// low-adhesion stretch against the peak of the Polach curve at its speed
+// (what the rail can give), both summed over every wheelset. Drag is not
+// counted, so this is stricter than the deceleration against μ·g.
+double utilisation(const io::LoadedScenario& s, const RunResult& r) {
+  const Model& m = s.model;
+  const Recorder& rec = *r.recording;
+  double used = 0.0;
+  double available = 0.0;
+  for (std::size_t row = 1; row < rec.rows(); ++row) {
+    const double v = value(rec, row, "speed");
+    if (v < 2.0) continue;  // the last metres are dominated by the final application
+    for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+      const WheelsetModel& wm = m.wheelsets[j];
+      used += value(rec, row, ws(j + 1, "wheel_rail_force"));
+      AdhesionCondition c = m.adhesion.value(0);
+      double peak = 0.0;
+      for (double creep = 0.001; creep < 0.3; creep += 0.001) {
+        peak = std::max(peak, polach_creep_force(c, wm.geometry, wm.shear_modulus, wm.wheel_load, creep, v).force);
+      }
+      available += 2.0 * peak;
+    }
+  }
+  return used / available;
+}
+
+TEST(Wsp, UsesAtLeast85PercentOfTheAvailableAdhesion) {
+  for (const double mu0 : {0.05, 0.08, 0.12}) {
+    const auto s = testing::load(low_adhesion(mu0, "enabled = true") + "[simulation]\noutput_interval = \"0.1 s\"\n");
+    const RunResult r = run(s.model);
+    ASSERT_EQ(r.reason, EndReason::standstill);
+    EXPECT_GE(utilisation(s, r), 0.85) << "mu0 = " << mu0;
+  }
+}
+
+TEST(Wsp, WspShortensTheStopAgainstLockedWheels) {
+  const auto with = testing::load(low_adhesion(0.05, "enabled = true"));
+  const auto without = testing::load(low_adhesion(0.05, "enabled = false"));
+  EXPECT_LT(testing::stopping_distance(with, run(with.model, {false})),
+            0.95 * testing::stopping_distance(without, run(without.model, {false})));
+}
+
+TEST(Wsp, EstimatedReferenceSpeedStaysCloseToTheTrainSpeedWhileWheelsSlide) {
+  const auto s = testing::load(low_adhesion(0.05, "enabled = true, reference = \"estimated\"") +
+                               "[simulation]\noutput_interval = \"5 ms\"\n");
+  const RunResult r = run(s.model);
+  const Recorder& rec = *r.recording;
+  double worst = 0.0;
+  int sliding_rows = 0;
+  for (std::size_t row = 0; row < rec.rows(); ++row) {
+    bool sliding = false;
+    for (std::size_t j = 1; j <= 8; ++j) sliding = sliding || value(rec, row, ws(j, "creepage")) > 0.02;
+    if (!sliding) continue;
+    ++sliding_rows;
+    worst = std::max(worst, std::abs(value(rec, row, "veh1.reference_speed") - value(rec, row, "speed")));
+  }
+  EXPECT_GT(sliding_rows, 100);
+  // Stated bound: 2.5 m/s. Every wheel of a car brakes alike, so all slide
+  // together and the estimate falls at estimator_deceleration (1.5 m/s²)
+  // against the train's ≈ 0.5 m/s² until a release lets the wheels spin up
+  // to train speed again (docs/model.md §3.6).
+  EXPECT_LT(worst, 2.5) << "worst reference error " << worst << " m/s";
+}
+
+TEST(Wsp, EstimatedReferenceStopsNoShorterThanPerfectKnowledge) {
+  const auto perfect = testing::load(low_adhesion(0.05, "enabled = true, reference = \"true\""));
+  const auto estimated = testing::load(low_adhesion(0.05, "enabled = true, reference = \"estimated\""));
+  const double d_true = testing::stopping_distance(perfect, run(perfect.model, {false}));
+  const double d_est = testing::stopping_distance(estimated, run(estimated.model, {false}));
+  // An estimate from sliding wheels underestimates the slide, so the WSP
+  // releases later and the stop is longer (or, at best, equal).
+  EXPECT_GE(d_est, d_true * 0.999) << d_est << " m vs " << d_true << " m";
+}
+
+TEST(Wsp, EnergyBalanceClosesOverALowAdhesionStopWithWspAndSanding) {
+  const auto s = testing::load(library("class158-low-adhesion-wsp-sanding"));
+  const RunResult r = run(s.model, {false});
+  const EnergyLedger& e = r.statistics.energy;
+  const double dissipated = e.work.friction_brake + e.work.dynamic_brake + e.work.drag + e.work.gradient + e.work.slip;
+  EXPECT_GT(e.work.slip, 0.01 * e.initial_kinetic);  // slip work is a real part of it
+  EXPECT_LT(std::abs(e.initial_kinetic - kinetic_energy(s.model, r.final_state) - dissipated) / e.initial_kinetic, 0.005);
+}
+
+}  // namespace
+}  // namespace labrador
