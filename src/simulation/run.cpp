@@ -14,7 +14,7 @@ RunResult run(const Model& m, RunOptions options) {
   r.statistics = make_statistics(m, s);
   if (options.record) {
     r.recording.emplace(m);
-    environment_stage(m, s, out);
+    initial_outputs(m, s, out);
     r.recording->sample(m, s, out);
   }
 

@@ -168,8 +168,7 @@ void blending_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
   }
 }
 
-}  // namespace
-
+// §2.1: what the environment layer provides at the state's time and place.
 void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
   // §3.5: the driver's brake demand at this time and position.
   out.brake_demand = m.brake_demand.demand(s.time, s.position);
@@ -185,6 +184,13 @@ void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcep
     out.rail_found[j] = s.adhesion_map.read(x);
     out.adhesion_in[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + out.rail_found[j].sand + out.rail_found[j].cleaning;
   }
+}
+
+}  // namespace
+
+void initial_outputs(const Model& m, const State& s, StepOutputs& out) noexcept {
+  environment_stage(m, s, out);
+  load_stage(m, s, out);
 }
 
 StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {

@@ -34,9 +34,9 @@ struct StepResult {
   std::size_t wheelset = static_cast<std::size_t>(-1);
 };
 
-// §2.1: what the environment layer provides at the state's time and place —
-// brake demand, gradient per vehicle, incoming adhesion per wheelset.
-void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcept;
+// What the outputs are before the first step (t = 0): the environment
+// layer's inputs (demand, gradients, incoming adhesion) and the wheel loads.
+void initial_outputs(const Model& m, const State& s, StepOutputs& out) noexcept;
 
 // Advances `s` by m.time_step. Allocates nothing; noexcept.
 StepResult step(const Model& m, State& s, StepOutputs& out) noexcept;

@@ -26,7 +26,9 @@ SanderOutputs sander_update(const SanderParams& p, const SanderInputs& in, doubl
   s.since_request = in.request ? s.since_request + dt : 0.0;
   const bool allowed = in.brake_demand >= p.min_demand && in.speed < p.max_speed;
   const double left = p.hopper_capacity - s.sand_used;
-  s.laying = in.request && s.since_request > p.lag && allowed && left > 0.0;
+  // Longer than the lag; a millionth of a step absorbs the round-off of the
+  // summed time (50 × 0.01 s sums to 0.50000000000000022 s).
+  s.laying = in.request && s.since_request > p.lag + 1e-6 * dt && allowed && left > 0.0;
   if (!s.laying) return SanderOutputs{};
 
   SanderOutputs out = sander_delivery(p, in.speed);

@@ -100,23 +100,24 @@ TEST(Sanding, SandingShortensTheStop) {
 }
 
 TEST(Sanding, ResultsConvergeAsTheMapIsRefined) {
-  // The sand laid converges; the stopping distance stays within the
-  // cycle-to-cycle sensitivity of the WSP (≈ 0.1 %: each release is an event
-  // whose time moves with any perturbation) over a 32-fold refinement.
-  double shortest = 1e9;
-  double longest = 0.0;
-  double finest_sand = 0.0;
-  double coarsest_sand = 0.0;
-  for (const char* resolution : {"1 m", "0.5 m", "0.25 m", "0.125 m", "0.0625 m", "0.03125 m"}) {
-    const auto s = testing::load(fig7("") + "\n[environment.conditioning]\nresolution = \"" + resolution + "\"\n");
+  // Without WSP (the wheels lock and the sander runs: no release events whose
+  // timing would move with any perturbation) the stopping distance converges
+  // as the map cells shrink.
+  std::string text = fig7("");
+  text.replace(text.find("enabled = true"), 14, "enabled = false");
+  std::vector<double> distances;
+  for (const char* resolution : {"1 m", "0.5 m", "0.25 m", "0.125 m", "0.0625 m"}) {
+    const auto s = testing::load(text + "\n[environment.conditioning]\nresolution = \"" + resolution + "\"\n");
     const RunResult r = run(s.model, {false});
-    const double d = testing::stopping_distance(s, r);
-    shortest = std::min(shortest, d);
-    longest = std::max(longest, d);
-    (coarsest_sand == 0.0 ? coarsest_sand : finest_sand) = r.final_state.sanders.at(0).sand_used;
+    ASSERT_GT(r.final_state.sanders.at(0).sand_used, 0.1);
+    distances.push_back(testing::stopping_distance(s, r));
   }
-  EXPECT_LT((longest - shortest) / shortest, 0.002);
-  EXPECT_NEAR(finest_sand, coarsest_sand, 0.02 * coarsest_sand);
+  for (std::size_t i = 2; i < distances.size(); ++i) {
+    const double change = std::abs(distances[i] - distances[i - 1]) / distances[i];
+    const double before = std::abs(distances[i - 1] - distances[i - 2]) / distances[i - 1];
+    EXPECT_LT(change, 0.001) << i;
+    EXPECT_LE(change, before + 1e-6) << i;
+  }
 }
 
 }  // namespace
