@@ -6,7 +6,7 @@
 // between application and release. The dead time is a delay line of demand
 // samples, one per time step (its length is fixed when the model is
 // compiled); the lag is integrated exactly for a demand held over the step.
-// WSP (§3.6) acts on the same cylinder (next issue) — here it is off.
+// WSP (§3.6) acts on the same cylinder: its release sets the target to 0.
 #pragma once
 
 #include <cmath>
