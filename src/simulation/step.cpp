@@ -15,9 +15,10 @@ namespace {
 
 // §2.7: the friction demand reaches the brake cylinder after the dead time —
 // the value written `length` steps ago in this wheelset's ring of slots.
-double delayed_demand(const WheelsetModel& wm, std::uint64_t step_count, double demand, State& s) noexcept {
+double delayed_demand(const WheelsetModel& wm, double demand, WheelsetState& ws, State& s) noexcept {
   if (wm.delay_length == 0) return demand;
-  double& slot = s.delay_line[wm.delay_begin + static_cast<std::size_t>(step_count % wm.delay_length)];
+  double& slot = s.delay_line[wm.delay_begin + ws.delay_slot];
+  ws.delay_slot = ws.delay_slot + 1 == wm.delay_length ? 0 : ws.delay_slot + 1;
   const double delayed = slot;
   slot = demand;
   return delayed;
@@ -229,7 +230,7 @@ StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {
 
     // §2.7: dead time of the demand, then WSP release at the cylinder.
     const double R = wm.wheel.radius;
-    const double delayed = delayed_demand(wm, s.step_count, out.friction_force_demand[j] * R, s);
+    const double delayed = delayed_demand(wm, out.friction_force_demand[j] * R, s.wheelsets[j], s);
     const WheelsetInputs in{v, wsp.releasing ? 0.0 : delayed, out.dynamic_force_demand[j] * R, &adhesion,
                             out.wheel_load[j] / (2.0 * wm.wheel_load)};
     // §2.4: the wheelset with its brakes, wheel and contact patch.

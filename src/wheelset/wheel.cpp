@@ -50,24 +50,37 @@ WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train
   // g(0) < 0 ≤ g(hi): at hi the wheel rolls at least freely, F ≤ 0.
   double lo = 0.0;
   double hi = std::max(angular_speed, train_speed / R);
-  // Start from the last step's creepage: it changes far less than ω.
   double omega = std::clamp((train_speed - creepage_guess * v_ref) / R, lo, hi);
   Residual r = residual(omega);
-  const double tolerance = 1e-10 * std::max(hi, 1.0);
+  double creepage = r.creepage;
+  double force = r.creep.force;
   for (int iteration = 0; iteration < 100 && r.g != 0.0; ++iteration) {
     (r.g < 0.0 ? lo : hi) = omega;
     const double newton_step = r.dg > 0.0 ? -r.g / r.dg : 0.0;
-    if (r.dg > 0.0 && std::abs(newton_step) <= tolerance) break;  // converged
-    // Newton where it stays inside the bracket; otherwise bisect.
     const double newton = omega + newton_step;
-    omega = r.dg > 0.0 && newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
+    const bool in_bracket = r.dg > 0.0 && newton > lo && newton < hi;
+    // Converged when the last Newton step moves the creepage by less than
+    // 1e-4: take it, with F corrected to first order — its error ½F''Δs² is
+    // below 1 N (F'' ≲ 2e8 N below the peak) — and the torque balance holds
+    // to that order too. From the predictor one evaluation usually suffices.
+    const double creepage_step = -R / v_ref * newton_step;
+    if (in_bracket && std::abs(creepage_step) <= 1e-4) {
+      omega = newton;
+      creepage += creepage_step;
+      force += r.creep.dforce_dcreepage * creepage_step;
+      break;
+    }
+    // Newton where it stays inside the bracket; otherwise bisect.
+    omega = in_bracket ? newton : 0.5 * (lo + hi);
     r = residual(omega);
-    if (hi - lo <= tolerance) break;
+    creepage = r.creepage;
+    force = r.creep.force;
+    if (hi - lo <= 1e-12 * std::max(hi, 1.0)) break;
   }
 
   out.angular_speed = omega;
-  out.creepage = r.creepage;
-  out.wheel_rail_force = n * r.creep.force;
+  out.creepage = creepage;
+  out.wheel_rail_force = n * force;
   out.friction_coefficient = r.creep.friction_coefficient;
   out.brake_torque = brake_torque;
   return out;

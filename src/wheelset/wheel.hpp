@@ -8,7 +8,8 @@
 // few milliseconds at speed and vanishes as V → 0 — so ω is advanced by
 // backward Euler, solving the scalar equation
 //   g(ω) = J(ω − ω₀)/Δt + T_b − n·F(s(ω))·R = 0
-// with a bracketed Newton iteration (bisection fallback). Backward Euler is
+// with a bracketed Newton iteration (bisection fallback); from a good
+// starting point one evaluation of the creep force usually suffices. Backward Euler is
 // L-stable, so the step need not resolve the wheel's time constant, and J = 0
 // (the quasi-static limit) is the same equation.
 //
@@ -60,8 +61,9 @@ struct WheelStep {
 };
 
 // Advances ω over dt with backward Euler at train speed V (held over the
-// step). The iteration starts where the creepage is `creepage_guess` (the
-// last step's), and converges to |Δω| ≤ 1e-10·max(ω, 1 rad/s).
+// step). The iteration starts where the creepage is `creepage_guess` and
+// stops once a Newton step changes the creepage by less than 1e-4, taking
+// that step with the force corrected to first order.
 [[nodiscard]] WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train_speed,
                                      double angular_speed, double brake_torque, double dt,
                                      double creepage_guess) noexcept;

@@ -23,8 +23,11 @@ WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, 
   }
   const double wheel_load = m.wheel_load * in.load_ratio;
   const WheelContact contact{in.adhesion, &geometry, m.shear_modulus, wheel_load, 2, m.min_reference_speed};
-  const WheelStep w = wheel_update(m.wheel, contact, in.train_speed, s.angular_speed, total_torque, dt, s.creepage);
+  // Start the solver from the creepage extrapolated from the last two steps.
+  const double predicted = 2.0 * s.creepage - s.creepage_before;
+  const WheelStep w = wheel_update(m.wheel, contact, in.train_speed, s.angular_speed, total_torque, dt, predicted);
   s.angular_speed = w.angular_speed;
+  s.creepage_before = s.creepage;
   s.creepage = w.creepage;
   s.wheel_rail_force = w.wheel_rail_force;
 

@@ -102,8 +102,10 @@ struct WheelsetModel {
 struct WheelsetState {
   double angular_speed = 0.0;   // ω [rad/s]
   double friction_torque = 0.0; // brake-cylinder torque after dead time, WSP and lag [N·m]
-  double creepage = 0.0;        // of the last step: the wheel solver's starting point [1]
+  double creepage = 0.0;        // of the last step [1]
+  double creepage_before = 0.0; // of the step before: with `creepage`, the solver's predictor [1]
   double wheel_rail_force = 0.0;  // of the last step: for the load transfer [N]
+  std::size_t delay_slot = 0;   // next slot of its dead-time ring (0 … delay_length − 1)
 };
 
 struct WheelsetInputs {
