@@ -29,6 +29,9 @@ add_custom_command(
 labrador_layer(labrador_io DIRS io DEPS labrador_simulation tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 target_sources(labrador_io PRIVATE ${embedded_cpp})
 
-# The library a user links: model, simulation and scenario I/O.
+find_package(Threads REQUIRED)
+labrador_layer(labrador_studies DIRS studies DEPS labrador_io Threads::Threads)
+
+# The library a user links: model, simulation, scenario I/O and studies.
 add_library(labrador INTERFACE)
-target_link_libraries(labrador INTERFACE labrador_io)
+target_link_libraries(labrador INTERFACE labrador_studies)

@@ -3,6 +3,7 @@
 //
 // Exit codes: 0 success; 1 internal error; 2 bad input (scenario file,
 // command line, output directory); 3 the run failed (non-finite state).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "io/results.hpp"
 #include "io/scenario_loader.hpp"
 #include "simulation/run.hpp"
+#include "studies/batch.hpp"
 
 namespace {
 
@@ -28,7 +30,27 @@ io::LoadedScenario load(const std::string& path) {
   return path.empty() ? io::load_default_scenario() : io::load_scenario_file(path);
 }
 
-int run_command(const std::string& scenario, std::string output, bool force, bool quiet) {
+// The scenario files named: files as given, directories expanded to their
+// *.toml files (sorted, so the order never depends on the file system).
+std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
+  std::vector<std::string> files;
+  for (const std::string& arg : args) {
+    if (!fs::is_directory(arg)) {
+      files.push_back(arg);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const auto& entry : fs::directory_iterator(arg)) {
+      if (entry.is_regular_file() && entry.path().extension() == ".toml") found.push_back(entry.path().string());
+    }
+    std::sort(found.begin(), found.end());
+    if (found.empty()) throw io::OutputError("directory " + arg + " holds no scenario (*.toml) files");
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  return files;
+}
+
+int run_one(const std::string& scenario, std::string output, bool force, bool quiet) {
   const io::LoadedScenario loaded = load(scenario);
   if (output.empty()) output = "results/" + (scenario.empty() ? std::string("default") : fs::path(scenario).stem().string());
   io::check_output_directory(output, force);
@@ -49,6 +71,67 @@ int run_command(const std::string& scenario, std::string output, bool force, boo
   return ok;
 }
 
+// Several scenarios on all cores: one output directory each under `parent`.
+int run_many(const std::vector<std::string>& files, std::string parent, bool force, bool quiet, unsigned threads) {
+  if (parent.empty()) parent = "results";
+  std::vector<io::LoadedScenario> loaded;
+  std::vector<std::string> outputs;
+  std::vector<io::InputProblem> problems;
+  for (const std::string& file : files) {
+    try {
+      loaded.push_back(io::load_scenario_file(file));
+    } catch (const io::InputError& e) {
+      problems.insert(problems.end(), e.problems().begin(), e.problems().end());
+      continue;
+    }
+    const std::string out = (fs::path(parent) / fs::path(file).stem()).string();
+    if (std::find(outputs.begin(), outputs.end(), out) != outputs.end()) {
+      throw io::OutputError("two scenarios would write to " + out + "; give them different file names");
+    }
+    outputs.push_back(out);
+  }
+  if (!problems.empty()) throw io::InputError(problems);
+  for (const std::string& out : outputs) io::check_output_directory(out, force);
+
+  std::vector<RunResult> results(loaded.size());
+  const auto start = std::chrono::steady_clock::now();
+  studies::parallel_for(
+      loaded.size(), threads,
+      [&](std::size_t i) {
+        results[i] = labrador::run(loaded[i].model);
+        io::write_results(outputs[i], force, loaded[i], results[i]);
+      },
+      [&](std::size_t finished) {
+        if (!quiet) std::cerr << fmt::format("\r[{}/{}] runs finished", finished, loaded.size()) << std::flush;
+      });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!quiet) std::cerr << "\n";
+
+  int code = ok;
+  for (std::size_t i = 0; i < loaded.size(); ++i) {
+    const RunResult& r = results[i];
+    const double distance = r.final_state.position - loaded[i].model.initial_position;
+    if (!quiet) {
+      std::cout << fmt::format("{:<40} {:>12} {:10.2f} m {:8.2f} s  → {}\n", fs::path(files[i]).filename().string(),
+                               end_reason_name(r.reason), distance, r.final_state.time, outputs[i]);
+    }
+    if (r.reason == EndReason::non_finite) {
+      std::cerr << "labrador: " << files[i] << ": " << r.failure << "\n";
+      code = run_failed;
+    }
+  }
+  if (!quiet) std::cout << fmt::format("{} runs on {} threads in {:.3f} s\n", loaded.size(), threads, wall);
+  return code;
+}
+
+int run_command(const std::vector<std::string>& args, const std::string& output, bool force, bool quiet,
+                unsigned threads) {
+  if (args.empty()) return run_one("", output, force, quiet);
+  const std::vector<std::string> files = scenario_files(args);
+  if (files.size() == 1 && !fs::is_directory(args.front())) return run_one(files.front(), output, force, quiet);
+  return run_many(files, output, force, quiet, threads);
+}
+
 int check_command(const std::string& scenario) {
   const io::LoadedScenario loaded = load(scenario);
   std::cout << fmt::format("{}: OK — {} vehicle(s), {} wheelsets\n", loaded.source, loaded.model.vehicles.size(),
@@ -64,14 +147,19 @@ int main(int argc, char** argv) {
   app.footer("Exit codes: 0 success, 1 internal error, 2 bad input (scenario, command line, output directory), "
              "3 run failed (non-finite state).");
 
-  std::string scenario;
+  std::vector<std::string> scenarios;
   std::string output;
   bool force = false;
   bool quiet = false;
-  CLI::App* run = app.add_subcommand("run", "Run a scenario (the built-in default when none is given) and write "
-                                            "timeseries.csv, summary.json and scenario.resolved.toml");
-  run->add_option("scenario", scenario, "Scenario file (TOML)")->check(CLI::ExistingFile);
-  run->add_option("-o,--output", output, "Output directory (default: results/<scenario name>)");
+  unsigned threads = studies::default_threads();
+  CLI::App* run = app.add_subcommand("run", "Run scenarios (the built-in default when none is given) and write "
+                                            "timeseries.csv, summary.json and scenario.resolved.toml for each");
+  run->add_option("scenarios", scenarios, "Scenario files (TOML) or directories of them")->check(CLI::ExistingPath);
+  run->add_option("-o,--output", output,
+                  "Output directory of one scenario (default results/<name>); with several, the parent of one "
+                  "directory per scenario (default results)");
+  run->add_option("-j,--threads", threads, "Runs in parallel when several scenarios are given (default: all cores)")
+      ->check(CLI::Range(1u, 1024u));
   run->add_flag("--force", force, "Replace an existing non-empty output directory");
   run->add_flag("-q,--quiet", quiet, "Print nothing on success");
 
@@ -91,7 +179,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return run_command(scenario, output, force, quiet);
+    if (*run) return run_command(scenarios, output, force, quiet, threads);
     if (*check) return check_command(check_file);
     if (*params) {
       std::cout << (json ? io::parameter_reference_json() : io::parameter_reference_text());
