@@ -18,6 +18,10 @@ endfunction()
 
 labrador_tests(test_core DIRS core DEPS labrador_core)
 labrador_tests(test_modules DIRS environment train vehicle wheelset driver DEPS labrador_modules)
-labrador_tests(test_simulation DIRS simulation DEPS labrador_io)
+labrador_tests(test_simulation DIRS simulation DEPS labrador_studies)
 labrador_tests(test_io DIRS io cli DEPS labrador_io)
 labrador_tests(test_studies DIRS studies DEPS labrador_studies)
+
+# `labrador validate` is part of the test command: every validation case must pass.
+add_test(NAME validation COMMAND labrador_cli validate -o ${CMAKE_BINARY_DIR}/validation --force -q)
+set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 600)

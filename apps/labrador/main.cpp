@@ -2,7 +2,8 @@
 // through the library, and maps failures to documented exit codes.
 //
 // Exit codes: 0 success; 1 internal error; 2 bad input (scenario file,
-// command line, output directory); 3 the run failed (non-finite state).
+// command line, output directory); 3 the run failed (non-finite state);
+// 4 a validation case failed.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -18,13 +19,14 @@
 #include "io/scenario_loader.hpp"
 #include "simulation/run.hpp"
 #include "studies/batch.hpp"
+#include "studies/validation.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace labrador;
 
-enum ExitCode { ok = 0, internal_error = 1, bad_input = 2, run_failed = 3 };
+enum ExitCode { ok = 0, internal_error = 1, bad_input = 2, run_failed = 3, validation_failed = 4 };
 
 io::LoadedScenario load(const std::string& path) {
   return path.empty() ? io::load_default_scenario() : io::load_scenario_file(path);
@@ -132,6 +134,14 @@ int run_command(const std::vector<std::string>& args, const std::string& output,
   return run_many(files, output, force, quiet, threads);
 }
 
+int validate_command(const std::string& output, bool force, bool quiet, unsigned threads) {
+  io::check_output_directory(output, force);
+  const studies::ValidationReport report = studies::run_validation(threads);
+  studies::write_validation(report, output, force);
+  if (!quiet || !report.passed()) std::cout << report.summary() << "report: " << output << "/report.md\n";
+  return report.passed() ? ok : validation_failed;
+}
+
 int check_command(const std::string& scenario) {
   const io::LoadedScenario loaded = load(scenario);
   std::cout << fmt::format("{}: OK — {} vehicle(s), {} wheelsets\n", loaded.source, loaded.model.vehicles.size(),
@@ -145,7 +155,7 @@ int main(int argc, char** argv) {
   CLI::App app{"labrador — passenger-train braking under low wheel–rail adhesion (LABRADOR model)"};
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 1 internal error, 2 bad input (scenario, command line, output directory), "
-             "3 run failed (non-finite state).");
+             "3 run failed (non-finite state), 4 a validation case failed.");
 
   std::vector<std::string> scenarios;
   std::string output;
@@ -167,6 +177,18 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "Validate a scenario file without running it");
   check->add_option("scenario", check_file, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
 
+  std::string validation_output = "validation";
+  bool validation_force = false;
+  bool validation_quiet = false;
+  unsigned validation_threads = studies::default_threads();
+  CLI::App* validate = app.add_subcommand("validate", "Re-compute every validation case and write a report "
+                                                      "(report.md and the data as CSV)");
+  validate->add_option("-o,--output", validation_output, "Report directory (default: validation)");
+  validate->add_flag("--force", validation_force, "Replace an existing non-empty report directory");
+  validate->add_flag("-q,--quiet", validation_quiet, "Print only failures");
+  validate->add_option("-j,--threads", validation_threads, "Runs in parallel (default: all cores)")
+      ->check(CLI::Range(1u, 1024u));
+
   bool json = false;
   CLI::App* params = app.add_subcommand("params", "List every parameter with unit, default, meaning and source");
   params->add_flag("--json", json, "As JSON");
@@ -181,6 +203,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return run_command(scenarios, output, force, quiet, threads);
     if (*check) return check_command(check_file);
+    if (*validate) return validate_command(validation_output, validation_force, validation_quiet, validation_threads);
     if (*params) {
       std::cout << (json ? io::parameter_reference_json() : io::parameter_reference_text());
       return ok;

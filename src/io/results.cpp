@@ -143,21 +143,18 @@ void check_output_directory(const fs::path& dir, bool force) {
   fs::remove(probe, ec);
 }
 
-void write_results(const fs::path& dir, bool force, const LoadedScenario& s, const RunResult& r) {
+void write_directory(const fs::path& dir, bool force, const std::vector<OutputFile>& files) {
   check_output_directory(dir, force);
   const fs::path target = output_target(dir);
   const fs::path temp = target.parent_path() / (".labrador-tmp-" + std::to_string(std::random_device{}()));
   fs::create_directory(temp);
   try {
-    const auto write = [&temp](const char* name, const auto& writer) {
-      std::ofstream out(temp / name, std::ios::binary);
-      writer(out);
+    for (const OutputFile& f : files) {
+      std::ofstream out(temp / f.name, std::ios::binary);
+      f.write(out);
       out.flush();
-      if (!out) throw OutputError(std::string("cannot write ") + (temp / name).string());
-    };
-    if (r.recording) write("timeseries.csv", [&](std::ostream& o) { write_timeseries_csv(*r.recording, o); });
-    write("summary.json", [&](std::ostream& o) { o << run_summary(s, r).dump(2) << '\n'; });
-    write("scenario.resolved.toml", [&](std::ostream& o) { o << resolved_scenario_toml(s.scenario, s.source); });
+      if (!out) throw OutputError("cannot write " + (temp / f.name).string());
+    }
     if (fs::exists(target)) fs::remove_all(target);  // only reached when empty or --force
     fs::rename(temp, target);
   } catch (...) {
@@ -165,6 +162,14 @@ void write_results(const fs::path& dir, bool force, const LoadedScenario& s, con
     fs::remove_all(temp, ec);
     throw;
   }
+}
+
+void write_results(const fs::path& dir, bool force, const LoadedScenario& s, const RunResult& r) {
+  std::vector<OutputFile> files;
+  if (r.recording) files.push_back({"timeseries.csv", [&](std::ostream& o) { write_timeseries_csv(*r.recording, o); }});
+  files.push_back({"summary.json", [&](std::ostream& o) { o << run_summary(s, r).dump(2) << '\n'; }});
+  files.push_back({"scenario.resolved.toml", [&](std::ostream& o) { o << resolved_scenario_toml(s.scenario, s.source); }});
+  write_directory(dir, force, files);
 }
 
 std::string summary_text(const LoadedScenario& s, const RunResult& r) {

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <ostream>
+#include <vector>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -28,6 +31,16 @@ class OutputError : public std::runtime_error {
 // Checks that `dir` may be written (before running, so bad output paths fail
 // fast). Throws OutputError.
 void check_output_directory(const std::filesystem::path& dir, bool force);
+
+// A file of an output directory: its name and what writes it.
+struct OutputFile {
+  std::string name;
+  std::function<void(std::ostream&)> write;
+};
+
+// Writes `files` into `dir` atomically: into a temporary sibling directory,
+// renamed into place only when every file is complete. Throws OutputError.
+void write_directory(const std::filesystem::path& dir, bool force, const std::vector<OutputFile>& files);
 
 // Writes all results into `dir` atomically (temporary sibling, then rename).
 void write_results(const std::filesystem::path& dir, bool force, const LoadedScenario& s, const RunResult& r);

@@ -59,6 +59,28 @@ CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry&
   return CreepForce{std::copysign(force, creepage), dforce, mu};
 }
 
+PeakCreepForce polach_peak_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
+                                 double normal_load, double reference_speed) noexcept {
+  const auto force = [&](double s) {
+    return polach_creep_force(c, g, shear_modulus, normal_load, s, reference_speed).force;
+  };
+  // Bracket the peak on a logarithmic grid, then refine by golden section.
+  double best = 1e-6;
+  for (double s = 1e-6; s <= 1.0; s *= 1.25) {
+    if (force(s) > force(best)) best = s;
+  }
+  double lo = best / 1.25;
+  double hi = std::min(best * 1.25, 1.0);
+  constexpr double golden = 0.6180339887498949;
+  while (hi - lo > 1e-9) {
+    const double a = hi - golden * (hi - lo);
+    const double b = lo + golden * (hi - lo);
+    (force(a) < force(b) ? lo : hi) = force(a) < force(b) ? a : b;
+  }
+  const double s = 0.5 * (lo + hi);
+  return {force(s), s};
+}
+
 double max_contact_pressure(double normal_load, double a, double b) noexcept {
   // eq. (15)
   return 3.0 * normal_load / (2.0 * pi * a * b);

@@ -39,6 +39,16 @@ CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry&
                               double shear_modulus, double normal_load, double creepage,
                               double reference_speed) noexcept;
 
+// The adhesion the rail can give: the peak of F_x over creepage s ∈ (0, 1] at
+// reference speed V, with the creepage at which it occurs (golden-section
+// search on the unimodal Polach curve, to 1e-9 in s).
+struct PeakCreepForce {
+  double force = 0.0;     // [N]
+  double creepage = 0.0;  // [1]
+};
+PeakCreepForce polach_peak_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
+                                 double normal_load, double reference_speed) noexcept;
+
 // Thermal properties for the Tanvir contact temperature, eq. (14).
 struct ContactThermalParams {
   double conductivity = 46.0;    // K [W/(m·K)], steel, paper §3.9

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "io/embedded_files.hpp"
+#include "studies/measures.hpp"
 #include "support/scenarios.hpp"
 
 namespace labrador {
@@ -23,9 +24,7 @@ std::string with_time_step(std::string text, double dt) {
 }
 
 double relative_energy_residual(const io::LoadedScenario& s, const RunResult& r) {
-  const EnergyLedger& e = r.statistics.energy;
-  const double dissipated = e.work.friction_brake + e.work.dynamic_brake + e.work.drag + e.work.gradient + e.work.slip;
-  return (e.initial_kinetic - kinetic_energy(s.model, r.final_state) - dissipated) / e.initial_kinetic;
+  return studies::energy_residual(s.model, r);
 }
 
 TEST(EnergyBalance, DefaultScenarioClosesWithinHalfAPercent) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "support/recording.hpp"
+#include "studies/measures.hpp"
 #include "support/scenarios.hpp"
 
 namespace labrador {
@@ -27,36 +28,16 @@ std::string fig7(const std::string& sander_extra) {
 
 TEST(Sanding, Fig7IncrementsHalveAtEachFollowingWheelset) {
   const auto s = testing::load(fig7(""));
-  const Model& m = s.model;
-  const RunResult r = run(m);
-  const Recorder& rec = *r.recording;
-  const double base = 0.05;
-
-  // A moment when wheelset 3 lays sand, and its position then.
-  std::size_t sanding_row = 0;
-  for (std::size_t row = 1; row < rec.rows() && sanding_row == 0; ++row) {
-    if (value(rec, row, ws(3, "sand_boost")) > 0.0 && value(rec, row - 1, ws(3, "sand_boost")) > 0.0) sanding_row = row;
-  }
-  ASSERT_GT(sanding_row, 0u) << "the sander never laid sand";
-  EXPECT_NEAR(value(rec, sanding_row, ws(3, "adhesion")) - base, 0.06, 1e-12);
-
-  // The adhesion each following wheelset finds where wheelset 3 sanded. The
-  // input of a row is read at the position at the start of its step, i.e. the
-  // previous row's position.
-  const double sanded_at = value(rec, sanding_row - 1, "position") - m.wheelsets[2].offset;
-  const double expected[] = {0.03, 0.015, 0.0075};
-  for (std::size_t k = 0; k < 3; ++k) {
-    const std::size_t j = 3 + k;  // 0-based wheelset 4, 5, 6
-    const double offset = m.wheelsets[j].offset;
-    std::size_t row = 1;
-    while (row < rec.rows() && value(rec, row - 1, "position") - offset < sanded_at) ++row;
-    ASSERT_LT(row, rec.rows());
-    EXPECT_NEAR(value(rec, row, ws(j + 1, "adhesion")) - base, expected[k], 1e-12) << "wheelset " << j + 1;
-  }
+  const RunResult r = run(s.model);
+  // Where wheelset 3 sanded, wheelsets 3–6 found +0.06, +0.03, +0.015, +0.0075.
+  const std::vector<double> increments = studies::sand_increments(s.model, r, 2, 4);
+  const double expected[] = {0.06, 0.03, 0.015, 0.0075};
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(increments[k], expected[k], 1e-12) << "wheelset " << k + 3;
   // Wheelsets 1 and 2 run ahead of the sand.
+  const Recorder& rec = *r.recording;
   for (std::size_t row = 0; row < rec.rows(); ++row) {
-    ASSERT_EQ(value(rec, row, ws(1, "adhesion")), base);
-    ASSERT_EQ(value(rec, row, ws(2, "adhesion")), base);
+    ASSERT_EQ(value(rec, row, ws(1, "adhesion")), 0.05);
+    ASSERT_EQ(value(rec, row, ws(2, "adhesion")), 0.05);
   }
 }
 

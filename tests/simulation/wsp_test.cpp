@@ -7,8 +7,8 @@
 
 #include "io/embedded_files.hpp"
 #include "support/recording.hpp"
+#include "studies/measures.hpp"
 #include "support/scenarios.hpp"
-#include "wheelset/contact_patch.hpp"
 
 namespace labrador {
 namespace {
@@ -63,38 +63,13 @@ TEST(Wsp, CyclesArePresentAndCounted) {
   EXPECT_LE(rising, r.final_state.wsp[0].releases);
 }
 
-// Adhesion utilisation: the wheel–rail force the train gets over the
-// low-adhesion stretch against the peak of the Polach curve at its speed
-// (what the rail can give), both summed over every wheelset. Drag is not
-// counted, so this is stricter than the deceleration against μ·g.
-double utilisation(const io::LoadedScenario& s, const RunResult& r) {
-  const Model& m = s.model;
-  const Recorder& rec = *r.recording;
-  double used = 0.0;
-  double available = 0.0;
-  for (std::size_t row = 1; row < rec.rows(); ++row) {
-    const double v = value(rec, row, "speed");
-    if (v < 2.0) continue;  // the last metres are dominated by the final application
-    for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
-      const WheelsetModel& wm = m.wheelsets[j];
-      used += value(rec, row, ws(j + 1, "wheel_rail_force"));
-      AdhesionCondition c = m.adhesion.value(0);
-      double peak = 0.0;
-      for (double creep = 0.001; creep < 0.3; creep += 0.001) {
-        peak = std::max(peak, polach_creep_force(c, wm.geometry, wm.shear_modulus, wm.wheel_load, creep, v).force);
-      }
-      available += 2.0 * peak;
-    }
-  }
-  return used / available;
-}
-
 TEST(Wsp, UsesAtLeast85PercentOfTheAvailableAdhesion) {
   for (const double mu0 : {0.05, 0.08, 0.12}) {
     const auto s = testing::load(low_adhesion(mu0, "enabled = true") + "[simulation]\noutput_interval = \"0.1 s\"\n");
     const RunResult r = run(s.model);
     ASSERT_EQ(r.reason, EndReason::standstill);
-    EXPECT_GE(utilisation(s, r), 0.85) << "mu0 = " << mu0;
+    // Σ wheel–rail force against Σ Polach peak at each speed (drag excluded).
+    EXPECT_GE(studies::adhesion_utilisation(s.model, r), 0.85) << "mu0 = " << mu0;
   }
 }
 
@@ -140,10 +115,8 @@ TEST(Wsp, EstimatedReferenceStopsNoShorterThanPerfectKnowledge) {
 TEST(Wsp, EnergyBalanceClosesOverALowAdhesionStopWithWspAndSanding) {
   const auto s = testing::load(library("class158-low-adhesion-wsp-sanding"));
   const RunResult r = run(s.model, {false});
-  const EnergyLedger& e = r.statistics.energy;
-  const double dissipated = e.work.friction_brake + e.work.dynamic_brake + e.work.drag + e.work.gradient + e.work.slip;
-  EXPECT_GT(e.work.slip, 0.01 * e.initial_kinetic);  // slip work is a real part of it
-  EXPECT_LT(std::abs(e.initial_kinetic - kinetic_energy(s.model, r.final_state) - dissipated) / e.initial_kinetic, 0.005);
+  EXPECT_GT(r.statistics.energy.work.slip, 0.01 * r.statistics.energy.initial_kinetic);  // slip work is a real part of it
+  EXPECT_LT(std::abs(studies::energy_residual(s.model, r)), 0.005);
 }
 
 }  // namespace

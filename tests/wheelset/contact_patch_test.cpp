@@ -256,3 +256,24 @@ TEST(ContactTemperature, ScalesWithSquareRootOfSpeed) {
 
 }  // namespace
 }  // namespace labrador
+
+namespace labrador {
+namespace {
+
+TEST(PolachPeakForce, FindsThePeakOfTheCreepCurveAtPhysicsMdValues) {
+  // physics.md §2.3: Q = 60 kN, a = 5.78 mm, b = 4.62 mm, c11 = 4.45, V = 20 m/s.
+  const ContactGeometry g{5.78e-3, 4.62e-3, 4.45};
+  const PeakCreepForce dry_peak = polach_peak_force(*find_builtin_adhesion_condition("dry"), g, 8.4e10, 60e3, 20.0);
+  EXPECT_NEAR(dry_peak.force / 60e3, 0.405, 0.01);
+  EXPECT_NEAR(dry_peak.creepage, 0.025, 0.003);
+  const PeakCreepForce wet_peak = polach_peak_force(*find_builtin_adhesion_condition("wet"), g, 8.4e10, 60e3, 20.0);
+  EXPECT_NEAR(wet_peak.force / 60e3, 0.227, 0.01);
+  // No creepage on a fine scan gives more.
+  for (double s = 1e-4; s < 1.0; s += 1e-4) {
+    ASSERT_LE(polach_creep_force(*find_builtin_adhesion_condition("wet"), g, 8.4e10, 60e3, s, 20.0).force,
+              wet_peak.force * (1.0 + 1e-12));
+  }
+}
+
+}  // namespace
+}  // namespace labrador

@@ -1,0 +1,92 @@
+#include "studies/measures.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "simulation/statistics.hpp"
+#include "wheelset/contact_patch.hpp"
+
+namespace labrador::studies {
+namespace {
+
+std::size_t column(const Recorder& rec, const std::string& name) {
+  for (std::size_t c = 0; c < rec.columns().size(); ++c) {
+    if (rec.columns()[c].name == name) return c;
+  }
+  throw std::invalid_argument("the run did not record " + name);
+}
+
+std::string ws(std::size_t j, const char* signal) { return "ws" + std::to_string(j + 1) + "." + signal; }
+
+const Recorder& recording(const RunResult& r) {
+  if (!r.recording) throw std::invalid_argument("the run was not recorded");
+  return *r.recording;
+}
+
+}  // namespace
+
+double adhesion_utilisation(const Model& m, const RunResult& r, double min_speed) {
+  const Recorder& rec = recording(r);
+  const std::size_t speed = column(rec, "speed");
+  const std::size_t position = column(rec, "position");
+  std::vector<std::size_t> force;
+  std::vector<std::size_t> mu0;
+  std::vector<std::size_t> load;
+  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+    force.push_back(column(rec, ws(j, "wheel_rail_force")));
+    mu0.push_back(column(rec, ws(j, "adhesion")));
+    load.push_back(column(rec, ws(j, "wheel_load")));
+  }
+  double used = 0.0;
+  double available = 0.0;
+  for (std::size_t row = 1; row < rec.rows(); ++row) {
+    const double v = rec.value(row, speed);
+    if (v < min_speed) continue;
+    for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+      const WheelsetModel& wm = m.wheelsets[j];
+      // The condition the wheelset ran on (read at the start of the row's
+      // step): its segment's Polach shape at its incoming μ0, sand included.
+      AdhesionCondition c = m.adhesion.at(rec.value(row - 1, position) - wm.offset);
+      c.mu0 = rec.value(row, mu0[j]);
+      const double wheel_load = 0.5 * rec.value(row, load[j]);
+      used += rec.value(row, force[j]);
+      available += 2.0 * polach_peak_force(c, wm.geometry, wm.shear_modulus, wheel_load, v).force;
+    }
+  }
+  return available > 0.0 ? used / available : 0.0;
+}
+
+std::vector<double> sand_increments(const Model& m, const RunResult& r, std::size_t first_sanded, std::size_t count) {
+  const Recorder& rec = recording(r);
+  const std::size_t position = column(rec, "position");
+  const std::size_t boost = column(rec, ws(first_sanded, "sand_boost"));
+  // A moment when the sanded wheelset lays sand, and where it is then. The
+  // input of a row was read at the position at the start of its step: the
+  // previous row's position.
+  std::size_t sanding_row = 0;
+  for (std::size_t row = 2; row < rec.rows() && sanding_row == 0; ++row) {
+    if (rec.value(row, boost) > 0.0 && rec.value(row - 1, boost) > 0.0) sanding_row = row;
+  }
+  if (sanding_row == 0) throw std::runtime_error("the sander never laid sand");
+  const double base = m.adhesion.value(0).mu0;
+  const double sanded_at = rec.value(sanding_row - 1, position) - m.wheelsets[first_sanded].offset;
+  std::vector<double> increments;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t j = first_sanded + k;
+    const std::size_t mu0 = column(rec, ws(j, "adhesion"));
+    std::size_t row = 1;
+    while (row < rec.rows() && rec.value(row - 1, position) - m.wheelsets[j].offset < sanded_at) ++row;
+    if (row == rec.rows()) throw std::runtime_error("wheelset " + std::to_string(j + 1) + " never reached the sand");
+    increments.push_back(rec.value(row, mu0) - base);
+  }
+  return increments;
+}
+
+double energy_residual(const Model& m, const RunResult& r) noexcept {
+  const EnergyLedger& e = r.statistics.energy;
+  const double dissipated = e.work.friction_brake + e.work.dynamic_brake + e.work.drag + e.work.gradient + e.work.slip;
+  return (e.initial_kinetic - kinetic_energy(m, r.final_state) - dissipated) / e.initial_kinetic;
+}
+
+}  // namespace labrador::studies

@@ -1,0 +1,384 @@
+#include "studies/validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/constants.hpp"
+#include "io/embedded_files.hpp"
+#include "io/results.hpp"
+#include "io/scenario_loader.hpp"
+#include "studies/batch.hpp"
+#include "studies/measures.hpp"
+
+namespace labrador::studies {
+namespace {
+
+constexpr double mph = 0.44704;
+
+io::LoadedScenario load_library(const std::string& path) {
+  const auto text = io::find_embedded_file(path);
+  if (!text) throw std::runtime_error("scenario library file " + path + " is missing");
+  return io::load_scenario_text(*text, "scenarios/" + path);
+}
+
+std::vector<RunResult> run_models(const std::vector<Model>& models, unsigned threads, bool record) {
+  std::vector<const Model*> pointers;
+  for (const Model& m : models) pointers.push_back(&m);
+  return run_all(pointers, threads, RunOptions{record});
+}
+
+std::string num(double x, int digits) { return fmt::format("{:.{}f}", x, digits); }
+std::string percent(double x, int digits = 2) { return fmt::format("{:+.{}f} %", 100.0 * x, digits); }
+
+// ---------------------------------------------------------------------------
+// Paper §4 / Fig. 9: stopping distance against initial speed, dry, notch 3.
+//
+// EN 14531-1 mean-value method: s = v0·t_e + v0²/(2·a_e), with the
+// equivalent response time t_e = t_a + t_b/2 (t_a: delay until the brake
+// force reaches 10 % of its final value, t_b: build-up from 10 % to 90 %;
+// the formula as recalled in physics.md §6 [E]). For the dead time t_d and
+// first-order lag τ of the pneumatic model, t_a = t_d + τ·ln(10/9) and
+// t_b = τ·ln 9, so t_e = t_d + 1.204·τ; a_e is the demanded deceleration.
+void fig9(ValidationReport& report, unsigned threads) {
+  const struct {
+    const char* file;
+    const char* unit;
+  } units[] = {{"validation/fig9-class153.toml", "Class 153"},
+               {"validation/fig9-class158-tare.toml", "Class 158 tare"},
+               {"validation/fig9-class158-crush.toml", "Class 158 crush laden"}};
+  ValidationTable table{"fig9.csv",
+                        "Paper §4 / Fig. 9 — stopping distance against initial speed, dry rail, notch 3",
+                        "Simulated: the full model (Davis drag, pneumatic dead time and lag, rotating masses, Polach "
+                        "dry contact). Constant deceleration: v0²/2a at the demanded 9 %g. EN 14531-1 mean value: "
+                        "v0·t_e + v0²/2a with t_e = t_a + t_b/2 from the pneumatic parameters (t_a to 10 %, t_b 10–90 % "
+                        "of the first-order rise). Two systematic differences make the simulation shorter, so the "
+                        "tolerance is one-sided: the mean-value method leaves out the Davis drag, which grows with "
+                        "speed (up to ≈ 4 % of the retarding force at 90 mph), and its t_b/2 overstates the effective "
+                        "delay of an exponential rise (t_d + 1.20 τ against the exact t_d + τ − aτ²/2v0), which "
+                        "matters most at low speed where v0·t_e is a large part of the distance. The paper too found "
+                        "LABRADOR shorter than the BR tests at high speed for the Class 153 (tread-brake fade, §4).",
+                        {"unit", "speed [mph]", "simulated [m]", "constant deceleration [m]", "EN 14531-1 [m]",
+                         "simulated vs EN"},
+                        {}};
+  for (const auto& u : units) {
+    const io::LoadedScenario base = load_library(u.file);
+    const double v_max = base.scenario.environment.initial_speed;
+    std::vector<double> speeds;
+    for (double v = 10.0 * mph; v < v_max - 1e-9; v += 10.0 * mph) speeds.push_back(v);
+    speeds.push_back(v_max);
+    std::vector<Model> models;
+    for (const double v : speeds) {
+      Scenario sc = base.scenario;
+      sc.environment.initial_speed = v;
+      models.push_back(compile(sc));
+    }
+    const std::vector<RunResult> results = run_models(models, threads, false);
+
+    const double a = base.model.brake_demand.demand(0.0, 0.0);
+    const FrictionBrakeParams& brake = base.scenario.train.vehicles.front().wheelset.friction_brake;
+    const double t_a = brake.dead_time + brake.apply_time_constant * std::log(10.0 / 9.0);
+    const double t_b = brake.apply_time_constant * std::log(9.0);
+    const double t_e = t_a + 0.5 * t_b;
+    double lowest = std::numeric_limits<double>::infinity();
+    double highest = -lowest;
+    for (std::size_t i = 0; i < speeds.size(); ++i) {
+      const double v = speeds[i];
+      const double simulated = stopping_distance(models[i], results[i]);
+      const double constant = v * v / (2.0 * a);
+      const double en = v * t_e + constant;
+      const double deviation = simulated / en - 1.0;
+      lowest = std::min(lowest, deviation);
+      highest = std::max(highest, deviation);
+      table.rows.push_back({u.unit, num(v / mph, 0), num(simulated, 1), num(constant, 1), num(en, 1), percent(deviation, 1)});
+    }
+    report.cases.push_back({std::string("Fig. 9, ") + u.unit + ": simulation against EN 14531-1 mean value",
+                            fmt::format("{} to {} (t_e = {:.2f} s)", percent(lowest, 1), percent(highest, 1), t_e),
+                            "at every speed: 0 to 10 % shorter than EN 14531-1", highest <= 0.0 && lowest >= -0.10});
+  }
+  report.tables.push_back(std::move(table));
+}
+
+// ---------------------------------------------------------------------------
+// Paper §3.7 / Fig. 7: one sander on wheelset 3 of a 2-car train.
+void fig7(ValidationReport& report) {
+  const io::LoadedScenario s = load_library("validation/fig7-sanding.toml");
+  const RunResult r = run(s.model);
+  const std::vector<double> increments = sand_increments(s.model, r, 2, 4);
+  const double expected[] = {0.06, 0.03, 0.015, 0.0075};
+  ValidationTable table{"fig7.csv", "Paper §3.7 / Fig. 7 — adhesion boost from one sander on wheelset 3 of a 2-car train",
+                        "Increment of the incoming μ0 found by each wheelset where wheelset 3 was sanding "
+                        "(Lawton: boost 0.06, residual 50 % per following wheelset).",
+                        {"wheelset", "paper", "simulated"},
+                        {}};
+  double worst = 0.0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    worst = std::max(worst, std::abs(increments[k] - expected[k]));
+    table.rows.push_back({std::to_string(3 + k), num(expected[k], 4), fmt::format("{:.12f}", increments[k])});
+  }
+  report.cases.push_back({"Fig. 7: sand increments on wheelsets 3–6", fmt::format("largest error {:.1e}", worst),
+                          "|error| ≤ 1e-12", worst <= 1e-12});
+  report.tables.push_back(std::move(table));
+}
+
+// ---------------------------------------------------------------------------
+// Analytic limits and conservation, at the default settings.
+void analytic(ValidationReport& report, unsigned threads) {
+  const io::LoadedScenario ideal = load_library("validation/ideal-stop.toml");
+  Scenario falling = ideal.scenario;
+  falling.environment.gradient = {GradientSegmentParams{track_start, track_end, -0.01}};
+  Scenario rotating = ideal.scenario;
+  for (VehicleParams& v : rotating.train.vehicles) v.wheelset.wheel.inertia = 90.0;
+  const io::LoadedScenario default_scenario = io::load_default_scenario();
+
+  std::vector<Model> models{ideal.model, compile(falling), compile(rotating), default_scenario.model};
+  const std::vector<RunResult> r = run_models(models, threads, false);
+  const double v0 = ideal.model.initial_speed;
+  const double a = ideal.model.brake_demand.demand(0.0, 0.0);
+  const double d_ideal = stopping_distance(models[0], r[0]);
+  const double expected = v0 * v0 / (2.0 * a);
+  report.cases.push_back({"Ideal 9 %g stop from 90 mph (J → 0, no drag, instant brake)",
+                          fmt::format("{:.2f} m against v0²/2a = {:.2f} m ({})", d_ideal, expected,
+                                      percent(d_ideal / expected - 1.0, 3)),
+                          "±0.5 % (917 m)", std::abs(d_ideal / expected - 1.0) <= 0.005});
+  const double gradient_factor = stopping_distance(models[1], r[1]) / d_ideal;
+  report.cases.push_back({"1 % falling gradient factor", fmt::format("× {:.4f}", gradient_factor), "1.125 ± 1 %",
+                          std::abs(gradient_factor / 1.125 - 1.0) <= 0.01});
+  const VehicleParams& car = rotating.train.vehicles.front();
+  const double R = car.wheelset.wheel.radius;
+  const double rotating_expected = 1.0 + 4.0 * 90.0 / (R * R * car.mass);
+  const double rotating_factor = stopping_distance(models[2], r[2]) / d_ideal;
+  report.cases.push_back({"Rotating mass 4 × 90 kg·m² at R = 0.42 m on 38.5 t, force at the rail",
+                          fmt::format("× {:.4f} (1 + ΣJ/R²M = {:.4f})", rotating_factor, rotating_expected),
+                          "× 1.053 ± 0.3 %", std::abs(rotating_factor / 1.053 - 1.0) <= 0.003});
+  const double residual = energy_residual(models[3], r[3]);
+  report.cases.push_back({"Energy balance over the default stop (WSP and sanding)", percent(residual, 3),
+                          "|residual| ≤ 0.5 % of the initial kinetic energy", std::abs(residual) <= 0.005});
+}
+
+// ---------------------------------------------------------------------------
+// Time-step convergence: dt, dt/2, dt/4 with the observed order.
+void convergence(ValidationReport& report, unsigned threads) {
+  const io::LoadedScenario default_scenario = io::load_default_scenario();
+  const io::LoadedScenario slide = load_library("validation/full-slide.toml");
+  ValidationTable table{"convergence.csv", "Time-step convergence of the stopping distance",
+                        "Observed order p = log2(|d(Δt) − d(Δt/2)| / |d(Δt/2) − d(Δt/4)|). With WSP cycling every "
+                        "release is an event whose time moves by up to a step, so the default scenario converges "
+                        "without a clean order; the full-slide case shows the scheme's first order.",
+                        {"scenario", "Δt [ms]", "stopping distance [m]", "change from previous"},
+                        {}};
+  for (const io::LoadedScenario* s : {&default_scenario, &slide}) {
+    const double dt = s->scenario.simulation.time_step;
+    std::vector<Model> models;
+    for (const double f : {1.0, 0.5, 0.25}) {
+      Scenario sc = s->scenario;
+      sc.simulation.time_step = dt * f;
+      sc.simulation.output_interval = std::max(sc.simulation.output_interval, dt);
+      models.push_back(compile(sc));
+    }
+    const std::vector<RunResult> r = run_models(models, threads, false);
+    const double d[] = {stopping_distance(models[0], r[0]), stopping_distance(models[1], r[1]),
+                        stopping_distance(models[2], r[2])};
+    for (std::size_t i = 0; i < 3; ++i) {
+      table.rows.push_back({s->scenario.name, num(dt * 1e3 * std::pow(0.5, static_cast<double>(i)), 3), num(d[i], 3),
+                            i == 0 ? "" : percent(d[i] / d[i - 1] - 1.0, 4)});
+    }
+    const double change = std::abs(d[1] / d[0] - 1.0);
+    const double order = std::log2(std::abs(d[0] - d[1]) / std::abs(d[1] - d[2]));
+    report.cases.push_back({"Convergence, " + s->scenario.name,
+                            fmt::format("{} when Δt halves from {:.0f} ms; observed order {:.2f}", percent(d[1] / d[0] - 1.0, 3),
+                                        dt * 1e3, order),
+                            "< 0.1 % change when the step halves", change < 0.001});
+  }
+  report.tables.push_back(std::move(table));
+}
+
+// ---------------------------------------------------------------------------
+// Low adhesion: WSP utilisation and stopping-distance extension over dry.
+void low_adhesion(ValidationReport& report, unsigned threads) {
+  const io::LoadedScenario base = load_library("validation/low-adhesion.toml");
+  const double levels[] = {0.05, 0.08, 0.12};
+  std::vector<Model> models;
+  Scenario dry = base.scenario;
+  dry.environment.adhesion = {AdhesionSegmentParams{}};
+  models.push_back(compile(dry));
+  for (const double mu0 : levels) {
+    for (const bool sanding : {false, true}) {
+      Scenario sc = base.scenario;
+      sc.environment.adhesion.front().mu0 = mu0;
+      if (!sanding) {
+        for (VehicleParams& v : sc.train.vehicles) v.sander.wheelsets.clear();
+      }
+      models.push_back(compile(sc));
+    }
+  }
+  const std::vector<RunResult> r = run_models(models, threads, true);
+  const double d_dry = stopping_distance(models[0], r[0]);
+  ValidationTable table{"low_adhesion.csv",
+                        "Low adhesion — WSP adhesion utilisation and stopping-distance extension over dry",
+                        "Class 158 2-car, 90 mph, emergency, WSP on every wheelset (true reference speed); wet "
+                        "Polach shape at μ0 over the whole stop; sanding: a sander on the leading wheelset of each "
+                        "car. Utilisation: Σ wheel–rail force / Σ peak of the Polach curve at the current speed and "
+                        "incoming μ0 (drag excluded).",
+                        {"μ0", "dry [m]", "no sanding [m]", "extension", "utilisation", "sanding [m]", "extension",
+                         "utilisation"},
+                        {}};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::size_t plain = 1 + 2 * k;
+    const std::size_t sanded = plain + 1;
+    const double d_plain = stopping_distance(models[plain], r[plain]);
+    const double d_sand = stopping_distance(models[sanded], r[sanded]);
+    const double u_plain = adhesion_utilisation(models[plain], r[plain]);
+    const double u_sand = adhesion_utilisation(models[sanded], r[sanded]);
+    table.rows.push_back({num(levels[k], 2), num(d_dry, 1), num(d_plain, 1), percent(d_plain / d_dry - 1.0, 1),
+                          num(100.0 * u_plain, 1) + " %", num(d_sand, 1), percent(d_sand / d_dry - 1.0, 1),
+                          num(100.0 * u_sand, 1) + " %"});
+    report.cases.push_back({fmt::format("WSP adhesion utilisation at μ0 = {:.2f}", levels[k]),
+                            fmt::format("{:.1f} % (with sanding {:.1f} %)", 100.0 * u_plain, 100.0 * u_sand),
+                            "≥ 85 % (UIC 541-05)", u_plain >= 0.85});
+    report.cases.push_back({fmt::format("Sanding shortens the stop at μ0 = {:.2f}", levels[k]),
+                            fmt::format("{:.1f} m against {:.1f} m", d_sand, d_plain), "shorter with sanding",
+                            d_sand < d_plain});
+  }
+  report.tables.push_back(std::move(table));
+}
+
+// ---------------------------------------------------------------------------
+// Sensitivity: ±10 % on the parameters that matter on low adhesion.
+void sensitivity(ValidationReport& report, unsigned threads) {
+  const io::LoadedScenario base = load_library("library/class158-low-adhesion-wsp-sanding.toml");
+  using Change = void (*)(Scenario&, double);
+  const struct {
+    const char* name;
+    Change change;
+  } parameters[] = {
+      {"μ0 of the low-adhesion section",
+       [](Scenario& s, double f) { s.environment.adhesion[1].mu0 = *s.environment.adhesion[1].mu0 * f; }},
+      {"wheelset inertia J",
+       [](Scenario& s, double f) {
+         for (VehicleParams& v : s.train.vehicles) v.wheelset.wheel.inertia *= f;
+       }},
+      {"pneumatic dead time",
+       [](Scenario& s, double f) {
+         for (VehicleParams& v : s.train.vehicles) v.wheelset.friction_brake.dead_time *= f;
+       }},
+      {"WSP slide thresholds (release and re-apply)",
+       [](Scenario& s, double f) {
+         for (VehicleParams& v : s.train.vehicles) {
+           v.wsp.release_slide *= f;
+           v.wsp.reapply_slide *= f;
+         }
+       }},
+  };
+  std::vector<Model> models{base.model};
+  for (const auto& p : parameters) {
+    for (const double f : {0.9, 1.1}) {
+      Scenario sc = base.scenario;
+      p.change(sc, f);
+      models.push_back(compile(sc));
+    }
+  }
+  const std::vector<RunResult> r = run_models(models, threads, false);
+  const double d0 = stopping_distance(models[0], r[0]);
+  struct Row {
+    std::string name;
+    double minus;
+    double plus;
+  };
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < std::size(parameters); ++i) {
+    rows.push_back({parameters[i].name, stopping_distance(models[1 + 2 * i], r[1 + 2 * i]) / d0 - 1.0,
+                    stopping_distance(models[2 + 2 * i], r[2 + 2 * i]) / d0 - 1.0});
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    return std::max(std::abs(a.minus), std::abs(a.plus)) > std::max(std::abs(b.minus), std::abs(b.plus));
+  });
+  ValidationTable table{"sensitivity.csv", "Sensitivity (tornado) — stopping distance change for ±10 % in a parameter",
+                        fmt::format("Base: {} — {:.1f} m. Largest effect first. Changes of ~0.1 % are within the WSP's "
+                                    "cycle-to-cycle scatter.",
+                                    base.scenario.name, d0),
+                        {"parameter", "−10 %", "+10 %"},
+                        {}};
+  for (const Row& row : rows) table.rows.push_back({row.name, percent(row.minus), percent(row.plus)});
+  report.cases.push_back({"Sensitivity table", fmt::format("largest: {} ({} / {})", rows.front().name,
+                                                           percent(rows.front().minus), percent(rows.front().plus)),
+                          "reported, not judged", true, true});
+  report.tables.push_back(std::move(table));
+}
+
+std::string csv(const ValidationTable& t) {
+  std::string out;
+  const auto line = [&out](const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
+    out += '\n';
+  };
+  line(t.header);
+  for (const auto& row : t.rows) line(row);
+  return out;
+}
+
+}  // namespace
+
+bool ValidationReport::passed() const noexcept {
+  return std::all_of(cases.begin(), cases.end(), [](const ValidationCase& c) { return c.passed; });
+}
+
+std::string ValidationReport::summary() const {
+  std::string out;
+  for (const ValidationCase& c : cases) {
+    out += fmt::format("{}  {}: {} [{}]\n", c.informational ? "INFO" : (c.passed ? "PASS" : "FAIL"), c.name, c.measured,
+                       c.tolerance);
+  }
+  const auto failed = std::count_if(cases.begin(), cases.end(), [](const ValidationCase& c) { return !c.passed; });
+  out += fmt::format("{} cases: {} passed, {} failed\n", cases.size(), cases.size() - static_cast<std::size_t>(failed),
+                     failed);
+  return out;
+}
+
+std::string ValidationReport::markdown() const {
+  std::ostringstream out;
+  out << "# labrador validation report\n\n"
+      << "Written by `labrador validate`; every figure is re-computed from the scenario library "
+      << "(`scenarios/validation/`, `scenarios/default.toml`, `scenarios/library/`). The data behind each "
+      << "table is in the CSV file named with it.\n\n"
+      << "## Summary\n\n| result | case | measured | tolerance |\n|---|---|---|---|\n";
+  for (const ValidationCase& c : cases) {
+    out << "| " << (c.informational ? "info" : (c.passed ? "PASS" : "**FAIL**")) << " | " << c.name << " | " << c.measured
+        << " | " << c.tolerance << " |\n";
+  }
+  for (const ValidationTable& t : tables) {
+    out << "\n## " << t.title << "\n\n" << t.note << " (`" << t.file << "`)\n\n|";
+    for (const std::string& h : t.header) out << ' ' << h << " |";
+    out << "\n|";
+    for (std::size_t i = 0; i < t.header.size(); ++i) out << "---|";
+    out << '\n';
+    for (const auto& row : t.rows) {
+      out << '|';
+      for (const std::string& cell : row) out << ' ' << cell << " |";
+      out << '\n';
+    }
+  }
+  return out.str();
+}
+
+ValidationReport run_validation(unsigned threads) {
+  ValidationReport report;
+  fig9(report, threads);
+  fig7(report);
+  analytic(report, threads);
+  convergence(report, threads);
+  low_adhesion(report, threads);
+  sensitivity(report, threads);
+  return report;
+}
+
+void write_validation(const ValidationReport& report, const std::filesystem::path& dir, bool force) {
+  std::vector<io::OutputFile> files{{"report.md", [&](std::ostream& o) { o << report.markdown(); }}};
+  for (const ValidationTable& t : report.tables) files.push_back({t.file, [&t](std::ostream& o) { o << csv(t); }});
+  io::write_directory(dir, force, files);
+}
+
+}  // namespace labrador::studies
