@@ -42,7 +42,7 @@ std::vector<double> segment_starts(const std::vector<Segment>& segments, const s
       const char* what = seg.from > segments[i - 1].to ? "a gap" : "an overlap";
       throw ScenarioError(indexed(path, i) + ".from",
                           std::string("segments to be contiguous: there is ") + what + " between " +
-                              metres(segments[i - 1].to) + " (end of segment " + std::to_string(i) + ") and " +
+                              metres(segments[i - 1].to) + " (end of " + indexed(path, i - 1) + ") and " +
                               metres(seg.from));
     }
     if (i + 1 == segments.size() && !std::isinf(seg.to)) {
@@ -90,8 +90,9 @@ BrakeDemandSchedule compile_brake_demand(const Scenario& sc) {
   const auto demand = [&](const std::string& text, const std::string& field) {
     try {
       return brake_demand_from_text(sc.brake_controller, text);
-    } catch (const UnitError& e) {
-      throw ScenarioError(field, e.what());
+    } catch (const UnitError&) {
+      throw ScenarioError(field, "a brake demand: \"release\", \"notch 1\", \"notch 2\", \"notch 3\", \"emergency\" "
+                                 "or a deceleration such as \"9 %g\" or \"0.8 m/s2\"");
     }
   };
   const double initial = demand(p.demand, path + ".demand");
