@@ -107,7 +107,8 @@ constexpr Unit dimensionless_units[] = {
 };
 
 // Every dimension, for finding which one a misplaced unit belongs to.
-constexpr Dimension all_dimensions[] = {
+// (The static_assert after the list guards against one added to the enum.)
+constexpr Dimension dimension_list[] = {
     Dimension::dimensionless,
     Dimension::length,
     Dimension::mass,
@@ -127,6 +128,7 @@ constexpr Dimension all_dimensions[] = {
     Dimension::thermal_diffusivity,
     Dimension::frequency,
 };
+static_assert(std::size(dimension_list) == static_cast<std::size_t>(Dimension::frequency) + 1);
 
 // The symbols of a table, for accepted_units().
 template <std::size_t N>
@@ -319,7 +321,7 @@ Number read_leading_number(std::string_view text, Dimension dim) {
     throw_unreadable_number(text, dim);
   }
   std::string others;
-  for (Dimension other : all_dimensions) {
+  for (Dimension other : dimension_list) {
     if (other == dim || find_unit(units_of(other), unit) == nullptr) continue;
     if (!others.empty()) others += " or ";
     others += with_article(other);
@@ -455,6 +457,8 @@ std::string_view dimension_name(Dimension dim) noexcept {
   }
   return "unknown dimension";
 }
+
+std::span<const Dimension> all_dimensions() noexcept { return dimension_list; }
 
 std::span<const std::string_view> accepted_units(Dimension dim) noexcept {
   switch (dim) {

@@ -64,6 +64,9 @@ std::string_view si_unit(Dimension dim) noexcept;
 // A short human name of `dim` ("speed", "mass", …) for error messages.
 std::string_view dimension_name(Dimension dim) noexcept;
 
+// Every dimension, in the order of the enum.
+std::span<const Dimension> all_dimensions() noexcept;
+
 // The unit strings parse_quantity accepts for `dim`, for help and errors. The
 // first is always si_unit(dim); for dimensionless and gradient that is "1",
 // standing for a bare number, and gradient lists its ratio form as "1 in N".

@@ -16,28 +16,11 @@
 namespace labrador {
 namespace {
 
-constexpr Dimension all_dimensions[] = {
-    Dimension::dimensionless,
-    Dimension::length,
-    Dimension::mass,
-    Dimension::time,
-    Dimension::speed,
-    Dimension::acceleration,
-    Dimension::force,
-    Dimension::force_per_speed,
-    Dimension::force_per_speed_squared,
-    Dimension::moment_of_inertia,
-    Dimension::pressure,
-    Dimension::temperature_difference,
-    Dimension::gradient,
-    Dimension::inverse_speed,
-    Dimension::mass_rate,
-    Dimension::thermal_conductivity,
-    Dimension::thermal_diffusivity,
-    Dimension::frequency,
-};
-// Guards the list above against a dimension added at the end of the enum.
-static_assert(std::size(all_dimensions) == static_cast<std::size_t>(Dimension::frequency) + 1);
+TEST(Units, EveryDimensionIsListedOnce) {
+  const auto dims = all_dimensions();
+  ASSERT_EQ(dims.size(), static_cast<std::size_t>(Dimension::frequency) + 1);
+  for (std::size_t i = 0; i < dims.size(); ++i) EXPECT_EQ(static_cast<std::size_t>(dims[i]), i);
+}
 
 constexpr double rel = 1e-12;
 
@@ -243,7 +226,7 @@ TEST(Units, SiUnitsAndNames) {
   EXPECT_EQ(dimension_name(Dimension::speed), "speed");
   EXPECT_EQ(dimension_name(Dimension::acceleration), "acceleration");
   std::set<std::string_view> names;
-  for (Dimension dim : all_dimensions) {
+  for (Dimension dim : all_dimensions()) {
     EXPECT_FALSE(dimension_name(dim).empty());
     EXPECT_TRUE(names.insert(dimension_name(dim)).second) << dimension_name(dim);
   }
@@ -260,7 +243,7 @@ std::string one_of(std::string_view unit) {
 }
 
 TEST(Units, EveryAcceptedUnitParses) {
-  for (Dimension dim : all_dimensions) {
+  for (Dimension dim : all_dimensions()) {
     SCOPED_TRACE(std::string(dimension_name(dim)));
     const auto units = accepted_units(dim);
     ASSERT_FALSE(units.empty());
