@@ -10,6 +10,7 @@ endif()
 
 option(LABRADOR_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(LABRADOR_TESTS "Build the test suite" ON)
+option(LABRADOR_BENCH "Build the benchmarks (bench/; run with scripts/bench.sh)" ON)
 
 add_library(labrador_warnings INTERFACE)
 target_compile_options(labrador_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
@@ -31,4 +32,8 @@ if(LABRADOR_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(LABRADOR_BENCH)
+  add_subdirectory(bench)
 endif()

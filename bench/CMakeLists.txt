@@ -1,0 +1,13 @@
+# Benchmarks (scripts/bench.sh runs them; not part of ctest's pass/fail, as
+# timings on shared machines are noisy).
+#   labrador_bench_micro  Google Benchmark: Polach force, one wheelset step, one train step
+#   labrador_bench_stop   whole stops of the scenarios in scenarios/benchmark/, one JSON line
+find_package(benchmark REQUIRED)
+
+add_executable(labrador_bench_micro micro_bench.cpp)
+target_link_libraries(labrador_bench_micro PRIVATE labrador benchmark::benchmark labrador_warnings)
+
+add_executable(labrador_bench_stop stop_bench.cpp)
+target_link_libraries(labrador_bench_stop PRIVATE labrador labrador_warnings)
+
+set_target_properties(labrador_bench_micro labrador_bench_stop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,121 @@
+// bench/micro_bench.cpp — micro-benchmarks of the hot loop (Google Benchmark).
+//
+//   BM_PolachCreepForce   one evaluation of eqs. (8)–(10), creepage swept over 0 … 0.3
+//   BM_WheelsetStep       one §2.4 wheelset step of a compiled Class 158 wheelset on
+//                         μ0 = 0.05, the brake applied and released as a WSP would
+//   BM_TrainStep/N        one step() of the N-car benchmark stop (scenarios/benchmark/),
+//                         averaged over whole stops; items = wheelset-steps
+//
+// Run with scripts/bench.sh, or directly: labrador_bench_micro --benchmark_min_time=0.2
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+#include "io/embedded_files.hpp"
+#include "io/scenario_loader.hpp"
+#include "simulation/step.hpp"
+#include "wheelset/contact_patch.hpp"
+#include "wheelset/wheelset.hpp"
+
+namespace labrador {
+namespace {
+
+// The whole-stop benchmark scenario with `cars` cars, from the built-in library.
+io::LoadedScenario load_stop_scenario(int cars) {
+  const std::string name = "benchmark/stop-" + std::to_string(cars) + "car.toml";
+  const auto text = io::find_embedded_file(name);
+  if (!text) throw std::runtime_error("no built-in scenario " + name);
+  return io::load_scenario_text(*text, name);
+}
+
+// Creepages from 0 to 0.3 on a quadratic grid: dense in the creep region, where a
+// run spends most evaluations, and reaching well into full slide.
+std::array<double, 256> creepage_sweep() {
+  std::array<double, 256> s{};
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double f = static_cast<double>(i) / static_cast<double>(s.size() - 1);
+    s[i] = 0.3 * f * f;
+  }
+  return s;
+}
+
+void BM_PolachCreepForce(benchmark::State& state) {
+  const io::LoadedScenario loaded = load_stop_scenario(2);
+  const WheelsetModel& wm = loaded.model.wheelsets.front();
+  const AdhesionCondition& wet = loaded.model.adhesion.value(0);
+  const std::array<double, 256> creepage = creepage_sweep();
+  const double speed = 30.0;  // [m/s]
+  std::size_t i = 0;
+  for (auto _ : state) {
+    CreepForce f = polach_creep_force(wet, wm.geometry, wm.shear_modulus, wm.wheel_load, creepage[i], speed);
+    benchmark::DoNotOptimize(f);
+    i = (i + 1) % creepage.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PolachCreepForce);
+
+void BM_WheelsetStep(benchmark::State& state) {
+  const io::LoadedScenario loaded = load_stop_scenario(2);
+  const Model& m = loaded.model;
+  const WheelsetModel& wm = m.wheelsets.front();
+  const AdhesionCondition& wet = m.adhesion.value(0);
+  const double speed = 30.0;  // train speed V, held [m/s]
+  // Emergency brake (12 %g) on the vehicle's mass, shared by its four wheelsets,
+  // as a torque at the wheel: about twice what μ0 = 0.05 can transmit.
+  const VehicleModel& vm = m.vehicles.front();
+  const double apply_torque =
+      0.12 * 9.80665 * vm.mass / static_cast<double>(vm.wheelset_count) * wm.wheel.radius;
+  // Applied for 1 s, released for 0.5 s — the cycle of a WSP on low adhesion,
+  // so the solver sees creep, slide, lock-up and recovery rather than one
+  // converged steady state.
+  const auto apply_steps = static_cast<std::size_t>(std::llround(1.0 / m.time_step));
+  const auto cycle_steps = static_cast<std::size_t>(std::llround(1.5 / m.time_step));
+
+  WheelsetState s;
+  s.angular_speed = speed / wm.wheel.radius;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const WheelsetInputs in{speed, k < apply_steps ? apply_torque : 0.0, 0.0, &wet, 1.0};
+    WheelsetOutputs out = wheelset_step(wm, in, m.time_step, s);
+    benchmark::DoNotOptimize(out);
+    k = k + 1 == cycle_steps ? 0 : k + 1;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_WheelsetStep);
+
+void BM_TrainStep(benchmark::State& state) {
+  const io::LoadedScenario loaded = load_stop_scenario(static_cast<int>(state.range(0)));
+  const Model& m = loaded.model;
+  const State start = initial_state(m);
+  State s = start;
+  StepOutputs out = make_step_outputs(m);
+  // Timed here as well, for a counter in plain nanoseconds (the library's
+  // inverted rate counters print a misleading unit); the loop's own overhead
+  // is a few cycles against some hundred nanoseconds per step.
+  const auto start_time = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    const StepResult r = step(m, s, out);
+    benchmark::DoNotOptimize(r);
+    // A new stop from the start: copy-assigning into vectors of the same size
+    // allocates nothing, and happens once in some 18,000 steps.
+    if (r.status != StepStatus::running) s = start;
+  }
+  const std::chrono::duration<double, std::nano> elapsed = std::chrono::steady_clock::now() - start_time;
+  const auto wheelset_steps = state.iterations() * static_cast<benchmark::IterationCount>(m.wheelsets.size());
+  state.SetItemsProcessed(wheelset_steps);
+  state.counters["wheelsets"] = static_cast<double>(m.wheelsets.size());
+  state.counters["ns_per_wheelset_step"] = elapsed.count() / static_cast<double>(wheelset_steps);
+}
+BENCHMARK(BM_TrainStep)->ArgName("cars")->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(12);
+
+}  // namespace
+}  // namespace labrador
+
+BENCHMARK_MAIN();

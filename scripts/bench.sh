@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Performance benchmarks of labrador (README.md "Performance"):
+#
+#   bash scripts/bench.sh
+#
+# Builds the benchmarks (Release, in $BUILD_DIR, default build-bench/) if needed,
+# runs the whole-stop benchmark labrador_bench_stop for 1, 2, 4, 8 and 12 cars and
+# the 4-car EMU (scenarios/benchmark/; each case in its own process so the peak
+# memory is the case's own, pinned to one core with taskset where available),
+# then the Google Benchmark micro-benchmarks, and prints a Markdown table and the
+# issue's targets, each PASS or MISS with the measured value. Nothing is
+# written to the source tree; timings are not part of the tests (noisy machines).
+#
+# Environment: BUILD_DIR (build directory), BENCH_MIN_TIME (seconds of repeats
+# per stop case, default 2), MICRO_MIN_TIME (per micro-benchmark, default 0.2).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+build_dir=${BUILD_DIR:-build-bench}
+stop_min_time=${BENCH_MIN_TIME:-2}
+micro_min_time=${MICRO_MIN_TIME:-0.2}
+
+# Build (Release) if needed: configure a fresh directory, else check its type.
+if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DLABRADOR_BENCH=ON -DLABRADOR_TESTS=OFF >&2
+else
+  build_type=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$build_dir/CMakeCache.txt")
+  if [[ "$build_type" != Release ]]; then
+    echo "bench.sh: $build_dir is a '$build_type' build; benchmarks need Release (set BUILD_DIR)" >&2
+    exit 2
+  fi
+fi
+cmake --build "$build_dir" -j"$(nproc)" --target labrador_bench_stop labrador_bench_micro >&2
+
+pin=()
+if command -v taskset >/dev/null 2>&1; then pin=(taskset -c 0); fi
+
+# One field of a flat JSON line: json_field LINE KEY.
+json_field() { sed -n "s/.*\"$2\":\([^,}]*\).*/\1/p" <<<"$1" | tr -d '"'; }
+
+cases=(1 2 4 8 12 emu4-4car)
+declare -A result
+for c in "${cases[@]}"; do
+  echo "bench.sh: whole stop, case $c ..." >&2
+  result[$c]=$("${pin[@]}" "$build_dir/labrador_bench_stop" "$c" --min-time "$stop_min_time")
+done
+
+echo "bench.sh: micro-benchmarks ..." >&2
+micro=$("${pin[@]}" "$build_dir/labrador_bench_micro" --benchmark_min_time="$micro_min_time" 2>&1)
+
+cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
+echo "## Whole stop: 100 mph, emergency, μ0 = 0.05, WSP and sanding, 50 Hz recording"
+echo
+echo "Machine: $(nproc) cores, ${cpu:-unknown CPU}; ${pin[*]:-unpinned}, one thread; $(date -u +%Y-%m-%d)."
+echo
+echo "| cars | wheelsets | simulated s | wall ms/stop | real-time factor | ns/wheelset-step | stops/min/core | peak MB |"
+echo "|---|---|---|---|---|---|---|---|"
+for c in "${cases[@]}"; do
+  line=${result[$c]}
+  label=$(json_field "$line" cars)
+  [[ "$c" == emu4-4car ]] && label="$label (emu4, dynamic brake)"
+  awk -v label="$label" -v ws="$(json_field "$line" wheelsets)" -v sim="$(json_field "$line" simulated_s)" \
+      -v wall="$(json_field "$line" wall_s_per_stop)" -v rtf="$(json_field "$line" real_time_factor)" \
+      -v ns="$(json_field "$line" ns_per_wheelset_step)" -v spm="$(json_field "$line" stops_per_minute_per_core)" \
+      -v mb="$(json_field "$line" peak_rss_mb)" \
+      'BEGIN { printf "| %s | %d | %.1f | %.1f | %.0f | %.0f | %.0f | %.1f |\n", label, ws, sim, wall * 1000, rtf, ns, spm, mb }'
+done
+
+rtf4=$(json_field "${result[4]}" real_time_factor)
+wall4=$(json_field "${result[4]}" wall_s_per_stop)
+wall12=$(json_field "${result[12]}" wall_s_per_stop)
+mb4=$(json_field "${result[4]}" peak_rss_mb)
+check() { awk -v ok="$2" -v what="$1" -v value="$3" 'BEGIN { printf "- %s: %s (%s)\n", what, ok ? "PASS" : "MISS", value }'; }
+echo
+echo "Targets (one core):"
+echo
+check "4-car real-time factor ≥ 2000 (aim 10,000)" "$(awk -v r="$rtf4" 'BEGIN { print (r >= 2000) }')" \
+  "$(awk -v r="$rtf4" 'BEGIN { printf "%.0f×", r }')"
+check "12-car cost ≤ 3.3 × 4-car (linear in wheelsets: 3.0)" "$(awk -v a="$wall12" -v b="$wall4" 'BEGIN { print (a <= 3.3 * b) }')" \
+  "$(awk -v a="$wall12" -v b="$wall4" 'BEGIN { printf "%.2f×", a / b }')"
+check "4-car peak memory < 50 MB" "$(awk -v m="$mb4" 'BEGIN { print (m < 50) }')" \
+  "$(awk -v m="$mb4" 'BEGIN { printf "%.1f MB", m }')"
+
+echo
+echo "## Micro-benchmarks"
+echo
+echo '```'
+echo "$micro"
+echo '```'
+echo
+echo "Raw results (labrador_bench_stop JSON):"
+echo
+echo '```'
+for c in "${cases[@]}"; do echo "${result[$c]}"; done
+echo '```'
