@@ -38,6 +38,7 @@
 #include "io/embedded_files.hpp"
 #include "io/scenario_loader.hpp"
 #include "simulation/run.hpp"
+#include "studies/batch.hpp"
 
 namespace {
 
@@ -174,6 +175,8 @@ int bench(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As `labrador` itself: a process that runs many stops keeps freed memory.
+  labrador::studies::keep_freed_memory();
   try {
     return bench(parse_options(argc, argv));
   } catch (const std::invalid_argument& e) {

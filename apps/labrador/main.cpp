@@ -152,6 +152,7 @@ int check_command(const std::string& scenario) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  studies::keep_freed_memory();
   CLI::App app{"labrador — passenger-train braking under low wheel–rail adhesion (LABRADOR model)"};
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 1 internal error, 2 bad input (scenario, command line, output directory), "

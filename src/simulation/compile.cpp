@@ -209,6 +209,7 @@ void compile_vehicles(const Scenario& sc, Model& m) {
       WheelsetModel wm;
       wm.wheel = wheel;
       wm.friction_brake = vp.wheelset.friction_brake;
+      wm.friction_brake_decay = friction_brake_decay(vp.wheelset.friction_brake, sc.simulation.time_step);
       wm.thermal = vp.wheelset.contact.thermal;
       wm.geometry = geometry;
       wm.shear_modulus = vp.wheelset.contact.shear_modulus;

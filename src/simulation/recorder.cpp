@@ -1,7 +1,6 @@
 #include "simulation/recorder.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace labrador {
 namespace {
@@ -31,14 +30,17 @@ Recorder::Recorder(const Model& m) {
         break;
     }
   }
-  // Reserve for a stop of up to 300 s (or the time limit, if shorter).
-  const double expected = std::min(m.time_limit, 300.0) / m.output_interval + 2.0;
-  values_.reserve(static_cast<std::size_t>(std::ceil(expected)) * (columns_.size() + 1));
+  constexpr std::size_t block_values = 64 * 1024 / sizeof(double);
+  row_length_ = columns_.size() + 1;
+  rows_per_block_ = std::max<std::size_t>(1, block_values / row_length_);
 }
 
 void Recorder::sample(const Model& m, const State& s, const StepOutputs& o) {
-  values_.push_back(s.time);
-  for (const Column& c : columns_) values_.push_back(c.signal->value(m, s, o, c.index));
+  if (rows_ % rows_per_block_ == 0) blocks_.push_back(std::make_unique_for_overwrite<double[]>(rows_per_block_ * row_length_));
+  double* row = blocks_.back().get() + (rows_ % rows_per_block_) * row_length_;
+  *row++ = s.time;
+  for (const Column& c : columns_) *row++ = c.signal->value(m, s, o, c.index);
+  ++rows_;
 }
 
 }  // namespace labrador

@@ -1,11 +1,16 @@
 // simulation/recorder.hpp — the time series of a run, in memory.
 //
 // Columns are chosen once from the model's `outputs` (signals.hpp); a sample
-// appends one row. Rows are stored contiguously (row-major) with capacity
-// reserved for the expected duration, so sampling rarely allocates.
+// appends one row. Rows are stored row-major in fixed blocks of 64 KiB:
+// memory grows with the run and nothing is copied when it does. The blocks
+// come from the heap (below glibc's mmap threshold), so a process that runs
+// many stops can reuse them (studies::keep_freed_memory) instead of
+// page-faulting a fresh buffer in for every run — half the wall time of a
+// 4-car stop on this machine (bench/).
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,15 +31,20 @@ class Recorder {
   void sample(const Model& m, const State& s, const StepOutputs& o);
 
   [[nodiscard]] const std::vector<Column>& columns() const noexcept { return columns_; }
-  [[nodiscard]] std::size_t rows() const noexcept { return columns_.empty() ? 0 : values_.size() / (columns_.size() + 1); }
-  [[nodiscard]] double time(std::size_t row) const noexcept { return values_[row * (columns_.size() + 1)]; }
-  [[nodiscard]] double value(std::size_t row, std::size_t column) const noexcept {
-    return values_[row * (columns_.size() + 1) + 1 + column];
-  }
+  [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
+  [[nodiscard]] double time(std::size_t row) const noexcept { return row_data(row)[0]; }
+  [[nodiscard]] double value(std::size_t row, std::size_t column) const noexcept { return row_data(row)[1 + column]; }
 
  private:
+  [[nodiscard]] const double* row_data(std::size_t row) const noexcept {
+    return blocks_[row / rows_per_block_].get() + (row % rows_per_block_) * row_length_;
+  }
+
   std::vector<Column> columns_;
-  std::vector<double> values_;  // per row: time, then each column
+  std::size_t row_length_ = 1;      // time, then each column
+  std::size_t rows_per_block_ = 1;
+  std::size_t rows_ = 0;
+  std::vector<std::unique_ptr<double[]>> blocks_;
 };
 
 }  // namespace labrador

@@ -1,11 +1,15 @@
 #include "studies/batch.hpp"
 
+#include <malloc.h>
+
 #include <atomic>
 #include <exception>
 #include <mutex>
 #include <thread>
 
 namespace labrador::studies {
+
+void keep_freed_memory() noexcept { mallopt(M_TRIM_THRESHOLD, 1 << 30); }
 
 unsigned default_threads() noexcept {
   const unsigned n = std::thread::hardware_concurrency();

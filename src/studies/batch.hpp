@@ -14,6 +14,11 @@
 
 namespace labrador::studies {
 
+// For processes that run many stops: keep freed heap memory for the next
+// run rather than returning it to the OS (glibc trims above 128 KiB by
+// default), so time series are not page-faulted in afresh for every run.
+void keep_freed_memory() noexcept;
+
 // Threads to use when none is asked for: every core the machine reports.
 unsigned default_threads() noexcept;
 

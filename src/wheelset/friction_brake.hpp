@@ -34,13 +34,27 @@ void visit(V& v, FrictionBrakeParams& p) {
              between(0.0, 20.0));
 }
 
-// The lag's response over one step of length dt to a target held constant:
-// exact solution of τ·Ṫ = T_target − T (τ = 0: instantaneous).
+// The lag over one step of length dt: e^(−dt/τ) for application and release.
+// The step is fixed, so a model computes these once.
+struct FrictionBrakeDecay {
+  double apply = 0.0;
+  double release = 0.0;
+};
+
+[[nodiscard]] inline FrictionBrakeDecay friction_brake_decay(const FrictionBrakeParams& p, double dt) noexcept {
+  const auto decay = [dt](double tau) { return tau > 0.0 ? std::exp(-dt / tau) : 0.0; };
+  return {decay(p.apply_time_constant), decay(p.release_time_constant)};
+}
+
+// The lag's response over one step to a target held constant: exact
+// solution of τ·Ṫ = T_target − T (τ = 0: instantaneous).
+[[nodiscard]] inline double friction_brake_lag(const FrictionBrakeDecay& d, double torque, double target) noexcept {
+  return target + (torque - target) * (target >= torque ? d.apply : d.release);
+}
+
 [[nodiscard]] inline double friction_brake_lag(const FrictionBrakeParams& p, double torque, double target,
                                                double dt) noexcept {
-  const double tau = target >= torque ? p.apply_time_constant : p.release_time_constant;
-  if (tau <= 0.0) return target;
-  return target + (torque - target) * std::exp(-dt / tau);
+  return friction_brake_lag(friction_brake_decay(p, dt), torque, target);
 }
 
 }  // namespace labrador

@@ -6,7 +6,7 @@ namespace labrador {
 
 WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt, WheelsetState& s) noexcept {
   // §2.7: brake-cylinder torque follows the (already delayed) demand through the lag.
-  s.friction_torque = friction_brake_lag(m.friction_brake, s.friction_torque, in.friction_torque_demand, dt);
+  s.friction_torque = friction_brake_lag(m.friction_brake_decay, s.friction_torque, in.friction_torque_demand);
   // §2.6: the dynamic brake follows its demand without delay.
   const double dynamic_torque = in.dynamic_torque_demand;
   const double total_torque = s.friction_torque + dynamic_torque;

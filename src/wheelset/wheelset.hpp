@@ -83,6 +83,7 @@ void visit(V& v, WheelsetParams& p) {
 struct WheelsetModel {
   WheelParams wheel;
   FrictionBrakeParams friction_brake;
+  FrictionBrakeDecay friction_brake_decay;  // its lag over one time step
   ContactThermalParams thermal;
   ContactGeometry geometry;
   double shear_modulus = 8.4e10;
