@@ -25,17 +25,9 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace labrador {
 namespace {
 
-TEST(NoAllocation, StepAllocatesNothingThroughAFullSlideStop) {
-  const auto s = testing::load(
-      "name = \"no alloc\"\n[train]\npreset = \"class158-tare\"\nunits = 2\n"
-      "[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
-      "[[environment.adhesion]]\nto = \"200 m\"\ncondition = \"dry\"\n"
-      "[[environment.adhesion]]\nfrom = \"200 m\"\ncondition = \"wet\"\nmu0 = 0.05\n"
-      "[[environment.gradient]]\nto = \"100 m\"\ngradient = 0\n"
-      "[[environment.gradient]]\nfrom = \"100 m\"\ngradient = \"1 in 70 falling\"\n");
+long steps_allocating(const io::LoadedScenario& s, StepStatus& status) {
   State state = initial_state(s.model);
   StepOutputs out = make_step_outputs(s.model);
-
   allocations = 0;
   counting = true;
   StepResult result;
@@ -45,10 +37,39 @@ TEST(NoAllocation, StepAllocatesNothingThroughAFullSlideStop) {
     ++steps;
   } while (result.status == StepStatus::running && steps < 1'000'000);
   counting = false;
-
-  EXPECT_EQ(result.status, StepStatus::standstill);
+  status = result.status;
   EXPECT_GT(steps, 1000);
-  EXPECT_EQ(allocations.load(), 0);
+  return allocations.load();
+}
+
+TEST(NoAllocation, StepAllocatesNothingWithEveryLowAdhesionSystemAtWork) {
+  // WSP (estimated reference, bogie channels), sanders, load transfer,
+  // dynamic brake with train blending, compensating allocation, cleaning.
+  const auto s = testing::load(
+      "name = \"no alloc\"\n[train]\npreset = \"emu4\"\n"
+      "allocation = { strategy = \"compensate_wsp\" }\n"
+      "all_vehicles.wsp = { enabled = true, reference = \"estimated\", channel = \"bogie\" }\n"
+      "all_vehicles.sander = { wheelsets = [1], mode = \"variable\" }\n"
+      "all_vehicles.load_transfer = { enabled = true }\n"
+      "[environment]\ninitial_speed = \"100 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
+      "conditioning = { law = \"cleaning\" }\n"
+      "[[environment.adhesion]]\ncondition = \"wet\"\nmu0 = 0.05\n");
+  StepStatus status = StepStatus::running;
+  EXPECT_EQ(steps_allocating(s, status), 0);
+  EXPECT_EQ(status, StepStatus::standstill);
+}
+
+TEST(NoAllocation, StepAllocatesNothingThroughAFullSlideStop) {
+  const auto s = testing::load(
+      "name = \"no alloc\"\n[train]\npreset = \"class158-tare\"\nunits = 2\n"
+      "[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
+      "[[environment.adhesion]]\nto = \"200 m\"\ncondition = \"dry\"\n"
+      "[[environment.adhesion]]\nfrom = \"200 m\"\ncondition = \"wet\"\nmu0 = 0.05\n"
+      "[[environment.gradient]]\nto = \"100 m\"\ngradient = 0\n"
+      "[[environment.gradient]]\nfrom = \"100 m\"\ngradient = \"1 in 70 falling\"\n");
+  StepStatus status = StepStatus::running;
+  EXPECT_EQ(steps_allocating(s, status), 0);
+  EXPECT_EQ(status, StepStatus::standstill);
 }
 
 TEST(NoAllocation, TheCounterSeesAllocations) {
