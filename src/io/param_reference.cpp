@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/fields.hpp"
+#include "io/scenario_loader.hpp"
 #include "simulation/scenario.hpp"
 #include "simulation/signals.hpp"
 
@@ -123,7 +124,11 @@ std::string parameter_reference_text() {
         << " [" << r.source << "]\n";
   }
   out << "\nScenario conveniences (expanded before reading; the resolved echo lists the result):\n"
-      << "  train.preset        name of a built-in train: class153, class158-tare, class158-crush\n"
+      << "  train.preset        name of a built-in train: " << [] {
+           std::string names;
+           for (const std::string& n : preset_names()) names += (names.empty() ? "" : ", ") + n;
+           return names;
+         }() << "\n"
       << "  train.units         number of coupled units: the vehicles and Davis coefficients given are per unit\n"
       << "  train.all_vehicles  a table of vehicle keys applied to every vehicle\n";
   out << "\nTime-series signals (simulation.outputs):\n";

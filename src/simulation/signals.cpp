@@ -26,6 +26,7 @@ constexpr Signal table[] = {
     {"adhesion", "1", S::wheelset, "Incoming adhesion μ0 at the wheelset, sand included (§2.1 item 5)", [](const M&, const St&, const O& o, I j) { return o.adhesion_in[j]; }},
     {"adhesion_out", "1", S::wheelset, "Adhesion μ0 left behind for the wheelsets that follow (§2.1 item 4)", [](const M&, const St&, const O& o, I j) { return o.adhesion_out[j]; }},
     {"force_per_load", "1", S::wheelset, "Wheel–rail force / load, eq. (11)", [](const M&, const St&, const O& o, I j) { return o.wheelsets[j].adhesion; }},
+    {"friction_coefficient", "1", S::wheelset, "Friction coefficient μ(w) at the slip velocity, eq. (8)", [](const M&, const St&, const O& o, I j) { return o.wheelsets[j].friction_coefficient; }},
     {"creepage", "1", S::wheelset, "Creepage (wheel slide) s", [](const M&, const St&, const O& o, I j) { return o.wheelsets[j].creepage; }},
     {"wsp_slide", "1", S::wheelset, "Wheel slide measured by the WSP against its reference speed", [](const M&, const St&, const O& o, I j) { return o.wsp_slide[j]; }},
     {"wsp_status", "1", S::wheelset, "WSP channel releasing the brake (1) or applying (0)", [](const M& m, const St& s, const O&, I j) { return s.wsp[m.wheelsets[j].wsp_channel].releasing ? 1.0 : 0.0; }},
