@@ -1,10 +1,14 @@
 #include "io/scenario_loader.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cstring>
 #include <fstream>
 #include <optional>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include "io/embedded_files.hpp"
@@ -175,17 +179,66 @@ LoadedScenario load_default_scenario() {
   return load_scenario_text(*text, "scenarios/default.toml (built in)");
 }
 
+namespace {
+
+// toml++ (as Debian builds it) writes every float with 17 significant
+// digits (0.050000000000000003). Rewrites each float literal outside strings
+// as the shortest text that reads back to the same double (0.05).
+std::string shortest_floats(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  char quote = 0;
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    if (quote != 0 || c == '\'' || c == '"') {
+      if (quote == 0) {
+        quote = c;
+      } else if (c == quote) {
+        quote = 0;
+      } else if (c == '\\' && quote == '"' && i + 1 < text.size()) {
+        out += text[i++];
+      }
+      out += text[i++];
+      continue;
+    }
+    const bool starts_number = (std::isdigit(static_cast<unsigned char>(c)) != 0 || c == '-') &&
+                               (i == 0 || std::strchr(" =[,{\n", text[i - 1]) != nullptr);
+    if (!starts_number) {
+      out += text[i++];
+      continue;
+    }
+    std::size_t end = i + 1;
+    while (end < text.size() && std::strchr("0123456789.eE+-", text[end]) != nullptr) ++end;
+    const std::string token = text.substr(i, end - i);
+    double value = 0.0;
+    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec == std::errc() && ptr == token.data() + token.size() && token.find_first_of(".eE") != std::string::npos) {
+      std::string shortest = fmt::format("{}", value);
+      if (shortest.find_first_of(".eE") == std::string::npos) shortest += ".0";
+      out += shortest;
+    } else {
+      out += token;
+    }
+    i = end;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string resolved_scenario_toml(const Scenario& scenario, const std::string& source) {
   toml::table root;
   TomlWriter writer(root);
   Scenario copy = scenario;
   visit(writer, copy);
+  std::ostringstream table;
+  table << root;
   std::ostringstream out;
   out << "# Resolved scenario written by labrador: every parameter, presets expanded,\n"
       << "# all values in SI units (m, kg, s, N, Pa, rad/s; gradients and ratios as fractions).\n"
       << "# Source: " << source << "\n"
       << "# `labrador run` on this file reproduces the run bit for bit.\n\n"
-      << root << "\n";
+      << shortest_floats(table.str()) << "\n";
   return out.str();
 }
 
