@@ -421,3 +421,23 @@ TEST(ScenarioLoader, ResolvedScenarioReadsBackToTheSameScenario) {
 
 }  // namespace
 }  // namespace labrador::io
+
+namespace labrador::io {
+namespace {
+
+TEST(ResolvedScenario, FloatsAreWrittenInTheirShortestRoundTripForm) {
+  const LoadedScenario s = load_default_scenario();
+  const std::string text = resolved_scenario_toml(s.scenario, s.source);
+  EXPECT_NE(text.find("initial_speed = 40.2336\n"), std::string::npos);
+  EXPECT_NE(text.find("cleaning_max = 0.03\n"), std::string::npos);
+  EXPECT_EQ(text.find("40.233600000000003"), std::string::npos);
+  EXPECT_EQ(text.find("0.029999999999999999"), std::string::npos);
+  // Strings are left alone, and the text still reads back to the same scenario.
+  EXPECT_NE(text.find("name = 'Class 158 2-car (tare), 90 mph,"), std::string::npos);
+  const LoadedScenario again = load_scenario_text(text, "resolved.toml");
+  EXPECT_EQ(again.model.initial_speed, s.model.initial_speed);
+  EXPECT_EQ(again.model.brake_demand.demand(0.0, 0.0), s.model.brake_demand.demand(0.0, 0.0));
+}
+
+}  // namespace
+}  // namespace labrador::io
