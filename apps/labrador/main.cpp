@@ -112,7 +112,7 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
   int code = ok;
   for (std::size_t i = 0; i < loaded.size(); ++i) {
     const RunResult& r = results[i];
-    const double distance = r.final_state.position - loaded[i].model.initial_position;
+    const double distance = stopping_distance(loaded[i].model, r);
     if (!quiet) {
       std::cout << fmt::format("{:<40} {:>12} {:10.2f} m {:8.2f} s  → {}\n", fs::path(files[i]).filename().string(),
                                end_reason_name(r.reason), distance, r.final_state.time, outputs[i]);

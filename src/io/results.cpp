@@ -13,11 +13,10 @@ namespace fs = std::filesystem;
 nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r) {
   const Model& m = s.model;
   const State& f = r.final_state;
-  const double distance = f.position - m.initial_position;
+  const double distance = stopping_distance(m, r);
   const double time = f.time;
   const EnergyLedger& e = r.statistics.energy;
   const double final_kinetic = kinetic_energy(m, f);
-  const double dissipated = e.work.friction_brake + e.work.dynamic_brake + e.work.drag + e.work.gradient + e.work.slip;
 
   nlohmann::json j;
   j["scenario"] = s.scenario.name;
@@ -40,7 +39,7 @@ nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r) {
                    {"drag", e.work.drag},
                    {"gradient", e.work.gradient},
                    {"wheel_rail_slip", e.work.slip},
-                   {"balance_residual", e.initial_kinetic - final_kinetic - dissipated}};
+                   {"balance_residual", energy_balance_residual(m, f, r.statistics)}};
   nlohmann::json ws = nlohmann::json::array();
   double max_temperature = 0.0;
   for (std::size_t j2 = 0; j2 < r.statistics.wheelsets.size(); ++j2) {

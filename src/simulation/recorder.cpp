@@ -35,6 +35,13 @@ Recorder::Recorder(const Model& m) {
   rows_per_block_ = std::max<std::size_t>(1, block_values / row_length_);
 }
 
+std::optional<std::size_t> Recorder::find_column(std::string_view name) const noexcept {
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    if (columns_[c].name == name) return c;
+  }
+  return std::nullopt;
+}
+
 void Recorder::sample(const Model& m, const State& s, const StepOutputs& o) {
   if (rows_ % rows_per_block_ == 0) blocks_.push_back(std::make_unique_for_overwrite<double[]>(rows_per_block_ * row_length_));
   double* row = blocks_.back().get() + (rows_ % rows_per_block_) * row_length_;

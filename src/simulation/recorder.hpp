@@ -11,6 +11,8 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,8 @@ class Recorder {
   void sample(const Model& m, const State& s, const StepOutputs& o);
 
   [[nodiscard]] const std::vector<Column>& columns() const noexcept { return columns_; }
+  // Index of the column named `name` ("ws3.creepage"), if it was recorded.
+  [[nodiscard]] std::optional<std::size_t> find_column(std::string_view name) const noexcept;
   [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
   [[nodiscard]] double time(std::size_t row) const noexcept { return row_data(row)[0]; }
   [[nodiscard]] double value(std::size_t row, std::size_t column) const noexcept { return row_data(row)[1 + column]; }

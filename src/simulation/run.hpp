@@ -29,4 +29,9 @@ RunResult run(const Model& m, RunOptions options = {});
 
 const char* end_reason_name(EndReason r) noexcept;
 
+// Stopping distance: the leading wheelset's travel over the run [m].
+[[nodiscard]] inline double stopping_distance(const Model& m, const RunResult& r) noexcept {
+  return r.final_state.position - m.initial_position;
+}
+
 }  // namespace labrador

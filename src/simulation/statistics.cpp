@@ -16,6 +16,12 @@ double kinetic_energy(const Model& m, const State& s) noexcept {
   return e;
 }
 
+double energy_balance_residual(const Model& m, const State& final_state, const RunStatistics& r) noexcept {
+  const EnergyPowers& w = r.energy.work;
+  const double dissipated = w.friction_brake + w.dynamic_brake + w.drag + w.gradient + w.slip;
+  return r.energy.initial_kinetic - kinetic_energy(m, final_state) - dissipated;
+}
+
 RunStatistics make_statistics(const Model& m, const State& initial) {
   RunStatistics r;
   r.wheelsets.assign(m.wheelsets.size(), WheelsetStatistics{});

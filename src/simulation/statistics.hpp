@@ -44,6 +44,8 @@ struct RunStatistics {
 };
 
 double kinetic_energy(const Model& m, const State& s) noexcept;
+// Initial kinetic energy − final kinetic energy − Σ work [J]: 0 for an exact integration.
+double energy_balance_residual(const Model& m, const State& final_state, const RunStatistics& r) noexcept;
 RunStatistics make_statistics(const Model& m, const State& initial);
 // After a step of length h that produced `o` and left the state at `s`.
 void statistics_update(const Model& m, const State& s, const StepOutputs& o, double h, RunStatistics& r) noexcept;

@@ -11,9 +11,7 @@ namespace labrador::studies {
 namespace {
 
 std::size_t column(const Recorder& rec, const std::string& name) {
-  for (std::size_t c = 0; c < rec.columns().size(); ++c) {
-    if (rec.columns()[c].name == name) return c;
-  }
+  if (const auto c = rec.find_column(name)) return *c;
   throw std::invalid_argument("the run did not record " + name);
 }
 
@@ -84,9 +82,7 @@ std::vector<double> sand_increments(const Model& m, const RunResult& r, std::siz
 }
 
 double energy_residual(const Model& m, const RunResult& r) noexcept {
-  const EnergyLedger& e = r.statistics.energy;
-  const double dissipated = e.work.friction_brake + e.work.dynamic_brake + e.work.drag + e.work.gradient + e.work.slip;
-  return (e.initial_kinetic - kinetic_energy(m, r.final_state) - dissipated) / e.initial_kinetic;
+  return energy_balance_residual(m, r.final_state, r.statistics) / r.statistics.energy.initial_kinetic;
 }
 
 }  // namespace labrador::studies

@@ -9,11 +9,6 @@
 
 namespace labrador::studies {
 
-// Stopping distance: the leading wheelset's travel [m].
-[[nodiscard]] inline double stopping_distance(const Model& m, const RunResult& r) noexcept {
-  return r.final_state.position - m.initial_position;
-}
-
 // Adhesion utilisation over a recorded run (UIC 541-05 sense, strict form):
 // Σ wheel–rail force against Σ of the Polach curve's peak at the speed of each
 // sample (what the rail could give), over samples above `min_speed`; drag is

@@ -24,7 +24,7 @@ std::string with_time_step(std::string text, double dt) {
 }
 
 double relative_energy_residual(const io::LoadedScenario& s, const RunResult& r) {
-  return studies::energy_residual(s.model, r);
+  return studies::energy_residual(s.model, r);  // (initial − final − Σ work) / initial
 }
 
 TEST(EnergyBalance, DefaultScenarioClosesWithinHalfAPercent) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "support/recording.hpp"
 #include "support/scenarios.hpp"
 #include "train/train.hpp"
 #include "wheelset/contact_patch.hpp"
@@ -35,13 +36,7 @@ TEST(LowAdhesionLock, DecelerationMatchesThePolachSlidingForcePlusDrag) {
   const Model& m = s.model;
   const RunResult r = run(m);
   const Recorder& rec = *r.recording;
-  const auto column = [&](const std::string& name) {
-    for (std::size_t c = 0; c < rec.columns().size(); ++c) {
-      if (rec.columns()[c].name == name) return c;
-    }
-    ADD_FAILURE() << "no column " << name;
-    return std::size_t{0};
-  };
+  const auto column = [&rec](const std::string& name) { return testing::column(rec, name); };
   const std::size_t speed = column("speed");
   const std::size_t acceleration = column("acceleration");
   std::vector<std::size_t> locked;

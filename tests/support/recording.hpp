@@ -10,9 +10,7 @@
 namespace labrador::testing {
 
 inline std::size_t column(const Recorder& rec, const std::string& name) {
-  for (std::size_t c = 0; c < rec.columns().size(); ++c) {
-    if (rec.columns()[c].name == name) return c;
-  }
+  if (const auto c = rec.find_column(name)) return *c;
   ADD_FAILURE() << "no column " << name;
   return 0;
 }

@@ -24,7 +24,7 @@ inline std::string ideal_car(const std::string& wheel, const std::string& rest) 
 }
 
 inline double stopping_distance(const io::LoadedScenario& s, const RunResult& r) {
-  return r.final_state.position - s.model.initial_position;
+  return labrador::stopping_distance(s.model, r);
 }
 
 }  // namespace labrador::testing
