@@ -101,16 +101,18 @@ TEST(Blending, TrainBlendingMakesTheMotorCarsCoverTheTrailer) {
   const auto s = testing::load(emu_dry("{ scope = \"train\" }"));
   const RunResult r = run(s.model);
   const Recorder& rec = *r.recording;
-  // At 20–40 m/s the three motor cars' dynamic brakes can give 105 kN × curve,
-  // more than the whole train's 9 %g ≈ 150 kN only partly: the trailer's
-  // friction demand is then the train-wide remainder shared by mass, less than
-  // its own 9 %g share.
+  // At 20–40 m/s the three motor cars' dynamic brakes give part of the
+  // train's 9 %g (≈ 150 kN); the friction remainder is shared by mass, so the
+  // trailer (vehicle 2, wheelsets 5–8) is asked for less than its own 9 %g share.
+  int checked = 0;
   for (std::size_t row = 1; row < rec.rows(); ++row) {
     const double v = value(rec, row, "speed");
     if (v < 20.0 || v > 40.0) continue;
     const double trailer_friction = 4.0 * value(rec, row, ws(5, "friction_brake_demand"));
     EXPECT_LT(trailer_friction, value(rec, row, "brake_demand") * s.model.vehicles[1].brake_mass);
+    ++checked;
   }
+  EXPECT_GT(checked, 50);  // the speed band was crossed
 }
 
 TEST(DynamicBrake, IsolationOnExcessiveSlideLatchesUntilTheStop) {
