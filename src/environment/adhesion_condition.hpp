@@ -13,6 +13,7 @@
 namespace labrador {
 
 struct AdhesionCondition {
+  bool operator==(const AdhesionCondition&) const = default;
   double mu0 = 0.55;  // maximum friction coefficient μ0 [1]
   double A = 0.40;    // ratio μ∞/μ0 [1]
   double B = 0.60;    // coefficient of exponential friction decrease [s/m]

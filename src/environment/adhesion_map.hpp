@@ -33,6 +33,7 @@ inline constexpr Choice<ConditioningLaw> conditioning_law_choices[] = {
 };
 
 struct ConditioningParams {
+  bool operator==(const ConditioningParams&) const = default;
   ConditioningLaw law = ConditioningLaw::sand_only;
   double resolution = 0.5;          // map cell length [m]
   double sand_residual = 0.5;       // fraction of the sand increment left for the next wheelset [1]

@@ -64,6 +64,7 @@ class BrakeDemandSchedule {
     for (std::size_t i = 0; i < at_.size() && at_[i] <= key; ++i) d = demand_[i];
     return d;
   }
+  bool operator==(const BrakeDemandSchedule&) const = default;
 
  private:
   ScheduleBasis basis_ = ScheduleBasis::time;

@@ -30,6 +30,7 @@ class SegmentMap {
   [[nodiscard]] const T& at(double position) const noexcept { return values_[index_at(position)]; }
   [[nodiscard]] std::size_t size() const noexcept { return values_.size(); }
   [[nodiscard]] const T& value(std::size_t i) const noexcept { return values_[i]; }
+  bool operator==(const SegmentMap&) const = default;
 
  private:
   std::vector<double> starts_;

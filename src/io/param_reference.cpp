@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/fields.hpp"
-#include "io/scenario_loader.hpp"
-#include "simulation/scenario.hpp"
+#include "io/document.hpp"
+#include "io/scenario_spec.hpp"
 #include "simulation/signals.hpp"
 
 namespace labrador::io {
@@ -81,6 +81,15 @@ class Lister {
     Lister sub(rows_, join(f.key) + "[]");
     visit(sub, item);
   }
+  template <class T>
+  void overlay(Node&, const Field& f) { add(f, "table", "{}"); }
+  // Keys of T in this table: T's fields listed here, or (named) one row for them.
+  template <class T>
+  void overlay_here(Node&, const Field& f) {
+    if (!f.key.empty()) return add(f, "keys", "");
+    T item{};
+    visit(*this, item);
+  }
 
  private:
   [[nodiscard]] std::string join(std::string_view key) const {
@@ -99,7 +108,7 @@ class Lister {
 
 std::vector<ParamRow> parameter_reference() {
   std::vector<ParamRow> rows;
-  Scenario defaults;
+  ScenarioSpec defaults;
   Lister lister(rows, "");
   visit(lister, defaults);
   return rows;
@@ -117,20 +126,14 @@ std::string parameter_reference_text() {
   }
   const auto pad = [](const std::string& s, std::size_t w) { return s + std::string(w > width(s) ? w - width(s) : 0, ' '); };
   std::ostringstream out;
-  out << "Scenario parameters (TOML keys). Quantities are SI; a string with a unit is also accepted (\"90 mph\").\n\n";
+  out << "Scenario parameters: TOML keys, or the same paths in a JSON scenario (a file ending in .json).\n"
+      << "Quantities are SI; a string with a unit is also accepted (\"90 mph\"); JSON writes ±∞ as \"inf\", \"-inf\".\n"
+      << "The train is set up in this order: preset, the file's train keys, units, all_vehicles, overrides.\n\n";
   out << pad("key", path_w) << "  " << pad("unit", unit_w) << "  " << pad("default", def_w) << "  meaning [source]\n";
   for (const ParamRow& r : rows) {
     out << pad(r.path, path_w) << "  " << pad(r.unit, unit_w) << "  " << pad(r.default_value, def_w) << "  " << r.meaning
         << " [" << r.source << "]\n";
   }
-  out << "\nScenario conveniences (expanded before reading; the resolved echo lists the result):\n"
-      << "  train.preset        name of a built-in train: " << [] {
-           std::string names;
-           for (const std::string& n : preset_names()) names += (names.empty() ? "" : ", ") + n;
-           return names;
-         }() << "\n"
-      << "  train.units         number of coupled units: the vehicles and Davis coefficients given are per unit\n"
-      << "  train.all_vehicles  a table of vehicle keys applied to every vehicle\n";
   out << "\nTime-series signals (simulation.outputs):\n";
   for (const Signal& s : signals()) {
     const char* scope = s.scope == SignalScope::train ? "train" : s.scope == SignalScope::vehicle ? "vehicle" : "wheelset";

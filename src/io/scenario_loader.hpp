@@ -1,10 +1,13 @@
 // io/scenario_loader.hpp — scenario files → validated Scenario and compiled Model.
 //
-// Reading order: the train preset named by `train.preset` (a file of the
-// built-in scenario library), then the scenario file's keys over it, then
-// `train.all_vehicles` over every vehicle, then `train.units` repeats the
-// vehicles as coupled units. Everything is checked strictly; every problem is
-// reported with file:line:column, key, value and expectation (InputError).
+// The reading pipeline, the same for every syntax (docs/architecture.md):
+//   text ─ TOML or JSON parser ─→ document tree (io/document.hpp)
+//        ─ field-list reader ─→ ScenarioSpec (io/scenario_spec.hpp)
+//        ─ expand (preset, units, all_vehicles, overrides) ─→ Scenario
+//        ─ compile ─→ Model.
+// Everything is checked strictly; every problem is reported with where it
+// came from (file:line:column for TOML; the JSON path for JSON), key, value
+// and expectation (InputError).
 #pragma once
 
 #include <filesystem>
@@ -23,12 +26,17 @@ struct LoadedScenario {
   Model model;
 };
 
+// A file ending in .json is read as JSON, any other as TOML.
 LoadedScenario load_scenario_file(const std::filesystem::path& path);
-LoadedScenario load_scenario_text(std::string_view text, const std::string& source_name);
+LoadedScenario load_scenario_text(std::string_view toml, const std::string& source_name);
+LoadedScenario load_scenario_json(std::string_view json, const std::string& source_name);
 LoadedScenario load_default_scenario();
 
-// The resolved scenario as TOML (SI values); reading it back reproduces it.
+// The resolved scenario (SI values), self-contained: the built-in adhesion
+// conditions that segments name are listed in adhesion_conditions. Reading
+// either text back gives the identical Model.
 std::string resolved_scenario_toml(const Scenario& scenario, const std::string& source);
+std::string resolved_scenario_json(const Scenario& scenario);
 
 std::vector<std::string> preset_names();
 

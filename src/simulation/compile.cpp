@@ -243,13 +243,16 @@ Model compile(const Scenario& sc) {
   compile_vehicles(sc, m);
   m.davis = sc.train.davis;
 
-  // Adhesion conditions: names must be unique and must not hide the built-ins.
+  // Adhesion conditions: names must be unique and must not hide the built-ins
+  // (a built-in may be listed with its own values, as the resolved echo does).
   std::set<std::string> names;
   for (std::size_t i = 0; i < sc.adhesion_conditions.size(); ++i) {
     const std::string& name = sc.adhesion_conditions[i].name;
     const std::string path = indexed("adhesion_conditions", i) + ".name";
     if (name.empty()) throw ScenarioError(path, "a non-empty name");
-    if (find_builtin_adhesion_condition(name)) throw ScenarioError(path, "a name other than the built-in \"" + name + "\"");
+    if (const auto builtin = find_builtin_adhesion_condition(name); builtin && !(*builtin == sc.adhesion_conditions[i].condition)) {
+      throw ScenarioError(path, "a name other than the built-in \"" + name + "\" (a built-in may be listed only with its own values)");
+    }
     if (!names.insert(name).second) throw ScenarioError(path, "a unique name, got \"" + name + "\" twice");
   }
 

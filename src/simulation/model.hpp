@@ -2,7 +2,9 @@
 // into flat per-vehicle and per-wheelset arrays in SI, ready to step.
 //
 // One Model serves any number of runs (sweeps, threads): a run is
-// (const Model&, State&) — see simulation/state.hpp.
+// (const Model&, State&) — see simulation/state.hpp. Models and their parts
+// compare member by member (defaulted ==), so that two ways of reading a
+// scenario can be shown to give the identical Model.
 #pragma once
 
 #include <cstddef>
@@ -23,6 +25,7 @@
 namespace labrador {
 
 struct VehicleModel {
+  bool operator==(const VehicleModel&) const = default;
   std::string name;
   double mass = 0.0;            // M [kg]
   double brake_mass = 0.0;      // mass the %g demand is multiplied by [kg]
@@ -41,11 +44,13 @@ struct VehicleModel {
 
 // A sander fitted on a wheelset.
 struct SanderModel {
+  bool operator==(const SanderModel&) const = default;
   SanderParams params;
   std::size_t wheelset = 0;
 };
 
 struct Model {
+  bool operator==(const Model&) const = default;
   std::vector<VehicleModel> vehicles;
   std::vector<WheelsetModel> wheelsets;
   std::vector<SanderModel> sanders;

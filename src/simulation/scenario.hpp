@@ -1,8 +1,9 @@
 // simulation/scenario.hpp — a scenario: everything a run needs, in SI.
 //
-// A Scenario is the user-facing description after unit conversion and preset
-// expansion (io/), before validation and compilation into a Model
-// (simulation/compile.hpp). Its visit() is the root of the parameter list.
+// A Scenario is the user-facing description after unit conversion and the
+// train's set-up (preset, units, overrides: io/scenario_spec.hpp), before
+// validation and compilation into a Model (simulation/compile.hpp). Its
+// visit() is the root of the parameter list.
 #pragma once
 
 #include <string>
@@ -53,15 +54,22 @@ struct Scenario {
   SimulationParams simulation;
 };
 
-template <class V>
-void visit(V& v, Scenario& s) {
+// The scenario's keys, with `train` read into `train`: the Scenario's own
+// TrainParams, or (io/scenario_spec.hpp) the train set-up it is built from.
+template <class V, class Train>
+void visit_scenario(V& v, Scenario& s, Train& train) {
   v.text(s.name, {"name", Dimension::dimensionless, "Title of the scenario", "user"});
-  v.table(s.train, {"train", Dimension::dimensionless, "Train module", "paper §2.2"});
+  v.table(train, {"train", Dimension::dimensionless, "Train module", "paper §2.2"});
   v.table(s.environment, {"environment", Dimension::dimensionless, "Environment layer", "paper §2.1"});
   v.table(s.brake_controller, {"brake_controller", Dimension::dimensionless, "Driver's brake controller", "paper §3.5"});
   v.table_list(s.adhesion_conditions, {"adhesion_conditions", Dimension::dimensionless,
                                        "User-defined adhesion conditions (Polach parameter sets)", "paper §3.3"});
   v.table(s.simulation, {"simulation", Dimension::dimensionless, "Time step, outputs and stop conditions", "labrador"});
+}
+
+template <class V>
+void visit(V& v, Scenario& s) {
+  visit_scenario(v, s, s.train);
 }
 
 }  // namespace labrador

@@ -26,6 +26,7 @@ namespace labrador {
 
 // eq. (12): F_w = A + B·v + C·v², for the whole train.
 struct DavisParams {
+  bool operator==(const DavisParams&) const = default;
   double A = 0.0;  // [N]
   double B = 0.0;  // [N/(m/s)]
   double C = 0.0;  // [N/(m/s)²]
@@ -40,6 +41,7 @@ inline constexpr Choice<DemandAllocation> demand_allocation_choices[] = {
 };
 
 struct AllocationParams {
+  bool operator==(const AllocationParams&) const = default;
   DemandAllocation strategy = DemandAllocation::by_mass;
   double max_compensation = 1.2;  // largest demand of a compensating vehicle, as a multiple of its own share [1]
 };

@@ -31,11 +31,13 @@ inline constexpr Choice<BlendingScope> blending_scope_choices[] = {
 };
 
 struct BlendPoint {
+  bool operator==(const BlendPoint&) const = default;
   double speed = 0.0;             // [m/s]
   double dynamic_fraction = 1.0;  // share of the demand asked of the dynamic brake [1]
 };
 
 struct BlendingParams {
+  bool operator==(const BlendingParams&) const = default;
   BlendingScope scope = BlendingScope::wheelset;
   std::vector<BlendPoint> curve;  // piecewise linear in speed, held beyond its ends; empty: 1 at every speed
 };

@@ -22,6 +22,7 @@
 namespace labrador {
 
 struct LoadTransferParams {
+  bool operator==(const LoadTransferParams&) const = default;
   bool enabled = false;
   double bogie_mass = 7000.0;       // m_g, each bogie with its wheelsets [kg]
   double body_cog_height = 1.6;     // h_b above rail [m]

@@ -18,6 +18,7 @@ namespace labrador {
 
 // Contact geometry of one wheel–rail contact, fixed during a run.
 struct ContactGeometry {
+  bool operator==(const ContactGeometry&) const = default;
   double a = 0.0;    // longitudinal semi-axis [m]
   double b = 0.0;    // lateral semi-axis [m]
   double c11 = 0.0;  // Kalker's linear-theory coefficient [1]
@@ -51,6 +52,7 @@ PeakCreepForce polach_peak_force(const AdhesionCondition& c, const ContactGeomet
 
 // Thermal properties for the Tanvir contact temperature, eq. (14).
 struct ContactThermalParams {
+  bool operator==(const ContactThermalParams&) const = default;
   double conductivity = 46.0;    // K [W/(m·K)], steel, paper §3.9
   double diffusivity = 0.12e-4;  // α [m²/s], steel, paper §3.9
   double cap = 1000.0;           // upper limit of θ_w [K]; see docs/model.md (eq. 14 exceeds melting in full slide)

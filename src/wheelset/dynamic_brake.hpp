@@ -18,6 +18,7 @@
 namespace labrador {
 
 struct DynamicBrakeParams {
+  bool operator==(const DynamicBrakeParams&) const = default;
   bool enabled = false;
   double max_force = 0.0;      // F_max,dynamic at the rail for the whole vehicle [N]
   double fade_speed = 2.5;     // S_fade [m/s] (9 km/h)

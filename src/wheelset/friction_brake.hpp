@@ -16,6 +16,7 @@
 namespace labrador {
 
 struct FrictionBrakeParams {
+  bool operator==(const FrictionBrakeParams&) const = default;
   double dead_time = 0.3;           // pure delay from demand to first cylinder response [s]
   double apply_time_constant = 0.6;  // first-order lag while the torque rises [s]
   double release_time_constant = 0.4;  // first-order lag while the torque falls [s]
@@ -37,6 +38,7 @@ void visit(V& v, FrictionBrakeParams& p) {
 // The lag over one step of length dt: e^(−dt/τ) for application and release.
 // The step is fixed, so a model computes these once.
 struct FrictionBrakeDecay {
+  bool operator==(const FrictionBrakeDecay&) const = default;
   double apply = 0.0;
   double release = 0.0;
 };

@@ -35,6 +35,7 @@ inline constexpr Choice<SandRateMode> sand_rate_choices[] = {
 };
 
 struct SanderParams {
+  bool operator==(const SanderParams&) const = default;
   std::vector<int> wheelsets;            // 1-based wheelsets of the vehicle fitted with a sander (empty: none)
   double rate = 2.0 / 60.0;              // sand rate [kg/s] (2 kg/min)
   double boost = 0.06;                   // adhesion increment at the sanded wheelset [1]

@@ -28,6 +28,7 @@
 namespace labrador {
 
 struct WheelParams {
+  bool operator==(const WheelParams&) const = default;
   double radius = 0.42;    // rolling radius R [m]
   double inertia = 90.0;   // J, wheelset with discs and gears [kg·m²]
 };

@@ -81,6 +81,7 @@ void visit(V& v, WheelsetParams& p) {
 
 // A wheelset as compiled for a run: geometry resolved, loads static.
 struct WheelsetModel {
+  bool operator==(const WheelsetModel&) const = default;
   WheelParams wheel;
   FrictionBrakeParams friction_brake;
   FrictionBrakeDecay friction_brake_decay;  // its lag over one time step

@@ -43,6 +43,7 @@ inline constexpr Choice<WspChannel> wsp_channel_choices[] = {
 };
 
 struct WspParams {
+  bool operator==(const WspParams&) const = default;
   bool enabled = false;
   WspReference reference = WspReference::true_speed;
   WspChannel channel = WspChannel::wheelset;

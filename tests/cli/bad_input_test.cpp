@@ -40,16 +40,28 @@ std::vector<BadInputCase> bad_input_cases() {
        "initial_sped = \"90 mph\"\n",
        5, "environment.initial_sped", "", {"unknown key", "initial_speed"}},
       {"unknown_key_in_second_vehicle",
-       "[train]\n"
-       "preset = \"class158-tare\"\n"
-       "\n"
        "[[train.vehicles]]\n"
        "name = \"DMSL\"\n"
        "\n"
        "[[train.vehicles]]\n"
        "name = \"DMS\"\n"
        "brake_mas = \"40 t\"\n",
-       9, "train.vehicles[1].brake_mas", "", {"unknown key", "mass", "wheelset_spacing"}},
+       6, "train.vehicles[1].brake_mas", "", {"unknown key", "mass", "wheelset_spacing"}},
+      {"vehicles_next_to_a_preset",
+       "[train]\n"
+       "preset = \"class158-tare\"\n"
+       "\n"
+       "[[train.vehicles]]\n"
+       "name = \"Solo\"\n",
+       4, "train.vehicles", "", {"train.preset", "[[train.overrides]]", "without a preset"}},
+      {"override_selects_no_vehicle",
+       "[train]\n"
+       "preset = \"class158-tare\"\n"
+       "\n"
+       "[[train.overrides]]\n"
+       "vehicle = 3\n"
+       "mass = \"40 t\"\n",
+       4, "train.overrides[0].vehicle", "3", {"selects no vehicle", "1 to 2"}},
       {"mass_is_a_boolean",
        "[[train.vehicles]]\n"
        "name = \"A\"\n"
@@ -468,7 +480,8 @@ TEST_F(CliCommands, ParamsListsEveryKind) {
   const CommandResult r = labrador("params");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   for (const char* key : {"environment.initial_speed", "train.vehicles[].mass", "environment.adhesion[].mu0",
-                          "simulation.outputs", "train.preset", "train.all_vehicles"}) {
+                          "simulation.outputs", "train.preset", "train.all_vehicles", "train.units",
+                          "train.overrides[].unit_vehicle"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
 }

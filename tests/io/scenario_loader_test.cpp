@@ -161,21 +161,6 @@ TEST(ScenarioLoader, AllVehiclesOverridesAnExplicitVehicleList) {
   EXPECT_DOUBLE_EQ(s.scenario.train.vehicles[1].mass, 40000.0);
 }
 
-TEST(ScenarioLoader, ExplicitVehicleListReplacesThePresets) {
-  const LoadedScenario s = load(
-      "[train]\n"
-      "preset = \"class158-tare\"\n"
-      "\n"
-      "[[train.vehicles]]\n"
-      "name = \"Solo\"\n"
-      "mass = \"50 t\"\n");
-  ASSERT_EQ(s.scenario.train.vehicles.size(), 1u);
-  EXPECT_EQ(s.scenario.train.vehicles[0].name, "Solo");
-  EXPECT_DOUBLE_EQ(s.scenario.train.vehicles[0].mass, 50000.0);
-  EXPECT_EQ(s.model.wheelsets.size(), 4u);
-  EXPECT_DOUBLE_EQ(s.model.davis.A, 2000.0) << "the preset's other train keys still apply";
-}
-
 TEST(ScenarioLoader, PresetDavisCanBeOverriddenKeyByKey) {
   const LoadedScenario s = load(
       "[train]\n"

@@ -1,0 +1,51 @@
+// io/document.hpp — a scenario document, whatever its syntax.
+//
+// The TOML and JSON parsers (io/toml_document, io/json_document) each build
+// this tree and nothing else; the field-list reader (io/document_reader)
+// reads typed structs from it, so strictness and error messages are the same
+// for every syntax. Each node records where it came from: file, line and
+// column for TOML; the file alone for JSON (nlohmann keeps no positions), where
+// the key path of an error is the JSON path.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace labrador::io {
+
+struct Origin {
+  std::string file;
+  int line = 0;  // 0: unknown
+  int column = 0;
+};
+
+struct Node {
+  // `other`: a value no field reads (a TOML date or time), kept as text.
+  enum class Kind { null, boolean, integer, floating, string, array, table, other };
+
+  Kind kind = Kind::null;
+  bool boolean = false;
+  std::int64_t integer = 0;
+  double floating = 0.0;
+  std::string string;                              // string, other
+  std::vector<Node> items;                         // array
+  std::vector<std::pair<std::string, Node>> members;  // table, in document order
+  Origin origin;
+
+  [[nodiscard]] bool is_table() const noexcept { return kind == Kind::table; }
+  [[nodiscard]] bool is_array() const noexcept { return kind == Kind::array; }
+  [[nodiscard]] bool is_null() const noexcept { return kind == Kind::null; }
+  // The member `key` of a table, or null.
+  [[nodiscard]] const Node* find(std::string_view key) const noexcept;
+};
+
+[[nodiscard]] Node table_node(Origin origin);
+
+// The value as a user would write it: 0.3 (shortest round trip), "90 mph",
+// true, [1, 2]; tables as {…}.
+[[nodiscard]] std::string node_text(const Node& n);
+
+}  // namespace labrador::io

@@ -1,0 +1,21 @@
+// io/json_document.hpp — JSON text ⇄ document tree (io/document.hpp).
+//
+// JSON has no infinity: a quantity of ±∞ (the open ends of track segments) is
+// written as the string "inf" or "-inf", which the reader takes for any
+// quantity (io/document_reader.hpp).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "io/document.hpp"
+
+namespace labrador::io {
+
+// Throws InputError (file:line:column of the syntax error).
+Node parse_json_document(std::string_view text, const std::string& source);
+
+// A document as indented JSON, floats in their shortest round-trip form.
+std::string json_text(const Node& document);
+
+}  // namespace labrador::io
