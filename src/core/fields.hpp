@@ -3,10 +3,11 @@
 // Every parameter struct has a free function `visit(V& v, Params& p)` that
 // names each field once: key, dimension (SI unit), meaning and source, with
 // its bounds; the default is the struct member's initialiser. Visitors walk
-// that list to read scenario files strictly (io/toml_reader), echo the
-// resolved scenario (io/toml_writer), print `labrador params`
+// that list to read scenario documents strictly (io/document_reader), echo
+// the resolved scenario (io/document_writer), print `labrador params`
 // (io/param_reference) and, later, build GUI forms. The pattern is Drake's
-// Serialize/Visit; see docs/architecture.md.
+// Serialize/Visit; see docs/architecture.md. The io visitors also provide
+// overlay<T>() and overlay_here<T>() for the scenario spec (io/scenario_spec.hpp).
 //
 // A visitor provides:
 //   quantity(double&, const Field&, Bounds)          a number in SI (units accepted at the edge)

@@ -18,6 +18,7 @@
 #include "io/embedded_files.hpp"
 #include "io/input_error.hpp"
 #include "io/scenario_loader.hpp"
+#include "support/problems.hpp"
 
 namespace labrador::io {
 namespace {
@@ -150,19 +151,10 @@ TEST(JsonScenario, JsonAndTomlReadTheSameUnits) {
 // ---- problems name the JSON path ------------------------------------------------
 
 std::vector<InputProblem> json_problems(const std::string& text) {
-  try {
-    load_scenario_json(text, "bad.json");
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "loaded without error:\n" << text;
-  return {};
+  return testing::problems_of([](const std::string& t) { load_scenario_json(t, "bad.json"); }, text);
 }
 
-const InputProblem* find_key(const std::vector<InputProblem>& problems, const std::string& key) {
-  const auto it = std::find_if(problems.begin(), problems.end(), [&](const InputProblem& p) { return p.key == key; });
-  return it == problems.end() ? nullptr : &*it;
-}
+using testing::find_key;
 
 TEST(JsonScenario, ProblemsDeepInsideAVehicleNameTheJsonPath) {
   const std::vector<InputProblem> problems = json_problems(R"({

@@ -14,6 +14,7 @@
 
 #include "core/constants.hpp"
 #include "io/input_error.hpp"
+#include "support/problems.hpp"
 
 namespace labrador::io {
 namespace {
@@ -22,22 +23,9 @@ constexpr double mph = 0.44704;  // m/s, by definition
 
 LoadedScenario load(const std::string& text) { return load_scenario_text(text, "test.toml"); }
 
-// The problems of a text that must fail to load.
-std::vector<InputProblem> problems_of(const std::string& text) {
-  try {
-    load(text);
-  } catch (const InputError& e) {
-    EXPECT_FALSE(e.problems().empty());
-    return e.problems();
-  }
-  ADD_FAILURE() << "loaded without error:\n" << text;
-  return {};
-}
+std::vector<InputProblem> problems_of(const std::string& text) { return testing::problems_of(load, text); }
 
-const InputProblem* find_key(const std::vector<InputProblem>& problems, const std::string& key) {
-  const auto it = std::find_if(problems.begin(), problems.end(), [&](const InputProblem& p) { return p.key == key; });
-  return it == problems.end() ? nullptr : &*it;
-}
+using testing::find_key;
 
 // ---- units reach the model ---------------------------------------------------
 

@@ -13,21 +13,14 @@
 #include "io/input_error.hpp"
 #include "io/param_reference.hpp"
 #include "io/scenario_loader.hpp"
+#include "support/problems.hpp"
 
 namespace labrador::io {
 namespace {
 
 LoadedScenario load(const std::string& text) { return load_scenario_text(text, "test.toml"); }
 
-std::vector<InputProblem> problems_of(const std::string& text) {
-  try {
-    load(text);
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "loaded without error:\n" << text;
-  return {};
-}
+std::vector<InputProblem> problems_of(const std::string& text) { return testing::problems_of(load, text); }
 
 const std::string two_units = "[train]\npreset = \"class158-tare\"\nunits = 2\n";
 
@@ -144,18 +137,15 @@ TEST(TrainOverrides, KeysOfAnOverrideAreCheckedLikeVehicleKeys) {
                                                          "mas = \"40 t\"\n"
                                                          "sander = { wheelsets = [0] }\n");
   ASSERT_EQ(problems.size(), 2u);
-  const auto unknown = std::find_if(problems.begin(), problems.end(),
-                                    [](const InputProblem& p) { return p.key == "train.overrides[0].mas"; });
-  ASSERT_NE(unknown, problems.end());
+  const InputProblem* unknown = testing::find_key(problems, "train.overrides[0].mas");
+  ASSERT_NE(unknown, nullptr);
   EXPECT_EQ(unknown->line, 6);
   EXPECT_EQ(unknown->problem, "unknown key");
   for (const char* known : {"unit_vehicle", "vehicle_name", "mass", "sander"}) {
     EXPECT_NE(unknown->expected.find(known), std::string::npos) << known << ": " << unknown->expected;
   }
-  const auto bad = std::find_if(problems.begin(), problems.end(), [](const InputProblem& p) {
-    return p.key == "train.overrides[0].sander.wheelsets";
-  });
-  ASSERT_NE(bad, problems.end()) << "reported once, though it applies to two vehicles";
+  const InputProblem* bad = testing::find_key(problems, "train.overrides[0].sander.wheelsets");
+  ASSERT_NE(bad, nullptr) << "reported once, though it applies to two vehicles";
   EXPECT_EQ(bad->line, 7);
 }
 
