@@ -37,7 +37,6 @@ struct Node {
 
   [[nodiscard]] bool is_table() const noexcept { return kind == Kind::table; }
   [[nodiscard]] bool is_array() const noexcept { return kind == Kind::array; }
-  [[nodiscard]] bool is_null() const noexcept { return kind == Kind::null; }
   // The member `key` of a table, or null.
   [[nodiscard]] const Node* find(std::string_view key) const noexcept;
 };

@@ -130,7 +130,7 @@ class DocumentReader {
   void overlay(Node& x, const Field& f) {
     const Node* n = take(f.key);
     if (!n) return;
-    if (!n->is_table()) return report(n, f.key, "a table of the keys of " + std::string(f.meaning));
+    if (!n->is_table()) return report(n, f.key, "a table (" + std::string(f.meaning) + ")");
     x = *n;
   }
 
