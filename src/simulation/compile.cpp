@@ -250,8 +250,10 @@ Model compile(const Scenario& sc) {
     const std::string& name = sc.adhesion_conditions[i].name;
     const std::string path = indexed("adhesion_conditions", i) + ".name";
     if (name.empty()) throw ScenarioError(path, "a non-empty name");
-    if (const auto builtin = find_builtin_adhesion_condition(name); builtin && !(*builtin == sc.adhesion_conditions[i].condition)) {
-      throw ScenarioError(path, "a name other than the built-in \"" + name + "\" (a built-in may be listed only with its own values)");
+    const auto builtin = find_builtin_adhesion_condition(name);
+    if (builtin && !(*builtin == sc.adhesion_conditions[i].condition)) {
+      throw ScenarioError(path, "a name other than the built-in \"" + name +
+                                    "\" (a built-in may be listed only with its own values)");
     }
     if (!names.insert(name).second) throw ScenarioError(path, "a unique name, got \"" + name + "\" twice");
   }
