@@ -3,21 +3,27 @@
 //
 // Exit codes: 0 success; 1 internal error; 2 bad input (scenario file,
 // command line, output directory); 3 the run failed (non-finite state);
-// 4 a validation case failed.
+// 4 a validation case failed; 130 interrupted (Ctrl-C), nothing written.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stop_token>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "io/input_error.hpp"
 #include "io/param_reference.hpp"
+#include "io/progress_line.hpp"
 #include "io/results.hpp"
 #include "io/scenario_loader.hpp"
 #include "simulation/run.hpp"
+#include "simulation/summary.hpp"
 #include "studies/batch.hpp"
 #include "studies/validation.hpp"
 
@@ -26,7 +32,59 @@ namespace {
 namespace fs = std::filesystem;
 using namespace labrador;
 
-enum ExitCode { ok = 0, internal_error = 1, bad_input = 2, run_failed = 3, validation_failed = 4 };
+enum ExitCode { ok = 0, internal_error = 1, bad_input = 2, run_failed = 3, validation_failed = 4, interrupted = 130 };
+
+// Ctrl-C during a single run stops it at the next step (EndReason::cancelled)
+// and nothing is written; a second Ctrl-C ends the process at once.
+volatile std::sig_atomic_t interrupt_requested = 0;
+extern "C" void on_interrupt(int) {
+  interrupt_requested = 1;
+  std::signal(SIGINT, SIG_DFL);
+}
+
+// Observes a single run: passes Ctrl-C on as a stop request and, on a
+// terminal and not with -q, shows a progress line once the run has taken
+// longer than `delay`, so that quick runs print nothing extra.
+class RunMonitor {
+ public:
+  explicit RunMonitor(bool show) : show_(show && ::isatty(STDERR_FILENO) == 1) {}
+
+  RunOptions options() {
+    RunOptions o;
+    o.stop = stop_.get_token();
+    o.observer = [this](const RunProgress& p) { observe(p); };
+    return o;
+  }
+
+  // Clears the progress line, if one was shown.
+  ~RunMonitor() {
+    if (shown_) std::cerr << "\r\033[K" << std::flush;
+  }
+  RunMonitor(const RunMonitor&) = delete;
+  RunMonitor& operator=(const RunMonitor&) = delete;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static constexpr std::chrono::seconds delay{2};
+  static constexpr std::chrono::milliseconds refresh{200};
+
+  void observe(const RunProgress& p) {
+    if (interrupt_requested) stop_.request_stop();
+    if (!show_) return;
+    const Clock::time_point now = Clock::now();
+    if (now - start_ < delay || (shown_ && now - last_ < refresh)) return;
+    last_ = now;
+    shown_ = true;
+    std::cerr << '\r' << io::progress_line(p, std::chrono::duration<double>(now - start_).count()) << "\033[K"
+              << std::flush;
+  }
+
+  bool show_;
+  bool shown_ = false;
+  std::stop_source stop_;
+  Clock::time_point start_ = Clock::now();
+  Clock::time_point last_;
+};
 
 io::LoadedScenario load(const std::string& path) {
   return path.empty() ? io::load_default_scenario() : io::load_scenario_file(path);
@@ -58,12 +116,23 @@ int run_one(const std::string& scenario, std::string output, bool force, bool qu
   io::check_output_directory(output, force);
 
   const auto start = std::chrono::steady_clock::now();
-  const RunResult result = labrador::run(loaded.model);
+  std::signal(SIGINT, on_interrupt);
+  RunResult result;
+  {
+    RunMonitor monitor(!quiet);
+    result = labrador::run(loaded.model, monitor.options());
+  }
+  std::signal(SIGINT, SIG_DFL);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (result.reason == EndReason::cancelled) {
+    std::cerr << fmt::format("labrador: interrupted at t = {:.2f} s; nothing written\n", result.final_state.time);
+    return interrupted;
+  }
 
-  io::write_results(output, force, loaded, result);
+  const RunSummary summary = summarise(loaded.model, result);
+  io::write_results(output, force, loaded, result, summary);
   if (!quiet) {
-    std::cout << io::summary_text(loaded, result);
+    std::cout << io::summary_text(loaded, summary);
     std::cout << fmt::format("  wall time {:.3f} s; results in {}\n", wall, output);
   }
   if (result.reason == EndReason::non_finite) {
@@ -101,7 +170,7 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
       loaded.size(), threads,
       [&](std::size_t i) {
         results[i] = labrador::run(loaded[i].model);
-        io::write_results(outputs[i], force, loaded[i], results[i]);
+        io::write_results(outputs[i], force, loaded[i], results[i], summarise(loaded[i].model, results[i]));
       },
       [&](std::size_t finished) {
         if (!quiet) std::cerr << fmt::format("\r[{}/{}] runs finished", finished, loaded.size()) << std::flush;
@@ -156,7 +225,7 @@ int main(int argc, char** argv) {
   CLI::App app{"labrador — passenger-train braking under low wheel–rail adhesion (LABRADOR model)"};
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 1 internal error, 2 bad input (scenario, command line, output directory), "
-             "3 run failed (non-finite state), 4 a validation case failed.");
+             "3 run failed (non-finite state), 4 a validation case failed, 130 interrupted (Ctrl-C; nothing written).");
 
   std::vector<std::string> scenarios;
   std::string output;
@@ -164,7 +233,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   unsigned threads = studies::default_threads();
   CLI::App* run = app.add_subcommand("run", "Run scenarios (the built-in default when none is given) and write "
-                                            "timeseries.csv, summary.json and scenario.resolved.toml for each");
+                                            "timeseries.csv, events.csv, summary.json and scenario.resolved.toml for each");
   run->add_option("scenarios", scenarios, "Scenario files (TOML) or directories of them")->check(CLI::ExistingPath);
   run->add_option("-o,--output", output,
                   "Output directory of one scenario (default results/<name>); with several, the parent of one "

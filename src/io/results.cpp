@@ -7,84 +7,16 @@
 
 #include <fmt/format.h>
 
+#include "io/events_csv.hpp"
+#include "io/summary_json.hpp"
+
 namespace labrador::io {
 namespace fs = std::filesystem;
 
-nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r) {
-  const Model& m = s.model;
-  const State& f = r.final_state;
-  const double distance = stopping_distance(m, r);
-  const double time = f.time;
-  const EnergyLedger& e = r.statistics.energy;
-  const double final_kinetic = kinetic_energy(m, f);
-
-  nlohmann::json j;
+nlohmann::json summary_document(const LoadedScenario& s, const RunSummary& summary) {
+  nlohmann::json j = summary_json(summary);
   j["scenario"] = s.scenario.name;
   j["source"] = s.source;
-  j["end"] = end_reason_name(r.reason);
-  if (!r.failure.empty()) j["failure"] = r.failure;
-  j["initial_speed_m_s"] = m.initial_speed;
-  j["stopped"] = r.reason == EndReason::standstill;
-  j["stopping_distance_m"] = distance;
-  j["stopping_time_s"] = time;
-  j["final_speed_m_s"] = f.speed;
-  // Mean deceleration by time (Δv/t) and by distance (v0²/2s, EN 14531-1's mean-value convention).
-  j["mean_deceleration_m_s2"] = time > 0 ? (m.initial_speed - f.speed) / time : 0.0;
-  j["mean_deceleration_distance_m_s2"] =
-      distance > 0 ? (m.initial_speed * m.initial_speed - f.speed * f.speed) / (2.0 * distance) : 0.0;
-  j["energy_J"] = {{"initial_kinetic", e.initial_kinetic},
-                   {"final_kinetic", final_kinetic},
-                   {"friction_brake", e.work.friction_brake},
-                   {"dynamic_brake", e.work.dynamic_brake},
-                   {"drag", e.work.drag},
-                   {"gradient", e.work.gradient},
-                   {"wheel_rail_slip", e.work.slip},
-                   {"balance_residual", energy_balance_residual(m, f, r.statistics)}};
-  nlohmann::json ws = nlohmann::json::array();
-  double max_temperature = 0.0;
-  for (std::size_t j2 = 0; j2 < r.statistics.wheelsets.size(); ++j2) {
-    const WheelsetStatistics& w = r.statistics.wheelsets[j2];
-    max_temperature = std::max(max_temperature, w.max_temperature);
-    ws.push_back({{"wheelset", j2 + 1},
-                  {"vehicle", m.wheelsets[j2].vehicle + 1},
-                  {"max_creepage", w.max_creepage},
-                  {"slide_time_s", w.slide_time},
-                  {"slide_distance_m", w.slide_distance},
-                  {"locked_time_s", w.locked_time},
-                  {"longest_lock_s", w.longest_lock},
-                  {"max_temperature_K", w.max_temperature}});
-  }
-  j["max_temperature_K"] = max_temperature;
-
-  // §3.6: WSP cycles per channel; §3.7: sand used per sander.
-  nlohmann::json channels = nlohmann::json::array();
-  int releases = 0;
-  for (std::size_t c = 0; c < f.wsp.size(); ++c) {
-    nlohmann::json wheelsets = nlohmann::json::array();
-    for (std::size_t k = 0; k < m.wheelsets.size(); ++k) {
-      if (m.wheelsets[k].wsp_channel == c) wheelsets.push_back(k + 1);
-    }
-    channels.push_back({{"channel", c + 1},
-                        {"wheelsets", wheelsets},
-                        {"releases", f.wsp[c].releases},
-                        {"reapplications", f.wsp[c].reapplications},
-                        {"dynamic_brake_isolated", f.wsp[c].dynamic_brake_isolated}});
-    releases += f.wsp[c].releases;
-  }
-  j["wsp"] = {{"cycles", releases}, {"channels", channels}};
-  nlohmann::json sanders = nlohmann::json::array();
-  double sand = 0.0;
-  for (std::size_t k = 0; k < f.sanders.size(); ++k) {
-    sanders.push_back({{"wheelset", m.sanders[k].wheelset + 1},
-                       {"sand_used_kg", f.sanders[k].sand_used},
-                       {"sanding_time_s", f.sanders[k].sanding_time},
-                       {"sand_left_kg", m.sanders[k].params.hopper_capacity - f.sanders[k].sand_used}});
-    sand += f.sanders[k].sand_used;
-  }
-  j["sanding"] = {{"sand_used_kg", sand}, {"sanders", sanders}};
-  j["slide_creepage_threshold"] = m.slide_creepage;
-  j["wheelsets"] = ws;
-  j["time_step_s"] = m.time_step;
   return j;
 }
 
@@ -163,42 +95,40 @@ void write_directory(const fs::path& dir, bool force, const std::vector<OutputFi
   }
 }
 
-void write_results(const fs::path& dir, bool force, const LoadedScenario& s, const RunResult& r) {
+void write_results(const fs::path& dir, bool force, const LoadedScenario& s, const RunResult& r,
+                   const RunSummary& summary) {
   std::vector<OutputFile> files;
   if (r.recording) files.push_back({"timeseries.csv", [&](std::ostream& o) { write_timeseries_csv(*r.recording, o); }});
-  files.push_back({"summary.json", [&](std::ostream& o) { o << run_summary(s, r).dump(2) << '\n'; }});
+  files.push_back({"events.csv", [&](std::ostream& o) { write_events_csv(r.events, o); }});
+  files.push_back({"summary.json", [&](std::ostream& o) { o << summary_document(s, summary).dump(2) << '\n'; }});
   files.push_back({"scenario.resolved.toml", [&](std::ostream& o) { o << resolved_scenario_toml(s.scenario, s.source); }});
   write_directory(dir, force, files);
 }
 
-std::string summary_text(const LoadedScenario& s, const RunResult& r) {
-  const nlohmann::json j = run_summary(s, r);
+std::string summary_text(const LoadedScenario& s, const RunSummary& summary) {
   const Model& m = s.model;
+  const EnergySummary& e = summary.energy;
   std::string out;
   out += fmt::format("{}\n", s.scenario.name);
   out += fmt::format("  train: {} vehicle(s), {} wheelsets, {:.1f} t; from {:.1f} mph ({:.2f} m/s)\n", m.vehicles.size(),
                      m.wheelsets.size(), m.mass / 1000.0, m.initial_speed / 0.44704, m.initial_speed);
-  out += fmt::format("  end: {}\n", j["end"].get<std::string>());
-  if (!r.failure.empty()) out += fmt::format("  failure: {}\n", r.failure);
-  out += fmt::format("  stopping distance  {:10.2f} m\n", j["stopping_distance_m"].get<double>());
-  out += fmt::format("  stopping time      {:10.2f} s\n", j["stopping_time_s"].get<double>());
+  out += fmt::format("  end: {}\n", end_reason_name(summary.end));
+  if (summary.failure) out += fmt::format("  failure: {}\n", *summary.failure);
+  out += fmt::format("  stopping distance  {:10.2f} m\n", summary.stopping_distance);
+  out += fmt::format("  stopping time      {:10.2f} s\n", summary.stopping_time);
   out += fmt::format("  mean deceleration  {:10.3f} m/s² ({:.2f} %g) by time; {:.3f} m/s² by distance\n",
-                     j["mean_deceleration_m_s2"].get<double>(), 100.0 * j["mean_deceleration_m_s2"].get<double>() / 9.80665,
-                     j["mean_deceleration_distance_m_s2"].get<double>());
-  const auto& e = j["energy_J"];
+                     summary.mean_deceleration, 100.0 * summary.mean_deceleration / 9.80665,
+                     summary.mean_deceleration_distance);
   out += fmt::format("  energy [MJ]: initial {:.3f}; friction brake {:.3f}, dynamic brake {:.3f}, drag {:.3f}, "
                      "gradient {:.3f}, slip {:.4f}; residual {:.2e}\n",
-                     e["initial_kinetic"].get<double>() / 1e6, e["friction_brake"].get<double>() / 1e6,
-                     e["dynamic_brake"].get<double>() / 1e6, e["drag"].get<double>() / 1e6,
-                     e["gradient"].get<double>() / 1e6, e["wheel_rail_slip"].get<double>() / 1e6,
-                     e["balance_residual"].get<double>() / 1e6);
-  out += fmt::format("  WSP cycles {}; sand used {:.2f} kg\n", j["wsp"]["cycles"].get<int>(),
-                     j["sanding"]["sand_used_kg"].get<double>());
-  out += "  wheelset  max creepage  slide time [s]  locked [s]  max temp [K]\n";
-  for (const auto& w : j["wheelsets"]) {
-    out += fmt::format("  {:>8}  {:12.4f}  {:14.2f}  {:10.2f}  {:12.1f}\n", w["wheelset"].get<int>(),
-                       w["max_creepage"].get<double>(), w["slide_time_s"].get<double>(), w["locked_time_s"].get<double>(),
-                       w["max_temperature_K"].get<double>());
+                     e.initial_kinetic / 1e6, e.friction_brake / 1e6, e.dynamic_brake / 1e6, e.drag / 1e6,
+                     e.gradient / 1e6, e.wheel_rail_slip / 1e6, e.balance_residual / 1e6);
+  out += fmt::format("  WSP cycles {}; sand used {:.2f} kg", summary.wsp.cycles, summary.sanding.sand_used);
+  if (summary.adhesion_utilisation) out += fmt::format("; adhesion utilisation {:.1f} %", 100.0 * *summary.adhesion_utilisation);
+  out += "\n  wheelset  max creepage  slide time [s]  locked [s]  max temp [K]\n";
+  for (const WheelsetSummary& w : summary.wheelsets) {
+    out += fmt::format("  {:>8}  {:12.4f}  {:14.2f}  {:10.2f}  {:12.1f}\n", w.wheelset + 1, w.max_creepage, w.slide_time,
+                       w.locked_time, w.max_temperature);
   }
   return out;
 }

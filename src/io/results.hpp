@@ -1,5 +1,5 @@
-// io/results.hpp — what `labrador run` writes: timeseries.csv, summary.json and
-// the resolved scenario, into a temporary directory renamed into place, so an
+// io/results.hpp — what `labrador run` writes: timeseries.csv, events.csv,
+// summary.json and the resolved scenario, into a temporary directory renamed into place, so an
 // interrupted or failed run leaves no partial output and an existing
 // non-empty directory is never overwritten unless asked (`--force`).
 #pragma once
@@ -14,11 +14,13 @@
 
 #include "io/scenario_loader.hpp"
 #include "simulation/run.hpp"
+#include "simulation/summary.hpp"
 
 namespace labrador::io {
 
-// Stopping distance and time, decelerations, energies, per-wheelset slide.
-nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r);
+// summary.json: the run's summary (io/summary_json.hpp) with the scenario's
+// name and the file it was read from.
+nlohmann::json summary_document(const LoadedScenario& s, const RunSummary& summary);
 
 void write_timeseries_csv(const Recorder& rec, std::ostream& out);
 
@@ -43,9 +45,10 @@ struct OutputFile {
 void write_directory(const std::filesystem::path& dir, bool force, const std::vector<OutputFile>& files);
 
 // Writes all results into `dir` atomically (temporary sibling, then rename).
-void write_results(const std::filesystem::path& dir, bool force, const LoadedScenario& s, const RunResult& r);
+void write_results(const std::filesystem::path& dir, bool force, const LoadedScenario& s, const RunResult& r,
+                   const RunSummary& summary);
 
 // The one-screen summary printed by `labrador run`.
-std::string summary_text(const LoadedScenario& s, const RunResult& r);
+std::string summary_text(const LoadedScenario& s, const RunSummary& summary);
 
 }  // namespace labrador::io

@@ -71,6 +71,27 @@ struct Model {
   std::size_t delay_line_size = 0;  // total dead-time slots over all wheelsets
 };
 
+// The vehicle a WSP channel belongs to.
+[[nodiscard]] inline std::size_t channel_vehicle(const Model& m, std::size_t channel) noexcept {
+  for (std::size_t v = 0; v < m.vehicles.size(); ++v) {
+    const VehicleModel& vm = m.vehicles[v];
+    if (channel >= vm.first_channel && channel < vm.first_channel + vm.channel_count) return v;
+  }
+  return 0;
+}
+
+// Whether a WSP channel acts on a dynamic brake: its vehicle has one and one
+// of its wheelsets is motored. Only then does its isolation mean anything.
+[[nodiscard]] inline bool channel_has_dynamic_brake(const Model& m, std::size_t channel) noexcept {
+  for (const WheelsetModel& w : m.wheelsets) {
+    if (w.wsp_channel == channel && m.vehicles[static_cast<std::size_t>(w.vehicle)].dynamic_brake.enabled &&
+        w.dynamic_brake_share > 0.0) {
+      return true;
+    }
+  }
+  return false;
+}
+
 // A scenario that cannot be compiled: `path` names the field
 // ("environment.adhesion[2].from"), `message` what was expected.
 class ScenarioError : public std::runtime_error {

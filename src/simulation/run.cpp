@@ -7,22 +7,32 @@
 
 namespace labrador {
 
-RunResult run(const Model& m, RunOptions options) {
+RunResult run(const Model& m, const RunOptions& options) {
   RunResult r;
   State s = initial_state(m);
   StepOutputs out = make_step_outputs(m);
   r.statistics = make_statistics(m, s);
+  r.events.reserve(expected_event_count(m));
+  EventDetector events(m, s);
   if (options.record) {
     r.recording.emplace(m);
     initial_outputs(m, s, out);
-    r.recording->sample(m, s, out);
   }
+  const auto sample = [&] {
+    if (r.recording) r.recording->sample(m, s, out);
+    if (options.observer) options.observer(run_progress(m, s));
+  };
+  sample();
 
   // Samples fall on multiples of the output interval, counted in steps so
   // that no rounding drift accumulates.
   const auto steps_per_sample = static_cast<std::uint64_t>(std::llround(m.output_interval / m.time_step));
   const double distance_end = m.initial_position + m.distance_limit;
   for (;;) {
+    if (options.stop.stop_requested()) {
+      r.reason = EndReason::cancelled;
+      break;
+    }
     const StepResult result = step(m, s, out);
     if (result.status == StepStatus::non_finite) {
       std::ostringstream msg;
@@ -34,11 +44,10 @@ RunResult run(const Model& m, RunOptions options) {
     }
     statistics_update(m, s, out, result.step_fraction * m.time_step, r.statistics);
     const bool stopped = result.status == StepStatus::standstill;
+    events.update(m, s, out, stopped, r.events);
     const bool out_of_time = s.time >= m.time_limit - 0.5 * m.time_step;
     const bool out_of_track = s.position >= distance_end;
-    if (r.recording && (stopped || out_of_time || out_of_track || s.step_count % steps_per_sample == 0)) {
-      r.recording->sample(m, s, out);
-    }
+    if (stopped || out_of_time || out_of_track || s.step_count % steps_per_sample == 0) sample();
     if (stopped) {
       r.reason = EndReason::standstill;
       break;
@@ -58,6 +67,7 @@ const char* end_reason_name(EndReason r) noexcept {
     case EndReason::time_limit: return "time_limit";
     case EndReason::distance_limit: return "distance_limit";
     case EndReason::non_finite: return "non_finite";
+    case EndReason::cancelled: return "cancelled";
   }
   return "unknown";
 }

@@ -1,11 +1,7 @@
 #include "studies/measures.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include "simulation/statistics.hpp"
-#include "wheelset/contact_patch.hpp"
 
 namespace labrador::studies {
 namespace {
@@ -23,37 +19,6 @@ const Recorder& recording(const RunResult& r) {
 }
 
 }  // namespace
-
-double adhesion_utilisation(const Model& m, const RunResult& r, double min_speed) {
-  const Recorder& rec = recording(r);
-  const std::size_t speed = column(rec, "speed");
-  const std::size_t position = column(rec, "position");
-  std::vector<std::size_t> force;
-  std::vector<std::size_t> mu0;
-  std::vector<std::size_t> load;
-  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
-    force.push_back(column(rec, ws(j, "wheel_rail_force")));
-    mu0.push_back(column(rec, ws(j, "adhesion")));
-    load.push_back(column(rec, ws(j, "wheel_load")));
-  }
-  double used = 0.0;
-  double available = 0.0;
-  for (std::size_t row = 1; row < rec.rows(); ++row) {
-    const double v = rec.value(row, speed);
-    if (v < min_speed) continue;
-    for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
-      const WheelsetModel& wm = m.wheelsets[j];
-      // The condition the wheelset ran on (read at the start of the row's
-      // step): its segment's Polach shape at its incoming μ0, sand included.
-      AdhesionCondition c = m.adhesion.at(rec.value(row - 1, position) - wm.offset);
-      c.mu0 = rec.value(row, mu0[j]);
-      const double wheel_load = 0.5 * rec.value(row, load[j]);
-      used += rec.value(row, force[j]);
-      available += 2.0 * polach_peak_force(c, wm.geometry, wm.shear_modulus, wheel_load, v).force;
-    }
-  }
-  return available > 0.0 ? used / available : 0.0;
-}
 
 std::vector<double> sand_increments(const Model& m, const RunResult& r, std::size_t first_sanded, std::size_t count) {
   const Recorder& rec = recording(r);
@@ -79,10 +44,6 @@ std::vector<double> sand_increments(const Model& m, const RunResult& r, std::siz
     increments.push_back(rec.value(row, mu0) - base);
   }
   return increments;
-}
-
-double energy_residual(const Model& m, const RunResult& r) noexcept {
-  return energy_balance_residual(m, r.final_state, r.statistics) / r.statistics.energy.initial_kinetic;
 }
 
 }  // namespace labrador::studies

@@ -11,6 +11,7 @@
 #include "io/embedded_files.hpp"
 #include "io/results.hpp"
 #include "io/scenario_loader.hpp"
+#include "simulation/summary.hpp"
 #include "studies/batch.hpp"
 #include "studies/measures.hpp"
 
@@ -154,7 +155,7 @@ void analytic(ValidationReport& report, unsigned threads) {
   report.cases.push_back({"Rotating mass 4 × 90 kg·m² at R = 0.42 m on 38.5 t, force at the rail",
                           fmt::format("× {:.4f} (1 + ΣJ/R²M = {:.4f})", rotating_factor, rotating_expected),
                           "× 1.053 ± 0.3 %", std::abs(rotating_factor / 1.053 - 1.0) <= 0.003});
-  const double residual = energy_residual(models[3], r[3]);
+  const double residual = summarise(models[3], r[3]).energy.relative_residual();
   report.cases.push_back({"Energy balance over the default stop (WSP and sanding)", percent(residual, 3),
                           "|residual| ≤ 0.5 % of the initial kinetic energy", std::abs(residual) <= 0.005});
 }
@@ -231,8 +232,8 @@ void low_adhesion(ValidationReport& report, unsigned threads) {
     const std::size_t sanded = plain + 1;
     const double d_plain = stopping_distance(models[plain], r[plain]);
     const double d_sand = stopping_distance(models[sanded], r[sanded]);
-    const double u_plain = adhesion_utilisation(models[plain], r[plain]);
-    const double u_sand = adhesion_utilisation(models[sanded], r[sanded]);
+    const double u_plain = summarise(models[plain], r[plain]).adhesion_utilisation.value();
+    const double u_sand = summarise(models[sanded], r[sanded]).adhesion_utilisation.value();
     table.rows.push_back({num(levels[k], 2), num(d_dry, 1), num(d_plain, 1), percent(d_plain / d_dry - 1.0, 1),
                           num(100.0 * u_plain, 1) + " %", num(d_sand, 1), percent(d_sand / d_dry - 1.0, 1),
                           num(100.0 * u_sand, 1) + " %"});

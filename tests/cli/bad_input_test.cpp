@@ -308,7 +308,7 @@ INSTANTIATE_TEST_SUITE_P(Cli, BadInput, ::testing::ValuesIn(bad_input_cases()),
 
 using CliOutput = CliTest;
 
-const std::set<std::string> result_files{"scenario.resolved.toml", "summary.json", "timeseries.csv"};
+const std::set<std::string> result_files{"events.csv", "scenario.resolved.toml", "summary.json", "timeseries.csv"};
 
 TEST_F(CliOutput, ParentIsARegularFile) {
   const fs::path plain = work() / "plain.txt";

@@ -91,8 +91,8 @@ class CliRunOutputs : public CliTest {
   fs::path out_;
 };
 
-TEST_F(CliRunOutputs, WritesTheThreeFilesAndNothingElse) {
-  EXPECT_EQ(entries(out_), (std::set<std::string>{"scenario.resolved.toml", "summary.json", "timeseries.csv"}));
+TEST_F(CliRunOutputs, WritesTheFourFilesAndNothingElse) {
+  EXPECT_EQ(entries(out_), (std::set<std::string>{"events.csv", "scenario.resolved.toml", "summary.json", "timeseries.csv"}));
   EXPECT_EQ(entries(work()), std::set<std::string>{"default"}) << "no temporary directory may be left";
 }
 

@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "io/embedded_files.hpp"
-#include "studies/measures.hpp"
+#include "simulation/summary.hpp"
 #include "support/scenarios.hpp"
 
 namespace labrador {
@@ -24,7 +24,7 @@ std::string with_time_step(std::string text, double dt) {
 }
 
 double relative_energy_residual(const io::LoadedScenario& s, const RunResult& r) {
-  return studies::energy_residual(s.model, r);  // (initial − final − Σ work) / initial
+  return summarise(s.model, r).energy.relative_residual();  // (initial − final − Σ work) / initial
 }
 
 TEST(EnergyBalance, DefaultScenarioClosesWithinHalfAPercent) {

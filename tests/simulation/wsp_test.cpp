@@ -7,7 +7,7 @@
 
 #include "io/embedded_files.hpp"
 #include "support/recording.hpp"
-#include "studies/measures.hpp"
+#include "simulation/summary.hpp"
 #include "support/scenarios.hpp"
 
 namespace labrador {
@@ -69,7 +69,7 @@ TEST(Wsp, UsesAtLeast85PercentOfTheAvailableAdhesion) {
     const RunResult r = run(s.model);
     ASSERT_EQ(r.reason, EndReason::standstill);
     // Σ wheel–rail force against Σ Polach peak at each speed (drag excluded).
-    EXPECT_GE(studies::adhesion_utilisation(s.model, r), 0.85) << "mu0 = " << mu0;
+    EXPECT_GE(summarise(s.model, r).adhesion_utilisation.value(), 0.85) << "mu0 = " << mu0;
   }
 }
 
@@ -116,7 +116,7 @@ TEST(Wsp, EnergyBalanceClosesOverALowAdhesionStopWithWspAndSanding) {
   const auto s = testing::load(library("class158-low-adhesion-wsp-sanding"));
   const RunResult r = run(s.model, {false});
   EXPECT_GT(r.statistics.energy.work.slip, 0.01 * r.statistics.energy.initial_kinetic);  // slip work is a real part of it
-  EXPECT_LT(std::abs(studies::energy_residual(s.model, r)), 0.005);
+  EXPECT_LT(std::abs(summarise(s.model, r).energy.relative_residual()), 0.005);
 }
 
 }  // namespace

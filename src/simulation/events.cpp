@@ -1,0 +1,107 @@
+#include "simulation/events.hpp"
+
+namespace labrador {
+
+std::string_view event_name(EventKind k) noexcept {
+  switch (k) {
+    case EventKind::wsp_release: return "wsp_release";
+    case EventKind::wsp_reapply: return "wsp_reapply";
+    case EventKind::lock_start: return "lock_start";
+    case EventKind::lock_end: return "lock_end";
+    case EventKind::sander_on: return "sander_on";
+    case EventKind::sander_off: return "sander_off";
+    case EventKind::dynamic_brake_isolated: return "dynamic_brake_isolated";
+    case EventKind::adhesion_segment: return "adhesion_segment";
+    case EventKind::gradient_segment: return "gradient_segment";
+  }
+  return "unknown";
+}
+
+EventSubject event_subject(EventKind k) noexcept {
+  switch (k) {
+    case EventKind::wsp_release:
+    case EventKind::wsp_reapply:
+    case EventKind::dynamic_brake_isolated: return EventSubject::channel;
+    case EventKind::lock_start:
+    case EventKind::lock_end:
+    case EventKind::sander_on:
+    case EventKind::sander_off: return EventSubject::wheelset;
+    case EventKind::adhesion_segment:
+    case EventKind::gradient_segment: return EventSubject::segment;
+  }
+  return EventSubject::segment;
+}
+
+std::string_view subject_name(EventSubject s) noexcept {
+  switch (s) {
+    case EventSubject::channel: return "channel";
+    case EventSubject::wheelset: return "wheelset";
+    case EventSubject::segment: return "segment";
+  }
+  return "unknown";
+}
+
+EventDetector::EventDetector(const Model& m, const State& initial)
+    : channel_vehicle_(m.channel_count),
+      releases_(m.channel_count, 0),
+      reapplications_(m.channel_count, 0),
+      isolated_(m.channel_count, 0),
+      locked_(m.wheelsets.size(), 0),
+      laying_(m.sanders.size(), 0),
+      adhesion_segment_(m.adhesion.index_at(initial.position)),
+      gradient_segment_(m.gradient.index_at(initial.position)) {
+  for (std::size_t c = 0; c < m.channel_count; ++c) channel_vehicle_[c] = channel_vehicle(m, c);
+}
+
+void EventDetector::update(const Model& m, const State& s, const StepOutputs& o, bool standstill,
+                           std::vector<RunEvent>& events) {
+  const auto add = [&](EventKind kind, std::size_t index, std::size_t vehicle) {
+    events.push_back({s.time, s.position, kind, index, vehicle});
+  };
+  // §3.6: the controller counts its cycles; one event per count, so the log
+  // and the summary's counters agree by construction.
+  for (std::size_t c = 0; c < m.channel_count; ++c) {
+    const WspState& w = s.wsp[c];
+    const std::size_t vehicle = channel_vehicle_[c];
+    for (; releases_[c] < w.releases; ++releases_[c]) add(EventKind::wsp_release, c, vehicle);
+    for (; reapplications_[c] < w.reapplications; ++reapplications_[c]) add(EventKind::wsp_reapply, c, vehicle);
+    // §2.6: isolation is latched; it matters only where a dynamic brake is fitted.
+    if (w.dynamic_brake_isolated && !isolated_[c] && channel_has_dynamic_brake(m, c)) {
+      add(EventKind::dynamic_brake_isolated, c, vehicle);
+    }
+    isolated_[c] = w.dynamic_brake_isolated;
+  }
+  // §2.9: a wheel held at ω = 0. Once the train is at rest every braked wheel
+  // is, which is no lock: the stop ends the locks in progress.
+  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+    const bool locked = o.wheelsets[j].locked && !standstill;
+    if (locked != static_cast<bool>(locked_[j])) {
+      add(locked ? EventKind::lock_start : EventKind::lock_end, j, static_cast<std::size_t>(m.wheelsets[j].vehicle));
+    }
+    locked_[j] = locked;
+  }
+  // §3.7: sanders, named by the wheelset they sand.
+  for (std::size_t k = 0; k < m.sanders.size(); ++k) {
+    const bool laying = s.sanders[k].laying;
+    if (laying != static_cast<bool>(laying_[k])) {
+      const std::size_t j = m.sanders[k].wheelset;
+      add(laying ? EventKind::sander_on : EventKind::sander_off, j, static_cast<std::size_t>(m.wheelsets[j].vehicle));
+    }
+    laying_[k] = laying;
+  }
+  // §2.1: segment boundaries under the leading wheelset.
+  const std::size_t adhesion = m.adhesion.index_at(s.position);
+  if (adhesion != adhesion_segment_) add(EventKind::adhesion_segment, adhesion, 0);
+  adhesion_segment_ = adhesion;
+  const std::size_t gradient = m.gradient.index_at(s.position);
+  if (gradient != gradient_segment_) add(EventKind::gradient_segment, gradient, 0);
+  gradient_segment_ = gradient;
+}
+
+std::size_t expected_event_count(const Model& m) noexcept {
+  // The benchmark stops (100 mph, emergency, μ0 = 0.05 throughout, WSP on
+  // every wheelset) give about 190 events per channel and a few per sander.
+  return 64 + 256 * m.channel_count + 16 * m.wheelsets.size() + 64 * m.sanders.size();
+}
+
+}  // namespace labrador

@@ -1,0 +1,46 @@
+#include "simulation/utilisation.hpp"
+
+#include <string>
+#include <vector>
+
+#include "wheelset/contact_patch.hpp"
+
+namespace labrador {
+
+std::optional<double> adhesion_utilisation(const Model& m, const Recorder& rec, double min_speed) {
+  const auto speed = rec.find_column("speed");
+  const auto position = rec.find_column("position");
+  if (!speed || !position) return std::nullopt;
+  std::vector<std::size_t> force;
+  std::vector<std::size_t> mu0;
+  std::vector<std::size_t> load;
+  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+    const std::string ws = "ws" + std::to_string(j + 1) + ".";
+    const auto f = rec.find_column(ws + "wheel_rail_force");
+    const auto a = rec.find_column(ws + "adhesion");
+    const auto q = rec.find_column(ws + "wheel_load");
+    if (!f || !a || !q) return std::nullopt;
+    force.push_back(*f);
+    mu0.push_back(*a);
+    load.push_back(*q);
+  }
+  double used = 0.0;
+  double available = 0.0;
+  for (std::size_t row = 1; row < rec.rows(); ++row) {
+    const double v = rec.value(row, *speed);
+    if (v < min_speed) continue;
+    for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+      const WheelsetModel& wm = m.wheelsets[j];
+      // The condition the wheelset ran on (read at the start of the row's
+      // step): its segment's Polach shape at its incoming μ0, sand included.
+      AdhesionCondition c = m.adhesion.at(rec.value(row - 1, *position) - wm.offset);
+      c.mu0 = rec.value(row, mu0[j]);
+      const double wheel_load = 0.5 * rec.value(row, load[j]);
+      used += rec.value(row, force[j]);
+      available += 2.0 * polach_peak_force(c, wm.geometry, wm.shear_modulus, wheel_load, v).force;
+    }
+  }
+  return available > 0.0 ? used / available : 0.0;
+}
+
+}  // namespace labrador

@@ -1,0 +1,23 @@
+// simulation/utilisation.hpp — the adhesion a run used against what the rail
+// could give (UIC 541-05's measure of a WSP, in its strict form).
+//
+// Σ wheel–rail force against Σ of the Polach curve's peak (what the rail
+// could give) at the speed of each time-series sample above `min_speed`,
+// drag not counted. The incoming adhesion of each wheelset, sand included, is
+// what the rail could give it. Taken from the recording at the output
+// interval rather than accumulated per step: one peak search costs as much
+// as a few hundred force evaluations, more than the steps between samples.
+#pragma once
+
+#include <optional>
+
+#include "simulation/model.hpp"
+#include "simulation/recorder.hpp"
+
+namespace labrador {
+
+// Empty when the recording lacks a signal it needs: position, speed, and per
+// wheelset wheel_rail_force, adhesion and wheel_load.
+[[nodiscard]] std::optional<double> adhesion_utilisation(const Model& m, const Recorder& rec, double min_speed = 2.0);
+
+}  // namespace labrador
