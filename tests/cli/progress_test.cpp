@@ -1,0 +1,129 @@
+// The progress line of `labrador run` and Ctrl-C, through the real command
+// line: a long run shows its progress on a terminal, not when stderr is a
+// file and not with -q; Ctrl-C stops the run and nothing is written.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/cli_support.hpp"
+
+namespace labrador::cli_test {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A dry stop at a 10 µs time step: some 5 million steps, far longer than
+// the 2 s after which the progress line appears; every test interrupts it.
+const std::string long_run =
+    "name = \"long\"\n[train]\npreset = \"class158-tare\"\n"
+    "[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"notch 3\" }\n"
+    "[simulation]\ntime_step = 1e-5\n";
+
+class CliProgress : public CliTest {
+ protected:
+  // Starts `labrador run <file> -o out <extra>` in work/ with stdout and
+  // stderr on `fd`.
+  pid_t start(const std::vector<std::string>& extra, int fd) {
+    std::vector<std::string> args{exe_.string(), "run", scenario("long.toml", long_run).string(), "-o", "out"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      if (::chdir(work().c_str()) != 0 || ::dup2(fd, 1) < 0 || ::dup2(fd, 2) < 0) ::_exit(127);
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+    return pid;
+  }
+
+  // Sends Ctrl-C's signal and returns the exit code (-1: did not exit normally).
+  static int interrupt(pid_t pid) {
+    ::kill(pid, SIGINT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+};
+
+// A pseudo-terminal: the child writes to `terminal`, the test reads `reader`.
+struct Pty {
+  int reader = -1;
+  int terminal = -1;
+  Pty() {
+    reader = ::posix_openpt(O_RDWR | O_NOCTTY);
+    if (reader < 0 || ::grantpt(reader) != 0 || ::unlockpt(reader) != 0) return;
+    terminal = ::open(::ptsname(reader), O_RDWR | O_NOCTTY);
+  }
+  ~Pty() {
+    if (terminal >= 0) ::close(terminal);
+    if (reader >= 0) ::close(reader);
+  }
+  Pty(const Pty&) = delete;
+  Pty& operator=(const Pty&) = delete;
+
+  // What the child wrote, read for up to `wait`, or until `until` appears.
+  std::string read_for(std::chrono::milliseconds wait, const std::string& until = "") {
+    std::string text;
+    const Clock::time_point end = Clock::now() + wait;
+    while (Clock::now() < end && (until.empty() || text.find(until) == std::string::npos)) {
+      pollfd p{reader, POLLIN, 0};
+      if (::poll(&p, 1, 50) <= 0) continue;
+      char buffer[4096];
+      const ssize_t n = ::read(reader, buffer, sizeof buffer);
+      if (n <= 0) break;
+      text.append(buffer, static_cast<std::size_t>(n));
+    }
+    return text;
+  }
+};
+
+TEST_F(CliProgress, ALongRunShowsProgressOnATerminalAndCtrlCWritesNothing) {
+  Pty pty;
+  ASSERT_GE(pty.terminal, 0) << "no pseudo-terminal";
+  const pid_t pid = start({}, pty.terminal);
+  const std::string shown = pty.read_for(std::chrono::seconds(30), "s left");
+  EXPECT_NE(shown.find("s left"), std::string::npos) << shown;
+  EXPECT_NE(shown.find(" m/s "), std::string::npos) << shown;
+  EXPECT_EQ(interrupt(pid), 130);
+  EXPECT_NE(pty.read_for(std::chrono::seconds(1), "nothing written").find("nothing written"), std::string::npos);
+  EXPECT_TRUE(entries(work()).empty()) << "an interrupted run writes nothing";
+}
+
+TEST_F(CliProgress, NoProgressWhenOutputIsNotATerminal) {
+  const fs::path log = root_ / "log.txt";
+  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(fd, 0);
+  const pid_t pid = start({}, fd);
+  ::close(fd);
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  EXPECT_EQ(::waitpid(pid, nullptr, WNOHANG), 0) << "the run must still be going after 3 s";
+  EXPECT_EQ(interrupt(pid), 130);
+  const std::string text = read_text(log);
+  EXPECT_EQ(text.find("left"), std::string::npos) << text;
+  EXPECT_EQ(text.find('\r'), std::string::npos) << text;
+  EXPECT_NE(text.find("nothing written"), std::string::npos) << text;
+  EXPECT_TRUE(entries(work()).empty());
+}
+
+TEST_F(CliProgress, NoProgressWithQuietOnATerminal) {
+  Pty pty;
+  ASSERT_GE(pty.terminal, 0) << "no pseudo-terminal";
+  const pid_t pid = start({"-q"}, pty.terminal);
+  const std::string shown = pty.read_for(std::chrono::seconds(3));
+  EXPECT_EQ(interrupt(pid), 130);
+  EXPECT_EQ(shown.find("left"), std::string::npos) << shown;
+}
+
+}  // namespace
+}  // namespace labrador::cli_test
