@@ -66,19 +66,20 @@ void EventDetector::update(const Model& m, const State& s, const StepOutputs& o,
     for (; releases_[c] < w.releases; ++releases_[c]) add(EventKind::wsp_release, c, vehicle);
     for (; reapplications_[c] < w.reapplications; ++reapplications_[c]) add(EventKind::wsp_reapply, c, vehicle);
     // §2.6: isolation is latched; it matters only where a dynamic brake is fitted.
-    if (w.dynamic_brake_isolated && !isolated_[c] && channel_has_dynamic_brake(m, c)) {
-      add(EventKind::dynamic_brake_isolated, c, vehicle);
+    if (w.dynamic_brake_isolated != static_cast<bool>(isolated_[c])) {
+      if (w.dynamic_brake_isolated && channel_has_dynamic_brake(m, c)) add(EventKind::dynamic_brake_isolated, c, vehicle);
+      isolated_[c] = w.dynamic_brake_isolated;
     }
-    isolated_[c] = w.dynamic_brake_isolated;
   }
   // §2.9: a wheel held at ω = 0. Once the train is at rest every braked wheel
-  // is, which is no lock: the stop ends the locks in progress.
+  // is, which is no lock: the stop ends the locks in progress. (Flags are
+  // stored only when they change, so the common path stores nothing.)
   for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
     const bool locked = o.wheelsets[j].locked && !standstill;
     if (locked != static_cast<bool>(locked_[j])) {
       add(locked ? EventKind::lock_start : EventKind::lock_end, j, static_cast<std::size_t>(m.wheelsets[j].vehicle));
+      locked_[j] = locked;
     }
-    locked_[j] = locked;
   }
   // §3.7: sanders, named by the wheelset they sand.
   for (std::size_t k = 0; k < m.sanders.size(); ++k) {
@@ -86,16 +87,20 @@ void EventDetector::update(const Model& m, const State& s, const StepOutputs& o,
     if (laying != static_cast<bool>(laying_[k])) {
       const std::size_t j = m.sanders[k].wheelset;
       add(laying ? EventKind::sander_on : EventKind::sander_off, j, static_cast<std::size_t>(m.wheelsets[j].vehicle));
+      laying_[k] = laying;
     }
-    laying_[k] = laying;
   }
   // §2.1: segment boundaries under the leading wheelset.
   const std::size_t adhesion = m.adhesion.index_at(s.position);
-  if (adhesion != adhesion_segment_) add(EventKind::adhesion_segment, adhesion, 0);
-  adhesion_segment_ = adhesion;
+  if (adhesion != adhesion_segment_) {
+    add(EventKind::adhesion_segment, adhesion, 0);
+    adhesion_segment_ = adhesion;
+  }
   const std::size_t gradient = m.gradient.index_at(s.position);
-  if (gradient != gradient_segment_) add(EventKind::gradient_segment, gradient, 0);
-  gradient_segment_ = gradient;
+  if (gradient != gradient_segment_) {
+    add(EventKind::gradient_segment, gradient, 0);
+    gradient_segment_ = gradient;
+  }
 }
 
 std::size_t expected_event_count(const Model& m) noexcept {
