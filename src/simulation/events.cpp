@@ -55,29 +55,22 @@ EventDetector::EventDetector(const Model& m, const State& initial)
 
 void EventDetector::update(const Model& m, const State& s, const StepOutputs& o, bool standstill,
                            std::vector<RunEvent>& events) {
-  const auto add = [&](EventKind kind, std::size_t index, std::size_t vehicle) {
-    events.push_back({s.time, s.position, kind, index, vehicle});
-  };
-  // §3.6: the controller counts its cycles; one event per count, so the log
-  // and the summary's counters agree by construction.
+  // Each loop only compares; what changed is logged out of line, so that the
+  // common step, where nothing changes, stays a short run of loads.
   for (std::size_t c = 0; c < m.channel_count; ++c) {
     const WspState& w = s.wsp[c];
-    const std::size_t vehicle = channel_vehicle_[c];
-    for (; releases_[c] < w.releases; ++releases_[c]) add(EventKind::wsp_release, c, vehicle);
-    for (; reapplications_[c] < w.reapplications; ++reapplications_[c]) add(EventKind::wsp_reapply, c, vehicle);
-    // §2.6: isolation is latched; it matters only where a dynamic brake is fitted.
-    if (w.dynamic_brake_isolated != static_cast<bool>(isolated_[c])) {
-      if (w.dynamic_brake_isolated && channel_has_dynamic_brake(m, c)) add(EventKind::dynamic_brake_isolated, c, vehicle);
-      isolated_[c] = w.dynamic_brake_isolated;
+    if (w.releases != releases_[c] || w.reapplications != reapplications_[c] ||
+        w.dynamic_brake_isolated != static_cast<bool>(isolated_[c])) {
+      channel_changed(m, s, c, events);
     }
   }
-  // §2.9: a wheel held at ω = 0. Once the train is at rest every braked wheel
-  // is, which is no lock: the stop ends the locks in progress. (Flags are
-  // stored only when they change, so the common path stores nothing.)
   for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+    // §2.9: once the train is at rest every braked wheel is held at ω = 0,
+    // which is no lock: the stop ends the locks in progress.
     const bool locked = o.wheelsets[j].locked && !standstill;
     if (locked != static_cast<bool>(locked_[j])) {
-      add(locked ? EventKind::lock_start : EventKind::lock_end, j, static_cast<std::size_t>(m.wheelsets[j].vehicle));
+      events.push_back({s.time, s.position, locked ? EventKind::lock_start : EventKind::lock_end, j,
+                        static_cast<std::size_t>(m.wheelsets[j].vehicle)});
       locked_[j] = locked;
     }
   }
@@ -86,21 +79,35 @@ void EventDetector::update(const Model& m, const State& s, const StepOutputs& o,
     const bool laying = s.sanders[k].laying;
     if (laying != static_cast<bool>(laying_[k])) {
       const std::size_t j = m.sanders[k].wheelset;
-      add(laying ? EventKind::sander_on : EventKind::sander_off, j, static_cast<std::size_t>(m.wheelsets[j].vehicle));
+      events.push_back({s.time, s.position, laying ? EventKind::sander_on : EventKind::sander_off, j,
+                        static_cast<std::size_t>(m.wheelsets[j].vehicle)});
       laying_[k] = laying;
     }
   }
   // §2.1: segment boundaries under the leading wheelset.
   const std::size_t adhesion = m.adhesion.index_at(s.position);
   if (adhesion != adhesion_segment_) {
-    add(EventKind::adhesion_segment, adhesion, 0);
+    events.push_back({s.time, s.position, EventKind::adhesion_segment, adhesion, 0});
     adhesion_segment_ = adhesion;
   }
   const std::size_t gradient = m.gradient.index_at(s.position);
   if (gradient != gradient_segment_) {
-    add(EventKind::gradient_segment, gradient, 0);
+    events.push_back({s.time, s.position, EventKind::gradient_segment, gradient, 0});
     gradient_segment_ = gradient;
   }
+}
+
+void EventDetector::channel_changed(const Model& m, const State& s, std::size_t c, std::vector<RunEvent>& events) {
+  const WspState& w = s.wsp[c];
+  const std::size_t vehicle = channel_vehicle_[c];
+  const auto add = [&](EventKind kind) { events.push_back({s.time, s.position, kind, c, vehicle}); };
+  // §3.6: the controller counts its cycles; one event per count, so the log
+  // and the summary's counters agree by construction.
+  for (; releases_[c] < w.releases; ++releases_[c]) add(EventKind::wsp_release);
+  for (; reapplications_[c] < w.reapplications; ++reapplications_[c]) add(EventKind::wsp_reapply);
+  // §2.6: isolation is latched; it matters only where a dynamic brake is fitted.
+  if (w.dynamic_brake_isolated && !isolated_[c] && channel_has_dynamic_brake(m, c)) add(EventKind::dynamic_brake_isolated);
+  isolated_[c] = w.dynamic_brake_isolated;
 }
 
 std::size_t expected_event_count(const Model& m) noexcept {

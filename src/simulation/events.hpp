@@ -56,6 +56,9 @@ class EventDetector {
   void update(const Model& m, const State& s, const StepOutputs& o, bool standstill, std::vector<RunEvent>& events);
 
  private:
+  // Logs what changed on WSP channel `c` since the last step.
+  void channel_changed(const Model& m, const State& s, std::size_t c, std::vector<RunEvent>& events);
+
   std::vector<std::size_t> channel_vehicle_;  // per channel
   std::vector<int> releases_;        // per channel
   std::vector<int> reapplications_;  // per channel
