@@ -102,6 +102,9 @@ constexpr Unit thermal_diffusivity_units[] = {
 constexpr Unit frequency_units[] = {
     {"Hz", 1.0, 1.0}, {"kHz", 1000.0, 1.0}, {"1/s", 1.0, 1.0},
 };
+constexpr Unit linear_density_units[] = {
+    {"kg/m", 1.0, 1.0}, {"g/m", 1.0, 1000.0},
+};
 constexpr Unit dimensionless_units[] = {
     {"%", 1.0, 100.0},
 };
@@ -127,8 +130,9 @@ constexpr Dimension dimension_list[] = {
     Dimension::thermal_conductivity,
     Dimension::thermal_diffusivity,
     Dimension::frequency,
+    Dimension::linear_density,
 };
-static_assert(std::size(dimension_list) == static_cast<std::size_t>(Dimension::frequency) + 1);
+static_assert(std::size(dimension_list) == static_cast<std::size_t>(Dimension::linear_density) + 1);
 
 // The symbols of a table, for accepted_units().
 template <std::size_t N>
@@ -154,6 +158,7 @@ constexpr auto mass_rate_symbols = symbols_of(mass_rate_units);
 constexpr auto thermal_conductivity_symbols = symbols_of(thermal_conductivity_units);
 constexpr auto thermal_diffusivity_symbols = symbols_of(thermal_diffusivity_units);
 constexpr auto frequency_symbols = symbols_of(frequency_units);
+constexpr auto linear_density_symbols = symbols_of(linear_density_units);
 // "1" stands for a bare number; "1 in N" for the ratio form.
 constexpr std::string_view dimensionless_symbols[] = {"1", "%"};
 constexpr std::string_view gradient_symbols[] = {"1", "%", "‰", "permille", "1 in N"};
@@ -180,6 +185,7 @@ std::span<const Unit> units_of(Dimension dim) noexcept {
     case Dimension::thermal_conductivity: return thermal_conductivity_units;
     case Dimension::thermal_diffusivity: return thermal_diffusivity_units;
     case Dimension::frequency: return frequency_units;
+    case Dimension::linear_density: return linear_density_units;
   }
   return {};
 }
@@ -430,6 +436,7 @@ std::string_view si_unit(Dimension dim) noexcept {
     case Dimension::thermal_conductivity: return "W/(m·K)";
     case Dimension::thermal_diffusivity: return "m²/s";
     case Dimension::frequency: return "Hz";
+    case Dimension::linear_density: return "kg/m";
   }
   return "?";
 }
@@ -454,6 +461,7 @@ std::string_view dimension_name(Dimension dim) noexcept {
     case Dimension::thermal_conductivity: return "thermal conductivity";
     case Dimension::thermal_diffusivity: return "thermal diffusivity";
     case Dimension::frequency: return "frequency";
+    case Dimension::linear_density: return "mass per length";
   }
   return "unknown dimension";
 }
@@ -480,6 +488,7 @@ std::span<const std::string_view> accepted_units(Dimension dim) noexcept {
     case Dimension::thermal_conductivity: return thermal_conductivity_symbols;
     case Dimension::thermal_diffusivity: return thermal_diffusivity_symbols;
     case Dimension::frequency: return frequency_symbols;
+    case Dimension::linear_density: return linear_density_symbols;
   }
   return {};
 }

@@ -34,6 +34,7 @@ enum class Dimension {
   thermal_conductivity,    // W/(m·K)
   thermal_diffusivity,     // m²/s
   frequency,               // Hz
+  linear_density,          // kg/m  (sand per metre of track, §2.1 item 4)
 };
 
 // A unit string that is not understood, or a number that cannot be read.

@@ -14,6 +14,15 @@
 //     rail — cleaning left = found + (max − found)(1 − e^(−E/E0)), E the
 //     slip energy per metre of rail of this wheelset [J/m], saturating at
 //     `cleaning_max`. Its parameters are placeholders for calibration.
+//   sand_layer (calibrated on RSSB T1107, docs/model.md §Sand layer): the
+//     map carries the sand itself, ρ kg per metre of track. A sander adds
+//     what it lays, rate/V, just ahead of its wheelset; every wheelset that
+//     passes leaves ρ' = r·ρ (r = `layer_retention`: the part not crushed
+//     out of the contact band or blown off), and finds its μ0 raised by
+//     Δμ(ρ) = Δμ_max·(1 − e^(−ρ/ρ_s)): the sanded rail's μ rises with the
+//     sand per metre and saturates at the sanded-rail level (twin-disc and
+//     tribometer tests). No cleaning by slip energy (the no-sander trial
+//     point bounds it, docs/model.md).
 #pragma once
 
 #include <algorithm>
@@ -25,11 +34,12 @@
 
 namespace labrador {
 
-enum class ConditioningLaw { sand_only, cleaning };
+enum class ConditioningLaw { sand_only, cleaning, sand_layer };
 
 inline constexpr Choice<ConditioningLaw> conditioning_law_choices[] = {
     {"sand_only", ConditioningLaw::sand_only, "only sand changes the adhesion that follows (paper)"},
     {"cleaning", ConditioningLaw::cleaning, "sand, and rail-head cleaning by slip energy"},
+    {"sand_layer", ConditioningLaw::sand_layer, "sand per metre carried along the train, calibrated on RSSB T1107"},
 };
 
 struct ConditioningParams {
@@ -38,6 +48,9 @@ struct ConditioningParams {
   double sand_residual = 0.5;       // fraction of the sand increment left for the next wheelset [1]
   double cleaning_max = 0.03;       // largest rise of μ0 by cleaning [1]
   double cleaning_energy = 5000.0;  // slip energy per metre of rail that gives 63 % of it [J/m]
+  double layer_max_boost = 0.10;    // sand_layer: Δμ_max, rise of μ0 on fully sanded rail [1]
+  double layer_scale = 0.0021;      // sand_layer: ρ_s, sand per metre giving 63 % of Δμ_max [kg/m]
+  double layer_retention = 0.87;    // sand_layer: r, part of the sand left by each passing wheelset [1]
 };
 
 template <class V>
@@ -57,19 +70,55 @@ void visit(V& v, ConditioningParams& p) {
                                  "Slip energy per metre of rail (J/m = N) giving 63 % of cleaning_max",
                                  "placeholder for calibration"},
              positive);
+  constexpr std::string_view t1107 = "sand_layer: calibrated on RSSB T1107, docs/model.md §Sand layer";
+  v.quantity(p.layer_max_boost, {"layer_max_boost", Dimension::dimensionless,
+                                 "sand_layer: largest rise of μ0 on sanded rail (Δμ_max)",
+                                 "estimate: sanded leaf-film μ ≈ 0.1–0.2 (twin-disc, tribometer), docs/model.md"},
+             between(0.0, 0.5));
+  v.quantity(p.layer_scale, {"layer_scale", Dimension::linear_density,
+                             "sand_layer: sand per metre of track giving 63 % of layer_max_boost (ρ_s)", t1107},
+             positive);
+  v.quantity(p.layer_retention, {"layer_retention", Dimension::dimensionless,
+                                 "sand_layer: part of the sand on the rail left by each passing wheelset (r)", t1107},
+             unit_interval);
 }
 
 // What a wheelset finds at, or leaves behind on, the rail head.
 struct RailConditioning {
-  double sand = 0.0;
-  double cleaning = 0.0;
+  double sand = 0.0;        // increment of μ0 by sand (sand_only, cleaning) [1]
+  double cleaning = 0.0;    // increment of μ0 by cleaning [1]
+  double sand_mass = 0.0;   // sand on the rail head, per metre of track (sand_layer) [kg/m]
 };
+
+// sand_layer: the rise of μ0 on rail carrying ρ kg/m of sand, Δμ_max(1 − e^(−ρ/ρ_s));
+// exactly 0 on clean rail, so the other laws' sums are unchanged.
+[[nodiscard]] inline double sand_layer_boost(const ConditioningParams& p, double sand_per_metre) noexcept {
+  return sand_per_metre > 0.0 ? p.layer_max_boost * -std::expm1(-sand_per_metre / p.layer_scale) : 0.0;
+}
+
+// The increment of μ0 a wheelset finds on the rail head.
+[[nodiscard]] inline double conditioning_increment(const ConditioningParams& p, RailConditioning rail) noexcept {
+  return rail.sand + rail.cleaning + sand_layer_boost(p, rail.sand_mass);
+}
+
+// What a sanded wheelset has under it: what it found, with what its own
+// sander lays just ahead of it — Lawton's `boost` (sand_only, cleaning), or
+// `laid` kg per metre of track on top of the layer (sand_layer).
+[[nodiscard]] inline RailConditioning with_own_sand(const ConditioningParams& p, RailConditioning found, double boost,
+                                                    double laid) noexcept {
+  if (p.law == ConditioningLaw::sand_layer) {
+    found.sand_mass += laid;
+  } else {
+    found.sand += boost;
+  }
+  return found;
+}
 
 // The conditioning law: what a wheelset leaves, given what it found (with its
 // own sander's boost included in found.sand) and its slip energy per metre.
 [[nodiscard]] inline RailConditioning conditioning_left_behind(const ConditioningParams& p, RailConditioning found,
                                                                double slip_energy_per_metre) noexcept {
-  RailConditioning left{p.sand_residual * found.sand, found.cleaning};
+  RailConditioning left{p.sand_residual * found.sand, found.cleaning, p.layer_retention * found.sand_mass};
   if (p.law == ConditioningLaw::cleaning) {
     left.cleaning += (p.cleaning_max - found.cleaning) * (1.0 - std::exp(-slip_energy_per_metre / p.cleaning_energy));
   }

@@ -172,7 +172,11 @@ void compile_vehicles(const Scenario& sc, Model& m) {
     check_wheelset_numbers(vp.dynamic_brake.motored_wheelsets, "dynamic_brake.motored_wheelsets");
     check_wheelset_numbers(vp.sander.wheelsets, "sander.wheelsets");
     const std::set<int> motored(vp.dynamic_brake.motored_wheelsets.begin(), vp.dynamic_brake.motored_wheelsets.end());
-    const std::set<int> sanded(vp.sander.wheelsets.begin(), vp.sander.wheelsets.end());
+    std::set<int> sanded(vp.sander.wheelsets.begin(), vp.sander.wheelsets.end());
+    for (const int axle : sc.train.sanded_axles) {
+      const int number = axle - static_cast<int>(vm.first_wheelset);
+      if (number >= 1 && number <= static_cast<int>(offsets.size())) sanded.insert(number);
+    }
     const double motored_count = motored.empty() ? n : static_cast<double>(motored.size());
 
     // §3.6 channels: one per wheelset, or one per pair of wheelsets (bogie).
@@ -233,6 +237,13 @@ void compile_vehicles(const Scenario& sc, Model& m) {
     }
     m.mass += vp.mass;
     m.vehicles.push_back(vm);
+  }
+  for (std::size_t i = 0; i < sc.train.sanded_axles.size(); ++i) {
+    if (sc.train.sanded_axles[i] > static_cast<int>(m.wheelsets.size())) {
+      throw ScenarioError(indexed("train.sanded_axles", i), "wheelset numbers from 1 to " +
+                                                                std::to_string(m.wheelsets.size()) + ", got " +
+                                                                std::to_string(sc.train.sanded_axles[i]));
+    }
   }
 }
 

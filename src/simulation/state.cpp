@@ -29,6 +29,7 @@ StepOutputs make_step_outputs(const Model& m) {
   o.dynamic_force_demand.assign(n, 0.0);
   o.adhesion_segment.assign(n, 0);
   o.rail_found.assign(n, RailConditioning{});
+  o.rail_under.assign(n, RailConditioning{});
   o.adhesion_in.assign(n, 0.0);
   o.adhesion_out.assign(n, 0.0);
   o.wheel_load.assign(n, 0.0);

@@ -183,7 +183,8 @@ void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcep
     const double x = s.position - m.wheelsets[j].offset;
     out.adhesion_segment[j] = m.adhesion.index_at(x);
     out.rail_found[j] = s.adhesion_map.read(x);
-    out.adhesion_in[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + out.rail_found[j].sand + out.rail_found[j].cleaning;
+    out.adhesion_in[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + out.rail_found[j].sand + out.rail_found[j].cleaning +
+                         sand_layer_boost(m.conditioning, out.rail_found[j].sand_mass);
   }
 }
 
@@ -217,12 +218,19 @@ StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {
     const WheelsetModel& wm = m.wheelsets[j];
     const WspState& wsp = s.wsp[wm.wsp_channel];
 
-    // §2.8: the sander, on request of the WSP & FB module.
-    double boost = 0.0;
+    // §2.8: the sander, on request of the WSP & FB module, lays sand just
+    // ahead of its wheelset: Lawton's boost, or rate/V kg per metre of track.
+    SanderOutputs sand;
     if (wm.sander >= 0) {
       const auto k = static_cast<std::size_t>(wm.sander);
-      boost = sander_update(m.sanders[k].params, {wsp.sanding_request, out.brake_demand, v}, dt, s.sanders[k]).boost;
+      sand = sander_update(m.sanders[k].params, {wsp.sanding_request, out.brake_demand, v}, dt, s.sanders[k]);
     }
+    const RailConditioning& found = out.rail_found[j];
+    out.rail_under[j] = with_own_sand(m.conditioning, found, sand.boost, v > 0.0 ? sand.rate / v : 0.0);
+    const double boost = m.conditioning.law == ConditioningLaw::sand_layer
+                             ? sand_layer_boost(m.conditioning, out.rail_under[j].sand_mass) -
+                                   sand_layer_boost(m.conditioning, found.sand_mass)
+                             : sand.boost;
     out.sand_boost[j] = boost;
     AdhesionCondition adhesion = m.adhesion.value(out.adhesion_segment[j]);
     adhesion.mu0 = out.adhesion_in[j] + boost;
@@ -263,12 +271,12 @@ StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {
   // §2.1 item 4: each contact patch leaves its conditioning on the cells it has passed.
   for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
     const WheelsetModel& wm = m.wheelsets[j];
-    const RailConditioning found{out.rail_found[j].sand + out.sand_boost[j], out.rail_found[j].cleaning};
     const WheelsetOutputs& w = out.wheelsets[j];
     const double slip_speed = std::abs(v - s.wheelsets[j].angular_speed * wm.wheel.radius);
     const double slip_energy_per_metre = v > 0.0 ? std::abs(w.wheel_rail_force) * slip_speed / v : 0.0;
-    const RailConditioning left = conditioning_left_behind(m.conditioning, found, slip_energy_per_metre);
-    out.adhesion_out[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + left.sand + left.cleaning;
+    const RailConditioning left = conditioning_left_behind(m.conditioning, out.rail_under[j], slip_energy_per_metre);
+    out.adhesion_out[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + left.sand + left.cleaning +
+                          sand_layer_boost(m.conditioning, left.sand_mass);
     s.adhesion_map.write_behind(x - wm.offset, s.position - wm.offset, left);
   }
 

@@ -64,6 +64,10 @@ struct TrainParams {
   // rotating masses (brake force = demand × (M + ΣJ/R²)), or a brake force
   // per unit static mass (brake force = demand × M).
   bool rotating_mass_in_demand = true;
+  // Sanders by wheelset number along the train (1 = leading), beside each
+  // vehicle's own `sander.wheelsets`; each uses the sander parameters of the
+  // vehicle it is on. For arrangements such as RSSB T1107's second sander.
+  std::vector<int> sanded_axles;
 };
 
 template <class V>
@@ -82,6 +86,11 @@ void visit(V& v, TrainParams& p) {
   v.table(p.blending, {"blending", Dimension::dimensionless, "Dynamic / friction brake blending", "paper §3.8"});
   v.flag(p.rotating_mass_in_demand, {"rotating_mass_in_demand", Dimension::dimensionless,
                                      "A %g demand includes an allowance for rotating mass", "choice, docs/model.md §3.5"});
+  v.integer_list(p.sanded_axles, {"sanded_axles", Dimension::dimensionless,
+                                  "Further sanders at these wheelsets of the train, numbered from the front (1-based), "
+                                  "with the sander parameters of their vehicle",
+                                  "user; docs/model.md §Sand layer"},
+                 1, 4096);
 }
 
 [[nodiscard]] inline double davis_drag(const DavisParams& p, double speed) noexcept {

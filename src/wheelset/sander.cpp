@@ -23,12 +23,15 @@ SanderOutputs sander_delivery(const SanderParams& p, double speed) noexcept {
 }
 
 SanderOutputs sander_update(const SanderParams& p, const SanderInputs& in, double dt, SanderState& s) noexcept {
-  s.since_request = in.request ? s.since_request + dt : 0.0;
+  // Continuous control holds the first request until the stop.
+  s.started = s.started || (p.control == SanderControl::continuous && in.request);
+  const bool request = in.request || s.started;
+  s.since_request = request ? s.since_request + dt : 0.0;
   const bool allowed = in.brake_demand >= p.min_demand && in.speed < p.max_speed;
   const double left = p.hopper_capacity - s.sand_used;
   // Longer than the lag; a millionth of a step absorbs the round-off of the
   // summed time (50 × 0.01 s sums to 0.50000000000000022 s).
-  s.laying = in.request && s.since_request > p.lag + 1e-6 * dt && allowed && left > 0.0;
+  s.laying = request && s.since_request > p.lag + 1e-6 * dt && allowed && left > 0.0;
   if (!s.laying) return SanderOutputs{};
 
   SanderOutputs out = sander_delivery(p, in.speed);

@@ -10,6 +10,13 @@
 // at least `min_demand` (e.g. step 2) and to speeds below `max_speed`; an
 // empty hopper lays no sand.
 //
+// Control: `wsp` (the paper, §3.7) lays sand while the WSP requests it;
+// `continuous` (as in the RSSB T1107 trial, where sand was laid throughout
+// the stop) starts on the first request and lays until the stop, still
+// subject to the lag, min_demand, max_speed and the hopper. With the
+// sand_layer conditioning law only the rate matters: the law turns the sand
+// laid per metre into adhesion (adhesion_map.hpp), and `boost` is unused.
+//
 // Variable-rate option (RSSB's variable-rate sanders, physics.md §5): the rate
 // rises with speed, rate = fixed rate × V / V_cal within [min_rate, max_rate],
 // and the boost follows the sand laid per metre of rail ρ = rate/V through the
@@ -28,10 +35,16 @@
 namespace labrador {
 
 enum class SandRateMode { fixed, variable };
+enum class SanderControl { wsp, continuous };
 
 inline constexpr Choice<SandRateMode> sand_rate_choices[] = {
     {"fixed", SandRateMode::fixed, "Lawton's fixed rate and boost (paper §3.7)"},
     {"variable", SandRateMode::variable, "rate rising with speed; boost from sand laid per metre"},
+};
+
+inline constexpr Choice<SanderControl> sander_control_choices[] = {
+    {"wsp", SanderControl::wsp, "sand while the WSP requests it (paper §3.7)"},
+    {"continuous", SanderControl::continuous, "from the first request until the stop (RSSB T1107)"},
 };
 
 struct SanderParams {
@@ -43,6 +56,7 @@ struct SanderParams {
   double max_speed = std::numeric_limits<double>::infinity();  // sand only below this speed [m/s]
   double hopper_capacity = 30.0;         // sand per sander [kg]
   SandRateMode mode = SandRateMode::fixed;
+  SanderControl control = SanderControl::wsp;
   double calibration_speed = 20.0;       // V_cal: speed of Lawton's fixed-rate calibration point [m/s]
   double min_rate = 0.5 / 60.0;          // variable rate limits [kg/s]
   double max_rate = 4.0 / 60.0;
@@ -70,6 +84,9 @@ void visit(V& v, SanderParams& p) {
              non_negative);
   v.choice(p.mode, {"mode", Dimension::dimensionless, "Sand rate model", "paper §3.7; RSSB variable-rate sanders"},
            std::span<const Choice<SandRateMode>>(sand_rate_choices));
+  v.choice(p.control, {"control", Dimension::dimensionless, "When the sander lays sand",
+                       "paper §3.7; RSSB T1107 (sand throughout the stop)"},
+           std::span<const Choice<SanderControl>>(sander_control_choices));
   v.quantity(p.calibration_speed, {"calibration_speed", Dimension::speed,
                                    "Speed at which the variable-rate model equals Lawton's fixed-rate point", est},
              positive);
@@ -83,6 +100,7 @@ void visit(V& v, SanderParams& p) {
 
 struct SanderState {
   double since_request = 0.0;  // time since the current request began [s]
+  bool started = false;        // continuous control: a request has come
   double sand_used = 0.0;      // [kg]
   double sanding_time = 0.0;   // time spent laying sand [s]
   bool laying = false;         // sand on the rail at this step

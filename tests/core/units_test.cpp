@@ -18,7 +18,7 @@ namespace {
 
 TEST(Units, EveryDimensionIsListedOnce) {
   const auto dims = all_dimensions();
-  ASSERT_EQ(dims.size(), static_cast<std::size_t>(Dimension::frequency) + 1);
+  ASSERT_EQ(dims.size(), static_cast<std::size_t>(Dimension::linear_density) + 1);
   for (std::size_t i = 0; i < dims.size(); ++i) EXPECT_EQ(static_cast<std::size_t>(dims[i]), i);
 }
 
@@ -132,6 +132,7 @@ TEST(Units, OtherDimensions) {
   expect_si("50 W/m/K", Dimension::thermal_conductivity, 50.0);
   expect_si("14 mm²/s", Dimension::thermal_diffusivity, 14e-6);
   expect_si("2 kHz", Dimension::frequency, 2000.0);
+  expect_si("1.5 g/m", Dimension::linear_density, 0.0015);
   expect_si("50 %", Dimension::dimensionless, 0.5);
   expect_si("0.35", Dimension::dimensionless, 0.35);
 }
