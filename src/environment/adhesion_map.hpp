@@ -49,8 +49,8 @@ struct ConditioningParams {
   double cleaning_max = 0.03;       // largest rise of μ0 by cleaning [1]
   double cleaning_energy = 5000.0;  // slip energy per metre of rail that gives 63 % of it [J/m]
   double layer_max_boost = 0.10;    // sand_layer: Δμ_max, rise of μ0 on fully sanded rail [1]
-  double layer_scale = 0.0021;      // sand_layer: ρ_s, sand per metre giving 63 % of Δμ_max [kg/m]
-  double layer_retention = 0.87;    // sand_layer: r, part of the sand left by each passing wheelset [1]
+  double layer_scale = 0.002;       // sand_layer: ρ_s, sand per metre giving 63 % of Δμ_max [kg/m]
+  double layer_retention = 0.807;   // sand_layer: r, part of the sand left by each passing wheelset [1]
 };
 
 template <class V>
