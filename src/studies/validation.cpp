@@ -309,6 +309,87 @@ void sensitivity(ValidationReport& report, unsigned threads) {
   report.tables.push_back(std::move(table));
 }
 
+// ---------------------------------------------------------------------------
+// RSSB T1107 (Melton 2017): 4-car Class 387, step 3 from 55 mph on μ ≈ 0.02,
+// sand laid throughout the stop. The sand_layer law is calibrated on two
+// arrangements (scripts/calibrate-t1107.sh); the other three are predictions
+// with the calibrated parameters unchanged (docs/model.md §Sand layer).
+void t1107(ValidationReport& report, unsigned threads) {
+  const struct {
+    const char* file;
+    const char* arrangement;
+    const char* trial;  // what the calibration uses of the trial; predictions use nothing
+  } arrangements[] = {{"library/t1107-none.toml", "no sanders", "> 1,200 m (calibration)"},
+                      {"library/t1107-fixed1.toml", "one fixed-rate sander, axle 3", "≈ 800 m (calibration)"},
+                      {"library/t1107-fixed2.toml", "two fixed-rate sanders, axles 3 and 9", "prediction"},
+                      {"library/t1107-variable1.toml", "one variable-rate sander, axle 3", "prediction"},
+                      {"library/t1107-variable2.toml", "two variable-rate sanders, axles 3 and 9", "prediction"}};
+  constexpr std::size_t n = std::size(arrangements);
+  // Per arrangement: the calibrated sand layer, Lawton's law (the paper,
+  // §3.7) with the same sanders, and the sand layer on the 8-car train.
+  // The 8-car train: `units = 2`, the second sander repeated on the second unit.
+  const auto eight_car = [](std::string text) {
+    const std::string preset = "preset = \"class387\"\n";
+    text.insert(text.find(preset) + preset.size(), "units = 2\n");
+    const std::string second = "sanded_axles = [9]";
+    if (const std::size_t at = text.find(second); at != std::string::npos) text.replace(at, second.size(), "sanded_axles = [9, 25]");
+    return text;
+  };
+  std::vector<Model> models;
+  for (const auto& a : arrangements) {
+    const io::LoadedScenario s = load_library(a.file);
+    Scenario lawton = s.scenario;
+    lawton.environment.conditioning.law = ConditioningLaw::sand_only;
+    models.push_back(s.model);
+    models.push_back(compile(lawton));
+    models.push_back(io::load_scenario_text(eight_car(std::string(*io::find_embedded_file(a.file))),
+                                            std::string("scenarios/") + a.file + " (units = 2)")
+                         .model);
+  }
+  const std::vector<RunResult> r = run_models(models, threads, false);
+  std::vector<double> layer(n);
+  ValidationTable table{"t1107.csv", "RSSB T1107 — Class 387 sander arrangements, step 3 from 55 mph on μ ≈ 0.02",
+                        "4-car Class 387 (preset `class387`, estimates), 0.9 m/s² from 55 mph, wet Polach shape at μ0 = "
+                        "0.02, WSP on every axle, sand laid from the first WSP request to the stop. Sand layer: the "
+                        "calibrated `sand_layer` law (Δμ_max, ρ_s fixed beforehand; r fitted to the axle-3 point by "
+                        "scripts/calibrate-t1107.sh). Only the first two rows' trial figures were used; the other "
+                        "rows are predictions. Lawton: the paper's law (+0.06 at the sanded wheelset, 50 % residual) "
+                        "with the same sanders. 8-car: two units coupled, the second unit's leading car sanding too "
+                        "(an extrapolation: not calibrated).",
+                        {"arrangement", "trial (used)", "sand layer [m]", "sand used [kg]", "Lawton [m]", "8-car sand layer [m]"},
+                        {}};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto distance = [&](std::size_t k) {
+      const RunResult& run = r[3 * i + k];
+      const double d = stopping_distance(models[3 * i + k], run);
+      return run.reason == EndReason::standstill ? num(d, 0) : "> " + num(d, 0) + " (not stopped)";
+    };
+    layer[i] = stopping_distance(models[3 * i], r[3 * i]);
+    double sand = 0.0;
+    for (const SanderState& sander : r[3 * i].final_state.sanders) sand += sander.sand_used;
+    table.rows.push_back({arrangements[i].arrangement, arrangements[i].trial, distance(0), num(sand, 2), distance(1),
+                          distance(2)});
+  }
+  report.cases.push_back({"T1107 calibration: no sanders", fmt::format("{:.0f} m", layer[0]),
+                          "does not stop within 1,200 m (trial)", layer[0] > 1200.0});
+  report.cases.push_back({"T1107 calibration: one fixed-rate sander at axle 3",
+                          fmt::format("{:.1f} m (fit residual {:+.1f} m)", layer[1], layer[1] - 800.0),
+                          "800 m ± 2 % (trial ≈ 800 m)", std::abs(layer[1] / 800.0 - 1.0) <= 0.02});
+  const double fixed2 = layer[2];
+  const double variable1 = layer[3];
+  const bool ordered = layer[0] > layer[1] && layer[1] > std::max(fixed2, variable1) &&
+                       std::min(fixed2, variable1) > layer[4];
+  report.cases.push_back({"T1107 prediction: order of the five arrangements",
+                          fmt::format("{:.0f} > {:.0f} > {{{:.0f}, {:.0f}}} > {:.0f} m", layer[0], layer[1], fixed2,
+                                      variable1, layer[4]),
+                          "none > one fixed > {two fixed, one variable} > two variable (trial)", ordered});
+  report.cases.push_back({"T1107 prediction: two fixed ≈ one variable",
+                          fmt::format("one variable {} against two fixed{}", percent(variable1 / fixed2 - 1.0, 0),
+                                      std::abs(variable1 / fixed2 - 1.0) <= 0.10 ? "" : " — not within 10 %"),
+                          "reported: the trial found them close; docs/model.md §Sand layer", true, true});
+  report.tables.push_back(std::move(table));
+}
+
 std::string csv(const ValidationTable& t) {
   std::string out;
   const auto line = [&out](const std::vector<std::string>& cells) {
@@ -372,6 +453,7 @@ ValidationReport run_validation(unsigned threads) {
   convergence(report, threads);
   low_adhesion(report, threads);
   sensitivity(report, threads);
+  t1107(report, threads);
   return report;
 }
 
