@@ -89,6 +89,69 @@ TEST(ConditioningLeftBehind, CleaningRisesWithEnergy) {
   }
 }
 
+// ---- sand layer (calibrated on RSSB T1107) -------------------------------------
+
+ConditioningParams sand_layer() {
+  ConditioningParams p;
+  p.law = ConditioningLaw::sand_layer;  // Δμ_max 0.10, ρ_s 2 g/m, r 0.807
+  return p;
+}
+
+TEST(SandLayer, BoostIsZeroOnCleanRailAndSaturatesAtMaxBoost) {
+  const ConditioningParams p = sand_layer();
+  EXPECT_EQ(sand_layer_boost(p, 0.0), 0.0);
+  EXPECT_NEAR(sand_layer_boost(p, p.layer_scale), p.layer_max_boost * (1.0 - std::exp(-1.0)), 1e-15);
+  // Small amounts: linear, Δμ_max·ρ/ρ_s.
+  EXPECT_NEAR(sand_layer_boost(p, 1e-7), p.layer_max_boost * 1e-7 / p.layer_scale, 5e-6 * 1e-4);
+  // Never beyond the sanded-rail level, however much sand, and rising with it.
+  double previous = 0.0;
+  for (double rho = 1e-5; rho < 20.0 * p.layer_scale; rho *= 1.5) {
+    const double boost = sand_layer_boost(p, rho);
+    ASSERT_GT(boost, previous) << rho;
+    ASSERT_LE(boost, p.layer_max_boost) << rho;
+    previous = boost;
+  }
+  EXPECT_NEAR(sand_layer_boost(p, 0.1), p.layer_max_boost, 1e-15);
+}
+
+// Each pass leaves r of the sand and uses the rest: nothing is created.
+TEST(SandLayer, EachPassLeavesTheRetainedPartOfTheSand) {
+  const ConditioningParams p = sand_layer();
+  const RailConditioning left = conditioning_left_behind(p, {0.0, 0.0, 0.003}, 1e6);
+  EXPECT_DOUBLE_EQ(left.sand_mass, p.layer_retention * 0.003);
+  EXPECT_EQ(left.cleaning, 0.0);  // no cleaning by slip energy in this law
+  EXPECT_EQ(left.sand, 0.0);
+  // Over n wheelsets the rail keeps r^n of the sand.
+  RailConditioning rail{0.0, 0.0, 0.003};
+  for (int n = 1; n <= 16; ++n) {
+    rail = conditioning_left_behind(p, rail, 0.0);
+    ASSERT_NEAR(rail.sand_mass, 0.003 * std::pow(p.layer_retention, n), 1e-15);
+  }
+}
+
+// The sanded wheelset: the sand layer gets the sand laid per metre; Lawton's
+// laws get the boost and never a sand mass, so their sums are unchanged.
+TEST(SandLayer, OwnSanderAddsSandToTheLayerAndBoostToLawtonsLaws) {
+  const RailConditioning found{0.01, 0.002, 0.0005};
+  const RailConditioning layer = with_own_sand(sand_layer(), found, 0.06, 0.0013);
+  EXPECT_EQ(layer.sand, 0.01);
+  EXPECT_EQ(layer.cleaning, 0.002);
+  EXPECT_DOUBLE_EQ(layer.sand_mass, 0.0018);
+  for (const ConditioningLaw law : {ConditioningLaw::sand_only, ConditioningLaw::cleaning}) {
+    ConditioningParams p;
+    p.law = law;
+    const RailConditioning lawton = with_own_sand(p, {0.01, 0.002, 0.0}, 0.06, 0.0013);
+    EXPECT_EQ(lawton.sand, 0.01 + 0.06);
+    EXPECT_EQ(lawton.sand_mass, 0.0);
+    EXPECT_EQ(conditioning_increment(p, lawton), lawton.sand + lawton.cleaning);
+  }
+}
+
+TEST(SandLayer, IncrementAddsTheLayerToTheOtherIncrements) {
+  const ConditioningParams p = sand_layer();
+  EXPECT_DOUBLE_EQ(conditioning_increment(p, {0.01, 0.002, 0.002}), 0.012 + sand_layer_boost(p, 0.002));
+}
+
 // ---- map cells ----------------------------------------------------------------
 
 // 8 cells of 0.5 m over [10, 14) m.

@@ -151,6 +151,60 @@ TEST(SanderUpdate, EmptyHopperLaysNothing) {
   EXPECT_EQ(s.sand_used, 0.0);
 }
 
+// ---- control ----------------------------------------------------------------
+
+SanderParams continuous() {
+  SanderParams p;
+  p.control = SanderControl::continuous;
+  p.lag = 0.05;
+  return p;
+}
+
+// The WSP requests sand for 0.2 s, then stops asking: the paper's sander
+// stops with the request, the trial's goes on laying until the stop.
+TEST(SanderContinuous, ContinuousLaysUntilTheStopOnceRequested) {
+  for (const SanderControl control : {SanderControl::wsp, SanderControl::continuous}) {
+    SanderParams p = continuous();
+    p.control = control;
+    SanderState s;
+    ASSERT_EQ(first_laying_step(p, sanding_at(20.0), 0.01, 20, s), 6);
+    int laying = 0;
+    for (int n = 0; n < 300; ++n) laying += sander_update(p, {false, step2_demand, 20.0}, 0.01, s).laying;
+    if (control == SanderControl::wsp) {
+      EXPECT_EQ(laying, 0);
+      EXPECT_NEAR(s.sanding_time, 0.15, 1e-12);
+    } else {
+      EXPECT_EQ(laying, 300);
+      EXPECT_NEAR(s.sanding_time, 3.15, 1e-12);
+    }
+    EXPECT_NEAR(s.sand_used, lawton_rate * s.sanding_time, 1e-14);
+  }
+}
+
+TEST(SanderContinuous, ContinuousWaitsForTheFirstRequestAndTheLag) {
+  const SanderParams p = continuous();
+  SanderState s;
+  for (int n = 0; n < 100; ++n) EXPECT_FALSE(sander_update(p, {false, 1.0, 20.0}, 0.01, s).laying);
+  EXPECT_EQ(first_laying_step(p, sanding_at(20.0), 0.01, 10, s), 6);  // lag 0.05 s from the request
+}
+
+// Once started it still lays only where sanding is allowed, and the hopper ends it.
+TEST(SanderContinuous, ContinuousObeysMinDemandMaxSpeedAndHopper) {
+  SanderParams p = continuous();
+  p.lag = 0.0;
+  p.max_speed = 30.0;
+  p.hopper_capacity = 0.5;
+  SanderState s;
+  ASSERT_TRUE(sander_update(p, sanding_at(20.0), 0.01, s).laying);
+  EXPECT_FALSE(sander_update(p, {false, 0.5 * p.min_demand, 20.0}, 0.01, s).laying);
+  EXPECT_FALSE(sander_update(p, {false, step2_demand, 35.0}, 0.01, s).laying);
+  EXPECT_TRUE(sander_update(p, {false, step2_demand, 20.0}, 0.01, s).laying);
+  for (int n = 0; n < 10000; ++n) sander_update(p, {false, step2_demand, 20.0}, 0.01, s);
+  EXPECT_NEAR(s.sand_used, 0.5, 1e-12);  // 15 s at 2 kg/min, then empty
+  EXPECT_NEAR(s.sanding_time, 15.0, 1e-9);
+  EXPECT_FALSE(s.laying);
+}
+
 // ---- variable mode ----------------------------------------------------------
 
 SanderParams variable() {
