@@ -70,16 +70,17 @@ void visit(V& v, ConditioningParams& p) {
                                  "Slip energy per metre of rail (J/m = N) giving 63 % of cleaning_max",
                                  "placeholder for calibration"},
              positive);
-  constexpr std::string_view t1107 = "sand_layer: calibrated on RSSB T1107, docs/model.md §Sand layer";
   v.quantity(p.layer_max_boost, {"layer_max_boost", Dimension::dimensionless,
                                  "sand_layer: largest rise of μ0 on sanded rail (Δμ_max)",
                                  "estimate: sanded leaf-film μ ≈ 0.1–0.2 (twin-disc, tribometer), docs/model.md"},
              between(0.0, 0.5));
   v.quantity(p.layer_scale, {"layer_scale", Dimension::linear_density,
-                             "sand_layer: sand per metre of track giving 63 % of layer_max_boost (ρ_s)", t1107},
+                             "sand_layer: sand per metre of track giving 63 % of layer_max_boost (ρ_s)",
+                             "estimate, fixed before the T1107 fit, docs/model.md §Sand layer"},
              positive);
   v.quantity(p.layer_retention, {"layer_retention", Dimension::dimensionless,
-                                 "sand_layer: part of the sand on the rail left by each passing wheelset (r)", t1107},
+                                 "sand_layer: part of the sand on the rail left by each passing wheelset (r)",
+                                 "fitted to RSSB T1107 (axle-3 sander, 800 m): scripts/calibrate-t1107.sh"},
              unit_interval);
 }
 
@@ -96,11 +97,6 @@ struct RailConditioning {
   return sand_per_metre > 0.0 ? p.layer_max_boost * -std::expm1(-sand_per_metre / p.layer_scale) : 0.0;
 }
 
-// The increment of μ0 a wheelset finds on the rail head.
-[[nodiscard]] inline double conditioning_increment(const ConditioningParams& p, RailConditioning rail) noexcept {
-  return rail.sand + rail.cleaning + sand_layer_boost(p, rail.sand_mass);
-}
-
 // What a sanded wheelset has under it: what it found, with what its own
 // sander lays just ahead of it — Lawton's `boost` (sand_only, cleaning), or
 // `laid` kg per metre of track on top of the layer (sand_layer).
@@ -112,6 +108,14 @@ struct RailConditioning {
     found.sand += boost;
   }
   return found;
+}
+
+// The rise of μ0 a sanded wheelset owes to its own sander: Lawton's `boost`,
+// or what the sand it lays adds to the layer it found (sand_layer).
+[[nodiscard]] inline double own_sand_boost(const ConditioningParams& p, RailConditioning found, RailConditioning under,
+                                           double boost) noexcept {
+  return p.law == ConditioningLaw::sand_layer ? sand_layer_boost(p, under.sand_mass) - sand_layer_boost(p, found.sand_mass)
+                                              : boost;
 }
 
 // The conditioning law: what a wheelset leaves, given what it found (with its

@@ -227,10 +227,7 @@ StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {
     }
     const RailConditioning& found = out.rail_found[j];
     out.rail_under[j] = with_own_sand(m.conditioning, found, sand.boost, v > 0.0 ? sand.rate / v : 0.0);
-    const double boost = m.conditioning.law == ConditioningLaw::sand_layer
-                             ? sand_layer_boost(m.conditioning, out.rail_under[j].sand_mass) -
-                                   sand_layer_boost(m.conditioning, found.sand_mass)
-                             : sand.boost;
+    const double boost = own_sand_boost(m.conditioning, found, out.rail_under[j], sand.boost);
     out.sand_boost[j] = boost;
     AdhesionCondition adhesion = m.adhesion.value(out.adhesion_segment[j]);
     adhesion.mu0 = out.adhesion_in[j] + boost;

@@ -6,7 +6,8 @@
 // constant-deceleration and EN 14531-1 mean-value estimates, §3.7 / Fig. 7,
 // the analytic and conservation cases of the tests, the time-step
 // convergence table, WSP adhesion utilisation and stopping-distance
-// extension on low adhesion, and a sensitivity (tornado) table.
+// extension on low adhesion, a sensitivity (tornado) table, and the RSSB
+// T1107 sander trial (calibration points, predictions, their order).
 #pragma once
 
 #include <filesystem>

@@ -72,7 +72,7 @@ void visit(V& v, SanderParams& p) {
                  1, 64);
   v.quantity(p.rate, {"rate", Dimension::mass_rate, "Sand rate (fixed mode; calibration point of variable mode)", lawton},
              positive);
-  v.quantity(p.boost, {"boost", Dimension::dimensionless, "Adhesion increment at the sanded wheelset", lawton},
+  v.quantity(p.boost, {"boost", Dimension::dimensionless, "Adhesion increment at the sanded wheelset (Lawton's laws; unused by sand_layer)", lawton},
              non_negative);
   v.quantity(p.lag, {"lag", Dimension::time, "Delay from sanding request to sand on the rail", "paper §2.8"},
              non_negative);

@@ -143,13 +143,22 @@ TEST(SandLayer, OwnSanderAddsSandToTheLayerAndBoostToLawtonsLaws) {
     const RailConditioning lawton = with_own_sand(p, {0.01, 0.002, 0.0}, 0.06, 0.0013);
     EXPECT_EQ(lawton.sand, 0.01 + 0.06);
     EXPECT_EQ(lawton.sand_mass, 0.0);
-    EXPECT_EQ(conditioning_increment(p, lawton), lawton.sand + lawton.cleaning);
+    EXPECT_EQ(own_sand_boost(p, {0.01, 0.002, 0.0}, lawton, 0.06), 0.06);
   }
 }
 
-TEST(SandLayer, IncrementAddsTheLayerToTheOtherIncrements) {
+// The sand laid adds what the saturating law gives on top of the layer found:
+// less on a rail already sanded.
+TEST(SandLayer, OwnSanderBoostIsWhatItsSandAddsToTheLayer) {
   const ConditioningParams p = sand_layer();
-  EXPECT_DOUBLE_EQ(conditioning_increment(p, {0.01, 0.002, 0.002}), 0.012 + sand_layer_boost(p, 0.002));
+  const double laid = 0.0014;  // 2 kg/min at 55 mph
+  const RailConditioning clean{};
+  const RailConditioning sanded{0.0, 0.0, 0.003};
+  const double on_clean = own_sand_boost(p, clean, with_own_sand(p, clean, 0.06, laid), 0.06);
+  const double on_sanded = own_sand_boost(p, sanded, with_own_sand(p, sanded, 0.06, laid), 0.06);
+  EXPECT_DOUBLE_EQ(on_clean, sand_layer_boost(p, laid));
+  EXPECT_GT(on_clean, on_sanded);
+  EXPECT_NEAR(sand_layer_boost(p, 0.003) + on_sanded, sand_layer_boost(p, 0.003 + laid), 1e-15);
 }
 
 // ---- map cells ----------------------------------------------------------------

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "io/embedded_files.hpp"
 #include "simulation/step.hpp"
 #include "support/scenarios.hpp"
 
@@ -54,6 +55,14 @@ TEST(NoAllocation, StepAllocatesNothingWithEveryLowAdhesionSystemAtWork) {
       "[environment]\ninitial_speed = \"100 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
       "conditioning = { law = \"cleaning\" }\n"
       "[[environment.adhesion]]\ncondition = \"wet\"\nmu0 = 0.05\n");
+  StepStatus status = StepStatus::running;
+  EXPECT_EQ(steps_allocating(s, status), 0);
+  EXPECT_EQ(status, StepStatus::standstill);
+}
+
+TEST(NoAllocation, StepAllocatesNothingWithTheSandLayerAndContinuousSanders) {
+  // RSSB T1107: two continuous variable-rate sanders on the sand_layer law.
+  const auto s = testing::load(std::string(*io::find_embedded_file("library/t1107-variable2.toml")));
   StepStatus status = StepStatus::running;
   EXPECT_EQ(steps_allocating(s, status), 0);
   EXPECT_EQ(status, StepStatus::standstill);
