@@ -26,7 +26,14 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${scenario_files} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding the scenario library")
-labrador_layer(labrador_io DIRS io DEPS labrador_simulation tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+# Start-up (README "Performance"): toml++ and fmt are compiled into labrador
+# rather than loaded as shared libraries — resolving their symbols was most of
+# the dynamic loader's time, itself most of `labrador check`. toml++'s
+# implementation is compiled once, in io/toml_implementation.cpp.
+add_library(labrador_toml INTERFACE)
+target_include_directories(labrador_toml INTERFACE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(labrador_toml INTERFACE TOML_HEADER_ONLY=0)
+labrador_layer(labrador_io DIRS io DEPS labrador_simulation labrador_toml nlohmann_json::nlohmann_json fmt::fmt-header-only)
 target_sources(labrador_io PRIVATE ${embedded_cpp})
 
 find_package(Threads REQUIRED)

@@ -215,6 +215,7 @@ void compile_vehicles(const Scenario& sc, Model& m) {
       wm.shear_modulus = vp.wheelset.contact.shear_modulus;
       wm.min_reference_speed = vp.wheelset.contact.min_reference_speed;
       wm.wheel_load = wheel_load;
+      wm.polach = polach_scale(geometry, wm.shear_modulus, wheel_load);
       wm.max_pressure = max_contact_pressure(wheel_load, geometry.a, geometry.b);
       wm.vehicle = static_cast<int>(vi);
       wm.offset = vehicle_offsets_m[vi] + offsets[k];

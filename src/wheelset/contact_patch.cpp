@@ -14,49 +14,15 @@ double polach_friction_coefficient(const AdhesionCondition& c, double slip_veloc
   return c.mu0 * ((1.0 - c.A) * std::exp(-c.B * slip_velocity) + c.A);
 }
 
-// The force is evaluated for u = |s| and given the sign of s afterwards, so
-// F(−s) = −F(s) and ∂F/∂s(−s) = ∂F/∂s(s) hold bit for bit whatever the
-// symmetry of the library's atan. With F = (2Q/π)·μ·h(ε), ε = C·u/μ and
-// C = Gπab·c11/(4Q) (eq. 10 without μ):
-//   h(ε)  = kA ε/(1+(kA ε)²) + atan(kS ε)                              eq. (9)
-//   h'(ε) = kA (1−(kA ε)²)/(1+(kA ε)²)² + kS/(1+(kS ε)²)
-//   dF/du = (2Q/π)·[C·h'(ε) + μ'(u)·(h − ε h')],  μ'(u) = −B·V·μ0(1−A)e^(−B·u·V).
-// At u = 0, h = ε·h' = 0, so the μ' term vanishes and the slope is the
-// linear-theory value (kA+kS)·G·a·b·c11/2 of physics.md §2.1 — no special case.
+PolachScale polach_scale(const ContactGeometry& g, double shear_modulus, double normal_load) noexcept {
+  const double Q = normal_load;
+  return PolachScale{Q, shear_modulus * pi * g.a * g.b * g.c11 / (4.0 * Q), 2.0 * Q / pi};
+}
+
 CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g,
                               double shear_modulus, double normal_load, double creepage,
                               double reference_speed) noexcept {
-  const double u = std::fabs(creepage);
-  const double V = std::max(reference_speed, 0.0);
-  const double Q = normal_load;
-
-  // eq. (8) with w = |s|·V; one exp serves μ and μ'.
-  const double decay = std::exp(-c.B * u * V);
-  const double mu = c.mu0 * ((1.0 - c.A) * decay + c.A);
-  const double dmu_du = -c.B * V * c.mu0 * (1.0 - c.A) * decay;
-
-  // No load or no friction: no tangential force (and no 0/0 in eq. 10).
-  // Written so that NaN inputs propagate: a run must see them, not a 0.
-  if (Q <= 0.0 || mu <= 0.0) return CreepForce{0.0, 0.0, mu};
-
-  // eq. (10): ε = Gπab·c11·s/(4Qμ). At ε = 1e150 the bracket of eq. (9) is
-  // π/2 to the last bit and h' ≈ 1e-300, so capping ε there changes nothing
-  // but keeps absurd inputs (|s| ~ 1e300) from giving inf·0 = NaN below.
-  const double C = shear_modulus * pi * g.a * g.b * g.c11 / (4.0 * Q);
-  const double eps = std::min(C * u / mu, 1e150);
-
-  // eq. (9). (1 − x²)/(1 + x²)² is written (2/d − 1)/d, d = 1 + x², which
-  // stays finite (→ −0) where x² or d² would overflow.
-  const double x = c.kA * eps;
-  const double y = c.kS * eps;
-  const double inv_d = 1.0 / (1.0 + x * x);
-  const double h = x * inv_d + std::atan(y);
-  const double dh = c.kA * (2.0 * inv_d - 1.0) * inv_d + c.kS / (1.0 + y * y);
-
-  const double scale = 2.0 * Q / pi;
-  const double force = scale * mu * h;
-  const double dforce = scale * (C * dh + dmu_du * (h - eps * dh));
-  return CreepForce{std::copysign(force, creepage), dforce, mu};
+  return polach_creep_force(c, polach_scale(g, shear_modulus, normal_load), creepage, reference_speed);
 }
 
 PeakCreepForce polach_peak_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,

@@ -12,6 +12,9 @@
 // dF/ds [N] (for the implicit wheel update), the friction coefficient μ(w).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "environment/adhesion_condition.hpp"
 
 namespace labrador {
@@ -32,9 +35,26 @@ struct CreepForce {
 // eq. (8): μ = μ0[(1−A)e^(−B·w) + A], w ≥ 0 the slip velocity [m/s].
 double polach_friction_coefficient(const AdhesionCondition& c, double slip_velocity) noexcept;
 
+// The factors of eqs. (9)–(10) fixed by the contact and its load Q: with
+// them, ε = C·|s|/μ and F = (2Q/π)·μ·h(ε). A wheelset's are computed once
+// (simulation/compile.cpp) while its load is static, not on every evaluation.
+struct PolachScale {
+  double normal_load = 0.0;  // Q [N]
+  double C = 0.0;            // Gπab·c11/(4Q), eq. (10) without s and μ [1]
+  double force = 0.0;        // 2Q/π, eq. (9) [N]
+};
+
+// G is the shear modulus [Pa].
+PolachScale polach_scale(const ContactGeometry& g, double shear_modulus, double normal_load) noexcept;
+
 // eqs. (8)–(10): F_x and ∂F_x/∂s for creepage s at reference speed V ≥ 0.
-// G is the shear modulus [Pa]. Q > 0; Q ≤ 0 (an unloaded wheel) gives F = 0
-// rather than NaN; a NaN input gives a NaN force, for the caller to report. Well defined at s = 0 and V = 0; F(−s) = −F(s) bit for bit.
+// Q > 0; Q ≤ 0 (an unloaded wheel) gives F = 0 rather than NaN; a NaN input
+// gives a NaN force, for the caller to report. Well defined at s = 0 and
+// V = 0; F(−s) = −F(s) bit for bit. Inline (below): the wheel solver's inner loop.
+CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, double creepage,
+                              double reference_speed) noexcept;
+
+// The same for a contact given by its geometry and load.
 CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g,
                               double shear_modulus, double normal_load, double creepage,
                               double reference_speed) noexcept;
@@ -64,5 +84,49 @@ double max_contact_pressure(double normal_load, double a, double b) noexcept;
 double contact_temperature(const ContactThermalParams& p, double max_pressure,
                            double friction_coefficient, double a, double speed,
                            double slip_ratio) noexcept;
+
+// The force is evaluated for u = |s| and given the sign of s afterwards, so
+// F(−s) = −F(s) and ∂F/∂s(−s) = ∂F/∂s(s) hold bit for bit whatever the
+// symmetry of the library's atan. With F = (2Q/π)·μ·h(ε), ε = C·u/μ and
+// C = Gπab·c11/(4Q) (eq. 10 without μ):
+//   h(ε)  = kA ε/(1+(kA ε)²) + atan(kS ε)                              eq. (9)
+//   h'(ε) = kA (1−(kA ε)²)/(1+(kA ε)²)² + kS/(1+(kS ε)²)
+//   dF/du = (2Q/π)·[C·h'(ε) + μ'(u)·(h − ε h')],  μ'(u) = −B·V·μ0(1−A)e^(−B·u·V).
+// At u = 0, h = ε·h' = 0, so the μ' term vanishes and the slope is the
+// linear-theory value (kA+kS)·G·a·b·c11/2 of physics.md §2.1 — no special case.
+inline CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, double creepage,
+                                     double reference_speed) noexcept {
+  const double u = std::fabs(creepage);
+  const double V = std::max(reference_speed, 0.0);
+  const double Q = k.normal_load;
+
+  // eq. (8) with w = |s|·V; one exp serves μ and μ'.
+  const double decay = std::exp(-c.B * u * V);
+  const double mu = c.mu0 * ((1.0 - c.A) * decay + c.A);
+  const double dmu_du = -c.B * V * c.mu0 * (1.0 - c.A) * decay;
+
+  // No load or no friction: no tangential force (and no 0/0 in eq. 10).
+  // Written so that NaN inputs propagate: a run must see them, not a 0.
+  if (Q <= 0.0 || mu <= 0.0) return CreepForce{0.0, 0.0, mu};
+
+  // eq. (10): ε = Gπab·c11·s/(4Qμ). At ε = 1e150 the bracket of eq. (9) is
+  // π/2 to the last bit and h' ≈ 1e-300, so capping ε there changes nothing
+  // but keeps absurd inputs (|s| ~ 1e300) from giving inf·0 = NaN below.
+  const double C = k.C;
+  const double eps = std::min(C * u / mu, 1e150);
+
+  // eq. (9). (1 − x²)/(1 + x²)² is written (2/d − 1)/d, d = 1 + x², which
+  // stays finite (→ −0) where x² or d² would overflow.
+  const double x = c.kA * eps;
+  const double y = c.kS * eps;
+  const double inv_d = 1.0 / (1.0 + x * x);
+  const double h = x * inv_d + std::atan(y);
+  const double dh = c.kA * (2.0 * inv_d - 1.0) * inv_d + c.kS / (1.0 + y * y);
+
+  const double scale = k.force;
+  const double force = scale * mu * h;
+  const double dforce = scale * (C * dh + dmu_du * (h - eps * dh));
+  return CreepForce{std::copysign(force, creepage), dforce, mu};
+}
 
 }  // namespace labrador
