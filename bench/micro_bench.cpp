@@ -1,6 +1,7 @@
 // bench/micro_bench.cpp — micro-benchmarks of the hot loop (Google Benchmark).
 //
-//   BM_PolachCreepForce   one evaluation of eqs. (8)–(10), creepage swept over 0 … 0.3
+//   BM_PolachCreepForce   one evaluation of eqs. (8)–(10) with the wheelset's load-fixed factors
+//                         (as the wheel solver makes it), creepage swept over 0 … 0.3
 //   BM_WheelsetStep       one §2.4 wheelset step of a compiled Class 158 wheelset on
 //                         μ0 = 0.05, the brake applied and released as a WSP would
 //   BM_TrainStep/N        one step() of the N-car benchmark stop (scenarios/benchmark/),
@@ -52,7 +53,7 @@ void BM_PolachCreepForce(benchmark::State& state) {
   const double speed = 30.0;  // [m/s]
   std::size_t i = 0;
   for (auto _ : state) {
-    CreepForce f = polach_creep_force(wet, wm.geometry, wm.shear_modulus, wm.wheel_load, creepage[i], speed);
+    CreepForce f = polach_creep_force(wet, wm.polach, creepage[i], speed);  // as the wheel solver calls it
     benchmark::DoNotOptimize(f);
     i = (i + 1) % creepage.size();
   }
