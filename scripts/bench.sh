@@ -80,6 +80,13 @@ check "12-car cost ≤ 3.3 × 4-car (linear in wheelsets: 3.0)" "$(awk -v a="$wa
   "$(awk -v a="$wall12" -v b="$wall4" 'BEGIN { printf "%.2f×", a / b }')"
 check "4-car peak memory < 50 MB" "$(awk -v m="$mb4" 'BEGIN { print (m < 50) }')" \
   "$(awk -v m="$mb4" 'BEGIN { printf "%.1f MB", m }')"
+ns1=$(json_field "${result[1]}" ns_per_wheelset_step)
+ns12=$(json_field "${result[12]}" ns_per_wheelset_step)
+check "issue 12: 4-car real-time factor ≥ 10,000" "$(awk -v r="$rtf4" 'BEGIN { print (r >= 10000) }')" \
+  "$(awk -v r="$rtf4" 'BEGIN { printf "%.0f×", r }')"
+check "issue 12: cost per wheelset-step flat from 1 to 12 cars within 10 %" \
+  "$(awk -v a="$ns1" -v b="$ns12" 'BEGIN { r = a / b; print (r <= 1.1 && r >= 1 / 1.1) }')" \
+  "$(awk -v a="$ns1" -v b="$ns12" 'BEGIN { printf "1 car %.0f ns, 12 cars %.0f ns", a, b }')"
 
 echo
 echo "## Micro-benchmarks"
