@@ -24,6 +24,9 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# FindHDF5 probes the C library with a C compiler.
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -2,6 +2,7 @@
 # timings on shared machines are noisy).
 #   labrador_bench_micro  Google Benchmark: Polach force, one wheelset step, one train step
 #   labrador_bench_stop   whole stops of the scenarios in scenarios/benchmark/, one JSON line
+#   labrador_bench_outputs  simulation against writing its time series (CSV, HDF5), one JSON line
 find_package(benchmark REQUIRED)
 
 add_executable(labrador_bench_micro micro_bench.cpp)
@@ -11,3 +12,7 @@ add_executable(labrador_bench_stop stop_bench.cpp)
 target_link_libraries(labrador_bench_stop PRIVATE labrador labrador_warnings)
 
 set_target_properties(labrador_bench_micro labrador_bench_stop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_executable(labrador_bench_outputs output_bench.cpp)
+target_link_libraries(labrador_bench_outputs PRIVATE labrador labrador_warnings)
+set_target_properties(labrador_bench_outputs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -35,14 +35,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/embedded_files.hpp"
-#include "io/scenario_loader.hpp"
+#include "bench_case.hpp"
 #include "simulation/run.hpp"
 #include "studies/batch.hpp"
 
 namespace {
 
 using namespace labrador;
+using benchmarks::load_case;
+using benchmarks::parse_number;
 
 constexpr const char* usage =
     "usage: labrador_bench_stop CASE [--repeats N] [--min-time SECONDS] [--no-record]\n"
@@ -55,11 +56,6 @@ struct Options {
   double min_time = 2.0;   // [s]
   bool record = true;      // keep the time series in memory, as `labrador run` does
 };
-
-bool parse_number(std::string_view text, int& value) {
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return error == std::errc() && end == text.data() + text.size();
-}
 
 Options parse_options(int argc, char** argv) {
   Options o;
@@ -81,15 +77,6 @@ Options parse_options(int argc, char** argv) {
   }
   if (o.scenario_case.empty()) throw std::invalid_argument("no CASE given");
   return o;
-}
-
-io::LoadedScenario load_case(const std::string& c) {
-  int cars = 0;
-  const std::string builtin =
-      parse_number(c, cars) ? "benchmark/stop-" + c + "car.toml" : "benchmark/" + c + ".toml";
-  if (const auto text = io::find_embedded_file(builtin)) return io::load_scenario_text(*text, builtin);
-  if (std::filesystem::exists(c)) return io::load_scenario_file(c);
-  throw std::invalid_argument("'" + c + "' is neither a built-in " + builtin + " nor a file");
 }
 
 rusage resource_usage() {

@@ -7,8 +7,10 @@
 # runs the whole-stop benchmark labrador_bench_stop for 1, 2, 4, 8 and 12 cars and
 # the 4-car EMU (scenarios/benchmark/; each case in its own process so the peak
 # memory is the case's own, pinned to one core with taskset where available),
-# then the Google Benchmark micro-benchmarks, and prints a Markdown table and the
-# issue's targets, each PASS or MISS with the measured value. Nothing is
+# what writing the 4-car stop's time series costs (labrador_bench_outputs, and
+# whole `labrador run` processes writing CSV and HDF5), then the Google
+# Benchmark micro-benchmarks, and prints Markdown tables and the issue's
+# targets, each PASS or MISS with the measured value. Nothing is
 # written to the source tree; timings are not part of the tests (noisy machines).
 #
 # Environment: BUILD_DIR (build directory), BENCH_MIN_TIME (seconds of repeats
@@ -30,7 +32,8 @@ else
     exit 2
   fi
 fi
-cmake --build "$build_dir" -j"$(nproc)" --target labrador_bench_stop labrador_bench_micro >&2
+cmake --build "$build_dir" -j"$(nproc)" --target labrador_bench_stop labrador_bench_micro labrador_bench_outputs \
+  labrador_cli >&2
 
 pin=()
 if command -v taskset >/dev/null 2>&1; then pin=(taskset -c 0); fi
@@ -44,6 +47,25 @@ for c in "${cases[@]}"; do
   echo "bench.sh: whole stop, case $c ..." >&2
   result[$c]=$("${pin[@]}" "$build_dir/labrador_bench_stop" "$c" --min-time "$stop_min_time")
 done
+
+echo "bench.sh: writing the time series ..." >&2
+outputs=$("${pin[@]}" "$build_dir/labrador_bench_outputs" 4 --min-time "$stop_min_time")
+# Whole processes: median of 5 `labrador run` of the 4-car stop, load to files written.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+whole_run() {
+  local times=()
+  for _ in 1 2 3 4 5; do
+    local start end
+    start=$(date +%s.%N)
+    "${pin[@]}" "$build_dir/labrador" run scenarios/benchmark/stop-4car.toml -q --force --format "$1" -o "$tmp/$1"
+    end=$(date +%s.%N)
+    times+=("$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')")
+  done
+  printf '%s\n' "${times[@]}" | sort -g | sed -n 3p
+}
+whole_csv=$(whole_run csv)
+whole_hdf5=$(whole_run hdf5)
 
 echo "bench.sh: micro-benchmarks ..." >&2
 micro=$("${pin[@]}" "$build_dir/labrador_bench_micro" --benchmark_min_time="$micro_min_time" 2>&1)
@@ -82,6 +104,27 @@ check "4-car peak memory < 50 MB" "$(awk -v m="$mb4" 'BEGIN { print (m < 50) }')
   "$(awk -v m="$mb4" 'BEGIN { printf "%.1f MB", m }')"
 
 echo
+echo "## Writing the time series: 4-car stop, every signal at 50 Hz"
+echo
+echo "$(json_field "$outputs" columns) columns × $(json_field "$outputs" rows) rows; median wall time."
+echo
+echo "| | wall ms | × simulation | MB |"
+echo "|---|---|---|---|"
+awk -v sim="$(json_field "$outputs" simulate_s)" -v csv="$(json_field "$outputs" csv_s)" \
+    -v csv_mb="$(json_field "$outputs" csv_mb)" -v h5="$(json_field "$outputs" hdf5_s)" \
+    -v h5_mb="$(json_field "$outputs" hdf5_mb)" -v whole_csv="$whole_csv" -v whole_h5="$whole_hdf5" 'BEGIN {
+  printf "| simulation (run(), recorded in memory) | %.1f | 1 | |\n", sim * 1000
+  printf "| write timeseries.csv | %.1f | %.2f | %.1f |\n", csv * 1000, csv / sim, csv_mb
+  printf "| write timeseries.h5 | %.1f | %.2f | %.1f |\n", h5 * 1000, h5 / sim, h5_mb
+  printf "| whole `labrador run`, CSV | %.1f | | |\n", whole_csv * 1000
+  printf "| whole `labrador run`, HDF5 | %.1f | | |\n", whole_h5 * 1000
+}'
+echo
+h5_ratio=$(json_field "$outputs" hdf5_over_simulate)
+check "writing every signal as HDF5 ≤ 25 % of the simulation" "$(awk -v r="$h5_ratio" 'BEGIN { print (r <= 0.25) }')" \
+  "$(awk -v r="$h5_ratio" 'BEGIN { printf "%.0f %%", r * 100 }')"
+
+echo
 echo "## Micro-benchmarks"
 echo
 echo '```'
@@ -92,4 +135,5 @@ echo "Raw results (labrador_bench_stop JSON):"
 echo
 echo '```'
 for c in "${cases[@]}"; do echo "${result[$c]}"; done
+echo "$outputs"
 echo '```'

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Installs every build and test dependency of labrador from Debian 12 packages.
+# Installs every build and test dependency of labrador from Debian 12 packages
+# (python3-h5py and python3-pandas: the test that reads timeseries.h5 from Python).
 set -euo pipefail
 packages=(build-essential cmake g++ libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-          libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev)
+          libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev python3-h5py python3-pandas)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

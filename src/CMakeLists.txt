@@ -28,6 +28,7 @@ add_custom_command(
   COMMENT "Embedding the scenario library")
 labrador_layer(labrador_io DIRS io DEPS labrador_simulation tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 target_sources(labrador_io PRIVATE ${embedded_cpp})
+target_link_libraries(labrador_io PRIVATE HDF5::HDF5)
 
 find_package(Threads REQUIRED)
 labrador_layer(labrador_studies DIRS studies DEPS labrador_io Threads::Threads)

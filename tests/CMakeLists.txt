@@ -19,9 +19,30 @@ endfunction()
 labrador_tests(test_core DIRS core DEPS labrador_core)
 labrador_tests(test_modules DIRS environment train vehicle wheelset driver DEPS labrador_modules)
 labrador_tests(test_simulation DIRS simulation DEPS labrador_studies)
-labrador_tests(test_io DIRS io cli DEPS labrador_io)
+labrador_tests(test_io DIRS io cli DEPS labrador_io HDF5::HDF5)
 labrador_tests(test_studies DIRS studies DEPS labrador_studies)
 
 # `labrador validate` is part of the test command: every validation case must pass.
 add_test(NAME validation COMMAND labrador_cli validate -o ${CMAKE_BINARY_DIR}/validation --force -q)
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 600)
+
+# timeseries.h5 read from Python as README shows, where a Python with h5py and
+# pandas is installed (Debian: python3-h5py, python3-pandas; scripts/install-deps.sh).
+set(labrador_h5py_python "")
+foreach(candidate IN ITEMS python3 /usr/bin/python3)
+  unset(python_candidate)  # find_program keeps a variable already set
+  find_program(python_candidate NAMES ${candidate} NO_CACHE)
+  if(python_candidate)
+    execute_process(COMMAND ${python_candidate} -c "import h5py, pandas" RESULT_VARIABLE no_h5py OUTPUT_QUIET ERROR_QUIET)
+    if(no_h5py EQUAL 0)
+      set(labrador_h5py_python ${python_candidate})
+      break()
+    endif()
+  endif()
+endforeach()
+if(labrador_h5py_python)
+  add_test(NAME hdf5_python COMMAND ${labrador_h5py_python} ${CMAKE_CURRENT_SOURCE_DIR}/cli/read_hdf5.py
+           $<TARGET_FILE:labrador_cli>)
+else()
+  message(STATUS "No Python with h5py and pandas: the test reading timeseries.h5 from Python (hdf5_python) is skipped")
+endif()

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -52,8 +53,19 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
   return files;
 }
 
-int run_one(const std::string& scenario, std::string output, bool force, bool quiet) {
-  const io::LoadedScenario loaded = load(scenario);
+// --format, when given, replaces simulation.format (and so is what the resolved echo says).
+using FormatFlag = std::optional<OutputFormat>;
+
+FormatFlag format_flag(const std::string& name) {
+  for (const Choice<OutputFormat>& c : output_format_choices) {
+    if (c.name == name) return c.value;
+  }
+  return std::nullopt;  // not given (CLI11 has checked the name)
+}
+
+int run_one(const std::string& scenario, std::string output, bool force, bool quiet, FormatFlag format) {
+  io::LoadedScenario loaded = load(scenario);
+  if (format) loaded.scenario.simulation.format = *format;
   if (output.empty()) output = "results/" + (scenario.empty() ? std::string("default") : fs::path(scenario).stem().string());
   io::check_output_directory(output, force);
 
@@ -74,7 +86,8 @@ int run_one(const std::string& scenario, std::string output, bool force, bool qu
 }
 
 // Several scenarios on all cores: one output directory each under `parent`.
-int run_many(const std::vector<std::string>& files, std::string parent, bool force, bool quiet, unsigned threads) {
+int run_many(const std::vector<std::string>& files, std::string parent, bool force, bool quiet, unsigned threads,
+             FormatFlag format) {
   if (parent.empty()) parent = "results";
   std::vector<io::LoadedScenario> loaded;
   std::vector<std::string> outputs;
@@ -82,6 +95,7 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
   for (const std::string& file : files) {
     try {
       loaded.push_back(io::load_scenario_file(file));
+      if (format) loaded.back().scenario.simulation.format = *format;
     } catch (const io::InputError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
       continue;
@@ -127,11 +141,11 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
 }
 
 int run_command(const std::vector<std::string>& args, const std::string& output, bool force, bool quiet,
-                unsigned threads) {
-  if (args.empty()) return run_one("", output, force, quiet);
+                unsigned threads, FormatFlag format) {
+  if (args.empty()) return run_one("", output, force, quiet, format);
   const std::vector<std::string> files = scenario_files(args);
-  if (files.size() == 1 && !fs::is_directory(args.front())) return run_one(files.front(), output, force, quiet);
-  return run_many(files, output, force, quiet, threads);
+  if (files.size() == 1 && !fs::is_directory(args.front())) return run_one(files.front(), output, force, quiet, format);
+  return run_many(files, output, force, quiet, threads, format);
 }
 
 int validate_command(const std::string& output, bool force, bool quiet, unsigned threads) {
@@ -164,7 +178,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   unsigned threads = studies::default_threads();
   CLI::App* run = app.add_subcommand("run", "Run scenarios (the built-in default when none is given) and write "
-                                            "timeseries.csv, summary.json and scenario.resolved.toml for each");
+                                            "timeseries.csv (or .h5), summary.json and scenario.resolved.toml for each");
   run->add_option("scenarios", scenarios, "Scenario files (TOML) or directories of them")->check(CLI::ExistingPath);
   run->add_option("-o,--output", output,
                   "Output directory of one scenario (default results/<name>); with several, the parent of one "
@@ -173,6 +187,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1u, 1024u));
   run->add_flag("--force", force, "Replace an existing non-empty output directory");
   run->add_flag("-q,--quiet", quiet, "Print nothing on success");
+  std::vector<std::string> format_names;
+  for (const Choice<OutputFormat>& c : output_format_choices) format_names.emplace_back(c.name);
+  std::string format_name;
+  run->add_option("--format", format_name, "Time-series file: csv (timeseries.csv) or hdf5 (timeseries.h5); replaces "
+                                           "simulation.format")
+      ->check(CLI::IsMember(format_names));
 
   std::string check_file;
   CLI::App* check = app.add_subcommand("check", "Validate a scenario file without running it");
@@ -202,7 +222,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return run_command(scenarios, output, force, quiet, threads);
+    if (*run) return run_command(scenarios, output, force, quiet, threads, format_flag(format_name));
     if (*check) return check_command(check_file);
     if (*validate) return validate_command(validation_output, validation_force, validation_quiet, validation_threads);
     if (*params) {

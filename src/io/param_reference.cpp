@@ -11,6 +11,7 @@
 #include "core/fields.hpp"
 #include "io/scenario_loader.hpp"
 #include "simulation/scenario.hpp"
+#include "simulation/output_selection.hpp"
 #include "simulation/signals.hpp"
 
 namespace labrador::io {
@@ -131,7 +132,7 @@ std::string parameter_reference_text() {
          }() << "\n"
       << "  train.units         number of coupled units: the vehicles and Davis coefficients given are per unit\n"
       << "  train.all_vehicles  a table of vehicle keys applied to every vehicle\n";
-  out << "\nTime-series signals (simulation.outputs):\n";
+  out << "\nTime-series signals (simulation.outputs):\n" << output_pattern_help;
   for (const Signal& s : signals()) {
     const char* scope = s.scope == SignalScope::train ? "train" : s.scope == SignalScope::vehicle ? "vehicle" : "wheelset";
     out << "  " << pad(std::string(s.name), 22) << pad(std::string(s.unit), 7) << pad(scope, 9) << s.meaning << "\n";

@@ -7,6 +7,9 @@
 
 #include <fmt/format.h>
 
+#include "io/csv_writer.hpp"
+#include "io/hdf5_writer.hpp"
+
 namespace labrador::io {
 namespace fs = std::filesystem;
 
@@ -88,17 +91,6 @@ nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r) {
   return j;
 }
 
-void write_timeseries_csv(const Recorder& rec, std::ostream& out) {
-  out << "time [s]";
-  for (const Column& c : rec.columns()) out << ',' << c.name << " [" << c.signal->unit << ']';
-  out << '\n';
-  for (std::size_t row = 0; row < rec.rows(); ++row) {
-    out << fmt::format("{}", rec.time(row));
-    for (std::size_t c = 0; c < rec.columns().size(); ++c) out << ',' << fmt::format("{}", rec.value(row, c));
-    out << '\n';
-  }
-}
-
 namespace {
 
 // The directory `dir` names, absolute and without a trailing "/" or "/.":
@@ -164,10 +156,16 @@ void write_directory(const fs::path& dir, bool force, const std::vector<OutputFi
 }
 
 void write_results(const fs::path& dir, bool force, const LoadedScenario& s, const RunResult& r) {
+  const std::string summary = run_summary(s, r).dump(2) + '\n';
+  const std::string resolved = resolved_scenario_toml(s.scenario, s.source);
   std::vector<OutputFile> files;
-  if (r.recording) files.push_back({"timeseries.csv", [&](std::ostream& o) { write_timeseries_csv(*r.recording, o); }});
-  files.push_back({"summary.json", [&](std::ostream& o) { o << run_summary(s, r).dump(2) << '\n'; }});
-  files.push_back({"scenario.resolved.toml", [&](std::ostream& o) { o << resolved_scenario_toml(s.scenario, s.source); }});
+  if (r.recording && s.scenario.simulation.format == OutputFormat::hdf5) {
+    files.push_back({"timeseries.h5", [&](std::ostream& o) { write_timeseries_hdf5(*r.recording, summary, resolved, o); }});
+  } else if (r.recording) {
+    files.push_back({"timeseries.csv", [&](std::ostream& o) { write_timeseries_csv(*r.recording, o); }});
+  }
+  files.push_back({"summary.json", [&](std::ostream& o) { o << summary; }});
+  files.push_back({"scenario.resolved.toml", [&](std::ostream& o) { o << resolved; }});
   write_directory(dir, force, files);
 }
 

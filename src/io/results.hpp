@@ -1,5 +1,6 @@
-// io/results.hpp — what `labrador run` writes: timeseries.csv, summary.json and
-// the resolved scenario, into a temporary directory renamed into place, so an
+// io/results.hpp — what `labrador run` writes: the time series (timeseries.csv
+// or timeseries.h5, as simulation.format says), summary.json and the resolved
+// scenario, into a temporary directory renamed into place, so an
 // interrupted or failed run leaves no partial output and an existing
 // non-empty directory is never overwritten unless asked (`--force`).
 #pragma once
@@ -19,8 +20,6 @@ namespace labrador::io {
 
 // Stopping distance and time, decelerations, energies, per-wheelset slide.
 nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r);
-
-void write_timeseries_csv(const Recorder& rec, std::ostream& out);
 
 // A directory that cannot be written, or one that exists and is not empty.
 class OutputError : public std::runtime_error {

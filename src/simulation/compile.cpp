@@ -10,7 +10,7 @@
 #include "core/constants.hpp"
 #include "driver/brake_controller.hpp"
 #include "simulation/model.hpp"
-#include "simulation/signals.hpp"
+#include "simulation/output_selection.hpp"
 #include "vehicle/vehicle.hpp"
 #include "wheelset/hertz.hpp"
 #include "wheelset/kalker.hpp"
@@ -284,14 +284,7 @@ Model compile(const Scenario& sc) {
   m.time_limit = sim.time_limit;
   m.distance_limit = sim.distance_limit;
   m.slide_creepage = sim.slide_creepage;
-  for (std::size_t i = 0; i < sim.outputs.size(); ++i) {
-    if (!find_signal(sim.outputs[i])) {
-      std::string known;
-      for (const Signal& s : signals()) known += (known.empty() ? "" : ", ") + std::string(s.name);
-      throw ScenarioError(indexed("simulation.outputs", i), "a signal name (" + known + "), got \"" + sim.outputs[i] + "\"");
-    }
-  }
-  m.outputs = sim.outputs;
+  m.outputs = select_outputs(m, sim.outputs, "simulation.outputs");
 
   // §2.1 items 4–5: the adhesion map spans the train at the start to the
   // distance limit. A cell must be shorter than the closest wheelset spacing,

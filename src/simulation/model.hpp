@@ -39,6 +39,15 @@ struct VehicleModel {
   double wheelbase = 0.0;         // w of the pitch balance [m]
 };
 
+struct Signal;  // simulation/signals.hpp
+
+// A recorded time series: one signal at one place.
+struct Column {
+  std::string name;  // "speed", "veh1.gradient", "ws3.creepage"
+  const Signal* signal = nullptr;
+  std::size_t index = 0;  // vehicle or wheelset index
+};
+
 // A sander fitted on a wheelset.
 struct SanderModel {
   SanderParams params;
@@ -67,7 +76,7 @@ struct Model {
   double time_limit = 0.0;
   double distance_limit = 0.0;
   double slide_creepage = 0.0;
-  std::vector<std::string> outputs;
+  std::vector<Column> outputs;  // simulation.outputs resolved (simulation/output_selection.hpp)
   std::size_t delay_line_size = 0;  // total dead-time slots over all wheelsets
 };
 

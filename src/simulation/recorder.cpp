@@ -3,33 +3,8 @@
 #include <algorithm>
 
 namespace labrador {
-namespace {
 
-bool selected(const Model& m, const Signal& s) {
-  return m.outputs.empty() || std::find(m.outputs.begin(), m.outputs.end(), s.name) != m.outputs.end();
-}
-
-}  // namespace
-
-Recorder::Recorder(const Model& m) {
-  for (const Signal& s : signals()) {
-    if (!selected(m, s)) continue;
-    switch (s.scope) {
-      case SignalScope::train:
-        columns_.push_back({std::string(s.name), &s, 0});
-        break;
-      case SignalScope::vehicle:
-        for (std::size_t i = 0; i < m.vehicles.size(); ++i) {
-          columns_.push_back({"veh" + std::to_string(i + 1) + "." + std::string(s.name), &s, i});
-        }
-        break;
-      case SignalScope::wheelset:
-        for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
-          columns_.push_back({"ws" + std::to_string(j + 1) + "." + std::string(s.name), &s, j});
-        }
-        break;
-    }
-  }
+Recorder::Recorder(const Model& m) : columns_(m.outputs) {
   constexpr std::size_t block_values = 64 * 1024 / sizeof(double);
   row_length_ = columns_.size() + 1;
   rows_per_block_ = std::max<std::size_t>(1, block_values / row_length_);

@@ -1,10 +1,10 @@
 // simulation/recorder.hpp — the time series of a run, in memory.
 //
-// Columns are chosen once from the model's `outputs` (signals.hpp); a sample
-// appends one row. Rows are stored row-major in fixed blocks of 64 KiB:
-// memory grows with the run and nothing is copied when it does. The blocks
-// come from the heap (below glibc's mmap threshold), so a process that runs
-// many stops can reuse them (studies::keep_freed_memory) instead of
+// Columns are the model's `outputs`, resolved once by compile()
+// (output_selection.hpp); a sample appends one row. Rows are stored row-major
+// in fixed blocks of 64 KiB: memory grows with the run and nothing is copied
+// when it does. The blocks come from the heap (below glibc's mmap threshold),
+// so a process that runs many stops can reuse them (studies::keep_freed_memory) instead of
 // page-faulting a fresh buffer in for every run — half the wall time of a
 // 4-car stop on this machine (bench/).
 #pragma once
@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <string>
 #include <vector>
@@ -19,12 +20,6 @@
 #include "simulation/signals.hpp"
 
 namespace labrador {
-
-struct Column {
-  std::string name;  // "speed", "veh1.gradient", "ws3.creepage"
-  const Signal* signal = nullptr;
-  std::size_t index = 0;  // vehicle or wheelset index
-};
 
 class Recorder {
  public:
@@ -38,6 +33,9 @@ class Recorder {
   [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
   [[nodiscard]] double time(std::size_t row) const noexcept { return row_data(row)[0]; }
   [[nodiscard]] double value(std::size_t row, std::size_t column) const noexcept { return row_data(row)[1 + column]; }
+  // One row as stored: time, then each column. Writers stream these rather
+  // than call value() per cell.
+  [[nodiscard]] std::span<const double> row(std::size_t r) const noexcept { return {row_data(r), row_length_}; }
 
  private:
   [[nodiscard]] const double* row_data(std::size_t row) const noexcept {

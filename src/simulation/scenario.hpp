@@ -5,6 +5,7 @@
 // (simulation/compile.hpp). Its visit() is the root of the parameter list.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,13 +16,22 @@
 
 namespace labrador {
 
+// How `labrador run` writes the time series (io/csv_writer, io/hdf5_writer).
+enum class OutputFormat { csv, hdf5 };
+
+inline constexpr Choice<OutputFormat> output_format_choices[] = {
+    {"csv", OutputFormat::csv, "timeseries.csv: text, a column per signal"},
+    {"hdf5", OutputFormat::hdf5, "timeseries.h5: a dataset per signal, with the summary and the resolved scenario"},
+};
+
 struct SimulationParams {
   double time_step = 5e-3;        // [s]; justified by the convergence study (docs/model.md §numerics)
   double output_interval = 0.05;  // time-series sample interval [s] (20 Hz)
   double time_limit = 600.0;      // a run ends here if not stopped [s]
   double distance_limit = 20000.0;  // a run ends after this distance if not stopped [m]
   double slide_creepage = 0.10;   // creepage above which a wheelset counts as sliding in the summary [1]
-  std::vector<std::string> outputs;  // time-series signals to record (empty: all)
+  std::vector<std::string> outputs;  // time-series signals to record, as patterns (empty: all)
+  OutputFormat format = OutputFormat::csv;
 };
 
 template <class V>
@@ -40,7 +50,11 @@ void visit(V& v, SimulationParams& p) {
                                 "Creepage above which a wheelset counts as sliding (summary)", "choice, docs/model.md"},
              open_unit_interval);
   v.text_list(p.outputs, {"outputs", Dimension::dimensionless,
-                          "Time-series signals to record, by name (empty: all; see `labrador params`)", "paper §5"});
+                          "Time-series signals to record: speed, creepage (every wheelset), ws1.creepage, "
+                          "ws3-6.adhesion, ws*.creepage, veh2.*, * (empty: all; see below)",
+                          "paper §5"});
+  v.choice(p.format, {"format", Dimension::dimensionless, "File format of the time series (`labrador run --format`)", "user"},
+           std::span<const Choice<OutputFormat>>(output_format_choices));
   v.check(p.output_interval >= p.time_step, "output_interval", "output_interval ≥ time_step");
 }
 

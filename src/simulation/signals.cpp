@@ -13,8 +13,8 @@ using I = std::size_t;
 constexpr Signal table[] = {
     {"position", "m", S::train, "Position x of the leading wheelset", [](const M&, const St& s, const O&, I) { return s.position; }},
     {"speed", "m/s", S::train, "Train speed ẋ", [](const M&, const St& s, const O&, I) { return s.speed; }},
-    {"acceleration", "m/s²", S::train, "Train acceleration ẍ, eq. (5)", [](const M&, const St&, const O& o, I) { return o.acceleration; }},
-    {"brake_demand", "m/s²", S::train, "Driver's brake demand (§3.5)", [](const M&, const St&, const O& o, I) { return o.brake_demand; }},
+    {"acceleration", "m/s^2", S::train, "Train acceleration ẍ, eq. (5)", [](const M&, const St&, const O& o, I) { return o.acceleration; }},
+    {"brake_demand", "m/s^2", S::train, "Driver's brake demand (§3.5)", [](const M&, const St&, const O& o, I) { return o.brake_demand; }},
     {"drag", "N", S::train, "Davis drag F_w, eq. (12)", [](const M&, const St&, const O& o, I) { return o.drag; }},
     {"gradient_force", "N", S::train, "Gradient force Σ F_grad, eq. (13)", [](const M&, const St&, const O& o, I) { return o.gradient_force; }},
     {"gradient", "1", S::vehicle, "Gradient i at the vehicle centre, eq. (4)", [](const M&, const St&, const O& o, I i) { return o.vehicle_gradient[i]; }},
@@ -37,8 +37,8 @@ constexpr Signal table[] = {
     {"temperature", "K", S::wheelset, "Contact patch temperature θ_w, eq. (14)", [](const M&, const St&, const O& o, I j) { return o.wheelsets[j].temperature; }},
     {"friction_brake_demand", "N", S::wheelset, "Friction brake force demand at the rail", [](const M&, const St&, const O& o, I j) { return o.friction_force_demand[j]; }},
     {"dynamic_brake_demand", "N", S::wheelset, "Dynamic brake force demand at the rail", [](const M&, const St&, const O& o, I j) { return o.dynamic_force_demand[j]; }},
-    {"friction_brake_torque", "N·m", S::wheelset, "Torque transmitted by the friction brake", [](const M&, const St&, const O& o, I j) { return o.wheelsets[j].friction_torque; }},
-    {"dynamic_brake_torque", "N·m", S::wheelset, "Torque transmitted by the dynamic brake", [](const M&, const St&, const O& o, I j) { return o.wheelsets[j].dynamic_torque; }},
+    {"friction_brake_torque", "N*m", S::wheelset, "Torque transmitted by the friction brake", [](const M&, const St&, const O& o, I j) { return o.wheelsets[j].friction_torque; }},
+    {"dynamic_brake_torque", "N*m", S::wheelset, "Torque transmitted by the dynamic brake", [](const M&, const St&, const O& o, I j) { return o.wheelsets[j].dynamic_torque; }},
     {"locked", "1", S::wheelset, "Wheelset held at standstill by its brake (1) or turning (0)", [](const M&, const St&, const O& o, I j) { return o.wheelsets[j].locked ? 1.0 : 0.0; }},
 };
 

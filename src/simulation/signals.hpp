@@ -6,7 +6,8 @@
 // demand) plus position, drag and the torques actually transmitted. A signal
 // belongs to the train, to each vehicle or to each wheelset; columns are named
 // "speed", "veh2.gradient", "ws5.creepage" (wheelsets numbered along the
-// train, as in the paper's Fig. 7).
+// train, as in the paper's Fig. 7). Units are plain ASCII ("m/s^2", "N*m"), so
+// that spreadsheet and MATLAB importers keep the column names of a CSV intact.
 #pragma once
 
 #include <cstddef>

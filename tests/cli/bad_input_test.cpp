@@ -215,6 +215,21 @@ std::vector<BadInputCase> bad_input_cases() {
        "[simulation]\n"
        "outputs = [\"speed\", \"creep\"]\n",
        2, "simulation.outputs[1]", "creep", {"a signal name", "creepage"}},
+      {"output_wheelset_beyond_the_train",
+       "[train]\n"
+       "preset = \"class158-tare\"\n"
+       "\n"
+       "[simulation]\n"
+       "outputs = [\"speed\", \"ws3-9.creepage\"]\n",
+       5, "simulation.outputs[1]", "ws3-9.creepage", {"ws1 to ws8"}},
+      {"output_pattern_malformed",
+       "[simulation]\n"
+       "outputs = [\"ws.creepage\"]\n",
+       2, "simulation.outputs[0]", "ws.creepage", {"PLACE.SIGNAL", "wsN-M"}},
+      {"output_pattern_unknown_signal_at_a_place",
+       "[simulation]\n"
+       "outputs = [\"veh1.creep\"]\n",
+       2, "simulation.outputs[0]", "veh1.creep", {"a signal name", "creepage", "gradient"}},
       {"all_vehicles_breaks_a_later_vehicle",
        "[train]\n"
        "all_vehicles = { wheelset_spacing = \"5 m\" }\n"

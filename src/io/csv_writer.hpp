@@ -1,0 +1,18 @@
+// io/csv_writer.hpp — timeseries.csv: the recorded time series as text.
+//
+// One header line, "time [s],speed [m/s],ws1.creepage [1],…" (units plain
+// ASCII, signals.hpp), then a line per sample. Each value is the shortest
+// text that reads back to the same double (std::to_chars), so a reader gets
+// the recorded numbers bit for bit. Lines are built in one large buffer and
+// handed to the stream in few writes: formatting, not the disk, is the cost.
+#pragma once
+
+#include <ostream>
+
+#include "simulation/recorder.hpp"
+
+namespace labrador::io {
+
+void write_timeseries_csv(const Recorder& rec, std::ostream& out);
+
+}  // namespace labrador::io
