@@ -11,11 +11,14 @@
 //   csv        write_timeseries_csv into a file (timeseries.csv), flushed and closed
 //   hdf5       write_timeseries_hdf5 likewise (timeseries.h5, with the summary
 //              and resolved scenario as `labrador run` writes them)
-// Prints one JSON line: columns, rows, simulate_s, csv_s, csv_mb, hdf5_s,
-// hdf5_mb, and each writer's cost as a fraction of the simulation's
+// Prints one JSON line: columns, rows; simulate_s, csv_s, hdf5_s (wall) and
+// the same as this thread's CPU time (…_cpu_s, steadier on a loaded machine);
+// csv_mb, hdf5_mb; each writer's wall time as a fraction of the simulation's
 // (csv_over_simulate, hdf5_over_simulate).
 // The files go to a temporary directory, removed at the end.
 #include <unistd.h>
+
+#include <ctime>
 
 #include <algorithm>
 #include <chrono>
@@ -68,64 +71,86 @@ Options parse_options(int argc, char** argv) {
   return o;
 }
 
-// Median wall time of `f`, repeated until `min_time` has passed (at least 5 times).
-double median_time(double min_time, const std::function<void()>& f) {
+// Median wall and CPU time (this thread's, which excludes time spent waiting
+// for a core on a loaded machine) of `f`, repeated until `min_time` has
+// passed (at least 5 times).
+struct Timing {
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+};
+
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+Timing median_time(double min_time, const std::function<void()>& f, const std::function<void()>& untimed = [] {}) {
   std::vector<double> wall;
+  std::vector<double> cpu;
   double total = 0.0;
   while (wall.size() < 5 || total < min_time) {
+    untimed();
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_s();
     f();
+    cpu.push_back(thread_cpu_s() - cpu_start);
     wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     total += wall.back();
   }
-  std::sort(wall.begin(), wall.end());
-  const std::size_t n = wall.size();
-  return n % 2 == 1 ? wall[n / 2] : 0.5 * (wall[n / 2 - 1] + wall[n / 2]);
+  return {median(wall), median(cpu)};
 }
 
-// Median time to write `name` into `dir` with `write`, and the file's size [MB].
-std::pair<double, double> time_file(double min_time, const fs::path& dir, const std::string& name,
-                                    const std::function<void(std::ostream&)>& write) {
-  const fs::path p = dir / name;
-  const double s = median_time(min_time, [&] {
-    std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    write(out);
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + p.string());
-  });
-  return {s, static_cast<double>(fs::file_size(p)) / 1e6};
+// Median time to write the file `p` with `write`, and its size [MB]. The
+// last repeat's file is removed untimed, as `labrador run` writes new files.
+std::pair<Timing, double> time_file(double min_time, const fs::path& p, const std::function<void()>& write) {
+  const Timing t = median_time(min_time, write, [&] { fs::remove(p); });
+  return {t, static_cast<double>(fs::file_size(p)) / 1e6};
 }
 
 int bench(const Options& o) {
   const io::LoadedScenario loaded = load_case(o.scenario_case);
   const Model& m = loaded.model;
   RunResult r = run(m);
-  const double simulate_s = median_time(o.min_time, [&] { r = run(m); });
+  const Timing simulate = median_time(o.min_time, [&] { r = run(m); });
   const Recorder& rec = *r.recording;
 
   const fs::path dir = fs::temp_directory_path() / ("labrador-bench-outputs-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const auto [csv_s, csv_mb] = time_file(o.min_time, dir, "timeseries.csv", [&](std::ostream& out) {
+  const fs::path csv_file = dir / "timeseries.csv";
+  const auto [csv, csv_mb] = time_file(o.min_time, csv_file, [&] {
+    std::ofstream out(csv_file, std::ios::binary | std::ios::trunc);
     io::write_timeseries_csv(rec, out);
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + csv_file.string());
   });
   const std::string summary = io::run_summary(loaded, r).dump(2) + '\n';
   const std::string resolved = io::resolved_scenario_toml(loaded.scenario, loaded.source);
-  const auto [hdf5_s, hdf5_mb] = time_file(o.min_time, dir, "timeseries.h5", [&](std::ostream& out) {
-    io::write_timeseries_hdf5(rec, summary, resolved, out);
-  });
+  const fs::path h5_file = dir / "timeseries.h5";
+  const auto [hdf5, hdf5_mb] =
+      time_file(o.min_time, h5_file, [&] { io::write_timeseries_hdf5(rec, summary, resolved, h5_file); });
   fs::remove_all(dir);
 
   nlohmann::ordered_json j;
   j["case"] = o.scenario_case;
   j["columns"] = rec.columns().size();
   j["rows"] = rec.rows();
-  j["simulate_s"] = simulate_s;
-  j["csv_s"] = csv_s;
+  j["simulate_s"] = simulate.wall_s;
+  j["csv_s"] = csv.wall_s;
+  j["hdf5_s"] = hdf5.wall_s;
+  j["simulate_cpu_s"] = simulate.cpu_s;
+  j["csv_cpu_s"] = csv.cpu_s;
+  j["hdf5_cpu_s"] = hdf5.cpu_s;
   j["csv_mb"] = csv_mb;
-  j["hdf5_s"] = hdf5_s;
   j["hdf5_mb"] = hdf5_mb;
-  j["csv_over_simulate"] = csv_s / simulate_s;
-  j["hdf5_over_simulate"] = hdf5_s / simulate_s;
+  j["csv_over_simulate"] = csv.wall_s / simulate.wall_s;
+  j["hdf5_over_simulate"] = hdf5.wall_s / simulate.wall_s;
   std::cout << j.dump() << "\n";
   return 0;
 }

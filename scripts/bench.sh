@@ -50,19 +50,17 @@ done
 
 echo "bench.sh: writing the time series ..." >&2
 outputs=$("${pin[@]}" "$build_dir/labrador_bench_outputs" 4 --min-time "$stop_min_time")
-# Whole processes: median of 5 `labrador run` of the 4-car stop, load to files written.
+# Whole processes: median of 5 `labrador run` of the 4-car stop, load to files
+# written; wall and CPU (user + system) seconds.
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 whole_run() {
-  local times=()
+  local runs=() TIMEFORMAT='%R %U %S'
   for _ in 1 2 3 4 5; do
-    local start end
-    start=$(date +%s.%N)
-    "${pin[@]}" "$build_dir/labrador" run scenarios/benchmark/stop-4car.toml -q --force --format "$1" -o "$tmp/$1"
-    end=$(date +%s.%N)
-    times+=("$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')")
+    runs+=("$({ time "${pin[@]}" "$build_dir/labrador" run scenarios/benchmark/stop-4car.toml -q --force \
+                 --format "$1" -o "$tmp/$1" >/dev/null; } 2>&1)")
   done
-  printf '%s\n' "${times[@]}" | sort -g | sed -n 3p
+  printf '%s\n' "${runs[@]}" | awk '{ print $1, $2 + $3 }' | sort -g | sed -n 3p
 }
 whole_csv=$(whole_run csv)
 whole_hdf5=$(whole_run hdf5)
@@ -108,20 +106,23 @@ echo "## Writing the time series: 4-car stop, every signal at 50 Hz"
 echo
 echo "$(json_field "$outputs" columns) columns × $(json_field "$outputs" rows) rows; median wall time."
 echo
-echo "| | wall ms | × simulation | MB |"
-echo "|---|---|---|---|"
+echo "| | wall ms | CPU ms | CPU × simulation | MB |"
+echo "|---|---|---|---|---|"
 awk -v sim="$(json_field "$outputs" simulate_s)" -v csv="$(json_field "$outputs" csv_s)" \
-    -v csv_mb="$(json_field "$outputs" csv_mb)" -v h5="$(json_field "$outputs" hdf5_s)" \
-    -v h5_mb="$(json_field "$outputs" hdf5_mb)" -v whole_csv="$whole_csv" -v whole_h5="$whole_hdf5" 'BEGIN {
-  printf "| simulation (run(), recorded in memory) | %.1f | 1 | |\n", sim * 1000
-  printf "| write timeseries.csv | %.1f | %.2f | %.1f |\n", csv * 1000, csv / sim, csv_mb
-  printf "| write timeseries.h5 | %.1f | %.2f | %.1f |\n", h5 * 1000, h5 / sim, h5_mb
-  printf "| whole `labrador run`, CSV | %.1f | | |\n", whole_csv * 1000
-  printf "| whole `labrador run`, HDF5 | %.1f | | |\n", whole_h5 * 1000
+    -v h5="$(json_field "$outputs" hdf5_s)" -v sim_cpu="$(json_field "$outputs" simulate_cpu_s)" \
+    -v csv_cpu="$(json_field "$outputs" csv_cpu_s)" -v h5_cpu="$(json_field "$outputs" hdf5_cpu_s)" \
+    -v csv_mb="$(json_field "$outputs" csv_mb)" -v h5_mb="$(json_field "$outputs" hdf5_mb)" \
+    -v whole_csv="$whole_csv" -v whole_h5="$whole_hdf5" 'BEGIN {
+  split(whole_csv, wc, " "); split(whole_h5, wh, " ")
+  printf "| simulation (run(), recorded in memory) | %.1f | %.1f | 1 | |\n", sim * 1000, sim_cpu * 1000
+  printf "| write timeseries.csv | %.1f | %.1f | %.2f | %.1f |\n", csv * 1000, csv_cpu * 1000, csv_cpu / sim_cpu, csv_mb
+  printf "| write timeseries.h5 | %.1f | %.1f | %.2f | %.1f |\n", h5 * 1000, h5_cpu * 1000, h5_cpu / sim_cpu, h5_mb
+  printf "| whole `labrador run`, CSV | %.0f | %.0f | | |\n", wc[1] * 1000, wc[2] * 1000
+  printf "| whole `labrador run`, HDF5 | %.0f | %.0f | | |\n", wh[1] * 1000, wh[2] * 1000
 }'
 echo
-h5_ratio=$(json_field "$outputs" hdf5_over_simulate)
-check "writing every signal as HDF5 ≤ 25 % of the simulation" "$(awk -v r="$h5_ratio" 'BEGIN { print (r <= 0.25) }')" \
+h5_ratio=$(awk -v a="$(json_field "$outputs" hdf5_cpu_s)" -v b="$(json_field "$outputs" simulate_cpu_s)" 'BEGIN { print a / b }')
+check "writing every signal as HDF5 ≤ 25 % of the simulation (CPU)" "$(awk -v r="$h5_ratio" 'BEGIN { print (r <= 0.25) }')" \
   "$(awk -v r="$h5_ratio" 'BEGIN { printf "%.0f %%", r * 100 }')"
 
 echo

@@ -3,8 +3,8 @@
 // One header line, "time [s],speed [m/s],ws1.creepage [1],…" (units plain
 // ASCII, signals.hpp), then a line per sample. Each value is the shortest
 // text that reads back to the same double (std::to_chars), so a reader gets
-// the recorded numbers bit for bit. Lines are built in one large buffer and
-// handed to the stream in few writes: formatting, not the disk, is the cost.
+// the recorded numbers bit for bit. Lines are built in a buffer handed to the
+// stream whole, so the stream does no per-value work.
 #pragma once
 
 #include <ostream>

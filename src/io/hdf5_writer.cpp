@@ -69,18 +69,13 @@ std::mutex hdf5_mutex;
 }  // namespace
 
 void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, std::string_view scenario_toml,
-                           std::ostream& out) {
+                           const std::filesystem::path& path) {
   const std::lock_guard lock(hdf5_mutex);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // failures are reported by the exception, not printed
 
   const std::size_t rows = rec.rows();
   const std::size_t series = rec.columns().size() + 1;  // time, then each column: a row as stored
-  const std::size_t data_bytes = rows * series * sizeof(double);
-
-  // In memory, grown in steps a little larger than the data itself.
-  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access properties");
-  check(H5Pset_fapl_core(fapl, data_bytes + (std::size_t{1} << 20), false), "select the in-memory driver");
-  Handle file(H5Fcreate("timeseries.h5", H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, "create the file");
+  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create the file");
 
   Handle string_type(H5Tcopy(H5T_C_S1), H5Tclose, "create a string type");
   check(H5Tset_size(string_type, H5T_VARIABLE), "size a string type");
@@ -96,40 +91,35 @@ void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, s
   const Handle dcpl = creation_properties(H5P_DATASET_CREATE);
   check(H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER), "disable fill values");
 
-  // Gather the row-major blocks into columns a group at a time: each pass
-  // reads a contiguous slice of every row, and the buffer stays a few MB.
-  constexpr std::size_t pass_bytes = std::size_t{4} << 20;
-  const std::size_t per_pass = std::clamp<std::size_t>(pass_bytes / std::max<std::size_t>(1, rows * sizeof(double)), 1, series);
-  std::vector<double> columns(per_pass * rows);
-  for (std::size_t first = 0; first < series; first += per_pass) {
-    const std::size_t count = std::min(per_pass, series - first);
-    for (std::size_t r = 0; r < rows; ++r) {
-      const double* row = rec.row(r).data() + first;
-      for (std::size_t k = 0; k < count; ++k) columns[k * rows + r] = row[k];
+  // The series are gathered from the row-major rows eight at a time (a
+  // cache line of each row) into column buffers, each written whole. The
+  // buffers are small enough to come from the heap: fresh memory is
+  // page-faulted in, which costs more than the copy.
+  std::vector<const double*> row(rows);
+  for (std::size_t r = 0; r < rows; ++r) row[r] = rec.row(r).data();
+  constexpr std::size_t tile = 8;  // doubles in a cache line
+  std::vector<std::vector<double>> columns(tile, std::vector<double>(rows));
+  for (std::size_t s = 0; s < series; ++s) {
+    if (s % tile == 0) {
+      const std::size_t n = std::min(tile, series - s);
+      for (std::size_t r = 0; r < rows; ++r) {
+        const double* x = row[r] + s;
+        for (std::size_t k = 0; k < n; ++k) columns[k][r] = x[k];
+      }
     }
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::size_t s = first + k;
-      const bool is_time = s == 0;
-      const std::string name = is_time ? "time" : rec.columns()[s - 1].name;
-      Handle d(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
-               "create a dataset");
-      check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, columns.data() + k * rows), "write a dataset");
-      write_attribute(d, "unit", is_time ? "s" : rec.columns()[s - 1].signal->unit, string_type, scalar);
-      write_attribute(d, "meaning", is_time ? "Time of the sample" : rec.columns()[s - 1].signal->meaning, string_type,
-                      scalar);
-    }
+    const std::vector<double>& column = columns[s % tile];
+    const bool is_time = s == 0;
+    const std::string name = is_time ? "time" : rec.columns()[s - 1].name;
+    Handle d(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
+             "create a dataset");
+    check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, column.data()), "write a dataset");
+    write_attribute(d, "unit", is_time ? "s" : rec.columns()[s - 1].signal->unit, string_type, scalar);
+    write_attribute(d, "meaning", is_time ? "Time of the sample" : rec.columns()[s - 1].signal->meaning, string_type,
+                    scalar);
   }
   write_text(file, "summary", summary_json, string_type, scalar);
   write_text(file, "scenario", scenario_toml, string_type, scalar);
-
   check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush the file");
-  const ssize_t size = H5Fget_file_image(file, nullptr, 0);
-  if (size < 0) throw std::runtime_error("HDF5: cannot size the file image");
-  std::vector<char> image(static_cast<std::size_t>(size));
-  if (H5Fget_file_image(file, image.data(), image.size()) != size) {
-    throw std::runtime_error("HDF5: cannot copy the file image");
-  }
-  out.write(image.data(), size);
 }
 
 }  // namespace labrador::io

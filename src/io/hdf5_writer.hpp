@@ -12,11 +12,13 @@
 //   /scenario                 string        scenario.resolved.toml's text
 // Strings are variable-length UTF-8. Datasets are contiguous and
 // uncompressed: written once, read whole, so chunking would only add cost.
-// The file is built in memory (HDF5's core driver) and handed to `out`, so
-// it goes through the same atomic output directory as every other file.
+// HDF5 seeks and rewrites its metadata, so the writer is given a path (in the
+// output directory's temporary sibling, io/results), not a stream: the data
+// then goes straight from a small gathering buffer to the file, with no image
+// of the whole file in memory.
 #pragma once
 
-#include <ostream>
+#include <filesystem>
 #include <string_view>
 
 #include "simulation/recorder.hpp"
@@ -26,6 +28,6 @@ namespace labrador::io {
 // `summary_json` and `scenario_toml` are stored as given. Throws
 // std::runtime_error if HDF5 fails.
 void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, std::string_view scenario_toml,
-                           std::ostream& out);
+                           const std::filesystem::path& path);
 
 }  // namespace labrador::io

@@ -141,6 +141,10 @@ void write_directory(const fs::path& dir, bool force, const std::vector<OutputFi
   fs::create_directory(temp);
   try {
     for (const OutputFile& f : files) {
+      if (f.write_at) {
+        f.write_at(temp / f.name);
+        continue;
+      }
       std::ofstream out(temp / f.name, std::ios::binary);
       f.write(out);
       out.flush();
@@ -160,7 +164,7 @@ void write_results(const fs::path& dir, bool force, const LoadedScenario& s, con
   const std::string resolved = resolved_scenario_toml(s.scenario, s.source);
   std::vector<OutputFile> files;
   if (r.recording && s.scenario.simulation.format == OutputFormat::hdf5) {
-    files.push_back({"timeseries.h5", [&](std::ostream& o) { write_timeseries_hdf5(*r.recording, summary, resolved, o); }});
+    files.push_back({"timeseries.h5", {}, [&](const fs::path& p) { write_timeseries_hdf5(*r.recording, summary, resolved, p); }});
   } else if (r.recording) {
     files.push_back({"timeseries.csv", [&](std::ostream& o) { write_timeseries_csv(*r.recording, o); }});
   }

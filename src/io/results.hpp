@@ -31,10 +31,12 @@ class OutputError : public std::runtime_error {
 // fast). Throws OutputError.
 void check_output_directory(const std::filesystem::path& dir, bool force);
 
-// A file of an output directory: its name and what writes it.
+// A file of an output directory: its name and what writes it, into a stream
+// or, for a writer that must seek in its file (HDF5), at a path.
 struct OutputFile {
   std::string name;
   std::function<void(std::ostream&)> write;
+  std::function<void(const std::filesystem::path&)> write_at = {};
 };
 
 // Writes `files` into `dir` atomically: into a temporary sibling directory,

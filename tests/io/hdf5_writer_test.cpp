@@ -57,14 +57,17 @@ class Hdf5Writer : public ::testing::Test {
     const LoadedScenario s = load_default_scenario();
     result_ = run(s.model);
     ASSERT_TRUE(result_.recording);
-    path_ = fs::temp_directory_path() / ("labrador-hdf5-test-" + std::to_string(::getpid()) + ".h5");
-    std::ofstream out(path_, std::ios::binary);
-    write_timeseries_hdf5(*result_.recording, summary_, scenario_, out);
-    ASSERT_TRUE(out.good());
+    path_ = temp_file("first");
+    write_timeseries_hdf5(*result_.recording, summary_, scenario_, path_);
   }
   void TearDown() override {
     std::error_code ec;
     fs::remove(path_, ec);
+    fs::remove(temp_file("again"), ec);
+  }
+
+  static fs::path temp_file(const std::string& name) {
+    return fs::temp_directory_path() / ("labrador-hdf5-test-" + std::to_string(::getpid()) + "-" + name + ".h5");
   }
 
   RunResult result_;
@@ -115,13 +118,16 @@ TEST_F(Hdf5Writer, EveryDatasetIsTheRecordedSeriesBitForBit) {
   H5Fclose(file);
 }
 
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 TEST_F(Hdf5Writer, TheSameRunWritesTheSameBytes) {
-  std::ostringstream again;
-  write_timeseries_hdf5(*result_.recording, summary_, scenario_, again);
-  std::ifstream in(path_, std::ios::binary);
-  std::ostringstream first;
-  first << in.rdbuf();
-  EXPECT_TRUE(first.str() == again.str()) << "no modification times or uninitialised bytes in the file";
+  write_timeseries_hdf5(*result_.recording, summary_, scenario_, temp_file("again"));
+  EXPECT_TRUE(bytes(path_) == bytes(temp_file("again"))) << "no modification times or uninitialised bytes in the file";
 }
 
 }  // namespace
