@@ -35,7 +35,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench_case.hpp"
+#include "bench_support.hpp"
 #include "io/csv_writer.hpp"
 #include "io/hdf5_writer.hpp"
 #include "io/results.hpp"
@@ -47,6 +47,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace labrador;
 using benchmarks::load_case;
+using benchmarks::median;
 
 struct Options {
   std::string scenario_case = "4";
@@ -83,12 +84,6 @@ double thread_cpu_s() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 Timing median_time(double min_time, const std::function<void()>& f, const std::function<void()>& untimed = [] {}) {

@@ -35,7 +35,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench_case.hpp"
+#include "bench_support.hpp"
 #include "simulation/run.hpp"
 #include "studies/batch.hpp"
 
@@ -43,6 +43,7 @@ namespace {
 
 using namespace labrador;
 using benchmarks::load_case;
+using benchmarks::median;
 using benchmarks::parse_number;
 
 constexpr const char* usage =
@@ -95,12 +96,6 @@ TimedRun timed_run(const Model& m, bool record) {
   RunResult r = run(m, RunOptions{record});
   const auto end = std::chrono::steady_clock::now();
   return {std::chrono::duration<double>(end - start).count(), std::move(r)};
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 int bench(const Options& o) {

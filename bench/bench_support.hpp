@@ -1,11 +1,14 @@
-// bench/bench_case.hpp — the scenario a benchmark's CASE argument names.
+// bench/bench_support.hpp — what the benchmarks share: the scenario a CASE
+// argument names, and the median of repeated timings.
 #pragma once
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "io/embedded_files.hpp"
 #include "io/scenario_loader.hpp"
@@ -26,6 +29,12 @@ inline io::LoadedScenario load_case(const std::string& c) {
   if (const auto text = io::find_embedded_file(builtin)) return io::load_scenario_text(*text, builtin);
   if (std::filesystem::exists(c)) return io::load_scenario_file(c);
   throw std::invalid_argument("'" + c + "' is neither a built-in " + builtin + " nor a file");
+}
+
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace labrador::benchmarks
