@@ -104,7 +104,7 @@ check "4-car peak memory < 50 MB" "$(awk -v m="$mb4" 'BEGIN { print (m < 50) }')
 echo
 echo "## Writing the time series: 4-car stop, every signal at 50 Hz"
 echo
-echo "$(json_field "$outputs" columns) columns × $(json_field "$outputs" rows) rows; median wall time."
+echo "$(json_field "$outputs" columns) columns × $(json_field "$outputs" rows) rows; medians of repeats, wall and the thread's CPU time."
 echo
 echo "| | wall ms | CPU ms | CPU × simulation | MB |"
 echo "|---|---|---|---|---|"
