@@ -35,6 +35,7 @@ target_include_directories(labrador_toml INTERFACE $<TARGET_PROPERTY:tomlplusplu
 target_compile_definitions(labrador_toml INTERFACE TOML_HEADER_ONLY=0)
 labrador_layer(labrador_io DIRS io DEPS labrador_simulation labrador_toml nlohmann_json::nlohmann_json fmt::fmt-header-only)
 target_sources(labrador_io PRIVATE ${embedded_cpp})
+target_link_libraries(labrador_io PRIVATE labrador_hdf5)
 
 find_package(Threads REQUIRED)
 labrador_layer(labrador_studies DIRS studies DEPS labrador_io Threads::Threads)

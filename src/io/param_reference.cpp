@@ -11,6 +11,7 @@
 #include "core/fields.hpp"
 #include "io/document.hpp"
 #include "io/scenario_spec.hpp"
+#include "simulation/output_selection.hpp"
 #include "simulation/signals.hpp"
 
 namespace labrador::io {
@@ -134,7 +135,7 @@ std::string parameter_reference_text() {
     out << pad(r.path, path_w) << "  " << pad(r.unit, unit_w) << "  " << pad(r.default_value, def_w) << "  " << r.meaning
         << " [" << r.source << "]\n";
   }
-  out << "\nTime-series signals (simulation.outputs):\n";
+  out << "\nTime-series signals (simulation.outputs):\n" << output_pattern_help;
   for (const Signal& s : signals()) {
     const char* scope = s.scope == SignalScope::train ? "train" : s.scope == SignalScope::vehicle ? "vehicle" : "wheelset";
     out << "  " << pad(std::string(s.name), 22) << pad(std::string(s.unit), 7) << pad(scope, 9) << s.meaning << "\n";

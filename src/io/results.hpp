@@ -1,5 +1,6 @@
-// io/results.hpp — what `labrador run` writes: timeseries.csv, events.csv,
-// summary.json and the resolved scenario, into a temporary directory renamed into place, so an
+// io/results.hpp — what `labrador run` writes: the time series (timeseries.csv
+// or timeseries.h5, as simulation.format says), events.csv, summary.json and
+// the resolved scenario, into a temporary directory renamed into place, so an
 // interrupted or failed run leaves no partial output and an existing
 // non-empty directory is never overwritten unless asked (`--force`).
 #pragma once
@@ -22,8 +23,6 @@ namespace labrador::io {
 // name and the file it was read from.
 nlohmann::json summary_document(const LoadedScenario& s, const RunSummary& summary);
 
-void write_timeseries_csv(const Recorder& rec, std::ostream& out);
-
 // A directory that cannot be written, or one that exists and is not empty.
 class OutputError : public std::runtime_error {
  public:
@@ -34,10 +33,12 @@ class OutputError : public std::runtime_error {
 // fast). Throws OutputError.
 void check_output_directory(const std::filesystem::path& dir, bool force);
 
-// A file of an output directory: its name and what writes it.
+// A file of an output directory: its name and what writes it, into a stream
+// or, for a writer that must seek in its file (HDF5), at a path.
 struct OutputFile {
   std::string name;
   std::function<void(std::ostream&)> write;
+  std::function<void(const std::filesystem::path&)> write_at = {};
 };
 
 // Writes `files` into `dir` atomically: into a temporary sibling directory,

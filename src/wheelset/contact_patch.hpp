@@ -40,6 +40,7 @@ double polach_friction_coefficient(const AdhesionCondition& c, double slip_veloc
 // them, ε = C·|s|/μ and F = (2Q/π)·μ·h(ε). A wheelset's are computed once
 // (simulation/compile.cpp) while its load is static, not on every evaluation.
 struct PolachScale {
+  bool operator==(const PolachScale&) const = default;
   double normal_load = 0.0;  // Q [N]
   double C = 0.0;            // Gπab·c11/(4Q), eq. (10) without s and μ [1]
   double force = 0.0;        // 2Q/π, eq. (9) [N]
