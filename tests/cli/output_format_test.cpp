@@ -40,7 +40,7 @@ TEST_F(CliOutputFormat, FormatFlagWritesHdf5AndTheEchoSaysSo) {
   const fs::path out = work() / "h5";
   const CommandResult r = labrador("run -q --format hdf5 -o " + quoted(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(entries(out), (std::set<std::string>{"scenario.resolved.toml", "summary.json", "timeseries.h5"}));
+  EXPECT_EQ(entries(out), (std::set<std::string>{"events.csv", "scenario.resolved.toml", "summary.json", "timeseries.h5"}));
   EXPECT_TRUE(is_hdf5(out / "timeseries.h5"));
   EXPECT_EQ(format_line(out / "scenario.resolved.toml"), "hdf5");
 
