@@ -7,8 +7,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -28,8 +31,20 @@ using namespace labrador;
 
 enum ExitCode { ok = 0, internal_error = 1, bad_input = 2, run_failed = 3, validation_failed = 4 };
 
+// A valid scenario cannot make a run go non-finite, so the tests of that path
+// (exit 3, nothing written) set LABRADOR_TEST_NON_FINITE=1: the compiled model
+// is corrupted as tests/simulation/non_finite_test.cpp does.
+void inject_test_fault(io::LoadedScenario& loaded) {
+  const char* fault = std::getenv("LABRADOR_TEST_NON_FINITE");
+  if (fault != nullptr && std::string_view(fault) == "1" && !loaded.model.wheelsets.empty()) {
+    loaded.model.wheelsets.front().wheel_load = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
 io::LoadedScenario load(const std::string& path) {
-  return path.empty() ? io::load_default_scenario() : io::load_scenario_file(path);
+  io::LoadedScenario loaded = path.empty() ? io::load_default_scenario() : io::load_scenario_file(path);
+  inject_test_fault(loaded);
+  return loaded;
 }
 
 // The scenario files named: files as given, directories expanded to their
@@ -61,12 +76,14 @@ int run_one(const std::string& scenario, std::string output, bool force, bool qu
   const RunResult result = labrador::run(loaded.model);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  io::write_results(output, force, loaded, result);
+  // A failed run writes nothing and keeps what the directory held.
+  const bool failed = result.reason == EndReason::non_finite;
+  if (!failed) io::write_results(output, force, loaded, result);
   if (!quiet) {
     std::cout << io::summary_text(loaded, result);
-    std::cout << fmt::format("  wall time {:.3f} s; results in {}\n", wall, output);
+    std::cout << fmt::format("  wall time {:.3f} s; {} {}\n", wall, failed ? "nothing written to" : "results in", output);
   }
-  if (result.reason == EndReason::non_finite) {
+  if (failed) {
     std::cerr << "labrador: " << result.failure << "\n";
     return run_failed;
   }
@@ -81,7 +98,7 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
   std::vector<io::InputProblem> problems;
   for (const std::string& file : files) {
     try {
-      loaded.push_back(io::load_scenario_file(file));
+      loaded.push_back(load(file));
     } catch (const io::InputError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
       continue;
@@ -101,7 +118,7 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
       loaded.size(), threads,
       [&](std::size_t i) {
         results[i] = labrador::run(loaded[i].model);
-        io::write_results(outputs[i], force, loaded[i], results[i]);
+        if (results[i].reason != EndReason::non_finite) io::write_results(outputs[i], force, loaded[i], results[i]);
       },
       [&](std::size_t finished) {
         if (!quiet) std::cerr << fmt::format("\r[{}/{}] runs finished", finished, loaded.size()) << std::flush;

@@ -1,9 +1,6 @@
 #include "io/results.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <random>
-#include <system_error>
 
 #include <fmt/format.h>
 
@@ -96,70 +93,6 @@ void write_timeseries_csv(const Recorder& rec, std::ostream& out) {
     out << fmt::format("{}", rec.time(row));
     for (std::size_t c = 0; c < rec.columns().size(); ++c) out << ',' << fmt::format("{}", rec.value(row, c));
     out << '\n';
-  }
-}
-
-namespace {
-
-// The directory `dir` names, absolute and without a trailing "/" or "/.":
-// "out/" is "out", so its parent (where the temporary directory goes) is its
-// real parent and not the directory itself.
-fs::path output_target(const fs::path& dir) {
-  std::error_code ec;
-  fs::path target = fs::absolute(dir, ec).lexically_normal();
-  if (ec) throw OutputError("cannot resolve output path " + dir.string() + ": " + ec.message());
-  if (!target.has_filename() && target.has_relative_path()) target = target.parent_path();
-  return target;
-}
-
-}  // namespace
-
-void check_output_directory(const fs::path& dir, bool force) {
-  std::error_code ec;
-  const fs::path target = output_target(dir);
-  // Replacing it would delete the directory labrador runs in ("-o .", "-o ..", "-o /").
-  const fs::path cwd = fs::current_path(ec);
-  const fs::path real = fs::weakly_canonical(target, ec);
-  if (!ec && std::mismatch(real.begin(), real.end(), cwd.begin(), cwd.end()).first == real.end()) {
-    throw OutputError("output directory " + dir.string() + " is or contains the current directory; choose another with -o");
-  }
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) throw OutputError("output path " + dir.string() + " exists and is not a directory");
-    if (!fs::is_empty(dir, ec) && !force) {
-      throw OutputError("output directory " + dir.string() +
-                        " exists and is not empty; choose another with -o, or pass --force to replace it");
-    }
-  }
-  // The temporary directory is created beside `dir`: its parent must be writable.
-  const fs::path parent = target.parent_path();
-  const fs::path probe = parent / (".labrador-probe-" + std::to_string(std::random_device{}()));
-  if (!fs::create_directories(parent, ec) && ec) {
-    throw OutputError("cannot create output directory " + parent.string() + ": " + ec.message());
-  }
-  if (!fs::create_directory(probe, ec)) {
-    throw OutputError("cannot write in " + parent.string() + ": " + (ec ? ec.message() : "not writable"));
-  }
-  fs::remove(probe, ec);
-}
-
-void write_directory(const fs::path& dir, bool force, const std::vector<OutputFile>& files) {
-  check_output_directory(dir, force);
-  const fs::path target = output_target(dir);
-  const fs::path temp = target.parent_path() / (".labrador-tmp-" + std::to_string(std::random_device{}()));
-  fs::create_directory(temp);
-  try {
-    for (const OutputFile& f : files) {
-      std::ofstream out(temp / f.name, std::ios::binary);
-      f.write(out);
-      out.flush();
-      if (!out) throw OutputError("cannot write " + (temp / f.name).string());
-    }
-    if (fs::exists(target)) fs::remove_all(target);  // only reached when empty or --force
-    fs::rename(temp, target);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(temp, ec);
-    throw;
   }
 }
 

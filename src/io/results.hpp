@@ -1,17 +1,15 @@
 // io/results.hpp — what `labrador run` writes: timeseries.csv, summary.json and
-// the resolved scenario, into a temporary directory renamed into place, so an
-// interrupted or failed run leaves no partial output and an existing
-// non-empty directory is never overwritten unless asked (`--force`).
+// the resolved scenario, by the rules of io/output_directory.hpp: a killed run
+// leaves no partial output and `--force` replaces only what labrador wrote.
 #pragma once
 
 #include <filesystem>
-#include <functional>
 #include <ostream>
-#include <vector>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "io/output_directory.hpp"
 #include "io/scenario_loader.hpp"
 #include "simulation/run.hpp"
 
@@ -22,27 +20,7 @@ nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r);
 
 void write_timeseries_csv(const Recorder& rec, std::ostream& out);
 
-// A directory that cannot be written, or one that exists and is not empty.
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Checks that `dir` may be written (before running, so bad output paths fail
-// fast). Throws OutputError.
-void check_output_directory(const std::filesystem::path& dir, bool force);
-
-// A file of an output directory: its name and what writes it.
-struct OutputFile {
-  std::string name;
-  std::function<void(std::ostream&)> write;
-};
-
-// Writes `files` into `dir` atomically: into a temporary sibling directory,
-// renamed into place only when every file is complete. Throws OutputError.
-void write_directory(const std::filesystem::path& dir, bool force, const std::vector<OutputFile>& files);
-
-// Writes all results into `dir` atomically (temporary sibling, then rename).
+// Writes all results into `dir` (io/output_directory.hpp).
 void write_results(const std::filesystem::path& dir, bool force, const LoadedScenario& s, const RunResult& r);
 
 // The one-screen summary printed by `labrador run`.

@@ -308,7 +308,7 @@ INSTANTIATE_TEST_SUITE_P(Cli, BadInput, ::testing::ValuesIn(bad_input_cases()),
 
 using CliOutput = CliTest;
 
-const std::set<std::string> result_files{"scenario.resolved.toml", "summary.json", "timeseries.csv"};
+const std::set<std::string> result_files{".labrador-manifest", "scenario.resolved.toml", "summary.json", "timeseries.csv"};
 
 TEST_F(CliOutput, ParentIsARegularFile) {
   const fs::path plain = work() / "plain.txt";
@@ -354,10 +354,9 @@ TEST_F(CliOutput, ExistingNonEmptyDirectoryIsRefusedWithoutForce) {
   EXPECT_EQ(entries(work()), std::set<std::string>{"out"}) << "no temporary directory may be left";
 }
 
-TEST_F(CliOutput, ForceReplacesAnExistingDirectory) {
+TEST_F(CliOutput, ForceReplacesAnExistingResultsDirectory) {
   const fs::path out = work() / "out";
-  fs::create_directories(out / "nested");
-  write_text(out / "keep.txt", "old\n");
+  ASSERT_EQ(labrador("run -q -o " + quoted(out.string())).exit_code, 0);
   const CommandResult r = labrador("run -q --force -o " + quoted(out.string()));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(entries(out), result_files);
@@ -366,8 +365,7 @@ TEST_F(CliOutput, ForceReplacesAnExistingDirectory) {
 
 TEST_F(CliOutput, ForceWithATrailingSlashReplacesTheDirectory) {
   const fs::path out = work() / "out";
-  fs::create_directories(out);
-  write_text(out / "keep.txt", "old\n");
+  ASSERT_EQ(labrador("run -q -o " + quoted(out.string())).exit_code, 0);
   const CommandResult r = labrador("run -q --force -o " + quoted(out.string() + "/"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(entries(out), result_files);

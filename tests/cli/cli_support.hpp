@@ -112,11 +112,12 @@ class CliTest : public ::testing::Test {
     return p;
   }
 
-  // Runs `labrador <args>` in work/, capturing stdout and stderr.
-  CommandResult labrador(const std::string& args) const {
+  // Runs `labrador <args>` in work/, capturing stdout and stderr; `env`
+  // ("NAME=value …") is set for the command only.
+  CommandResult labrador(const std::string& args, const std::string& env = "") const {
     const fs::path out = root_ / "stdout.txt";
     const fs::path err = root_ / "stderr.txt";
-    const std::string cmd = "cd " + quoted(work().string()) + " && " + quoted(exe_.string()) + " " + args + " >" +
+    const std::string cmd = "cd " + quoted(work().string()) + " && " + env + " " + quoted(exe_.string()) + " " + args + " >" +
                             quoted(out.string()) + " 2>" + quoted(err.string());
     const int status = std::system(cmd.c_str());
     CommandResult r;

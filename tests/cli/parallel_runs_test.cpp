@@ -42,7 +42,7 @@ TEST_F(ParallelRuns, ADirectoryRunsOnTwoThreadsExactlyAsOneAtATime) {
     ASSERT_EQ(single.exit_code, 0) << single.err;
     const fs::path a = work() / "batch" / name;
     const fs::path b = work() / "single" / name;
-    ASSERT_EQ(entries(a), (std::set<std::string>{"scenario.resolved.toml", "summary.json", "timeseries.csv"}));
+    ASSERT_EQ(entries(a), (std::set<std::string>{".labrador-manifest", "scenario.resolved.toml", "summary.json", "timeseries.csv"}));
     EXPECT_EQ(read_text(a / "timeseries.csv"), read_text(b / "timeseries.csv")) << name;
     EXPECT_EQ(summary_without_source(a), summary_without_source(b)) << name;
   }

@@ -92,7 +92,7 @@ class CliRunOutputs : public CliTest {
 };
 
 TEST_F(CliRunOutputs, WritesTheThreeFilesAndNothingElse) {
-  EXPECT_EQ(entries(out_), (std::set<std::string>{"scenario.resolved.toml", "summary.json", "timeseries.csv"}));
+  EXPECT_EQ(entries(out_), (std::set<std::string>{".labrador-manifest", "scenario.resolved.toml", "summary.json", "timeseries.csv"}));
   EXPECT_EQ(entries(work()), std::set<std::string>{"default"}) << "no temporary directory may be left";
 }
 
