@@ -20,11 +20,13 @@
 namespace labrador {
 namespace {
 
-// One accepted unit string: SI value = number · numerator / denominator.
+// One accepted unit string: SI value = number · numerator / denominator + offset
+// (the offset is non-zero only for an absolute temperature in °C).
 struct Unit {
   std::string_view symbol;
   double numerator = 1.0;
   double denominator = 1.0;
+  double offset = 0.0;
 };
 
 constexpr double mph = 0.44704;  // m/s, exact by definition (1609.344 m / 3600 s)
@@ -80,6 +82,10 @@ constexpr Unit pressure_units[] = {
 constexpr Unit temperature_difference_units[] = {
     {"K", 1.0, 1.0}, {"°C", 1.0, 1.0}, {"degC", 1.0, 1.0},
 };
+// An absolute temperature: 0 °C is 273.15 K (the definition of the kelvin scale).
+constexpr Unit temperature_units[] = {
+    {"K", 1.0, 1.0, 0.0}, {"°C", 1.0, 1.0, 273.15}, {"degC", 1.0, 1.0, 273.15},
+};
 // Gradient suffixes; "1 in N", the bare number and "rising"/"falling" are
 // grammar, handled in parse_gradient.
 constexpr Unit gradient_units[] = {
@@ -121,6 +127,7 @@ constexpr Dimension dimension_list[] = {
     Dimension::moment_of_inertia,
     Dimension::pressure,
     Dimension::temperature_difference,
+    Dimension::temperature,
     Dimension::gradient,
     Dimension::inverse_speed,
     Dimension::mass_rate,
@@ -149,6 +156,7 @@ constexpr auto force_per_speed_squared_symbols = symbols_of(force_per_speed_squa
 constexpr auto moment_of_inertia_symbols = symbols_of(moment_of_inertia_units);
 constexpr auto pressure_symbols = symbols_of(pressure_units);
 constexpr auto temperature_difference_symbols = symbols_of(temperature_difference_units);
+constexpr auto temperature_symbols = symbols_of(temperature_units);
 constexpr auto inverse_speed_symbols = symbols_of(inverse_speed_units);
 constexpr auto mass_rate_symbols = symbols_of(mass_rate_units);
 constexpr auto thermal_conductivity_symbols = symbols_of(thermal_conductivity_units);
@@ -174,6 +182,7 @@ std::span<const Unit> units_of(Dimension dim) noexcept {
     case Dimension::moment_of_inertia: return moment_of_inertia_units;
     case Dimension::pressure: return pressure_units;
     case Dimension::temperature_difference: return temperature_difference_units;
+    case Dimension::temperature: return temperature_units;
     case Dimension::gradient: return gradient_units;
     case Dimension::inverse_speed: return inverse_speed_units;
     case Dimension::mass_rate: return mass_rate_units;
@@ -400,7 +409,7 @@ double parse_quantity(std::string_view input, Dimension dim) {
     }
     si = number.value;
   } else if (const Unit* u = find_unit(units_of(dim), unit)) {
-    si = number.value * u->numerator / u->denominator;
+    si = number.value * u->numerator / u->denominator + u->offset;
   } else {
     throw_unknown_unit(unit, text, dim, glued);
   }
@@ -424,6 +433,7 @@ std::string_view si_unit(Dimension dim) noexcept {
     case Dimension::moment_of_inertia: return "kg·m²";
     case Dimension::pressure: return "Pa";
     case Dimension::temperature_difference: return "K";
+    case Dimension::temperature: return "K";
     case Dimension::gradient: return "1";
     case Dimension::inverse_speed: return "s/m";
     case Dimension::mass_rate: return "kg/s";
@@ -448,6 +458,7 @@ std::string_view dimension_name(Dimension dim) noexcept {
     case Dimension::moment_of_inertia: return "moment of inertia";
     case Dimension::pressure: return "pressure";
     case Dimension::temperature_difference: return "temperature difference";
+    case Dimension::temperature: return "temperature";
     case Dimension::gradient: return "gradient";
     case Dimension::inverse_speed: return "inverse speed";
     case Dimension::mass_rate: return "mass rate";
@@ -474,6 +485,7 @@ std::span<const std::string_view> accepted_units(Dimension dim) noexcept {
     case Dimension::moment_of_inertia: return moment_of_inertia_symbols;
     case Dimension::pressure: return pressure_symbols;
     case Dimension::temperature_difference: return temperature_difference_symbols;
+    case Dimension::temperature: return temperature_symbols;
     case Dimension::gradient: return gradient_symbols;
     case Dimension::inverse_speed: return inverse_speed_symbols;
     case Dimension::mass_rate: return mass_rate_symbols;

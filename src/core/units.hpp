@@ -28,6 +28,7 @@ enum class Dimension {
   moment_of_inertia,       // kg·m²
   pressure,                // Pa (also elastic and shear moduli)
   temperature_difference,  // K (a difference, so °C is the same size)
+  temperature,             // K absolute ("°C" accepted: 0 °C = 273.15 K)
   gradient,                // 1 (rise per unit length; positive = rising in the direction of travel)
   inverse_speed,           // s/m   (Polach B, eq. 8)
   mass_rate,               // kg/s  (sand rate, §3.7)

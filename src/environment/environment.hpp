@@ -2,7 +2,8 @@
 //
 // Provides the train module with its initial conditions (position and speed),
 // the driver's brake demand, the adhesion along the track that each contact
-// patch reads at its own position, and the gradient along the track.
+// patch reads at its own position, the gradient along the track, and the rail
+// temperature to which the contact patch adds its flash temperature rise.
 // Positions are absolute track positions [m]; the train runs towards +x.
 // Track data are contiguous segments [from, to) that together cover the whole
 // line (the first starts at −∞, the last ends at +∞): a gap or an overlap is
@@ -49,6 +50,7 @@ struct NamedConditionParams {
 struct EnvironmentParams {
   double initial_speed = 40.2336;  // 90 mph
   double initial_position = 0.0;   // position of the leading wheelset, x(0)
+  double rail_temperature = 283.15;  // [K] (10 °C); eq. (14) gives the rise above it
   BrakeDemandParams brake_demand;
   std::vector<AdhesionSegmentParams> adhesion{AdhesionSegmentParams{}};
   std::vector<GradientSegmentParams> gradient{GradientSegmentParams{}};
@@ -106,6 +108,11 @@ void visit(V& v, EnvironmentParams& p) {
   v.quantity(p.initial_position, {"initial_position", Dimension::length,
                                   "Position of the leading wheelset when braking begins", "paper §2.1 item 2, §3 eq. (1)"},
              any_value);
+  v.quantity(p.rail_temperature, {"rail_temperature", Dimension::temperature,
+                                  "Rail (and ambient) temperature: the contact temperature is this plus the rise "
+                                  "of eq. (14) (\"10 °C\", \"283.15 K\")",
+                                  "choice: a mild 10 °C, docs/model.md §3.9"},
+             between(223.15, 343.15));
   v.table(p.brake_demand, {"brake_demand", Dimension::dimensionless, "Driver's brake demand", "paper §3.5"});
   v.table_list(p.adhesion, {"adhesion", Dimension::dimensionless,
                             "Adhesion segments along the track, contiguous, covering the whole line", "paper §2.1"});

@@ -38,10 +38,10 @@ nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r) {
                    {"wheel_rail_slip", e.work.slip},
                    {"balance_residual", energy_balance_residual(m, f, r.statistics)}};
   nlohmann::json ws = nlohmann::json::array();
-  double max_temperature = 0.0;
+  double max_rise = 0.0;
   for (std::size_t j2 = 0; j2 < r.statistics.wheelsets.size(); ++j2) {
     const WheelsetStatistics& w = r.statistics.wheelsets[j2];
-    max_temperature = std::max(max_temperature, w.max_temperature);
+    max_rise = std::max(max_rise, w.max_temperature_rise);
     ws.push_back({{"wheelset", j2 + 1},
                   {"vehicle", m.wheelsets[j2].vehicle + 1},
                   {"max_creepage", w.max_creepage},
@@ -49,9 +49,13 @@ nlohmann::json run_summary(const LoadedScenario& s, const RunResult& r) {
                   {"slide_distance_m", w.slide_distance},
                   {"locked_time_s", w.locked_time},
                   {"longest_lock_s", w.longest_lock},
-                  {"max_temperature_K", w.max_temperature}});
+                  {"max_contact_temperature_K", m.rail_temperature + w.max_temperature_rise},
+                  {"max_temperature_rise_K", w.max_temperature_rise}});
   }
-  j["max_temperature_K"] = max_temperature;
+  // The rail temperature is constant, so the hottest contact is the largest rise above it.
+  j["rail_temperature_K"] = m.rail_temperature;
+  j["max_contact_temperature_K"] = m.rail_temperature + max_rise;
+  j["max_temperature_rise_K"] = max_rise;
 
   // §3.6: WSP cycles per channel; §3.7: sand used per sander.
   nlohmann::json channels = nlohmann::json::array();
@@ -127,11 +131,14 @@ std::string summary_text(const LoadedScenario& s, const RunResult& r) {
                      e["balance_residual"].get<double>() / 1e6);
   out += fmt::format("  WSP cycles {}; sand used {:.2f} kg\n", j["wsp"]["cycles"].get<int>(),
                      j["sanding"]["sand_used_kg"].get<double>());
-  out += "  wheelset  max creepage  slide time [s]  locked [s]  max temp [K]\n";
+  out += fmt::format("  contact temperature: rail {:.2f} K, at most {:.1f} K (a rise of {:.1f} K)\n",
+                     m.rail_temperature, j["max_contact_temperature_K"].get<double>(),
+                     j["max_temperature_rise_K"].get<double>());
+  out += "  wheelset  max creepage  slide time [s]  locked [s]  max contact temp [K]  max rise [K]\n";
   for (const auto& w : j["wheelsets"]) {
-    out += fmt::format("  {:>8}  {:12.4f}  {:14.2f}  {:10.2f}  {:12.1f}\n", w["wheelset"].get<int>(),
+    out += fmt::format("  {:>8}  {:12.4f}  {:14.2f}  {:10.2f}  {:20.1f}  {:12.1f}\n", w["wheelset"].get<int>(),
                        w["max_creepage"].get<double>(), w["slide_time_s"].get<double>(), w["locked_time_s"].get<double>(),
-                       w["max_temperature_K"].get<double>());
+                       w["max_contact_temperature_K"].get<double>(), w["max_temperature_rise_K"].get<double>());
   }
   return out;
 }

@@ -277,6 +277,7 @@ Model compile(const Scenario& sc) {
   }
   m.initial_speed = sc.environment.initial_speed;
   m.initial_position = sc.environment.initial_position;
+  m.rail_temperature = sc.environment.rail_temperature;
 
   const SimulationParams& sim = sc.simulation;
   m.time_step = sim.time_step;

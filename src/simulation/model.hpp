@@ -62,6 +62,7 @@ struct Model {
   BrakeDemandSchedule brake_demand;
   double initial_speed = 0.0;
   double initial_position = 0.0;
+  double rail_temperature = 0.0;  // [K], the base of every contact temperature
   double time_step = 0.0;
   double output_interval = 0.0;
   double time_limit = 0.0;

@@ -2,8 +2,8 @@
 //
 // The paper's §5 list (train speed, acceleration, wheel–rail force, wheel
 // rotational speed, wheel load, adhesion, gradient, force/load, WSP status,
-// sander status, creepage, contact temperature, friction and dynamic brake
-// demand) plus position, drag and the torques actually transmitted. A signal
+// sander status, creepage, contact temperature — absolute, and its rise above
+// the rail —, friction and dynamic brake demand) plus position, drag and the torques actually transmitted. A signal
 // belongs to the train, to each vehicle or to each wheelset; columns are named
 // "speed", "veh2.gradient", "ws5.creepage" (wheelsets numbered along the
 // train, as in the paper's Fig. 7).

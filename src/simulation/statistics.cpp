@@ -50,7 +50,7 @@ void statistics_update(const Model& m, const State& s, const StepOutputs& o, dou
     WheelsetStatistics& ws = r.wheelsets[j];
     const double creepage = std::abs(w.creepage);
     ws.max_creepage = std::max(ws.max_creepage, creepage);
-    ws.max_temperature = std::max(ws.max_temperature, w.temperature);
+    ws.max_temperature_rise = std::max(ws.max_temperature_rise, w.temperature_rise);
     if (creepage > m.slide_creepage) {
       ws.slide_time += h;
       ws.slide_distance += v * h;

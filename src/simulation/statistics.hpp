@@ -35,7 +35,7 @@ struct WheelsetStatistics {
   double locked_time = 0.0;      // time held at θ̇ = 0 [s]
   double longest_lock = 0.0;     // longest continuous time held at θ̇ = 0 [s]
   double current_lock = 0.0;     // the lock in progress [s]
-  double max_temperature = 0.0;  // [K]
+  double max_temperature_rise = 0.0;  // max θ_w above the rail [K]
 };
 
 struct RunStatistics {

@@ -53,14 +53,15 @@ PeakCreepForce polach_peak_force(const AdhesionCondition& c, const ContactGeomet
 struct ContactThermalParams {
   double conductivity = 46.0;    // K [W/(m·K)], steel, paper §3.9
   double diffusivity = 0.12e-4;  // α [m²/s], steel, paper §3.9
-  double cap = 1000.0;           // upper limit of θ_w [K]; see docs/model.md (eq. 14 exceeds melting in full slide)
+  double cap = 1000.0;           // upper limit of the rise θ_w [K]; see docs/model.md (eq. 14 exceeds melting in full slide)
 };
 
 // eq. (15): P_m = 3N/(2πab) [Pa].
 double max_contact_pressure(double normal_load, double a, double b) noexcept;
 
 // eq. (14): θ_w = 2.26·P_m·μ/K·(a·α·V/π)^½·{1 − (1 − s)^½}, with |s| clamped
-// to [0, 1] and the result limited to `cap`. V ≥ 0 the vehicle speed.
+// to [0, 1] and the result limited to `cap`. V ≥ 0 the vehicle speed. θ_w is
+// the flash temperature rise above the rail [K], not an absolute temperature.
 double contact_temperature(const ContactThermalParams& p, double max_pressure,
                            double friction_coefficient, double a, double speed,
                            double slip_ratio) noexcept;

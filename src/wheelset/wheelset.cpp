@@ -42,7 +42,7 @@ WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, 
   out.friction_torque = s.friction_torque * transmitted_fraction;
   out.dynamic_torque = dynamic_torque * transmitted_fraction;
   // §3.9, eq. (14): heating by the adhesion actually transmitted (docs/model.md).
-  out.temperature = contact_temperature(m.thermal, max_pressure, std::abs(out.adhesion), geometry.a, in.train_speed,
+  out.temperature_rise = contact_temperature(m.thermal, max_pressure, std::abs(out.adhesion), geometry.a, in.train_speed,
                                         w.creepage);
   return out;
 }

@@ -4,7 +4,7 @@
 // the WSP & friction brake (§2.7), the sander (§2.8) and the wheel (§2.9)
 // with its contact patch (§2.5), passes the vehicle's friction and dynamic
 // brake demands and the train speed to them, and wires their outputs in the
-// paper's order: brakes → wheel and contact patch → temperature.
+// paper's order: brakes → wheel and contact patch → temperature rise.
 // The WSP controller and the sander are stepped by the simulation (their
 // channels may span wheelsets); the wheelset receives their effect: the
 // cylinder target with WSP release applied, and the adhesion with sand.
@@ -44,7 +44,7 @@ void visit(V& v, ContactThermalParams& p) {
   v.quantity(p.diffusivity, {"diffusivity", Dimension::thermal_diffusivity, "Thermal diffusivity α of steel", "paper §3.9"},
              positive);
   v.quantity(p.cap, {"cap", Dimension::temperature_difference,
-                     "Upper limit of the contact temperature of eq. (14)", "choice, docs/model.md §3.9"},
+                     "Upper limit of the temperature rise of eq. (14)", "choice, docs/model.md §3.9"},
              positive);
 }
 
@@ -122,14 +122,14 @@ struct WheelsetOutputs {
   double creepage = 0.0;          // [1]
   double adhesion = 0.0;          // utilised adhesion F/(n·Q), eq. (11) [1]
   double friction_coefficient = 0.0;  // μ(w), eq. (8)
-  double temperature = 0.0;       // contact temperature θ_w, eq. (14) [K above rail]
+  double temperature_rise = 0.0;  // flash temperature rise θ_w above the rail, eq. (14) [K]
   double friction_torque = 0.0;   // transmitted by the friction brake [N·m]
   double dynamic_torque = 0.0;    // transmitted by the dynamic brake [N·m]
   bool locked = false;
 };
 
 // One step of the wheelset: §2.7 friction brake lag → §2.6 dynamic brake →
-// §2.9 wheel with §2.5 contact patch → §3.9 temperature.
+// §2.9 wheel with §2.5 contact patch → §3.9 temperature rise.
 [[nodiscard]] WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt,
                                             WheelsetState& s) noexcept;
 

@@ -199,5 +199,44 @@ TEST_F(CliRunOutputSelection, OnlyTheSelectedSignalsAreRecorded) {
   EXPECT_EQ(csv.rows.back()[1], 0.0) << "the run still ends at standstill";
 }
 
+// Eq. (14) gives a rise above the rail: the absolute contact temperature is
+// the rail temperature plus that rise, in the time series and the summary.
+TEST_F(CliRunOutputSelection, ContactTemperatureIsTheRailTemperaturePlusTheRise) {
+  const fs::path file = scenario("warm.toml",
+                                 "[train]\n"
+                                 "preset = \"class158-tare\"\n"
+                                 "[environment]\n"
+                                 "rail_temperature = \"20 °C\"\n"
+                                 "brake_demand = { demand = \"emergency\" }\n"
+                                 "[[environment.adhesion]]\n"
+                                 "condition = \"wet\"\n"
+                                 "mu0 = 0.05\n"
+                                 "[simulation]\n"
+                                 "outputs = [\"contact_temperature\", \"temperature_rise\"]\n");
+  const fs::path out = work() / "warm";
+  const CommandResult r = labrador("run -q " + quoted(file.string()) + " -o " + quoted(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  constexpr double rail = 293.15;  // 20 °C
+
+  const Csv csv = read_csv(out / "timeseries.csv");
+  const std::size_t absolute = csv.column("ws1.contact_temperature [K]");
+  const std::size_t rise = csv.column("ws1.temperature_rise [K]");
+  double max_rise = 0.0;
+  for (const std::vector<double>& row : csv.rows) {
+    EXPECT_NEAR(row[absolute] - row[rise], rail, 1e-9);
+    max_rise = std::max(max_rise, row[rise]);
+  }
+  EXPECT_GT(max_rise, 1.0) << "the wheels slide on μ0 = 0.05: the contact heats";
+
+  const nlohmann::json s = nlohmann::json::parse(read_text(out / "summary.json"));
+  EXPECT_DOUBLE_EQ(s.at("rail_temperature_K").get<double>(), rail);
+  EXPECT_DOUBLE_EQ(s.at("max_contact_temperature_K").get<double>(), rail + s.at("max_temperature_rise_K").get<double>());
+  EXPECT_GE(s.at("max_temperature_rise_K").get<double>(), max_rise);
+  for (const nlohmann::json& w : s.at("wheelsets")) {
+    EXPECT_DOUBLE_EQ(w.at("max_contact_temperature_K").get<double>(), rail + w.at("max_temperature_rise_K").get<double>());
+  }
+  EXPECT_FALSE(s.contains("max_temperature_K")) << "the old, ambiguous name is gone";
+}
+
 }  // namespace
 }  // namespace labrador::cli_test

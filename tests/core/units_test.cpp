@@ -125,6 +125,10 @@ TEST(Units, OtherDimensions) {
   expect_si("1200 N/mm2", Dimension::pressure, 1.2e9);
   expect_si("1000 °C", Dimension::temperature_difference, 1000.0);
   expect_si("1000 degC", Dimension::temperature_difference, 1000.0);
+  // An absolute temperature: °C is offset, a difference is not.
+  expect_si("283.15 K", Dimension::temperature, 283.15);
+  expect_si("10 °C", Dimension::temperature, 283.15);
+  expect_si("-40 degC", Dimension::temperature, 233.15);
   expect_si("2 kg/min", Dimension::mass_rate, 2.0 / 60.0);
   expect_si("7.2 kg/h", Dimension::mass_rate, 0.002);
   expect_si("0.01 h/km", Dimension::inverse_speed, 0.036);
