@@ -3,7 +3,7 @@
 // Paper §3.3, eqs. (8)–(10): μ = μ0[(1−A)e^(−B·w) + A] and the reduction
 // factors kA (area of adhesion) and kS (area of slip), kS ≤ kA ≤ 1.
 // Named sets are Polach (2005), Wear 258:992–1000, as tabulated in
-// shared/reference/physics.md §2.2.
+// docs/sources.md §2.2.
 #pragma once
 
 #include <optional>

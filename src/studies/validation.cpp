@@ -40,7 +40,7 @@ std::string percent(double x, int digits = 2) { return fmt::format("{:+.{}f} %",
 // EN 14531-1 mean-value method: s = v0·t_e + v0²/(2·a_e), with the
 // equivalent response time t_e = t_a + t_b/2 (t_a: delay until the brake
 // force reaches 10 % of its final value, t_b: build-up from 10 % to 90 %;
-// the formula as recalled in physics.md §6 [E]). For the dead time t_d and
+// the formula as recalled in docs/sources.md §6 [E]). For the dead time t_d and
 // first-order lag τ of the pneumatic model, t_a = t_d + τ·ln(10/9) and
 // t_b = τ·ln 9, so t_e = t_d + 1.204·τ; a_e is the demanded deceleration.
 void fig9(ValidationReport& report, unsigned threads) {

@@ -68,7 +68,7 @@ struct TrainParams {
 
 template <class V>
 void visit(V& v, DavisParams& p) {
-  constexpr std::string_view src = "paper eq. (12); coefficients estimates (physics.md §4.4)";
+  constexpr std::string_view src = "paper eq. (12); coefficients estimates (docs/sources.md §4.4)";
   v.quantity(p.A, {"A", Dimension::force, "Davis A: constant resistance", src}, non_negative);
   v.quantity(p.B, {"B", Dimension::force_per_speed, "Davis B: resistance per speed", src}, non_negative);
   v.quantity(p.C, {"C", Dimension::force_per_speed_squared, "Davis C: resistance per speed squared", src}, non_negative);

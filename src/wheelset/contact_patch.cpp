@@ -22,7 +22,7 @@ double polach_friction_coefficient(const AdhesionCondition& c, double slip_veloc
 //   h'(ε) = kA (1−(kA ε)²)/(1+(kA ε)²)² + kS/(1+(kS ε)²)
 //   dF/du = (2Q/π)·[C·h'(ε) + μ'(u)·(h − ε h')],  μ'(u) = −B·V·μ0(1−A)e^(−B·u·V).
 // At u = 0, h = ε·h' = 0, so the μ' term vanishes and the slope is the
-// linear-theory value (kA+kS)·G·a·b·c11/2 of physics.md §2.1 — no special case.
+// linear-theory value (kA+kS)·G·a·b·c11/2 of docs/sources.md §2.1 — no special case.
 CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g,
                               double shear_modulus, double normal_load, double creepage,
                               double reference_speed) noexcept {

@@ -29,7 +29,7 @@ struct DynamicBrakeParams {
 
 template <class V>
 void visit(V& v, DynamicBrakeParams& p) {
-  constexpr std::string_view src = "paper §3.8; values estimates (physics.md §4.6)";
+  constexpr std::string_view src = "paper §3.8; values estimates (docs/sources.md §4.6)";
   v.flag(p.enabled, {"enabled", Dimension::dimensionless, "Dynamic brake fitted and in use", "paper §2.6"});
   v.quantity(p.max_force, {"max_force", Dimension::force, "Maximum dynamic brake force at the rail, whole vehicle", src},
              non_negative);

@@ -23,7 +23,7 @@ struct FrictionBrakeParams {
 
 template <class V>
 void visit(V& v, FrictionBrakeParams& p) {
-  constexpr std::string_view src = "estimate (EP brake; physics.md §5, §6)";
+  constexpr std::string_view src = "estimate (EP brake; docs/sources.md §5, §6)";
   v.quantity(p.dead_time, {"dead_time", Dimension::time, "Pneumatic dead time before the cylinder responds", src},
              between(0.0, 10.0));
   v.quantity(p.apply_time_constant, {"apply_time_constant", Dimension::time,

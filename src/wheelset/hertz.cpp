@@ -1,4 +1,4 @@
-// wheelset/hertz.cpp — Hertz contact ellipse (physics.md §3.2; Johnson,
+// wheelset/hertz.cpp — Hertz contact ellipse (docs/sources.md §3.2; Johnson,
 // Contact Mechanics, §4.2).
 #include "wheelset/hertz.hpp"
 

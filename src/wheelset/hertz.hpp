@@ -1,4 +1,4 @@
-// wheelset/hertz.hpp — Hertz contact ellipse of a wheel on a rail (physics.md §3.2).
+// wheelset/hertz.hpp — Hertz contact ellipse of a wheel on a rail (docs/sources.md §3.2).
 //
 // Wheel: radius R_w in the rolling direction, conical tread (flat laterally).
 // Rail: longitudinally straight, crown radius R_c laterally. Relative

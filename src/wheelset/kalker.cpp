@@ -1,4 +1,4 @@
-// wheelset/kalker.cpp — table lookup of Kalker's c11 (physics.md §3.1).
+// wheelset/kalker.cpp — table lookup of Kalker's c11 (docs/sources.md §3.1).
 #include "wheelset/kalker.hpp"
 
 #include <algorithm>
@@ -13,7 +13,7 @@ namespace labrador {
 namespace {
 
 // Kalker's thesis Table E.3, c11 only, rows g = 0.1, 0.2, …, 1.0 and columns
-// ν = 0, 0.25, 0.5 (CONTACT `linrol`, physics.md §3.1). Both tables share the
+// ν = 0, 0.25, 0.5 (CONTACT `linrol`, docs/sources.md §3.1). Both tables share the
 // g = 1 row, so the lookup is continuous at a = b.
 using Row = std::array<double, 3>;
 constexpr std::array<Row, 10> c11_a_less_b{{

@@ -10,7 +10,7 @@
 // at least `min_demand` (e.g. step 2) and to speeds below `max_speed`; an
 // empty hopper lays no sand.
 //
-// Variable-rate option (RSSB's variable-rate sanders, physics.md §5): the rate
+// Variable-rate option (RSSB's variable-rate sanders, docs/sources.md §5): the rate
 // rises with speed, rate = fixed rate × V / V_cal within [min_rate, max_rate],
 // and the boost follows the sand laid per metre of rail ρ = rate/V through the
 // saturating law boost = B∞(1 − e^(−ρ/ρ0)). It is calibrated to Lawton's
@@ -63,7 +63,7 @@ void visit(V& v, SanderParams& p) {
   v.quantity(p.lag, {"lag", Dimension::time, "Delay from sanding request to sand on the rail", "paper §2.8"},
              non_negative);
   v.quantity(p.min_demand, {"min_demand", Dimension::acceleration, "Sand only at this brake demand or above (\"6 %g\": step 2)",
-                            "physics.md §5 (sanding in step 2+)"},
+                            "docs/sources.md §5 (sanding in step 2+)"},
              non_negative);
   v.quantity(p.max_speed, {"max_speed", Dimension::speed, "Sand only below this speed", "user"}, positive);
   v.quantity(p.hopper_capacity, {"hopper_capacity", Dimension::mass, "Sand in the hopper at the start", est},

@@ -34,10 +34,10 @@ struct WheelParams {
 
 template <class V>
 void visit(V& v, WheelParams& p) {
-  v.quantity(p.radius, {"radius", Dimension::length, "Wheel rolling radius R", "estimate: 0.84 m new wheels (physics.md §4)"},
+  v.quantity(p.radius, {"radius", Dimension::length, "Wheel rolling radius R", "estimate: 0.84 m new wheels (docs/sources.md §4)"},
              positive);
   v.quantity(p.inertia, {"inertia", Dimension::moment_of_inertia, "Wheelset rotational inertia J (eq. 6)",
-                         "estimate (physics.md §4.5)"},
+                         "estimate (docs/sources.md §4.5)"},
              non_negative);
 }
 

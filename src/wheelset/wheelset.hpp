@@ -57,12 +57,12 @@ void visit(V& v, ContactParams& p) {
   v.check((p.semi_axis_a == 0.0) == (p.semi_axis_b == 0.0), "semi_axis_b",
           "semi_axis_a and semi_axis_b both given, or both 0 (Hertz)");
   v.quantity(p.rail_crown_radius, {"rail_crown_radius", Dimension::length, "Rail head crown radius (Hertz)",
-                                   "estimate: UIC60 ≈ 300 mm (physics.md §3.2)"},
+                                   "estimate: UIC60 ≈ 300 mm (docs/sources.md §3.2)"},
              positive);
-  v.quantity(p.youngs_modulus, {"youngs_modulus", Dimension::pressure, "Young's modulus of steel (Hertz)", "physics.md §3.2"},
+  v.quantity(p.youngs_modulus, {"youngs_modulus", Dimension::pressure, "Young's modulus of steel (Hertz)", "docs/sources.md §3.2"},
              positive);
   v.quantity(p.poisson_ratio, {"poisson_ratio", Dimension::dimensionless, "Poisson's ratio of steel (Hertz, c11)",
-                               "physics.md §3.2"},
+                               "docs/sources.md §3.2"},
              between(0.0, 0.49));
   v.quantity(p.shear_modulus, {"shear_modulus", Dimension::pressure, "Shear modulus G of eq. (10)", "paper §3.3"}, positive);
   v.quantity(p.min_reference_speed, {"min_reference_speed", Dimension::speed,

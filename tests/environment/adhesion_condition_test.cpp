@@ -1,5 +1,5 @@
 // Tests for environment/adhesion_condition: the built-in Polach sets
-// (physics.md §2.2) and their lookup.
+// (docs/sources.md §2.2) and their lookup.
 #include "environment/adhesion_condition.hpp"
 
 #include <gtest/gtest.h>
@@ -53,7 +53,7 @@ TEST(AdhesionCondition, BuiltinsSatisfyPolachConstraintsAndCiteSource) {
     EXPECT_LE(c.kS, c.kA);
     EXPECT_LE(c.kA, 1.0);
     EXPECT_NE(named.source.find("Polach 2005"), std::string_view::npos);
-    EXPECT_NE(named.source.find("physics.md §2.2"), std::string_view::npos);
+    EXPECT_NE(named.source.find("docs/sources.md §2.2"), std::string_view::npos);
     // The list and the lookup agree.
     const auto found = find_builtin_adhesion_condition(named.name);
     ASSERT_TRUE(found.has_value());

@@ -30,7 +30,7 @@ TEST(ConditioningLeftBehind, SandOnlyUsesTheResidual) {
   EXPECT_EQ(conditioning_left_behind(p, {0.05, 0.0}, 0.0).sand, 0.05);
 }
 
-// Lawton (physics.md §9 item 12): a sander's 0.06 is seen as 0.06, 0.03,
+// Lawton (docs/sources.md §9 item 12): a sander's 0.06 is seen as 0.06, 0.03,
 // 0.015, 0.0075 by the sanded wheelset and the three behind it.
 TEST(ConditioningLeftBehind, LawtonSequenceBehindASander) {
   const ConditioningParams p;

@@ -1,4 +1,4 @@
-// Analytic limits of a whole stop (physics.md §6, §9 items 6, 8, 15).
+// Analytic limits of a whole stop (docs/sources.md §6, §9 items 6, 8, 15).
 #include <gtest/gtest.h>
 
 #include "core/constants.hpp"
@@ -20,7 +20,7 @@ TEST(AnalyticStop, NinePercentGFrom90MphStopsIn917m) {
   const RunResult r = run(s.model, {false});
   ASSERT_EQ(r.reason, EndReason::standstill);
   const double expected = ideal_distance(mph90, 0.09 * standard_gravity);
-  EXPECT_NEAR(expected, 917.0, 0.5);  // physics.md §6 table
+  EXPECT_NEAR(expected, 917.0, 0.5);  // docs/sources.md §6 table
   EXPECT_NEAR(stopping_distance(s, r), expected, 0.005 * expected);
   EXPECT_NEAR(r.final_state.time, mph90 / (0.09 * standard_gravity), 0.005 * r.final_state.time);
 }

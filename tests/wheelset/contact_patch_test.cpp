@@ -1,6 +1,6 @@
 // Tests for wheelset/contact_patch: Polach creep force (paper eqs. 8–11) and
 // Tanvir contact temperature (eqs. 14–15), against the derived checks of
-// physics.md §2.1, §2.3, §7 and §9.
+// docs/sources.md §2.1, §2.3, §7 and §9.
 #include "wheelset/contact_patch.hpp"
 
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@
 namespace labrador {
 namespace {
 
-// physics.md §2.3 inputs: 60 kN wheel load, Hertz ellipse of a 0.84 m wheel on
+// docs/sources.md §2.3 inputs: 60 kN wheel load, Hertz ellipse of a 0.84 m wheel on
 // a 300 mm crown (§3.2), c11 for a/b = 1.25 at ν ≈ 0.28, G of paper §3.3.
 constexpr double Q = 60e3;
 constexpr double G = 8.4e10;
@@ -28,7 +28,7 @@ double adhesion(const AdhesionCondition& c, double s, double V) {
   return polach_creep_force(c, geometry, G, Q, s, V).force / Q;
 }
 
-// physics.md §2.1: d(F/Q)/ds at 0 = (kA + kS)·G·a·b·c11/(2Q).
+// docs/sources.md §2.1: d(F/Q)/ds at 0 = (kA + kS)·G·a·b·c11/(2Q).
 double small_creep_slope(const AdhesionCondition& c) {
   return (c.kA + c.kS) * G * geometry.a * geometry.b * geometry.c11 / (2.0 * Q);
 }
@@ -67,7 +67,7 @@ TEST(PolachCreepForce, ReportsFrictionCoefficientAtSlipVelocity) {
                    expected);
 }
 
-// physics.md §2.1: F/Q → μ(w) → A·μ0 as w → ∞ (eq. 9 with ε → ∞).
+// docs/sources.md §2.1: F/Q → μ(w) → A·μ0 as w → ∞ (eq. 9 with ε → ∞).
 TEST(PolachCreepForce, FullSlideAtHighSlipVelocityApproachesAMu0) {
   for (const AdhesionCondition& c : {dry, wet}) {
     const double limit = c.A * c.mu0;
@@ -79,13 +79,13 @@ TEST(PolachCreepForce, FullSlideAtHighSlipVelocityApproachesAMu0) {
   }
 }
 
-// physics.md §9 item 1.
+// docs/sources.md §9 item 1.
 TEST(PolachCreepForce, FullSlideAt20mpsMatchesReference) {
   EXPECT_NEAR(adhesion(dry, 1.0, 20.0), 0.220, 0.002);
   EXPECT_NEAR(adhesion(wet, 1.0, 20.0), 0.12, 0.005);
 }
 
-// physics.md §9 item 2: ≈ 116 for the dry set and these inputs.
+// docs/sources.md §9 item 2: ≈ 116 for the dry set and these inputs.
 TEST(PolachCreepForce, SmallCreepSlopeIsLinearTheory) {
   EXPECT_NEAR(small_creep_slope(dry), 116.0, 0.01 * 116.0);
   for (const AdhesionCondition& c : {dry, wet}) {
@@ -100,7 +100,7 @@ TEST(PolachCreepForce, SmallCreepSlopeIsLinearTheory) {
   }
 }
 
-// physics.md §9 item 3 and §2.3.
+// docs/sources.md §9 item 3 and §2.3.
 TEST(PolachCreepForce, PeakAt20mpsMatchesReference) {
   const Peak p_dry = find_peak(dry, 20.0);
   EXPECT_NEAR(p_dry.adhesion, 0.405, 0.01);
@@ -111,7 +111,7 @@ TEST(PolachCreepForce, PeakAt20mpsMatchesReference) {
 }
 
 // The falling friction term moves the peak to smaller creepage (and lowers it)
-// as speed rises: physics.md §2.3, 5 → 20 → 40 m/s.
+// as speed rises: docs/sources.md §2.3, 5 → 20 → 40 m/s.
 TEST(PolachCreepForce, PeakCreepageFallsWithSpeed) {
   for (const AdhesionCondition& c : {dry, wet}) {
     const Peak p5 = find_peak(c, 5.0);
@@ -209,7 +209,7 @@ TEST(ContactTemperature, MaxPressureIsHertzMean) {
                    2.0 * max_contact_pressure(60e3, 5.78e-3, 4.62e-3));
 }
 
-// physics.md §7 and §9 item 14: Q = 60 kN, a = 5.78 mm, P_m = 1074 MPa.
+// docs/sources.md §7 and §9 item 14: Q = 60 kN, a = 5.78 mm, P_m = 1074 MPa.
 TEST(ContactTemperature, MatchesReferencePoints) {
   const ContactThermalParams p;
   constexpr double Pm = 1074e6;
@@ -261,7 +261,7 @@ namespace labrador {
 namespace {
 
 TEST(PolachPeakForce, FindsThePeakOfTheCreepCurveAtPhysicsMdValues) {
-  // physics.md §2.3: Q = 60 kN, a = 5.78 mm, b = 4.62 mm, c11 = 4.45, V = 20 m/s.
+  // docs/sources.md §2.3: Q = 60 kN, a = 5.78 mm, b = 4.62 mm, c11 = 4.45, V = 20 m/s.
   const ContactGeometry g{5.78e-3, 4.62e-3, 4.45};
   const PeakCreepForce dry_peak = polach_peak_force(*find_builtin_adhesion_condition("dry"), g, 8.4e10, 60e3, 20.0);
   EXPECT_NEAR(dry_peak.force / 60e3, 0.405, 0.01);

@@ -1,5 +1,5 @@
 // Tests for wheelset/dynamic_brake: the effort curve of paper §3.8, Fig. 8
-// (physics.md §9 item 16).
+// (docs/sources.md §9 item 16).
 #include "wheelset/dynamic_brake.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Tests for wheelset/hertz: Hertz ellipse of a wheel on a rail (physics.md
+// Tests for wheelset/hertz: Hertz ellipse of a wheel on a rail (docs/sources.md
 // §3.2; Johnson, Contact Mechanics, §4.2).
 #include "wheelset/hertz.hpp"
 
@@ -21,7 +21,7 @@ void expect_within_percent(double actual, double expected, double percent) {
   EXPECT_NEAR(actual, expected, 0.01 * percent * std::fabs(expected));
 }
 
-// physics.md §9 item 5 and the table of §3.2 (0.84 m wheel, 300 mm crown).
+// docs/sources.md §9 item 5 and the table of §3.2 (0.84 m wheel, 300 mm crown).
 TEST(HertzContact, UicWheelOnRailMatchesReference) {
   struct Row {
     double N, a_mm, b_mm, p0_MPa;

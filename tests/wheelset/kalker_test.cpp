@@ -1,4 +1,4 @@
-// Tests for wheelset/kalker: c11 from Kalker's Table E.3 (physics.md §3.1).
+// Tests for wheelset/kalker: c11 from Kalker's Table E.3 (docs/sources.md §3.1).
 #include "wheelset/kalker.hpp"
 
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 namespace labrador {
 namespace {
 
-// physics.md §3.1 (Kalker's thesis Table E.3, source data), rows g = 0.1 … 1.0.
+// docs/sources.md §3.1 (Kalker's thesis Table E.3, source data), rows g = 0.1 … 1.0.
 constexpr std::array<std::array<double, 3>, 10> table_a_less_b{{
     {2.51, 3.31, 4.85}, {2.59, 3.37, 4.81}, {2.68, 3.44, 4.80}, {2.78, 3.53, 4.82},
     {2.88, 3.62, 4.83}, {2.98, 3.72, 4.91}, {3.09, 3.81, 4.97}, {3.19, 3.91, 5.05},
@@ -25,7 +25,7 @@ constexpr std::array<std::array<double, 3>, 10> table_a_greater_b{{
 }};
 constexpr std::array<double, 3> nu_nodes{0.0, 0.25, 0.5};
 
-// physics.md §9 item 4 and the table's corners.
+// docs/sources.md §9 item 4 and the table's corners.
 TEST(KalkerC11, NamedReferenceValues) {
   EXPECT_NEAR(kalker_c11(1.0, 0.25), 4.12, 1e-9);
   EXPECT_NEAR(kalker_c11(1.25, 0.25), 4.36, 1e-9);  // b/a = 0.8
@@ -67,9 +67,9 @@ TEST(KalkerC11, InverseIsQuadraticInPoissonRatio) {
     EXPECT_NEAR(third_difference, 0.0, 1e-13);
     // Its second difference is not zero in general: the law is not linear.
   }
-  // physics.md §3.1 [D]: c11(a/b = 1.25, ν = 0.30) = 4.54.
+  // docs/sources.md §3.1 [D]: c11(a/b = 1.25, ν = 0.30) = 4.54.
   EXPECT_NEAR(kalker_c11(1.25, 0.30), 4.54, 0.005);
-  // physics.md §2.3 uses c11 = 4.45 for ν ≈ 0.28.
+  // docs/sources.md §2.3 uses c11 = 4.45 for ν ≈ 0.28.
   EXPECT_NEAR(kalker_c11(1.25, 0.28), 4.45, 0.02);
 }
 

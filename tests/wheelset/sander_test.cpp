@@ -1,5 +1,5 @@
 // Tests for wheelset/sander: Lawton's fixed-rate sander and the variable-rate
-// option (paper §2.8, §3.7; physics.md §5).
+// option (paper §2.8, §3.7; docs/sources.md §5).
 #include "wheelset/sander.hpp"
 
 #include <gtest/gtest.h>
