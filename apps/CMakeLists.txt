@@ -2,3 +2,15 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/labrador/*.c
 add_executable(labrador_cli ${app_sources})
 set_target_properties(labrador_cli PROPERTIES OUTPUT_NAME labrador RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(labrador_cli PRIVATE labrador CLI11::CLI11 labrador_warnings)
+
+# `labrador --version`: the project version and, where the sources are a git
+# checkout, `git describe` of it when CMake was configured.
+find_package(Git QUIET)
+set(LABRADOR_GIT_DESCRIBE "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE LABRADOR_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+target_compile_definitions(labrador_cli PRIVATE LABRADOR_VERSION="${PROJECT_VERSION}"
+                                                LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")

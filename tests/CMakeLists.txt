@@ -23,5 +23,9 @@ labrador_tests(test_io DIRS io cli DEPS labrador_io)
 labrador_tests(test_studies DIRS studies DEPS labrador_studies)
 
 # `labrador validate` is part of the test command: every validation case must pass.
+# A report left by a labrador older than the output manifest cannot be replaced
+# with --force: the fixture removes it first, so every build tree runs the test.
+add_test(NAME validation_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/validation)
+set_tests_properties(validation_clean PROPERTIES FIXTURES_SETUP validation_report)
 add_test(NAME validation COMMAND labrador_cli validate -o ${CMAKE_BINARY_DIR}/validation --force -q)
-set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 600)
+set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 600 FIXTURES_REQUIRED validation_report)

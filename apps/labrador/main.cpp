@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <utility>
 #include <string_view>
 
 #include <CLI/CLI.hpp>
@@ -19,6 +20,7 @@
 #include "io/input_error.hpp"
 #include "io/param_reference.hpp"
 #include "io/results.hpp"
+#include "io/scenario_library.hpp"
 #include "io/scenario_loader.hpp"
 #include "simulation/run.hpp"
 #include "studies/batch.hpp"
@@ -28,6 +30,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace labrador;
+
+// How a scenario's source ends when it came from the built-in library.
+constexpr std::string_view builtin = " (built in)";
 
 enum ExitCode { ok = 0, internal_error = 1, bad_input = 2, run_failed = 3, validation_failed = 4 };
 
@@ -41,8 +46,27 @@ void inject_test_fault(io::LoadedScenario& loaded) {
   }
 }
 
+// A file, or else a scenario of the built-in library by name (`labrador list`).
+io::LoadedScenario load_named(const std::string& name) {
+  if (fs::exists(name)) return io::load_scenario_file(name);
+  const io::LibraryEntry* entry = io::find_library_entry(name);
+  if (entry != nullptr && entry->kind != io::LibraryKind::preset) {
+    return io::load_scenario_text(entry->text, "scenarios/" + std::string(entry->path) + std::string(builtin));
+  }
+  io::InputProblem problem;
+  problem.file = name;
+  if (entry != nullptr) {
+    problem.problem = "this is a train preset, not a scenario";
+    problem.expected = "a scenario that uses it: [train] preset = \"" + name + "\"";
+  } else {
+    problem.problem = "no such file, nor a built-in scenario of that name";
+    problem.expected = "a scenario file or one of (labrador list): " + io::runnable_names();
+  }
+  throw io::InputError({problem});
+}
+
 io::LoadedScenario load(const std::string& path) {
-  io::LoadedScenario loaded = path.empty() ? io::load_default_scenario() : io::load_scenario_file(path);
+  io::LoadedScenario loaded = path.empty() ? io::load_default_scenario() : load_named(path);
   inject_test_fault(loaded);
   return loaded;
 }
@@ -69,6 +93,8 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
 
 int run_one(const std::string& scenario, std::string output, bool force, bool quiet) {
   const io::LoadedScenario loaded = load(scenario);
+  // Say which scenario runs when a name chose one from the library.
+  if (!quiet && loaded.source.ends_with(builtin)) std::cout << "running " << loaded.source << "\n";
   if (output.empty()) output = "results/" + (scenario.empty() ? std::string("default") : fs::path(scenario).stem().string());
   io::check_output_directory(output, force);
 
@@ -159,6 +185,38 @@ int validate_command(const std::string& output, bool force, bool quiet, unsigned
   return report.passed() ? ok : validation_failed;
 }
 
+int list_command() {
+  constexpr std::pair<io::LibraryKind, const char*> groups[] = {
+      {io::LibraryKind::preset, "Train presets ([train] preset = \"NAME\"; labrador show NAME):"},
+      {io::LibraryKind::scenario, "Scenarios (labrador run NAME; labrador show NAME):"},
+      {io::LibraryKind::validation, "Validation cases (labrador validate runs them all):"},
+      {io::LibraryKind::benchmark, "Benchmark stops (scripts/bench.sh):"},
+  };
+  const std::vector<io::LibraryEntry> entries = io::library_entries();
+  std::size_t width = 0;
+  for (const io::LibraryEntry& e : entries) width = std::max(width, e.name.size());
+  for (const auto& [kind, heading] : groups) {
+    std::cout << heading << "\n";
+    for (const io::LibraryEntry& e : entries) {
+      if (e.kind == kind) std::cout << fmt::format("  {:<{}}  {}\n", e.name, width, e.title);
+    }
+  }
+  return ok;
+}
+
+int show_command(const std::string& name) {
+  const io::LibraryEntry* entry = io::find_library_entry(name);
+  if (entry == nullptr) {
+    io::InputProblem problem;
+    problem.file = name;
+    problem.problem = "no built-in scenario or preset of that name";
+    problem.expected = "one of (labrador list): " + io::runnable_names() + ", or a preset";
+    throw io::InputError({problem});
+  }
+  std::cout << entry->text;
+  return ok;
+}
+
 int check_command(const std::string& scenario) {
   const io::LoadedScenario loaded = load(scenario);
   std::cout << fmt::format("{}: OK — {} vehicle(s), {} wheelsets\n", loaded.source, loaded.model.vehicles.size(),
@@ -166,11 +224,19 @@ int check_command(const std::string& scenario) {
   return ok;
 }
 
+// The project version, with `git describe` of the checkout it was configured from.
+std::string version_text() {
+  std::string text = "labrador " LABRADOR_VERSION;
+  if (!std::string_view(LABRADOR_GIT_DESCRIBE).empty()) text += " (git " LABRADOR_GIT_DESCRIBE ")";
+  return text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   studies::keep_freed_memory();
   CLI::App app{"labrador — passenger-train braking under low wheel–rail adhesion (LABRADOR model)"};
+  app.set_version_flag("--version", version_text());
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 1 internal error, 2 bad input (scenario, command line, output directory), "
              "3 run failed (non-finite state), 4 a validation case failed.");
@@ -182,7 +248,8 @@ int main(int argc, char** argv) {
   unsigned threads = studies::default_threads();
   CLI::App* run = app.add_subcommand("run", "Run scenarios (the built-in default when none is given) and write "
                                             "timeseries.csv, summary.json and scenario.resolved.toml for each");
-  run->add_option("scenarios", scenarios, "Scenario files (TOML) or directories of them")->check(CLI::ExistingPath);
+  run->add_option("scenarios", scenarios,
+                  "Scenario files (TOML), directories of them, or names of built-in scenarios (labrador list)");
   run->add_option("-o,--output", output,
                   "Output directory of one scenario (default results/<name>); with several, the parent of one "
                   "directory per scenario (default results)");
@@ -207,6 +274,12 @@ int main(int argc, char** argv) {
   validate->add_option("-j,--threads", validation_threads, "Runs in parallel (default: all cores)")
       ->check(CLI::Range(1u, 1024u));
 
+  CLI::App* list = app.add_subcommand("list", "List the built-in train presets and scenarios with their titles");
+
+  std::string show_name;
+  CLI::App* show = app.add_subcommand("show", "Print a built-in scenario or preset (TOML), to start a scenario from");
+  show->add_option("name", show_name, "Its name, as labrador list gives it")->required();
+
   bool json = false;
   CLI::App* params = app.add_subcommand("params", "List every parameter with unit, default, meaning and source");
   params->add_flag("--json", json, "As JSON");
@@ -221,6 +294,8 @@ int main(int argc, char** argv) {
   try {
     if (*run) return run_command(scenarios, output, force, quiet, threads);
     if (*check) return check_command(check_file);
+    if (*list) return list_command();
+    if (*show) return show_command(show_name);
     if (*validate) return validate_command(validation_output, validation_force, validation_quiet, validation_threads);
     if (*params) {
       std::cout << (json ? io::parameter_reference_json() : io::parameter_reference_text());

@@ -1,0 +1,35 @@
+// io/scenario_library.hpp — the built-in scenario library by name, for
+// `labrador list`, `labrador run NAME` and `labrador show NAME`.
+//
+// Names are the file's path under scenarios/ without ".toml", with the
+// "presets/" and "library/" folders left out: "class158-tare" (a train
+// preset), "default", "class158-leaf-patch" (a library scenario),
+// "validation/ideal-stop", "benchmark/stop-1car".
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace labrador::io {
+
+enum class LibraryKind { preset, scenario, validation, benchmark };
+
+struct LibraryEntry {
+  std::string name;
+  LibraryKind kind = LibraryKind::scenario;
+  std::string_view path;   // under scenarios/
+  std::string_view text;   // the TOML, as shipped
+  std::string title;       // its `name`, or else the first sentence of its leading comment
+};
+
+// Every file of the library, presets first, each group sorted by name.
+std::vector<LibraryEntry> library_entries();
+
+// The entry called `name`, or nullptr.
+const LibraryEntry* find_library_entry(std::string_view name);
+
+// "default, class158-dry-wet-patch, …": the names of the runnable entries, for messages.
+std::string runnable_names();
+
+}  // namespace labrador::io
