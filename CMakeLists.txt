@@ -12,12 +12,22 @@ option(LABRADOR_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(LABRADOR_TESTS "Build the test suite" ON)
 option(LABRADOR_BENCH "Build the benchmarks (bench/; run with scripts/bench.sh)" ON)
 
+option(LABRADOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (CI: build-asan/)" OFF)
+
 add_library(labrador_warnings INTERFACE)
 target_compile_options(labrador_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-  # g++ 12 reports false -Wrestrict errors inside std::string's operator+ (GCC bug 105329).
-  -Wno-restrict)
+  # g++ 12 reports false -Wrestrict errors inside std::string's operator+ (GCC bug 105329);
+  # clang has no such option.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(LABRADOR_WERROR)
   target_compile_options(labrador_warnings INTERFACE -Werror)
+endif()
+
+# Every target, tests included, so that a memory or undefined-behaviour error
+# anywhere stops the test that reaches it.
+if(LABRADOR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(tomlplusplus REQUIRED)

@@ -2,7 +2,7 @@
 # Installs every build and test dependency of labrador from Debian 12 packages.
 set -euo pipefail
 packages=(build-essential cmake g++ libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-          libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev)
+          libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev clang)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

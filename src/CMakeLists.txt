@@ -1,20 +1,34 @@
-# One static library per layer; the link graph enforces the direction of
-# dependency core <- modules <- simulation <- io <- apps (docs/architecture.md).
-function(labrador_layer name)
-  cmake_parse_arguments(L "" "" "DIRS;DEPS" ${ARGN})
-  set(sources)
-  foreach(dir IN LISTS L_DIRS)
-    file(GLOB_RECURSE dir_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-    list(APPEND sources ${dir_sources})
-  endforeach()
+# One static library per layer and per paper module; the link graph enforces
+# the direction of dependency core <- modules <- simulation <- io <- studies
+# <- apps (docs/architecture.md). Each target exports an include root of its
+# own in the build tree, build/include/<folder>/, holding only a symbolic link
+# to its source folder: a file sees the folders of the targets it links and
+# no others, so "wheelset/wheel.hpp" works from vehicle/ upwards while an
+# upward include ("simulation/model.hpp" in wheelset/) does not compile
+# (tested: tests/CMakeLists.txt, label layering).
+function(labrador_layer name dir)
+  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  set(root ${PROJECT_BINARY_DIR}/include/${dir})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${dir} ${root}/${dir} SYMBOLIC)
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PUBLIC ${root})
   target_link_libraries(${name} PUBLIC ${L_DEPS} PRIVATE labrador_warnings)
 endfunction()
 
-labrador_layer(labrador_core DIRS core)
-labrador_layer(labrador_modules DIRS environment train vehicle wheelset driver DEPS labrador_core)
-labrador_layer(labrador_simulation DIRS simulation DEPS labrador_modules)
+labrador_layer(labrador_core core)
+# The paper's modules, each below the one that contains it (§2.1–§2.4).
+labrador_layer(labrador_environment environment DEPS labrador_core)
+labrador_layer(labrador_driver driver DEPS labrador_core)
+labrador_layer(labrador_wheelset wheelset DEPS labrador_environment)
+labrador_layer(labrador_vehicle vehicle DEPS labrador_wheelset)
+labrador_layer(labrador_train train DEPS labrador_vehicle)
+# All five, for what sits above them.
+add_library(labrador_modules INTERFACE)
+target_link_libraries(labrador_modules INTERFACE labrador_train labrador_driver)
+
+labrador_layer(labrador_simulation simulation DEPS labrador_modules)
 
 # Scenario library files are compiled into the binary so the built-in default
 # scenario and presets need no installed data (io/embedded_files.cpp).
@@ -26,11 +40,11 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${scenario_files} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding the scenario library")
-labrador_layer(labrador_io DIRS io DEPS labrador_simulation tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+labrador_layer(labrador_io io DEPS labrador_simulation tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 target_sources(labrador_io PRIVATE ${embedded_cpp})
 
 find_package(Threads REQUIRED)
-labrador_layer(labrador_studies DIRS studies DEPS labrador_io Threads::Threads)
+labrador_layer(labrador_studies studies DEPS labrador_io Threads::Threads)
 
 # The library a user links: model, simulation, scenario I/O and studies.
 add_library(labrador INTERFACE)

@@ -29,3 +29,27 @@ add_test(NAME validation_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY
 set_tests_properties(validation_clean PROPERTIES FIXTURES_SETUP validation_report)
 add_test(NAME validation COMMAND labrador_cli validate -o ${CMAKE_BINARY_DIR}/validation --force -q)
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 600 FIXTURES_REQUIRED validation_report)
+
+# Layering: a file of a module that includes a header of a layer above it must
+# not compile. Each probe is built, on its own, with only what its target
+# exports, and must fail for want of that header.
+function(labrador_upward_include target header)
+  string(MAKE_C_IDENTIFIER "${target}_includes_${header}" id)
+  set(probe ${CMAKE_CURRENT_BINARY_DIR}/layering/${id}.cpp)
+  file(WRITE ${probe} "#include \"${header}\"\n")
+  add_library(probe_${id} OBJECT EXCLUDE_FROM_ALL ${probe})
+  target_link_libraries(probe_${id} PRIVATE ${target})
+  add_test(NAME layering.${id} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target probe_${id})
+  string(REPLACE "." "\\." pattern "${header}")
+  set_tests_properties(layering.${id} PROPERTIES LABELS layering RESOURCE_LOCK build_tree
+                       PASS_REGULAR_EXPRESSION "${pattern}.*(No such file|not found)")
+endfunction()
+labrador_upward_include(labrador_core environment/environment.hpp)
+labrador_upward_include(labrador_environment wheelset/wheel.hpp)
+labrador_upward_include(labrador_driver environment/environment.hpp)
+labrador_upward_include(labrador_wheelset vehicle/vehicle.hpp)
+labrador_upward_include(labrador_wheelset simulation/model.hpp)
+labrador_upward_include(labrador_vehicle train/train.hpp)
+labrador_upward_include(labrador_train simulation/model.hpp)
+labrador_upward_include(labrador_simulation io/results.hpp)
+labrador_upward_include(labrador_io studies/batch.hpp)

@@ -1,13 +1,18 @@
 // simulation/step.hpp — one fixed time step of the whole train.
 //
-// The stages follow the paper's data flow (Figs. 2–3):
-//   §2.1 environment: brake demand at (t, x); adhesion at each wheelset;
-//        gradient at each vehicle centre (eq. 4)
-//   §2.2 train: demand allocated to vehicles by mass
-//   §2.3 vehicle: demand per wheelset, split dynamic / friction
-//   §2.7 dead time of the friction brake demand
-//   §2.4 wheelset: brakes → wheel + contact patch (backward Euler on ω)
-//   §2.2 train: drag (eq. 12), eq. (5) for ẍ; ẋ and x advanced
+// The stages follow the paper's data flow (Figs. 2–3), in step.cpp's order;
+// each is a function there, calling the modules named:
+//   §2.1 environment: brake demand at (t, x) (§3.5); gradient at each vehicle
+//        centre (eq. 4); incoming adhesion at each wheelset (adhesion map)
+//   §3.6 WSP: each vehicle's reference speed; each channel's sample (wsp.hpp)
+//   §2.3 vehicle: wheel loads, static or load transfer (load_transfer.hpp)
+//   §2.2 train: demand allocated to vehicles, by mass or compensating WSP
+//   §3.8 blending: dynamic / friction demand per wheelset (blending.hpp)
+//   per wheelset: §2.8 sander (sander.hpp); §2.7 dead time and WSP release;
+//        §2.4 wheelset_step: brakes → wheel + contact patch (backward Euler
+//        on ω) → temperature rise
+//   §2.2 train: drag (eq. 12), gradient force (eq. 13), eq. (5) for ẍ; ẋ and x
+//   §2.1 item 4: what each wheelset leaves behind, into the adhesion map
 // The wheels see the train speed at the start of the step and the train sees
 // the wheel–rail forces at its end (a one-step lag of the slow train state,
 // first order in Δt — see docs/model.md §numerics).

@@ -1,10 +1,11 @@
 // train/train.hpp — Train module, paper §2.2, §3.1.1 and §3.4.
 //
-// A rigid train of any number of vehicles (the paper stops at four). It
-// computes the Davis drag (eq. 12) and the gradient force of each vehicle at
-// its geometric centre (eq. 13), the train's acceleration from eq. (5)
-// summed over all vehicles, and allocates the driver's brake demand to the
-// vehicles (§2.2 item 3) by one of two strategies:
+// A rigid train of any number of vehicles (the paper stops at four). Here:
+// its parameters, the Davis drag (eq. 12), the gradient force of a vehicle at
+// its geometric centre (eq. 13) and the placement of the vehicles (eq. 1).
+// The stages that sum over the vehicles are in simulation/step.cpp: the
+// train's acceleration from eq. (5), and the allocation of the driver's brake
+// demand to the vehicles (§2.2 item 3) by one of two strategies:
 //   by_mass:        each vehicle is asked for the demanded deceleration times
 //                   its own (equivalent) mass, so every vehicle brakes alike;
 //   compensate_wsp: as by_mass, but the brake force a vehicle cannot give

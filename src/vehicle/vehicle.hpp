@@ -1,11 +1,13 @@
 // vehicle/vehicle.hpp — Vehicle module, paper §2.3 and eqs. (1)–(4).
 //
-// A vehicle carries any number of wheelsets (default 4 on two bogies). It
-// places them (eqs. 2–3, or an explicit list), finds its geometric centre for
-// the gradient (eq. 4), splits its brake force demand between the dynamic
-// brake and the friction brake of each wheelset (blending.hpp), and computes
-// the load transfer (load_transfer.hpp). Its WSP channels and sanders are
-// configured here for all its wheelsets.
+// A vehicle carries any number of wheelsets (default 4 on two bogies). Here:
+// its parameters, the placement of its wheelsets (eqs. 2–3, or an explicit
+// list) and its geometric centre for the gradient (eq. 4); its WSP channels
+// and sanders are configured here for all its wheelsets. The blending law
+// (blending.hpp) and the load transfer (load_transfer.hpp) are its other
+// parts; simulation/step.cpp calls them for every vehicle (blending_stage,
+// load_stage), splitting its demand between the dynamic and friction brakes
+// of its wheelsets.
 #pragma once
 
 #include <string>
