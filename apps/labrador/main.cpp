@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <utility>
 #include <string_view>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -46,6 +46,15 @@ void inject_test_fault(io::LoadedScenario& loaded) {
   }
 }
 
+// A name that is not what the command takes: bad input, naming what it may be.
+[[noreturn]] void bad_name(const std::string& name, std::string problem, std::string expected) {
+  io::InputProblem p;
+  p.file = name;
+  p.problem = std::move(problem);
+  p.expected = std::move(expected);
+  throw io::InputError({p});
+}
+
 // A file, or else a scenario of the built-in library by name (`labrador list`).
 io::LoadedScenario load_named(const std::string& name) {
   if (fs::exists(name)) return io::load_scenario_file(name);
@@ -53,16 +62,11 @@ io::LoadedScenario load_named(const std::string& name) {
   if (entry != nullptr && entry->kind != io::LibraryKind::preset) {
     return io::load_scenario_text(entry->text, "scenarios/" + std::string(entry->path) + std::string(builtin));
   }
-  io::InputProblem problem;
-  problem.file = name;
   if (entry != nullptr) {
-    problem.problem = "this is a train preset, not a scenario";
-    problem.expected = "a scenario that uses it: [train] preset = \"" + name + "\"";
-  } else {
-    problem.problem = "no such file, nor a built-in scenario of that name";
-    problem.expected = "a scenario file or one of (labrador list): " + io::runnable_names();
+    bad_name(name, "this is a train preset, not a scenario", "a scenario that uses it: [train] preset = \"" + name + "\"");
   }
-  throw io::InputError({problem});
+  bad_name(name, "no such file, nor a built-in scenario of that name",
+           "a scenario file or one of (labrador list): " + io::runnable_names());
 }
 
 io::LoadedScenario load(const std::string& path) {
@@ -207,11 +211,8 @@ int list_command() {
 int show_command(const std::string& name) {
   const io::LibraryEntry* entry = io::find_library_entry(name);
   if (entry == nullptr) {
-    io::InputProblem problem;
-    problem.file = name;
-    problem.problem = "no built-in scenario or preset of that name";
-    problem.expected = "one of (labrador list): " + io::runnable_names() + ", or a preset";
-    throw io::InputError({problem});
+    bad_name(name, "no built-in scenario or preset of that name",
+             "one of (labrador list): " + io::runnable_names() + ", or a preset");
   }
   std::cout << entry->text;
   return ok;

@@ -107,6 +107,15 @@ TEST_F(OutputDirectory, TheScenarioFileInTheOutputDirectoryIsNeverDeleted) {
   EXPECT_EQ(read_text(work() / "results" / "here.toml"), text);
 }
 
+TEST_F(OutputDirectory, ValidateFollowsTheSameRules) {
+  fs::create_directories(work() / "report");
+  write_text(work() / "report" / "notes.txt", "my notes\n");
+  const CommandResult r = labrador("validate -q -o report --force");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("report holds notes.txt, which labrador did not write"), std::string::npos) << r.err;
+  EXPECT_EQ(entries(work() / "report"), std::set<std::string>{"notes.txt"});
+}
+
 TEST_F(OutputDirectory, AFailedRunWritesNothingAndKeepsTheOldResults) {
   ASSERT_EQ(labrador("run -q -o out").exit_code, 0);
   const auto before = snapshot(work() / "out");
