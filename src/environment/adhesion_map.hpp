@@ -82,8 +82,13 @@ struct AdhesionMapState {
   double cell = 0.5;
   std::vector<RailConditioning> cells;
 
+  // The cell holding x, −1 before the map, cells.size() beyond it. Clamped
+  // before the cast, which is undefined for a value no integer can hold: a
+  // position that went non-finite is written once before the run ends.
   [[nodiscard]] std::ptrdiff_t index(double x) const noexcept {
-    return static_cast<std::ptrdiff_t>(std::floor((x - origin) / cell));
+    const double i = std::floor((x - origin) / cell);
+    if (!(i >= 0.0)) return -1;
+    return static_cast<std::ptrdiff_t>(std::min(i, static_cast<double>(cells.size())));
   }
   [[nodiscard]] RailConditioning read(double x) const noexcept {
     const std::ptrdiff_t i = index(x);
