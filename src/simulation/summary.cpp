@@ -38,12 +38,15 @@ RunSummary summarise(const Model& m, const RunResult& r) {
   s.energy = {e.initial_kinetic, kinetic_energy(m, f),  e.work.friction_brake, e.work.dynamic_brake,
               e.work.drag,       e.work.gradient,       e.work.slip,           energy_balance_residual(m, f, r.statistics)};
 
+  s.rail_temperature = m.rail_temperature;
   for (std::size_t j = 0; j < r.statistics.wheelsets.size(); ++j) {
     const WheelsetStatistics& w = r.statistics.wheelsets[j];
-    s.max_temperature = std::max(s.max_temperature, w.max_temperature);
+    s.max_temperature_rise = std::max(s.max_temperature_rise, w.max_temperature_rise);
     s.wheelsets.push_back({j, static_cast<std::size_t>(m.wheelsets[j].vehicle), w.max_creepage, w.slide_time,
-                           w.slide_distance, w.locked_time, w.longest_lock, w.max_temperature});
+                           w.slide_distance, w.locked_time, w.longest_lock, m.rail_temperature + w.max_temperature_rise,
+                           w.max_temperature_rise});
   }
+  s.max_contact_temperature = m.rail_temperature + s.max_temperature_rise;
 
   // §3.6: WSP cycles per channel; isolation only where there is a dynamic brake to isolate.
   for (std::size_t c = 0; c < f.wsp.size(); ++c) {

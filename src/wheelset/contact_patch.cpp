@@ -19,6 +19,15 @@ PolachScale polach_scale(const ContactGeometry& g, double shear_modulus, double 
   return PolachScale{Q, shear_modulus * pi * g.a * g.b * g.c11 / (4.0 * Q), 2.0 * Q / pi};
 }
 
+// The force is evaluated for u = |s| and given the sign of s afterwards, so
+// F(−s) = −F(s) and ∂F/∂s(−s) = ∂F/∂s(s) hold bit for bit whatever the
+// symmetry of the library's atan. With F = (2Q/π)·μ·h(ε), ε = C·u/μ and
+// C = Gπab·c11/(4Q) (eq. 10 without μ):
+//   h(ε)  = kA ε/(1+(kA ε)²) + atan(kS ε)                              eq. (9)
+//   h'(ε) = kA (1−(kA ε)²)/(1+(kA ε)²)² + kS/(1+(kS ε)²)
+//   dF/du = (2Q/π)·[C·h'(ε) + μ'(u)·(h − ε h')],  μ'(u) = −B·V·μ0(1−A)e^(−B·u·V).
+// At u = 0, h = ε·h' = 0, so the μ' term vanishes and the slope is the
+// linear-theory value (kA+kS)·G·a·b·c11/2 of docs/sources.md §2.1 — no special case.
 CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g,
                               double shear_modulus, double normal_load, double creepage,
                               double reference_speed) noexcept {

@@ -4,7 +4,7 @@
 // the WSP & friction brake (§2.7), the sander (§2.8) and the wheel (§2.9)
 // with its contact patch (§2.5), passes the vehicle's friction and dynamic
 // brake demands and the train speed to them, and wires their outputs in the
-// paper's order: brakes → wheel and contact patch → temperature.
+// paper's order: brakes → wheel and contact patch → temperature rise.
 // The WSP controller and the sander are stepped by the simulation (their
 // channels may span wheelsets); the wheelset receives their effect: the
 // cylinder target with WSP release applied, and the adhesion with sand.
@@ -45,7 +45,7 @@ void visit(V& v, ContactThermalParams& p) {
   v.quantity(p.diffusivity, {"diffusivity", Dimension::thermal_diffusivity, "Thermal diffusivity α of steel", "paper §3.9"},
              positive);
   v.quantity(p.cap, {"cap", Dimension::temperature_difference,
-                     "Upper limit of the contact temperature of eq. (14)", "choice, docs/model.md §3.9"},
+                     "Upper limit of the temperature rise of eq. (14)", "choice, docs/model.md §3.9"},
              positive);
 }
 
@@ -58,12 +58,12 @@ void visit(V& v, ContactParams& p) {
   v.check((p.semi_axis_a == 0.0) == (p.semi_axis_b == 0.0), "semi_axis_b",
           "semi_axis_a and semi_axis_b both given, or both 0 (Hertz)");
   v.quantity(p.rail_crown_radius, {"rail_crown_radius", Dimension::length, "Rail head crown radius (Hertz)",
-                                   "estimate: UIC60 ≈ 300 mm (physics.md §3.2)"},
+                                   "estimate: UIC60 ≈ 300 mm (docs/sources.md §3.2)"},
              positive);
-  v.quantity(p.youngs_modulus, {"youngs_modulus", Dimension::pressure, "Young's modulus of steel (Hertz)", "physics.md §3.2"},
+  v.quantity(p.youngs_modulus, {"youngs_modulus", Dimension::pressure, "Young's modulus of steel (Hertz)", "docs/sources.md §3.2"},
              positive);
   v.quantity(p.poisson_ratio, {"poisson_ratio", Dimension::dimensionless, "Poisson's ratio of steel (Hertz, c11)",
-                               "physics.md §3.2"},
+                               "docs/sources.md §3.2"},
              between(0.0, 0.49));
   v.quantity(p.shear_modulus, {"shear_modulus", Dimension::pressure, "Shear modulus G of eq. (10)", "paper §3.3"}, positive);
   v.quantity(p.min_reference_speed, {"min_reference_speed", Dimension::speed,
@@ -125,14 +125,14 @@ struct WheelsetOutputs {
   double creepage = 0.0;          // [1]
   double adhesion = 0.0;          // utilised adhesion F/(n·Q), eq. (11) [1]
   double friction_coefficient = 0.0;  // μ(w), eq. (8)
-  double temperature = 0.0;       // contact temperature θ_w, eq. (14) [K above rail]
+  double temperature_rise = 0.0;  // flash temperature rise θ_w above the rail, eq. (14) [K]
   double friction_torque = 0.0;   // transmitted by the friction brake [N·m]
   double dynamic_torque = 0.0;    // transmitted by the dynamic brake [N·m]
   bool locked = false;
 };
 
 // One step of the wheelset: §2.7 friction brake lag → §2.6 dynamic brake →
-// §2.9 wheel with §2.5 contact patch → §3.9 temperature. Inline, with the
+// §2.9 wheel with §2.5 contact patch → §3.9 temperature rise. Inline, with the
 // wheel's solver and the Polach force: the inner loop of every step.
 [[nodiscard]] WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt,
                                             WheelsetState& s) noexcept;
@@ -177,7 +177,7 @@ inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInput
   out.friction_torque = s.friction_torque * transmitted_fraction;
   out.dynamic_torque = dynamic_torque * transmitted_fraction;
   // §3.9, eq. (14): heating by the adhesion actually transmitted (docs/model.md).
-  out.temperature = contact_temperature(m.thermal, max_pressure, std::abs(out.adhesion), geometry.a, in.train_speed,
+  out.temperature_rise = contact_temperature(m.thermal, max_pressure, std::abs(out.adhesion), geometry.a, in.train_speed,
                                         w.creepage);
   return out;
 }

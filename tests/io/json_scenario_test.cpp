@@ -103,7 +103,7 @@ TEST(JsonScenario, EchoesInTomlAndJsonReadBackToTheIdenticalModel) {
 }
 
 // The echo lists the Polach values of the built-in conditions a segment names
-// (Polach 2005: dry μ0 = 0.55, wet μ0 = 0.30, physics.md §2.2).
+// (Polach 2005: dry μ0 = 0.55, wet μ0 = 0.30, docs/sources.md §2.2).
 TEST(JsonScenario, EchoListsTheBuiltInConditionsItsSegmentsUse) {
   const LoadedScenario s = load_scenario_text(*find_embedded_file("library/class158-low-adhesion-wsp-sanding.toml"), "x");
   const json echo = json::parse(resolved_scenario_json(s.scenario));
