@@ -23,7 +23,7 @@
 //   check(bool ok, std::string_view key, std::string_view expected)   a cross-field rule
 #pragma once
 
-#include <limits>
+#include <cmath>
 #include <string_view>
 
 #include "core/units.hpp"
@@ -37,24 +37,27 @@ struct Field {
   std::string_view source;
 };
 
-// Admissible interval of a quantity; open ends exclude the bound itself.
+// Admissible interval of a quantity, with the physical reason for it (shown
+// by `labrador params`, docs/bounds.md and every out-of-range message).
+// Every interval is finite: no bound accepts an infinite or NaN value, so a
+// scenario can never give `inf` where a number is meant. Open ends exclude
+// the bound itself.
 struct Bounds {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
+  double min = 0.0;
+  double max = 0.0;
   bool min_open = false;
   bool max_open = false;
+  std::string_view reason;
 
   [[nodiscard]] bool contains(double x) const noexcept {
-    return (min_open ? x > min : x >= min) && (max_open ? x < max : x <= max);
+    return std::isfinite(x) && (min_open ? x > min : x >= min) && (max_open ? x < max : x <= max);
   }
 };
 
-inline constexpr Bounds any_value{};
-inline constexpr Bounds positive{0.0, std::numeric_limits<double>::infinity(), true, false};
-inline constexpr Bounds non_negative{0.0, std::numeric_limits<double>::infinity(), false, false};
-inline constexpr Bounds unit_interval{0.0, 1.0, false, false};
-inline constexpr Bounds open_unit_interval{0.0, 1.0, true, false};  // (0, 1]
-constexpr Bounds between(double lo, double hi) noexcept { return {lo, hi, false, false}; }
+// [lo, hi]
+constexpr Bounds between(double lo, double hi, std::string_view reason) noexcept { return {lo, hi, false, false, reason}; }
+// (lo, hi]: a quantity that must exceed lo (usually a strictly positive one).
+constexpr Bounds above(double lo, double hi, std::string_view reason) noexcept { return {lo, hi, true, false, reason}; }
 
 template <class E>
 struct Choice {

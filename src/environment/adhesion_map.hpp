@@ -46,17 +46,17 @@ void visit(V& v, ConditioningParams& p) {
            std::span<const Choice<ConditioningLaw>>(conditioning_law_choices));
   v.quantity(p.resolution, {"resolution", Dimension::length, "Length of an adhesion map cell",
                             "choice: converged, docs/model.md §2.1"},
-             between(0.01, 10.0));
+             between(0.01, 10.0, "finer than 1 cm resolves nothing a wheel leaves; 10 m is a bogie"));
   v.quantity(p.sand_residual, {"sand_residual", Dimension::dimensionless,
                                "Fraction of the sand increment passed to each following wheelset", "paper §3.7 (Lawton)"},
-             unit_interval);
+             between(0.0, 1.0, "a fraction of the sand found"));
   v.quantity(p.cleaning_max, {"cleaning_max", Dimension::dimensionless, "Largest rise of μ0 by rail-head cleaning",
                               "placeholder for calibration"},
-             non_negative);
+             between(0.0, 0.5, "a rise of μ0, which is at most 1; dry rail is ~0.5"));
   v.quantity(p.cleaning_energy, {"cleaning_energy", Dimension::force,
                                  "Slip energy per metre of rail (J/m = N) giving 63 % of cleaning_max",
                                  "placeholder for calibration"},
-             positive);
+             between(1.0, 1e8, "a sliding wheelset dissipates 1e3-1e5 J per metre of rail"));
 }
 
 // What a wheelset finds at, or leaves behind on, the rail head.

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 
 namespace labrador {
 
@@ -33,10 +34,10 @@ template <class V>
 void visit(V& v, BrakeDemandStep& p) {
   constexpr std::string_view src = "paper §3.5 (variable demand)";
   v.optional_quantity(p.time, {"time", Dimension::time, "Time since the start at which this demand begins", src},
-                      non_negative);
+                      run_time);
   v.optional_quantity(p.position, {"position", Dimension::length,
                                    "Leading-wheelset position at which this demand begins", src},
-                      any_value);
+                      track_position);
   v.text(p.demand, {"demand", Dimension::dimensionless, "Demand from then on (\"notch 2\", \"9 %g\")", src});
   v.check(p.time.has_value() != p.position.has_value(), "time", "exactly one of `time` or `position`");
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 #include "environment/adhesion_condition.hpp"
 #include "environment/adhesion_map.hpp"
 #include "environment/brake_demand.hpp"
@@ -55,14 +56,19 @@ struct EnvironmentParams {
   ConditioningParams conditioning;
 };
 
+// Ranges of the Polach parameters (eqs. 8–10).
+inline constexpr Bounds polach_mu0 = above(0.0, 1.0, "wheel–rail friction: ~0.02 on leaves to ~0.6 on dry sanded rail");
+inline constexpr Bounds polach_ratio = above(0.0, 1.0, "a ratio of friction coefficients or a reduction factor");
+inline constexpr Bounds polach_B = between(0.0, 10.0, "Polach's fits have B = 0.1-1 s/m");
+
 template <class V>
 void visit_polach(V& v, AdhesionCondition& c) {
   constexpr std::string_view src = "paper eqs. (8)–(10); Polach 2005";
-  v.quantity(c.mu0, {"mu0", Dimension::dimensionless, "Maximum friction coefficient μ0", src}, positive);
-  v.quantity(c.A, {"A", Dimension::dimensionless, "Ratio of friction coefficients μ∞/μ0", src}, open_unit_interval);
-  v.quantity(c.B, {"B", Dimension::inverse_speed, "Coefficient of exponential friction decrease", src}, non_negative);
-  v.quantity(c.kA, {"kA", Dimension::dimensionless, "Reduction factor in the area of adhesion", src}, open_unit_interval);
-  v.quantity(c.kS, {"kS", Dimension::dimensionless, "Reduction factor in the area of slip", src}, open_unit_interval);
+  v.quantity(c.mu0, {"mu0", Dimension::dimensionless, "Maximum friction coefficient μ0", src}, polach_mu0);
+  v.quantity(c.A, {"A", Dimension::dimensionless, "Ratio of friction coefficients μ∞/μ0", src}, polach_ratio);
+  v.quantity(c.B, {"B", Dimension::inverse_speed, "Coefficient of exponential friction decrease", src}, polach_B);
+  v.quantity(c.kA, {"kA", Dimension::dimensionless, "Reduction factor in the area of adhesion", src}, polach_ratio);
+  v.quantity(c.kS, {"kS", Dimension::dimensionless, "Reduction factor in the area of slip", src}, polach_ratio);
   v.check(c.kS <= c.kA, "kS", "kS ≤ kA (paper §3.3)");
 }
 
@@ -75,37 +81,37 @@ void visit(V& v, NamedConditionParams& p) {
 template <class V>
 void visit(V& v, AdhesionSegmentParams& p) {
   constexpr std::string_view src = "paper §2.1 item 5";
-  v.quantity(p.from, {"from", Dimension::length, "Start of the segment (omit on the first: −∞)", src}, any_value);
-  v.quantity(p.to, {"to", Dimension::length, "End of the segment (omit on the last: +∞)", src}, any_value);
+  v.quantity(p.from, {"from", Dimension::length, "Start of the segment (omit on the first: −∞)", src}, track_position);
+  v.quantity(p.to, {"to", Dimension::length, "End of the segment (omit on the last: +∞)", src}, track_position);
   v.text(p.condition, {"condition", Dimension::dimensionless,
                        "Adhesion condition: \"dry\", \"wet\" or a name from [[adhesion_conditions]]", src});
   constexpr std::string_view over = "overrides the condition's value";
-  v.optional_quantity(p.mu0, {"mu0", Dimension::dimensionless, "μ0 for this segment", over}, positive);
-  v.optional_quantity(p.A, {"A", Dimension::dimensionless, "A for this segment", over}, open_unit_interval);
-  v.optional_quantity(p.B, {"B", Dimension::inverse_speed, "B for this segment", over}, non_negative);
-  v.optional_quantity(p.kA, {"kA", Dimension::dimensionless, "kA for this segment", over}, open_unit_interval);
-  v.optional_quantity(p.kS, {"kS", Dimension::dimensionless, "kS for this segment", over}, open_unit_interval);
+  v.optional_quantity(p.mu0, {"mu0", Dimension::dimensionless, "μ0 for this segment", over}, polach_mu0);
+  v.optional_quantity(p.A, {"A", Dimension::dimensionless, "A for this segment", over}, polach_ratio);
+  v.optional_quantity(p.B, {"B", Dimension::inverse_speed, "B for this segment", over}, polach_B);
+  v.optional_quantity(p.kA, {"kA", Dimension::dimensionless, "kA for this segment", over}, polach_ratio);
+  v.optional_quantity(p.kS, {"kS", Dimension::dimensionless, "kS for this segment", over}, polach_ratio);
   v.check(p.to > p.from, "to", "to > from");
 }
 
 template <class V>
 void visit(V& v, GradientSegmentParams& p) {
   constexpr std::string_view src = "paper §3.4, eq. (13)";
-  v.quantity(p.from, {"from", Dimension::length, "Start of the segment (omit on the first: −∞)", src}, any_value);
-  v.quantity(p.to, {"to", Dimension::length, "End of the segment (omit on the last: +∞)", src}, any_value);
+  v.quantity(p.from, {"from", Dimension::length, "Start of the segment (omit on the first: −∞)", src}, track_position);
+  v.quantity(p.to, {"to", Dimension::length, "End of the segment (omit on the last: +∞)", src}, track_position);
   v.quantity(p.gradient, {"gradient", Dimension::gradient,
                           "Gradient i, positive rising in the direction of travel (\"1 in 70 falling\", \"5 ‰\")", src},
-             between(-0.2, 0.2));
+             between(-0.2, 0.2, "the steepest adhesion railways climb 1 in 11 (9 %)"));
   v.check(p.to > p.from, "to", "to > from");
 }
 
 template <class V>
 void visit(V& v, EnvironmentParams& p) {
   v.quantity(p.initial_speed, {"initial_speed", Dimension::speed, "Train speed when braking begins", "paper §2.1 item 2"},
-             positive);
+             train_speed);
   v.quantity(p.initial_position, {"initial_position", Dimension::length,
                                   "Position of the leading wheelset when braking begins", "paper §2.1 item 2, §3 eq. (1)"},
-             any_value);
+             track_position);
   v.table(p.brake_demand, {"brake_demand", Dimension::dimensionless, "Driver's brake demand", "paper §3.5"});
   v.table_list(p.adhesion, {"adhesion", Dimension::dimensionless,
                             "Adhesion segments along the track, contiguous, covering the whole line", "paper §2.1"});

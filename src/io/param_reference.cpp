@@ -29,6 +29,11 @@ std::size_t width(const std::string& s) {
   return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
 }
 
+// "[1000, 200000]", "(0, 150]".
+std::string interval(const Bounds& b) {
+  return (b.min_open ? "(" : "[") + number(b.min) + ", " + number(b.max) + (b.max_open ? ")" : "]");
+}
+
 std::string unit_of(Dimension d) {
   return d == Dimension::dimensionless ? "" : std::string(si_unit(d));
 }
@@ -37,9 +42,9 @@ class Lister {
  public:
   Lister(std::vector<ParamRow>& rows, std::string path) : rows_(rows), path_(std::move(path)) {}
 
-  void quantity(double& x, const Field& f, Bounds) { add(f, "quantity", number(x)); }
-  void optional_quantity(std::optional<double>&, const Field& f, Bounds) { add(f, "quantity", "(not set)"); }
-  void integer(int& x, const Field& f, int, int) { add(f, "integer", std::to_string(x)); }
+  void quantity(double& x, const Field& f, Bounds b) { add(f, "quantity", number(x), b); }
+  void optional_quantity(std::optional<double>&, const Field& f, Bounds b) { add(f, "quantity", "(not set)", b); }
+  void integer(int& x, const Field& f, int min, int max) { add(f, "integer", std::to_string(x), between(min, max, "")); }
   void flag(bool& x, const Field& f) { add(f, "flag", x ? "true" : "false"); }
   void text(std::string& x, const Field& f) { add(f, "text", "\"" + x + "\""); }
   void text_list(std::vector<std::string>& x, const Field& f) {
@@ -47,15 +52,15 @@ class Lister {
     for (const std::string& e : x) s += (s.empty() ? "" : ", ") + ("\"" + e + "\"");
     add(f, "list", "[" + s + "]");
   }
-  void quantity_list(std::vector<double>& x, const Field& f, Bounds) {
+  void quantity_list(std::vector<double>& x, const Field& f, Bounds b) {
     std::string s;
     for (const double e : x) s += (s.empty() ? "" : ", ") + number(e);
-    add(f, "list", "[" + s + "]");
+    add(f, "list", "[" + s + "]", b);
   }
-  void integer_list(std::vector<int>& x, const Field& f, int, int) {
+  void integer_list(std::vector<int>& x, const Field& f, int min, int max) {
     std::string s;
     for (const int e : x) s += (s.empty() ? "" : ", ") + std::to_string(e);
-    add(f, "list", "[" + s + "]");
+    add(f, "list", "[" + s + "]", between(min, max, ""));
   }
   void check(bool, std::string_view, std::string_view) {}
 
@@ -86,8 +91,8 @@ class Lister {
   [[nodiscard]] std::string join(std::string_view key) const {
     return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
   }
-  void add(const Field& f, std::string kind, std::string def) {
-    rows_.push_back({join(f.key), std::move(kind), unit_of(f.dim), std::move(def), std::string(f.meaning),
+  void add(const Field& f, std::string kind, std::string def, std::optional<Bounds> range = std::nullopt) {
+    rows_.push_back({join(f.key), std::move(kind), unit_of(f.dim), std::move(def), range, std::string(f.meaning),
                      std::string(f.source)});
   }
 
@@ -110,18 +115,25 @@ std::string parameter_reference_text() {
   std::size_t path_w = 4;
   std::size_t unit_w = 4;
   std::size_t def_w = 7;
+  std::size_t range_w = 5;
+  const auto range_text = [](const ParamRow& r) { return r.range ? interval(*r.range) : std::string(); };
   for (const ParamRow& r : rows) {
     path_w = std::max(path_w, width(r.path));
     unit_w = std::max(unit_w, width(r.unit));
     def_w = std::max(def_w, width(r.default_value));
+    range_w = std::max(range_w, width(range_text(r)));
   }
   const auto pad = [](const std::string& s, std::size_t w) { return s + std::string(w > width(s) ? w - width(s) : 0, ' '); };
   std::ostringstream out;
   out << "Scenario parameters (TOML keys). Quantities are SI; a string with a unit is also accepted (\"90 mph\").\n\n";
-  out << pad("key", path_w) << "  " << pad("unit", unit_w) << "  " << pad("default", def_w) << "  meaning [source]\n";
+  out << "Values outside a parameter's range are refused; the reason for each range follows its source.\n\n";
+  out << pad("key", path_w) << "  " << pad("unit", unit_w) << "  " << pad("default", def_w) << "  "
+      << pad("range", range_w) << "  meaning [source] (why this range)\n";
   for (const ParamRow& r : rows) {
-    out << pad(r.path, path_w) << "  " << pad(r.unit, unit_w) << "  " << pad(r.default_value, def_w) << "  " << r.meaning
-        << " [" << r.source << "]\n";
+    out << pad(r.path, path_w) << "  " << pad(r.unit, unit_w) << "  " << pad(r.default_value, def_w) << "  "
+        << pad(range_text(r), range_w) << "  " << r.meaning << " [" << r.source << "]";
+    if (r.range && !r.range->reason.empty()) out << " (" << r.range->reason << ")";
+    out << "\n";
   }
   out << "\nScenario conveniences (expanded before reading; the resolved echo lists the result):\n"
       << "  train.preset        name of a built-in train: " << [] {
@@ -142,8 +154,14 @@ std::string parameter_reference_text() {
 std::string parameter_reference_json() {
   nlohmann::json j = nlohmann::json::array();
   for (const ParamRow& r : parameter_reference()) {
-    j.push_back({{"key", r.path}, {"kind", r.kind}, {"unit", r.unit}, {"default", r.default_value},
-                 {"meaning", r.meaning}, {"source", r.source}});
+    nlohmann::json row = {{"key", r.path},         {"kind", r.kind},      {"unit", r.unit},
+                          {"default", r.default_value}, {"meaning", r.meaning}, {"source", r.source}};
+    if (r.range) {
+      row["range"] = {{"min", r.range->min},           {"max", r.range->max},
+                      {"min_open", r.range->min_open}, {"max_open", r.range->max_open},
+                      {"text", interval(*r.range)},    {"reason", r.range->reason}};
+    }
+    j.push_back(std::move(row));
   }
   return j.dump(2) + "\n";
 }

@@ -1,10 +1,14 @@
 // io/param_reference.hpp — `labrador params`: every parameter with its unit,
-// default, meaning and source, walked from the same field list that reads
-// scenarios. Array elements are shown once, with "[]" in the path.
+// default, admissible range (and why), meaning and source, walked from the
+// same field list that reads scenarios, so the ranges shown are the ones
+// enforced. Array elements are shown once, with "[]" in the path.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/fields.hpp"
 
 namespace labrador::io {
 
@@ -13,6 +17,7 @@ struct ParamRow {
   std::string kind;     // "quantity", "integer", "flag", "text", "choice", "list"
   std::string unit;     // SI unit ("" when dimensionless)
   std::string default_value;
+  std::optional<Bounds> range;  // quantities and whole numbers (SI; whole numbers have no reason)
   std::string meaning;
   std::string source;
 };

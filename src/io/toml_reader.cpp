@@ -23,6 +23,7 @@ std::string describe_bounds(const Bounds& b, Dimension dim) {
   if (has_min) s << (b.min_open ? " > " : " ≥ ") << b.min << unit;
   if (has_min && has_max) s << " and";
   if (has_max) s << (b.max_open ? " < " : " ≤ ") << b.max << unit;
+  if (!b.reason.empty()) s << " (" << b.reason << ")";
   return s.str();
 }
 

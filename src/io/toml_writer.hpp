@@ -5,6 +5,7 @@
 // Scenario, and so a bit-identical run.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
@@ -20,7 +21,12 @@ class TomlWriter {
  public:
   explicit TomlWriter(toml::table& table) : table_(table) {}
 
-  void quantity(double& x, const Field& f, Bounds) { table_.insert_or_assign(f.key, x); }
+  // A non-finite value is never read (no bound admits one): it can only be a
+  // field's default meaning "none" (an open track end, no sanding speed
+  // limit), so it is left out and reading the echo back restores it.
+  void quantity(double& x, const Field& f, Bounds) {
+    if (std::isfinite(x)) table_.insert_or_assign(f.key, x);
+  }
   void optional_quantity(std::optional<double>& x, const Field& f, Bounds) {
     if (x) table_.insert_or_assign(f.key, *x);
   }

@@ -8,8 +8,10 @@
 #include <string>
 
 #include "core/constants.hpp"
+#include "core/ranges.hpp"
 #include "driver/brake_controller.hpp"
 #include "simulation/model.hpp"
+#include "simulation/resource_limits.hpp"
 #include "simulation/signals.hpp"
 #include "vehicle/vehicle.hpp"
 #include "wheelset/hertz.hpp"
@@ -88,12 +90,21 @@ BrakeDemandSchedule compile_brake_demand(const Scenario& sc) {
   const BrakeDemandParams& p = sc.environment.brake_demand;
   const std::string path = "environment.brake_demand";
   const auto demand = [&](const std::string& text, const std::string& field) {
+    double value = 0.0;
     try {
-      return brake_demand_from_text(sc.brake_controller, text);
+      value = brake_demand_from_text(sc.brake_controller, text);
     } catch (const UnitError&) {
       throw ScenarioError(field, "a brake demand: \"release\", \"notch 1\", \"notch 2\", \"notch 3\", \"emergency\" "
                                  "or a deceleration such as \"9 %g\" or \"0.8 m/s2\"");
     }
+    if (!brake_demand_range.contains(value)) {
+      std::ostringstream msg;
+      msg.precision(3);
+      msg << "a brake demand from " << brake_demand_range.min << " to " << brake_demand_range.max << " m/s², "
+          << 100.0 * brake_demand_range.max / standard_gravity << " %g (" << brake_demand_range.reason << ")";
+      throw ScenarioError(field, msg.str());
+    }
+    return value;
   };
   const double initial = demand(p.demand, path + ".demand");
   std::vector<double> at;
@@ -139,6 +150,11 @@ ContactGeometry contact_geometry(const VehicleParams& vp, double wheel_load, con
 void compile_vehicles(const Scenario& sc, Model& m) {
   const std::vector<double> vehicle_offsets_m = vehicle_offsets(sc.train);
   if (sc.train.vehicles.empty()) throw ScenarioError("train.vehicles", "at least one vehicle");
+  if (sc.train.vehicles.size() > max_train_vehicles) {
+    throw ScenarioError("train.vehicles", "at most " + std::to_string(max_train_vehicles) +
+                                              " vehicles in the train (units included), got " +
+                                              std::to_string(sc.train.vehicles.size()));
+  }
   for (std::size_t vi = 0; vi < sc.train.vehicles.size(); ++vi) {
     const VehicleParams& vp = sc.train.vehicles[vi];
     const std::string path = indexed("train.vehicles", vi);
@@ -309,6 +325,7 @@ Model compile(const Scenario& sc) {
   }
   m.map_origin = m.initial_position - m.wheelsets.back().offset - cell;
   m.map_cells = static_cast<std::size_t>(std::ceil((m.distance_limit + m.wheelsets.back().offset + 2.0 * cell) / cell));
+  check_resource_limits(m);
   return m;
 }
 

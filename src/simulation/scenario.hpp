@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 #include "driver/brake_controller.hpp"
 #include "environment/environment.hpp"
 #include "train/train.hpp"
@@ -28,17 +29,17 @@ template <class V>
 void visit(V& v, SimulationParams& p) {
   v.quantity(p.time_step, {"time_step", Dimension::time, "Integration time step",
                            "convergence study, docs/model.md §numerics"},
-             between(1e-6, 0.1));
+             between(1e-6, 0.1, "converged at 5 ms; 1 µs resolves anything, 0.1 s misses the brake dynamics"));
   v.quantity(p.output_interval, {"output_interval", Dimension::time, "Interval between time-series samples", "user"},
-             positive);
+             between(1e-6, 60.0, "at least the smallest time step; a minute samples a stop"));
   v.quantity(p.time_limit, {"time_limit", Dimension::time, "End the run after this time if not at standstill", "user"},
-             positive);
+             above(0.0, max_run_time, run_time_reason));
   v.quantity(p.distance_limit, {"distance_limit", Dimension::length,
                                 "End the run after this distance if not at standstill", "user"},
-             positive);
+             above(0.0, 2e6, "2000 km; even a stop from 150 m/s at 0.01 m/s² is over in 1125 km"));
   v.quantity(p.slide_creepage, {"slide_creepage", Dimension::dimensionless,
                                 "Creepage above which a wheelset counts as sliding (summary)", "choice, docs/model.md"},
-             open_unit_interval);
+             slide_ratio);
   v.text_list(p.outputs, {"outputs", Dimension::dimensionless,
                           "Time-series signals to record, by name (empty: all; see `labrador params`)", "paper §5"});
   v.check(p.output_interval >= p.time_step, "output_interval", "output_interval ≥ time_step");

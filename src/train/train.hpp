@@ -19,6 +19,7 @@
 
 #include "core/constants.hpp"
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 #include "vehicle/blending.hpp"
 #include "vehicle/vehicle.hpp"
 
@@ -52,7 +53,7 @@ void visit(V& v, AllocationParams& p) {
   v.quantity(p.max_compensation, {"max_compensation", Dimension::dimensionless,
                                   "compensate_wsp: largest demand of a vehicle as a multiple of its own share",
                                   "choice, docs/model.md §2.2"},
-             between(1.0, 3.0));
+             between(1.0, 3.0, "a vehicle asked for 3 times its share is at its adhesion limit"));
 }
 
 struct TrainParams {
@@ -69,14 +70,18 @@ struct TrainParams {
 template <class V>
 void visit(V& v, DavisParams& p) {
   constexpr std::string_view src = "paper eq. (12); coefficients estimates (physics.md §4.4)";
-  v.quantity(p.A, {"A", Dimension::force, "Davis A: constant resistance", src}, non_negative);
-  v.quantity(p.B, {"B", Dimension::force_per_speed, "Davis B: resistance per speed", src}, non_negative);
-  v.quantity(p.C, {"C", Dimension::force_per_speed_squared, "Davis C: resistance per speed squared", src}, non_negative);
+  v.quantity(p.A, {"A", Dimension::force, "Davis A: constant resistance", src},
+             between(0.0, 5e5, "~15 N/t: a 10 000 t freight train has 150 kN"));
+  v.quantity(p.B, {"B", Dimension::force_per_speed, "Davis B: resistance per speed", src},
+             between(0.0, 2e4, "a 10 000 t freight train has ~2 kN/(m/s)"));
+  v.quantity(p.C, {"C", Dimension::force_per_speed_squared, "Davis C: resistance per speed squared", src},
+             between(0.0, 500.0, "½ρ·Cd·A: the longest trains have ~20 N/(m/s)²"));
 }
 
 template <class V>
 void visit(V& v, TrainParams& p) {
   v.table_list(p.vehicles, {"vehicles", Dimension::dimensionless, "Vehicles from the front of the train", "paper §2.2"});
+  v.check(p.vehicles.size() <= max_train_vehicles, "vehicles", "at most 1000 vehicles (the longest trains had ~680 wagons)");
   v.table(p.davis, {"davis", Dimension::dimensionless, "Davis drag of the whole train", "paper §3.4"});
   v.table(p.allocation, {"allocation", Dimension::dimensionless, "Allocation of the demand to vehicles", "paper §2.2"});
   v.table(p.blending, {"blending", Dimension::dimensionless, "Dynamic / friction brake blending", "paper §3.8"});

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 
 namespace labrador {
 
@@ -42,10 +43,11 @@ struct BlendingParams {
 
 template <class V>
 void visit(V& v, BlendPoint& p) {
-  v.quantity(p.speed, {"speed", Dimension::speed, "Train speed of this point", "user"}, non_negative);
+  v.quantity(p.speed, {"speed", Dimension::speed, "Train speed of this point", "user"},
+             train_speed_or_zero);
   v.quantity(p.dynamic_fraction, {"dynamic_fraction", Dimension::dimensionless,
                                   "Share of the brake demand asked of the dynamic brake", "user"},
-             unit_interval);
+             between(0.0, 1.0, "a share of the demand"));
 }
 
 template <class V>

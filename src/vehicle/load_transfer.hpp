@@ -18,6 +18,7 @@
 #include <array>
 
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 
 namespace labrador {
 
@@ -30,19 +31,23 @@ struct LoadTransferParams {
   double coupler_height = 1.0;      // h_c [m]
 };
 
+// Heights above the rail [m]: within the loading gauge (~4-5 m).
+inline constexpr Bounds cog_height = between(0.0, 5.0, "above the rail, within the loading gauge (< 5 m)");
+
 template <class V>
 void visit(V& v, LoadTransferParams& p) {
   constexpr std::string_view est = "estimate for UK multiple units";
   v.flag(p.enabled, {"enabled", Dimension::dimensionless, "Wheel loads follow the pitch balance (else static)", "paper §2.3"});
-  v.quantity(p.bogie_mass, {"bogie_mass", Dimension::mass, "Mass of each bogie including its wheelsets", est}, positive);
+  v.quantity(p.bogie_mass, {"bogie_mass", Dimension::mass, "Mass of each bogie including its wheelsets", est},
+             between(500.0, 5e4, "bogies weigh 3-15 t; motor bogies of locomotives up to ~40 t"));
   v.quantity(p.body_cog_height, {"body_cog_height", Dimension::length, "Height of the body's centre of gravity", est},
-             non_negative);
+             cog_height);
   v.quantity(p.bogie_cog_height, {"bogie_cog_height", Dimension::length, "Height of a bogie's centre of gravity", est},
-             non_negative);
+             cog_height);
   v.quantity(p.pivot_height, {"pivot_height", Dimension::length,
                               "Height of the longitudinal body–bogie connection (traction rods / pivot)", est},
-             non_negative);
-  v.quantity(p.coupler_height, {"coupler_height", Dimension::length, "Height of the couplers", est}, non_negative);
+             cog_height);
+  v.quantity(p.coupler_height, {"coupler_height", Dimension::length, "Height of the couplers", est}, cog_height);
 }
 
 struct LoadTransferInputs {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 #include "vehicle/load_transfer.hpp"
 #include "wheelset/dynamic_brake.hpp"
 #include "wheelset/sander.hpp"
@@ -38,19 +39,24 @@ struct VehicleParams {
 template <class V>
 void visit(V& v, VehicleParams& p) {
   v.text(p.name, {"name", Dimension::dimensionless, "Vehicle name for outputs", "user"});
-  v.quantity(p.mass, {"mass", Dimension::mass, "Vehicle mass M (eq. 5)", "preset"}, positive);
-  v.quantity(p.length, {"length", Dimension::length, "Vehicle length Vl (eq. 1)", "preset"}, positive);
+  v.quantity(p.mass, {"mass", Dimension::mass, "Vehicle mass M (eq. 5)", "preset"},
+             between(1000.0, 2e5, "rail vehicles weigh 1 t to ~180 t, the heaviest locomotives"));
+  v.quantity(p.length, {"length", Dimension::length, "Vehicle length Vl (eq. 1)", "preset"},
+             between(1.0, 50.0, "rail vehicles are 3-35 m long; no loading gauge allows 50 m"));
   v.quantity(p.spacing, {"spacing", Dimension::length, "Vehicle spacing Vs to the next vehicle (eq. 1)", "preset"},
-             non_negative);
+             between(0.0, 10.0, "couplers and buffers span ~0.5-2 m between bodies"));
   v.quantity(p.wheelset_spacing, {"wheelset_spacing", Dimension::length, "Wheelset spacing Ws (eq. 2)", "preset"},
-             positive);
-  v.quantity(p.bogie_spacing, {"bogie_spacing", Dimension::length, "Bogie spacing Bs (eq. 3)", "preset"}, positive);
+             between(0.5, 20.0, "bogie wheelbases are 1.8-3 m; two-axle wagons up to ~10 m"));
+  v.quantity(p.bogie_spacing, {"bogie_spacing", Dimension::length, "Bogie spacing Bs (eq. 3)", "preset"},
+             between(1.0, 40.0, "bogie centres are 10-20 m apart, within a vehicle"));
   v.check(p.bogie_spacing > p.wheelset_spacing, "bogie_spacing", "bogie_spacing > wheelset_spacing");
   v.quantity_list(p.wheelset_positions, {"wheelset_positions", Dimension::length,
                                          "Explicit wheelset distances behind the first wheelset, starting at 0 "
                                          "(empty: 4 wheelsets by eqs. 2–3)",
                                          "user"},
-                  non_negative);
+                  between(0.0, 50.0, "within a vehicle, at most 50 m long"));
+  v.check(p.wheelset_positions.size() <= static_cast<std::size_t>(max_vehicle_wheelsets), "wheelset_positions",
+          "at most 16 wheelsets in one vehicle (eight-axle locomotives have the most)");
   v.table(p.wheelset, {"wheelset", Dimension::dimensionless, "Every wheelset of this vehicle", "paper §2.4"});
   v.table(p.dynamic_brake, {"dynamic_brake", Dimension::dimensionless, "Dynamic brake", "paper §2.6, §3.8"});
   v.table(p.wsp, {"wsp", Dimension::dimensionless, "Wheel slide protection", "paper §2.7, §3.6"});

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 
 namespace labrador {
 
@@ -32,17 +33,17 @@ void visit(V& v, DynamicBrakeParams& p) {
   constexpr std::string_view src = "paper §3.8; values estimates (physics.md §4.6)";
   v.flag(p.enabled, {"enabled", Dimension::dimensionless, "Dynamic brake fitted and in use", "paper §2.6"});
   v.quantity(p.max_force, {"max_force", Dimension::force, "Maximum dynamic brake force at the rail, whole vehicle", src},
-             non_negative);
+             between(0.0, 1e6, "the strongest locomotives brake electrically with ~300 kN"));
   v.quantity(p.fade_speed, {"fade_speed", Dimension::speed, "S_fade: below it the effort fades linearly to 0", src},
-             positive);
+             train_speed);
   v.quantity(p.base_speed, {"base_speed", Dimension::speed, "S_base: above it the effort falls with speed squared", src},
-             positive);
-  v.quantity(p.top_speed, {"top_speed", Dimension::speed, "S_top: top (design) speed", src}, positive);
+             train_speed);
+  v.quantity(p.top_speed, {"top_speed", Dimension::speed, "S_top: top (design) speed", src}, train_speed);
   v.quantity(p.alpha, {"alpha", Dimension::dimensionless, "α: fraction of max_force available at S_top", src},
-             open_unit_interval);
+             above(0.0, 1.0, "a fraction of max_force"));
   v.integer_list(p.motored_wheelsets, {"motored_wheelsets", Dimension::dimensionless,
                                         "1-based wheelset numbers of the motored axles (empty: all)", "vehicle make-up"},
-                 1, 64);
+                 1, max_vehicle_wheelsets);
   v.check(p.fade_speed <= p.base_speed, "base_speed", "fade_speed ≤ base_speed");
   v.check(p.base_speed < p.top_speed, "top_speed", "base_speed < top_speed");
 }

@@ -25,13 +25,13 @@ template <class V>
 void visit(V& v, FrictionBrakeParams& p) {
   constexpr std::string_view src = "estimate (EP brake; physics.md §5, §6)";
   v.quantity(p.dead_time, {"dead_time", Dimension::time, "Pneumatic dead time before the cylinder responds", src},
-             between(0.0, 10.0));
+             between(0.0, 10.0, "EP brakes respond in < 1 s, long freight air brakes in a few s"));
   v.quantity(p.apply_time_constant, {"apply_time_constant", Dimension::time,
                                      "First-order time constant of brake application", src},
-             between(0.0, 20.0));
+             between(0.0, 20.0, "brake cylinders fill in 1-10 s even on long air-braked trains"));
   v.quantity(p.release_time_constant, {"release_time_constant", Dimension::time,
                                        "First-order time constant of brake release", src},
-             between(0.0, 20.0));
+             between(0.0, 20.0, "brake cylinders vent in 1-10 s even on long air-braked trains"));
 }
 
 // The lag over one step of length dt: e^(−dt/τ) for application and release.

@@ -24,6 +24,7 @@
 
 #include "core/constants.hpp"
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 
 namespace labrador {
 
@@ -53,31 +54,35 @@ template <class V>
 void visit(V& v, SanderParams& p) {
   constexpr std::string_view lawton = "paper §3.7 (Lawton [11])";
   constexpr std::string_view est = "estimate, docs/model.md §3.7";
+  constexpr std::string_view sand_rate_reason = "rail sanders lay 0.5-4 kg/min; 1 kg/s is 15 times the most";
   v.integer_list(p.wheelsets, {"wheelsets", Dimension::dimensionless,
                                "Wheelsets of this vehicle fitted with a sander, 1-based (empty: none)", "vehicle make-up"},
-                 1, 64);
+                 1, max_vehicle_wheelsets);
   v.quantity(p.rate, {"rate", Dimension::mass_rate, "Sand rate (fixed mode; calibration point of variable mode)", lawton},
-             positive);
+             above(0.0, 1.0, sand_rate_reason));
   v.quantity(p.boost, {"boost", Dimension::dimensionless, "Adhesion increment at the sanded wheelset", lawton},
-             non_negative);
+             between(0.0, 0.5, "sand raises μ0 by ~0.06 (Lawton); μ0 itself is at most 1"));
   v.quantity(p.lag, {"lag", Dimension::time, "Delay from sanding request to sand on the rail", "paper §2.8"},
-             non_negative);
+             between(0.0, 30.0, "sand reaches the rail within ~1 s of the valve opening"));
   v.quantity(p.min_demand, {"min_demand", Dimension::acceleration, "Sand only at this brake demand or above (\"6 %g\": step 2)",
                             "physics.md §5 (sanding in step 2+)"},
-             non_negative);
-  v.quantity(p.max_speed, {"max_speed", Dimension::speed, "Sand only below this speed", "user"}, positive);
+             brake_demand_range);
+  v.quantity(p.max_speed, {"max_speed", Dimension::speed, "Sand only below this speed (default: no limit)", "user"},
+             train_speed);
   v.quantity(p.hopper_capacity, {"hopper_capacity", Dimension::mass, "Sand in the hopper at the start", est},
-             non_negative);
+             between(0.0, 1000.0, "sand hoppers hold 20-100 kg; 1 t is beyond any vehicle's"));
   v.choice(p.mode, {"mode", Dimension::dimensionless, "Sand rate model", "paper §3.7; RSSB variable-rate sanders"},
            std::span<const Choice<SandRateMode>>(sand_rate_choices));
   v.quantity(p.calibration_speed, {"calibration_speed", Dimension::speed,
                                    "Speed at which the variable-rate model equals Lawton's fixed-rate point", est},
-             positive);
-  v.quantity(p.min_rate, {"min_rate", Dimension::mass_rate, "Lowest rate of the variable-rate sander", est}, non_negative);
-  v.quantity(p.max_rate, {"max_rate", Dimension::mass_rate, "Highest rate of the variable-rate sander", est}, positive);
+             train_speed);
+  v.quantity(p.min_rate, {"min_rate", Dimension::mass_rate, "Lowest rate of the variable-rate sander", est},
+             between(0.0, 1.0, sand_rate_reason));
+  v.quantity(p.max_rate, {"max_rate", Dimension::mass_rate, "Highest rate of the variable-rate sander", est},
+             above(0.0, 1.0, sand_rate_reason));
   v.quantity(p.saturation, {"saturation", Dimension::dimensionless,
                             "Variable mode: largest boost as a multiple of `boost`", est},
-             between(1.0001, 100.0));
+             between(1.0001, 100.0, "above 1 so that the curve saturates; 100× Lawton's boost exceeds μ0 ≤ 1"));
   v.check(p.min_rate <= p.max_rate, "min_rate", "min_rate ≤ max_rate");
 }
 

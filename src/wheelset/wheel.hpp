@@ -35,10 +35,10 @@ struct WheelParams {
 template <class V>
 void visit(V& v, WheelParams& p) {
   v.quantity(p.radius, {"radius", Dimension::length, "Wheel rolling radius R", "estimate: 0.84 m new wheels (physics.md §4)"},
-             positive);
+             between(0.2, 0.7, "rail wheels are 0.4-1.25 m in diameter"));
   v.quantity(p.inertia, {"inertia", Dimension::moment_of_inertia, "Wheelset rotational inertia J (eq. 6)",
                          "estimate (physics.md §4.5)"},
-             non_negative);
+             between(0.0, 2000.0, "a wheelset with discs and gearing has 50-500 kg·m²"));
 }
 
 // What the wheel sees of one contact during a step.

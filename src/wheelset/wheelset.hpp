@@ -13,6 +13,7 @@
 #include <cstddef>
 
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 #include "wheelset/contact_patch.hpp"
 #include "wheelset/friction_brake.hpp"
 #include "wheelset/wheel.hpp"
@@ -40,35 +41,40 @@ struct WheelsetParams {
 template <class V>
 void visit(V& v, ContactThermalParams& p) {
   v.quantity(p.conductivity, {"conductivity", Dimension::thermal_conductivity, "Thermal conductivity K of steel", "paper §3.9"},
-             positive);
+             between(1.0, 500.0, "steels conduct 15-60 W/(m·K); copper, the best metal, 400"));
   v.quantity(p.diffusivity, {"diffusivity", Dimension::thermal_diffusivity, "Thermal diffusivity α of steel", "paper §3.9"},
-             positive);
+             between(1e-7, 1e-3, "steels diffuse heat at 4-20 mm²/s; all metals within 0.1-1000 mm²/s"));
   v.quantity(p.cap, {"cap", Dimension::temperature_difference,
                      "Upper limit of the contact temperature of eq. (14)", "choice, docs/model.md §3.9"},
-             positive);
+             above(0.0, 5000.0, "steel melts ~1500 K above ambient; 5000 K is beyond any contact"));
 }
+
+// Semi-axes of a given contact ellipse [m]; 0 asks for the Hertz ellipse.
+inline constexpr Bounds contact_semi_axis =
+    between(0.0, 0.05, "wheel–rail contact ellipses have semi-axes of 3-10 mm");
 
 template <class V>
 void visit(V& v, ContactParams& p) {
   v.quantity(p.semi_axis_a, {"semi_axis_a", Dimension::length, "Longitudinal contact semi-axis a (0: Hertz)", "paper §3.3"},
-             non_negative);
+             contact_semi_axis);
   v.quantity(p.semi_axis_b, {"semi_axis_b", Dimension::length, "Lateral contact semi-axis b (0: Hertz)", "paper §3.3"},
-             non_negative);
+             contact_semi_axis);
   v.check((p.semi_axis_a == 0.0) == (p.semi_axis_b == 0.0), "semi_axis_b",
           "semi_axis_a and semi_axis_b both given, or both 0 (Hertz)");
   v.quantity(p.rail_crown_radius, {"rail_crown_radius", Dimension::length, "Rail head crown radius (Hertz)",
                                    "estimate: UIC60 ≈ 300 mm (physics.md §3.2)"},
-             positive);
+             between(0.05, 10.0, "rail heads are crowned at 80-600 mm; 10 m is practically flat"));
   v.quantity(p.youngs_modulus, {"youngs_modulus", Dimension::pressure, "Young's modulus of steel (Hertz)", "physics.md §3.2"},
-             positive);
+             between(5e10, 5e11, "steels 190-215 GPa; 50-500 GPa spans cast iron to tungsten carbide"));
   v.quantity(p.poisson_ratio, {"poisson_ratio", Dimension::dimensionless, "Poisson's ratio of steel (Hertz, c11)",
                                "physics.md §3.2"},
-             between(0.0, 0.49));
-  v.quantity(p.shear_modulus, {"shear_modulus", Dimension::pressure, "Shear modulus G of eq. (10)", "paper §3.3"}, positive);
+             between(0.0, 0.49, "an elastic solid has 0 ≤ ν < 0.5; steel 0.3"));
+  v.quantity(p.shear_modulus, {"shear_modulus", Dimension::pressure, "Shear modulus G of eq. (10)", "paper §3.3"},
+             between(2e10, 2e11, "steels 80 GPa; 20-200 GPa spans the metals of wheels and rails"));
   v.quantity(p.min_reference_speed, {"min_reference_speed", Dimension::speed,
                                      "Lower limit of the speed dividing the creepage (regularisation as V → 0)",
                                      "choice, docs/model.md §2.5"},
-             positive);
+             above(0.0, 10.0, "a regularisation near standstill, well below running speeds"));
   v.table(p.thermal, {"thermal", Dimension::dimensionless, "Contact temperature (Tanvir)", "paper §3.9"});
 }
 

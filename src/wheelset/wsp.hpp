@@ -27,6 +27,7 @@
 #include <algorithm>
 
 #include "core/fields.hpp"
+#include "core/ranges.hpp"
 
 namespace labrador {
 
@@ -69,36 +70,37 @@ void visit(V& v, WspParams& p) {
            std::span<const Choice<WspReference>>(wsp_reference_choices));
   v.choice(p.channel, {"channel", Dimension::dimensionless, "Controller channels", "UIC 541-05 practice"},
            std::span<const Choice<WspChannel>>(wsp_channel_choices));
-  v.quantity(p.sample_period, {"sample_period", Dimension::time, "Controller sample period", src}, between(1e-4, 1.0));
+  v.quantity(p.sample_period, {"sample_period", Dimension::time, "Controller sample period", src}, between(1e-4, 1.0, "WSP controllers sample every 5-50 ms"));
   v.quantity(p.release_slide, {"release_slide", Dimension::dimensionless, "Slide above which the brake is released", src},
-             open_unit_interval);
-  v.quantity(p.release_time, {"release_time", Dimension::time, "… for longer than this", src}, non_negative);
+             slide_ratio);
+  v.quantity(p.release_time, {"release_time", Dimension::time, "… for longer than this", src}, controller_time);
   v.quantity(p.reapply_slide, {"reapply_slide", Dimension::dimensionless, "Slide below which the brake is re-applied", src},
-             open_unit_interval);
-  v.quantity(p.reapply_time, {"reapply_time", Dimension::time, "… for longer than this", src}, non_negative);
+             slide_ratio);
+  v.quantity(p.reapply_time, {"reapply_time", Dimension::time, "… for longer than this", src}, controller_time);
   v.quantity(p.reapply_delay, {"reapply_delay", Dimension::time, "Delay before re-applying to the demanded level", src},
-             non_negative);
+             controller_time);
   v.quantity(p.recovery_acceleration, {"recovery_acceleration", Dimension::acceleration,
                                        "Estimated reference: re-apply only once the wheel's surface acceleration is below this",
                                        src},
-             positive);
+             above(0.0, 100.0, "a recovering wheel's surface accelerates at a few m/s², < 10 g"));
   v.check(p.reapply_slide <= p.release_slide, "reapply_slide", "reapply_slide ≤ release_slide");
   v.quantity(p.sand_trigger_slide, {"sand_trigger_slide", Dimension::dimensionless, "Slide that requests sanding",
                                     "paper §3.7"},
-             open_unit_interval);
+             slide_ratio);
   v.quantity(p.sand_trigger_time, {"sand_trigger_time", Dimension::time, "… for longer than this", "paper §3.7"},
-             non_negative);
+             controller_time);
   v.quantity(p.sand_stop_slide, {"sand_stop_slide", Dimension::dimensionless, "Creepage below which sanding stops",
                                  "paper §3.7"},
-             open_unit_interval);
+             slide_ratio);
   v.quantity(p.isolation_slide, {"isolation_slide", Dimension::dimensionless,
                                  "Excessive slide that isolates the dynamic brake until the stop", "paper §2.6"},
-             open_unit_interval);
-  v.quantity(p.isolation_time, {"isolation_time", Dimension::time, "… for longer than this", "paper §2.6"}, non_negative);
+             slide_ratio);
+  v.quantity(p.isolation_time, {"isolation_time", Dimension::time, "… for longer than this", "paper §2.6"},
+             controller_time);
   v.quantity(p.estimator_deceleration, {"estimator_deceleration", Dimension::acceleration,
                                         "Fastest fall of the estimated reference speed while all wheels slide",
                                         "choice, docs/model.md §3.6"},
-             positive);
+             above(0.0, 10.0, "a train decelerates at < 0.3 g; 10 m/s² is a bound on any estimate"));
 }
 
 // Discrete state of one controller channel.

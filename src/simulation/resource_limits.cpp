@@ -1,0 +1,89 @@
+#include "simulation/resource_limits.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "simulation/signals.hpp"
+
+namespace labrador {
+namespace {
+
+// "3.2 GB", "640.0 MB", "12.0 kB".
+std::string bytes_text(double bytes) {
+  std::ostringstream s;
+  s << std::fixed;
+  s.precision(1);
+  if (bytes >= 1e9) {
+    s << bytes / 1e9 << " GB";
+  } else if (bytes >= 1e6) {
+    s << bytes / 1e6 << " MB";
+  } else {
+    s << bytes / 1e3 << " kB";
+  }
+  return s.str();
+}
+
+// A whole count in full ("600000000"): a count is easier to check than 6e+08.
+std::string count_text(double n) {
+  std::ostringstream s;
+  s << std::fixed;
+  s.precision(0);
+  s << n;
+  return s.str();
+}
+
+// Columns of the time series, as the recorder lays them out (time first).
+double recorded_columns(const Model& m) {
+  double columns = 1.0;
+  for (const Signal& s : signals()) {
+    bool selected = m.outputs.empty();
+    for (const std::string& name : m.outputs) selected = selected || name == s.name;
+    if (!selected) continue;
+    switch (s.scope) {
+      case SignalScope::train: columns += 1.0; break;
+      case SignalScope::vehicle: columns += static_cast<double>(m.vehicles.size()); break;
+      case SignalScope::wheelset: columns += static_cast<double>(m.wheelsets.size()); break;
+    }
+  }
+  return columns;
+}
+
+}  // namespace
+
+void check_resource_limits(const Model& m) {
+  const double map_bytes = static_cast<double>(m.map_cells) * sizeof(RailConditioning);
+  if (map_bytes > max_adhesion_map_bytes) {
+    throw ScenarioError("environment.conditioning.resolution",
+                        "an adhesion map of at most " + bytes_text(max_adhesion_map_bytes) + "; this one would need " +
+                            bytes_text(map_bytes) + " (" + count_text(static_cast<double>(m.map_cells)) +
+                            " cells) — use a coarser resolution or a shorter simulation.distance_limit");
+  }
+  const double delay_bytes = static_cast<double>(m.delay_line_size) * sizeof(double);
+  if (delay_bytes > max_delay_line_bytes) {
+    throw ScenarioError("simulation.time_step",
+                        "dead-time delay lines of at most " + bytes_text(max_delay_line_bytes) + "; these would need " +
+                            bytes_text(delay_bytes) + " (" + count_text(static_cast<double>(m.delay_line_size)) +
+                            " steps of dead time over the train) — use a longer time_step or shorter dead times");
+  }
+  const double steps = std::ceil(m.time_limit / m.time_step);
+  const double samples = std::floor(m.time_limit / m.output_interval) + 1.0;
+  const double recording_bytes = samples * recorded_columns(m) * sizeof(double);
+  if (recording_bytes > max_recording_bytes) {
+    throw ScenarioError("simulation.output_interval",
+                        "a time series of at most " + bytes_text(max_recording_bytes) + "; this one could need " +
+                            bytes_text(recording_bytes) + " (" + count_text(samples) + " samples × " +
+                            count_text(recorded_columns(m)) +
+                            " columns) — use a longer output_interval, a shorter time_limit or fewer outputs");
+  }
+  const double work = steps * static_cast<double>(m.wheelsets.size());
+  if (work > max_wheelset_steps) {
+    throw ScenarioError("simulation.time_step",
+                        "a run of at most " + count_text(max_wheelset_steps) + " wheelset-steps; this one could take " +
+                            count_text(work) + " (" + count_text(steps) + " steps × " +
+                            std::to_string(m.wheelsets.size()) +
+                            " wheelsets) — use a longer time_step, a shorter time_limit or a shorter train");
+  }
+}
+
+}  // namespace labrador
