@@ -11,6 +11,18 @@ endif()
 option(LABRADOR_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(LABRADOR_TESTS "Build the test suite" ON)
 option(LABRADOR_BENCH "Build the benchmarks (bench/; run with scripts/bench.sh)" ON)
+option(LABRADOR_FUZZ "Build the libFuzzer target of the scenario loader (clang; run with scripts/fuzz.sh)" OFF)
+
+# The fuzz build instruments every target: coverage for libFuzzer, and
+# AddressSanitizer + UndefinedBehaviorSanitizer so that a memory error or UB
+# is a finding, not a silent wrong answer.
+if(LABRADOR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LABRADOR_FUZZ needs clang (libFuzzer): cmake -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_library(labrador_warnings INTERFACE)
 target_compile_options(labrador_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
@@ -36,4 +48,8 @@ endif()
 
 if(LABRADOR_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(LABRADOR_FUZZ)
+  add_subdirectory(fuzz)
 endif()

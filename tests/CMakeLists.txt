@@ -11,6 +11,7 @@ function(labrador_tests name)
     add_executable(${name} ${sources})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main labrador_warnings)
+    target_compile_definitions(${name} PRIVATE LABRADOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "LABRADOR_EXE=$<TARGET_FILE:labrador_cli>")
   endif()

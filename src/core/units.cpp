@@ -16,6 +16,7 @@
 #include <system_error>
 
 #include "core/constants.hpp"
+#include "core/excerpt.hpp"
 
 namespace labrador {
 namespace {
@@ -159,6 +160,9 @@ constexpr std::string_view dimensionless_symbols[] = {"1", "%"};
 constexpr std::string_view gradient_symbols[] = {"1", "%", "‰", "permille", "1 in N"};
 
 constexpr std::string_view bare_number = "1";
+
+// The longest quantity text read: "0.00025 kN/(km/h)2" is 18 bytes.
+constexpr std::size_t max_quantity_text = 100;
 
 std::span<const Unit> units_of(Dimension dim) noexcept {
   switch (dim) {
@@ -386,6 +390,12 @@ double parse_gradient(double value, std::string unit, std::string_view text, boo
 
 double parse_quantity(std::string_view input, Dimension dim) {
   const std::string_view text = trim(input);
+  // Messages below quote the text (some twice): a long one is refused first,
+  // quoted only in part, so that no message grows with the input.
+  if (text.size() > max_quantity_text) {
+    throw UnitError(message({"\"", excerpt(text), "\" is too long for a quantity (", std::to_string(text.size()),
+                             " bytes; at most ", std::to_string(max_quantity_text), ")"}));
+  }
   const Number number = read_leading_number(text, dim);
   const bool glued = !number.rest.empty() && !is_space(number.rest.front());
   const std::string unit = collapse_whitespace(number.rest);

@@ -56,6 +56,7 @@ class UnitError : public std::runtime_error {
 // (negated); a minus sign together with "rising"/"falling" is rejected.
 // Throws UnitError saying what was wrong and naming the accepted units; a unit
 // of another dimension is reported as such ("mph" is a speed, not a length).
+// A text longer than 100 bytes is refused, so that messages stay short.
 double parse_quantity(std::string_view text, Dimension dim);
 
 // The SI unit symbol of `dim`, as written in outputs and `labrador params`.

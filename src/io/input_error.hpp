@@ -17,6 +17,7 @@ struct InputProblem {
   std::string problem;  // what is wrong, when "expected …" alone does not say it
   std::string expected;
 
+  // One line, of bounded length whatever the input (long values are cut).
   [[nodiscard]] std::string message() const;
 };
 

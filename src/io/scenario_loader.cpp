@@ -4,7 +4,6 @@
 #include <cctype>
 #include <charconv>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -12,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "io/embedded_files.hpp"
+#include "io/file_text.hpp"
 #include "io/input_error.hpp"
 #include "io/toml_reader.hpp"
 #include "io/toml_writer.hpp"
@@ -161,17 +161,7 @@ LoadedScenario load_scenario_text(std::string_view text, const std::string& sour
 }
 
 LoadedScenario load_scenario_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    InputProblem p;
-    p.file = path.string();
-    p.problem = "cannot read the file";
-    p.expected = "a readable scenario file (TOML)";
-    throw InputError({p});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_scenario_text(text.str(), path.string());
+  return load_scenario_text(read_scenario_file_text(path), path.string());
 }
 
 LoadedScenario load_default_scenario() {

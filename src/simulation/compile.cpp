@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/constants.hpp"
+#include "core/excerpt.hpp"
 #include "core/ranges.hpp"
 #include "driver/brake_controller.hpp"
 #include "simulation/model.hpp"
@@ -73,7 +74,7 @@ AdhesionCondition resolve_condition(const Scenario& sc, const AdhesionSegmentPar
   if (!found) {
     std::string names = "\"dry\", \"wet\"";
     for (const NamedConditionParams& user : sc.adhesion_conditions) names += ", \"" + user.name + "\"";
-    throw ScenarioError(path + ".condition", "a known adhesion condition (" + names + "), got \"" + seg.condition + "\"");
+    throw ScenarioError(path + ".condition", "a known adhesion condition (" + names + "), got \"" + excerpt(seg.condition) + "\"");
   }
   if (seg.mu0) c.mu0 = *seg.mu0;
   if (seg.A) c.A = *seg.A;
@@ -266,7 +267,7 @@ Model compile(const Scenario& sc) {
     const std::string path = indexed("adhesion_conditions", i) + ".name";
     if (name.empty()) throw ScenarioError(path, "a non-empty name");
     if (find_builtin_adhesion_condition(name)) throw ScenarioError(path, "a name other than the built-in \"" + name + "\"");
-    if (!names.insert(name).second) throw ScenarioError(path, "a unique name, got \"" + name + "\" twice");
+    if (!names.insert(name).second) throw ScenarioError(path, "a unique name, got \"" + excerpt(name) + "\" twice");
   }
 
   const auto& adhesion = sc.environment.adhesion;
@@ -304,7 +305,7 @@ Model compile(const Scenario& sc) {
     if (!find_signal(sim.outputs[i])) {
       std::string known;
       for (const Signal& s : signals()) known += (known.empty() ? "" : ", ") + std::string(s.name);
-      throw ScenarioError(indexed("simulation.outputs", i), "a signal name (" + known + "), got \"" + sim.outputs[i] + "\"");
+      throw ScenarioError(indexed("simulation.outputs", i), "a signal name (" + known + "), got \"" + excerpt(sim.outputs[i]) + "\"");
     }
   }
   m.outputs = sim.outputs;

@@ -79,12 +79,12 @@ std::vector<BadInputCase> bad_input_cases() {
       {"negative_mass",
        "[[train.vehicles]]\n"
        "mass = \"-3 t\"\n",
-       2, "train.vehicles[0].mass", "-3 t", {"> 0 kg"}},
+       2, "train.vehicles[0].mass", "-3 t", {"≥ 1000 kg", "≤ 200000 kg"}},
       {"negative_mass_for_all_vehicles",
        "[train]\n"
        "preset = \"class158-tare\"\n"
        "all_vehicles = { mass = \"-3 t\" }\n",
-       3, "train.all_vehicles.mass", "-3 t", {"> 0 kg"}},
+       3, "train.all_vehicles.mass", "-3 t", {"≥ 1000 kg"}},
       {"mu0_zero_in_named_condition",
        "[[adhesion_conditions]]\n"
        "name = \"greasy\"\n"
