@@ -143,7 +143,10 @@ ContactGeometry contact_geometry(const VehicleParams& vp, double wheel_load, con
     }
     g.c11 = kalker_c11(g.a / g.b, c.poisson_ratio);
   } catch (const std::domain_error& e) {
-    throw ScenarioError(path, std::string("a contact ellipse within Kalker's table: ") + e.what());
+    // Within the bounds only a given ellipse can leave the table (the Hertz
+    // ellipse's a/b follows from the radii, whose ranges keep it inside).
+    const std::string key = c.semi_axis_a > 0.0 ? ".semi_axis_a" : ".rail_crown_radius";
+    throw ScenarioError(path + key, std::string("a contact ellipse within Kalker's table: ") + e.what());
   }
   return g;
 }

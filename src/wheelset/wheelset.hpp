@@ -63,7 +63,7 @@ void visit(V& v, ContactParams& p) {
           "semi_axis_a and semi_axis_b both given, or both 0 (Hertz)");
   v.quantity(p.rail_crown_radius, {"rail_crown_radius", Dimension::length, "Rail head crown radius (Hertz)",
                                    "estimate: UIC60 ≈ 300 mm (physics.md §3.2)"},
-             between(0.05, 10.0, "rail heads are crowned at 80-600 mm; 10 m is practically flat"));
+             between(0.05, 1.5, "rail heads are crowned at 80-600 mm; Hertz stays within Kalker's table"));
   v.quantity(p.youngs_modulus, {"youngs_modulus", Dimension::pressure, "Young's modulus of steel (Hertz)", "physics.md §3.2"},
              between(5e10, 5e11, "steels 190-215 GPa; 50-500 GPa spans cast iron to tungsten carbide"));
   v.quantity(p.poisson_ratio, {"poisson_ratio", Dimension::dimensionless, "Poisson's ratio of steel (Hertz, c11)",
