@@ -27,7 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;  // refused: the expected outcome for almost every input
   }
   // Accepted: its echo must be accepted too and be a fixed point.
-  const labrador::io::LoadedScenario again = labrador::io::load_scenario_text(echo, "echo.toml");
+  // (The echo names its source in a comment: the same source, the same echo.)
+  const labrador::io::LoadedScenario again = labrador::io::load_scenario_text(echo, "fuzz.toml");
   if (labrador::io::resolved_scenario_toml(again.scenario, again.source) != echo) std::abort();
   return 0;
 }
