@@ -5,7 +5,8 @@
 #
 # Builds build-fuzz/ with clang, libFuzzer, AddressSanitizer and
 # UndefinedBehaviorSanitizer (LABRADOR_FUZZ=ON), seeds the corpus with every
-# scenario of scenarios/, and runs the fuzzer for SECONDS on all cores but one.
+# scenario of scenarios/ (each input is tried as TOML and as JSON), and runs
+# the fuzzer for SECONDS on all cores but one.
 # New inputs are kept in build-fuzz/corpus/ (a later run starts from them);
 # a finding is written as build-fuzz/findings/crash-*, leak-*, timeout-* or
 # oom-*, and the script exits non-zero. Reproduce one with

@@ -41,7 +41,7 @@ struct Descriptor {
 }  // namespace
 
 std::string read_scenario_file_text(const std::filesystem::path& path) {
-  constexpr const char* expected = "a readable scenario file (TOML)";
+  constexpr const char* expected = "a readable scenario file (TOML, or JSON if it ends in .json)";
   // O_NONBLOCK: opening a FIFO must not wait for a writer. What is checked
   // is the opened file itself (fstat), so it cannot be swapped in between.
   const Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};

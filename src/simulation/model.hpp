@@ -2,7 +2,9 @@
 // into flat per-vehicle and per-wheelset arrays in SI, ready to step.
 //
 // One Model serves any number of runs (sweeps, threads): a run is
-// (const Model&, State&) — see simulation/state.hpp.
+// (const Model&, State&) — see simulation/state.hpp. Models and their parts
+// compare member by member (defaulted ==), so that two ways of reading a
+// scenario can be shown to give the identical Model.
 #pragma once
 
 #include <cstddef>
@@ -23,6 +25,7 @@
 namespace labrador {
 
 struct VehicleModel {
+  bool operator==(const VehicleModel&) const = default;
   std::string name;
   double mass = 0.0;            // M [kg]
   double brake_mass = 0.0;      // mass the %g demand is multiplied by [kg]
@@ -41,11 +44,13 @@ struct VehicleModel {
 
 // A sander fitted on a wheelset.
 struct SanderModel {
+  bool operator==(const SanderModel&) const = default;
   SanderParams params;
   std::size_t wheelset = 0;
 };
 
 struct Model {
+  bool operator==(const Model&) const = default;
   std::vector<VehicleModel> vehicles;
   std::vector<WheelsetModel> wheelsets;
   std::vector<SanderModel> sanders;
@@ -70,6 +75,27 @@ struct Model {
   std::vector<std::string> outputs;
   std::size_t delay_line_size = 0;  // total dead-time slots over all wheelsets
 };
+
+// The vehicle a WSP channel belongs to.
+[[nodiscard]] inline std::size_t channel_vehicle(const Model& m, std::size_t channel) noexcept {
+  for (std::size_t v = 0; v < m.vehicles.size(); ++v) {
+    const VehicleModel& vm = m.vehicles[v];
+    if (channel >= vm.first_channel && channel < vm.first_channel + vm.channel_count) return v;
+  }
+  return 0;
+}
+
+// Whether a WSP channel acts on a dynamic brake: its vehicle has one and one
+// of its wheelsets is motored. Only then does its isolation mean anything.
+[[nodiscard]] inline bool channel_has_dynamic_brake(const Model& m, std::size_t channel) noexcept {
+  for (const WheelsetModel& w : m.wheelsets) {
+    if (w.wsp_channel == channel && m.vehicles[static_cast<std::size_t>(w.vehicle)].dynamic_brake.enabled &&
+        w.dynamic_brake_share > 0.0) {
+      return true;
+    }
+  }
+  return false;
+}
 
 // A scenario that cannot be compiled: `path` names the field
 // ("environment.adhesion[2].from"), `message` what was expected.

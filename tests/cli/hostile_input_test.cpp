@@ -5,8 +5,8 @@
 // so a field added later is probed too: for every quantity key, non-finite
 // values (TOML inf/nan, "inf <unit>") and values outside its range; then
 // resource requests (a huge adhesion map, a run of billions of steps, a
-// thousand-and-one vehicles), special and oversized files, and megabyte-long
-// strings. Every case must be refused with exit 2 by a message that names
+// thousand-and-one vehicles), special and oversized files, megabyte-long
+// strings, and JSON's own hazards (overflowing numbers, deep nesting). Every case must be refused with exit 2 by a message that names
 // the user's own key, stays short, and comes within a timeout: no crash, no
 // hang, no internal error, nothing accepted. The figures (cases, refused,
 // accepted, crashes, hangs) are printed and asserted.
@@ -67,8 +67,10 @@ std::string toml_setting(const std::string& path, const std::string& value) {
       key = path.substr(dot + 1);
     }
   }
-  std::string text = base;
-  if (!header.empty()) text += header + "\n";
+  // Vehicles written out replace a preset's (an error), so they come alone;
+  // keys of [train] itself join the base's [train] table.
+  std::string text = path.starts_with("train.vehicles[]") ? "" : base;
+  if (!header.empty() && header != "[train]") text += header + "\n";
   return text + extra + key + " = " + value + "\n";
 }
 
@@ -106,8 +108,9 @@ class HostileInput : public CliTest {
     return o;
   }
 
-  void add(const std::string& name, const std::string& text, const std::string& key) {
-    const fs::path p = in() / ("case" + std::to_string(cases_.size()) + ".toml");
+  void add(const std::string& name, const std::string& text, const std::string& key,
+           const std::string& extension = ".toml") {
+    const fs::path p = in() / ("case" + std::to_string(cases_.size()) + extension);
     write_text(p, text);
     cases_.push_back({name, p.string(), key});
   }
@@ -205,6 +208,17 @@ class HostileInput : public CliTest {
     return outcomes;
   }
 
+  // JSON has its own ways in: strings for numbers, overflowing numbers, depth.
+  void add_json_cases() {
+    const std::string train = R"({"train": {"preset": "class158-tare"}, )";
+    add("JSON \"inf\"", train + R"("environment": {"initial_speed": "inf"}})", "environment.initial_speed", ".json");
+    add("JSON \"-inf\" segment end", train + R"("environment": {"adhesion": [{"from": "-inf"}]}})",
+        "environment.adhesion[0].from", ".json");
+    add("JSON 1e400", train + R"("environment": {"initial_speed": 1e400}})", "", ".json");
+    add("JSON nested 100000 deep", std::string(100000, '[') + std::string(100000, ']'), "", ".json");
+    add("TOML nested 100000 deep", "a = " + std::string(100000, '[') + std::string(100000, ']') + "\n", "");
+  }
+
   std::vector<HostileCase> cases_;
 };
 
@@ -213,6 +227,7 @@ TEST_F(HostileInput, EveryCaseIsRefusedClearlyAndQuickly) {
   add_resource_cases();
   add_file_cases();
   add_long_string_cases();
+  add_json_cases();
 
   int refused = 0;
   int accepted = 0;
