@@ -12,6 +12,13 @@ const Node* Node::find(std::string_view key) const noexcept {
   return nullptr;
 }
 
+Node::Node() = default;
+Node::Node(const Node&) = default;
+Node::Node(Node&&) noexcept = default;
+Node& Node::operator=(const Node&) = default;
+Node& Node::operator=(Node&&) noexcept = default;
+Node::~Node() = default;
+
 Node table_node(Origin origin) {
   Node n;
   n.kind = Node::Kind::table;

@@ -35,6 +35,15 @@ struct Node {
   std::vector<std::pair<std::string, Node>> members;  // table, in document order
   Origin origin;
 
+  // Defined where Node is complete (document.cpp): clang with libstdc++
+  // cannot instantiate the members' pair<string, Node> inside the class.
+  Node();
+  Node(const Node&);
+  Node(Node&&) noexcept;
+  Node& operator=(const Node&);
+  Node& operator=(Node&&) noexcept;
+  ~Node();
+
   [[nodiscard]] bool is_table() const noexcept { return kind == Kind::table; }
   [[nodiscard]] bool is_array() const noexcept { return kind == Kind::array; }
   // The member `key` of a table, or null.

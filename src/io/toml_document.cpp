@@ -66,8 +66,10 @@ void put_toml(const Node& n, Put&& put) {
 
 toml::table to_toml_table(const Node& n) {
   toml::table t;
-  for (const auto& [key, value] : n.members) {
-    put_toml(value, [&t, &key](auto&& v) { t.insert_or_assign(key, std::forward<decltype(v)>(v)); });
+  // (No structured binding: clang before 16 cannot capture one in a lambda.)
+  for (const auto& member : n.members) {
+    const std::string& key = member.first;
+    put_toml(member.second, [&t, &key](auto&& v) { t.insert_or_assign(key, std::forward<decltype(v)>(v)); });
   }
   return t;
 }
