@@ -36,6 +36,25 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# FindHDF5 probes the C library with a C compiler.
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C)
+# The CLI is a static executable (start-up, README "Performance"), so HDF5 is
+# linked from its archive with the filters it was built with; Debian's
+# archive needs no more than these (its curl/crypto parts, the S3 driver,
+# are never referenced).
+find_library(LABRADOR_HDF5_ARCHIVE NAMES libhdf5.a libhdf5_serial.a HINTS ${HDF5_C_LIBRARY_DIRS} /usr/lib/x86_64-linux-gnu/hdf5/serial)
+find_library(LABRADOR_SZ_ARCHIVE NAMES libsz.a)
+find_library(LABRADOR_AEC_ARCHIVE NAMES libaec.a)
+find_library(LABRADOR_Z_ARCHIVE NAMES libz.a)
+if(NOT LABRADOR_HDF5_ARCHIVE OR NOT LABRADOR_SZ_ARCHIVE OR NOT LABRADOR_AEC_ARCHIVE OR NOT LABRADOR_Z_ARCHIVE)
+  message(FATAL_ERROR "HDF5's static archive and its filters (libhdf5.a, libsz.a, libaec.a, libz.a) are needed: "
+                      "bash scripts/install-deps.sh")
+endif()
+add_library(labrador_hdf5 INTERFACE)
+target_include_directories(labrador_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(labrador_hdf5 INTERFACE ${LABRADOR_HDF5_ARCHIVE} ${LABRADOR_SZ_ARCHIVE} ${LABRADOR_AEC_ARCHIVE}
+                      ${LABRADOR_Z_ARCHIVE} ${CMAKE_DL_LIBS} m)
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -15,8 +15,8 @@ namespace labrador {
 // Train speeds [m/s]: the fastest trains in service run at ~100 m/s (360 km/h).
 inline constexpr double max_train_speed = 150.0;
 inline constexpr std::string_view train_speed_reason = "the fastest trains run at ~100 m/s, 360 km/h";
-inline constexpr Bounds train_speed = above(0.0, max_train_speed, train_speed_reason);
-inline constexpr Bounds train_speed_or_zero = between(0.0, max_train_speed, train_speed_reason);
+inline constexpr Bounds train_speed_range = above(0.0, max_train_speed, train_speed_reason);
+inline constexpr Bounds train_speed_or_zero_range = between(0.0, max_train_speed, train_speed_reason);
 
 // Brake demands [m/s²]: emergency brakes ask ~12-15 %g; above ~30 %g no
 // wheel–rail adhesion could deliver it.

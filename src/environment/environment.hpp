@@ -108,7 +108,7 @@ void visit(V& v, GradientSegmentParams& p) {
 template <class V>
 void visit(V& v, EnvironmentParams& p) {
   v.quantity(p.initial_speed, {"initial_speed", Dimension::speed, "Train speed when braking begins", "paper §2.1 item 2"},
-             train_speed);
+             train_speed_range);
   v.quantity(p.initial_position, {"initial_position", Dimension::length,
                                   "Position of the leading wheelset when braking begins", "paper §2.1 item 2, §3 eq. (1)"},
              track_position);

@@ -9,6 +9,8 @@
 
 #include "io/events_csv.hpp"
 #include "io/summary_json.hpp"
+#include "io/csv_writer.hpp"
+#include "io/hdf5_writer.hpp"
 
 namespace labrador::io {
 namespace fs = std::filesystem;
@@ -18,17 +20,6 @@ nlohmann::json summary_document(const LoadedScenario& s, const RunSummary& summa
   j["scenario"] = s.scenario.name;
   j["source"] = s.source;
   return j;
-}
-
-void write_timeseries_csv(const Recorder& rec, std::ostream& out) {
-  out << "time [s]";
-  for (const Column& c : rec.columns()) out << ',' << c.name << " [" << c.signal->unit << ']';
-  out << '\n';
-  for (std::size_t row = 0; row < rec.rows(); ++row) {
-    out << fmt::format("{}", rec.time(row));
-    for (std::size_t c = 0; c < rec.columns().size(); ++c) out << ',' << fmt::format("{}", rec.value(row, c));
-    out << '\n';
-  }
 }
 
 namespace {
@@ -81,6 +72,10 @@ void write_directory(const fs::path& dir, bool force, const std::vector<OutputFi
   fs::create_directory(temp);
   try {
     for (const OutputFile& f : files) {
+      if (f.write_at) {
+        f.write_at(temp / f.name);
+        continue;
+      }
       std::ofstream out(temp / f.name, std::ios::binary);
       f.write(out);
       out.flush();
@@ -97,11 +92,17 @@ void write_directory(const fs::path& dir, bool force, const std::vector<OutputFi
 
 void write_results(const fs::path& dir, bool force, const LoadedScenario& s, const RunResult& r,
                    const RunSummary& summary) {
+  const std::string summary_text = summary_document(s, summary).dump(2) + '\n';
+  const std::string resolved = resolved_scenario_toml(s.scenario, s.source);
   std::vector<OutputFile> files;
-  if (r.recording) files.push_back({"timeseries.csv", [&](std::ostream& o) { write_timeseries_csv(*r.recording, o); }});
+  if (r.recording && s.scenario.simulation.format == OutputFormat::hdf5) {
+    files.push_back({"timeseries.h5", {}, [&](const fs::path& p) { write_timeseries_hdf5(*r.recording, summary_text, resolved, p); }});
+  } else if (r.recording) {
+    files.push_back({"timeseries.csv", [&](std::ostream& o) { write_timeseries_csv(*r.recording, o); }});
+  }
   files.push_back({"events.csv", [&](std::ostream& o) { write_events_csv(r.events, o); }});
-  files.push_back({"summary.json", [&](std::ostream& o) { o << summary_document(s, summary).dump(2) << '\n'; }});
-  files.push_back({"scenario.resolved.toml", [&](std::ostream& o) { o << resolved_scenario_toml(s.scenario, s.source); }});
+  files.push_back({"summary.json", [&](std::ostream& o) { o << summary_text; }});
+  files.push_back({"scenario.resolved.toml", [&](std::ostream& o) { o << resolved; }});
   write_directory(dir, force, files);
 }
 

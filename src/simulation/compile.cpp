@@ -12,8 +12,8 @@
 #include "core/ranges.hpp"
 #include "driver/brake_controller.hpp"
 #include "simulation/model.hpp"
+#include "simulation/output_selection.hpp"
 #include "simulation/resource_limits.hpp"
-#include "simulation/signals.hpp"
 #include "vehicle/vehicle.hpp"
 #include "wheelset/hertz.hpp"
 #include "wheelset/kalker.hpp"
@@ -192,7 +192,11 @@ void compile_vehicles(const Scenario& sc, Model& m) {
     check_wheelset_numbers(vp.dynamic_brake.motored_wheelsets, "dynamic_brake.motored_wheelsets");
     check_wheelset_numbers(vp.sander.wheelsets, "sander.wheelsets");
     const std::set<int> motored(vp.dynamic_brake.motored_wheelsets.begin(), vp.dynamic_brake.motored_wheelsets.end());
-    const std::set<int> sanded(vp.sander.wheelsets.begin(), vp.sander.wheelsets.end());
+    std::set<int> sanded(vp.sander.wheelsets.begin(), vp.sander.wheelsets.end());
+    for (const int axle : sc.train.sanded_axles) {
+      const int number = axle - static_cast<int>(vm.first_wheelset);
+      if (number >= 1 && number <= static_cast<int>(offsets.size())) sanded.insert(number);
+    }
     const double motored_count = motored.empty() ? n : static_cast<double>(motored.size());
 
     // §3.6 channels: one per wheelset, or one per pair of wheelsets (bogie).
@@ -235,6 +239,7 @@ void compile_vehicles(const Scenario& sc, Model& m) {
       wm.shear_modulus = vp.wheelset.contact.shear_modulus;
       wm.min_reference_speed = vp.wheelset.contact.min_reference_speed;
       wm.wheel_load = wheel_load;
+      wm.polach = polach_scale(geometry, wm.shear_modulus, wheel_load);
       wm.max_pressure = max_contact_pressure(wheel_load, geometry.a, geometry.b);
       wm.vehicle = static_cast<int>(vi);
       wm.offset = vehicle_offsets_m[vi] + offsets[k];
@@ -253,6 +258,13 @@ void compile_vehicles(const Scenario& sc, Model& m) {
     }
     m.mass += vp.mass;
     m.vehicles.push_back(vm);
+  }
+  for (std::size_t i = 0; i < sc.train.sanded_axles.size(); ++i) {
+    if (sc.train.sanded_axles[i] > static_cast<int>(m.wheelsets.size())) {
+      throw ScenarioError(indexed("train.sanded_axles", i), "wheelset numbers from 1 to " +
+                                                                std::to_string(m.wheelsets.size()) + ", got " +
+                                                                std::to_string(sc.train.sanded_axles[i]));
+    }
   }
 }
 
@@ -309,14 +321,7 @@ Model compile(const Scenario& sc) {
   m.time_limit = sim.time_limit;
   m.distance_limit = sim.distance_limit;
   m.slide_creepage = sim.slide_creepage;
-  for (std::size_t i = 0; i < sim.outputs.size(); ++i) {
-    if (!find_signal(sim.outputs[i])) {
-      std::string known;
-      for (const Signal& s : signals()) known += (known.empty() ? "" : ", ") + std::string(s.name);
-      throw ScenarioError(indexed("simulation.outputs", i), "a signal name (" + known + "), got \"" + excerpt(sim.outputs[i]) + "\"");
-    }
-  }
-  m.outputs = sim.outputs;
+  m.outputs = select_outputs(m, sim.outputs, "simulation.outputs");
 
   // §2.1 items 4–5: the adhesion map spans the train at the start to the
   // distance limit. A cell must be shorter than the closest wheelset spacing,

@@ -4,7 +4,6 @@
 #include <sstream>
 #include <string>
 
-#include "simulation/signals.hpp"
 
 namespace labrador {
 namespace {
@@ -33,22 +32,6 @@ std::string count_text(double n) {
   return s.str();
 }
 
-// Columns of the time series, as the recorder lays them out (time first).
-double recorded_columns(const Model& m) {
-  double columns = 1.0;
-  for (const Signal& s : signals()) {
-    bool selected = m.outputs.empty();
-    for (const std::string& name : m.outputs) selected = selected || name == s.name;
-    if (!selected) continue;
-    switch (s.scope) {
-      case SignalScope::train: columns += 1.0; break;
-      case SignalScope::vehicle: columns += static_cast<double>(m.vehicles.size()); break;
-      case SignalScope::wheelset: columns += static_cast<double>(m.wheelsets.size()); break;
-    }
-  }
-  return columns;
-}
-
 }  // namespace
 
 void check_resource_limits(const Model& m) {
@@ -68,12 +51,13 @@ void check_resource_limits(const Model& m) {
   }
   const double steps = std::ceil(m.time_limit / m.time_step);
   const double samples = std::floor(m.time_limit / m.output_interval) + 1.0;
-  const double recording_bytes = samples * recorded_columns(m) * sizeof(double);
+  const double columns = static_cast<double>(m.outputs.size() + 1);  // time first
+  const double recording_bytes = samples * columns * sizeof(double);
   if (recording_bytes > max_recording_bytes) {
     throw ScenarioError("simulation.output_interval",
                         "a time series of at most " + bytes_text(max_recording_bytes) + "; this one could need " +
                             bytes_text(recording_bytes) + " (" + count_text(samples) + " samples × " +
-                            count_text(recorded_columns(m)) +
+                            count_text(columns) +
                             " columns) — use a longer output_interval, a shorter time_limit or fewer outputs");
   }
   const double work = steps * static_cast<double>(m.wheelsets.size());

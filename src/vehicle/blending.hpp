@@ -46,7 +46,7 @@ struct BlendingParams {
 template <class V>
 void visit(V& v, BlendPoint& p) {
   v.quantity(p.speed, {"speed", Dimension::speed, "Train speed of this point", "user"},
-             train_speed_or_zero);
+             train_speed_or_zero_range);
   v.quantity(p.dynamic_fraction, {"dynamic_fraction", Dimension::dimensionless,
                                   "Share of the brake demand asked of the dynamic brake", "user"},
              between(0.0, 1.0, "a share of the demand"));

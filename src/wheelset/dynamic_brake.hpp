@@ -36,10 +36,10 @@ void visit(V& v, DynamicBrakeParams& p) {
   v.quantity(p.max_force, {"max_force", Dimension::force, "Maximum dynamic brake force at the rail, whole vehicle", src},
              between(0.0, 1e6, "the strongest locomotives brake electrically with ~300 kN"));
   v.quantity(p.fade_speed, {"fade_speed", Dimension::speed, "S_fade: below it the effort fades linearly to 0", src},
-             train_speed);
+             train_speed_range);
   v.quantity(p.base_speed, {"base_speed", Dimension::speed, "S_base: above it the effort falls with speed squared", src},
-             train_speed);
-  v.quantity(p.top_speed, {"top_speed", Dimension::speed, "S_top: top (design) speed", src}, train_speed);
+             train_speed_range);
+  v.quantity(p.top_speed, {"top_speed", Dimension::speed, "S_top: top (design) speed", src}, train_speed_range);
   v.quantity(p.alpha, {"alpha", Dimension::dimensionless, "α: fraction of max_force available at S_top", src},
              above(0.0, 1.0, "a fraction of max_force"));
   v.integer_list(p.motored_wheelsets, {"motored_wheelsets", Dimension::dimensionless,
