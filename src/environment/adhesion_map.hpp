@@ -60,29 +60,29 @@ void visit(V& v, ConditioningParams& p) {
            std::span<const Choice<ConditioningLaw>>(conditioning_law_choices));
   v.quantity(p.resolution, {"resolution", Dimension::length, "Length of an adhesion map cell",
                             "choice: converged, docs/model.md §2.1"},
-             between(0.01, 10.0));
+             between(0.01, 10.0, "finer than 1 cm resolves nothing a wheel leaves; 10 m is a bogie"));
   v.quantity(p.sand_residual, {"sand_residual", Dimension::dimensionless,
                                "Fraction of the sand increment passed to each following wheelset", "paper §3.7 (Lawton)"},
-             unit_interval);
+             between(0.0, 1.0, "a fraction of the sand found"));
   v.quantity(p.cleaning_max, {"cleaning_max", Dimension::dimensionless, "Largest rise of μ0 by rail-head cleaning",
                               "placeholder for calibration"},
-             non_negative);
+             between(0.0, 0.5, "a rise of μ0, which is at most 1; dry rail is ~0.5"));
   v.quantity(p.cleaning_energy, {"cleaning_energy", Dimension::force,
                                  "Slip energy per metre of rail (J/m = N) giving 63 % of cleaning_max",
                                  "placeholder for calibration"},
-             positive);
+             between(1.0, 1e8, "a sliding wheelset dissipates 1e3-1e5 J per metre of rail"));
   v.quantity(p.layer_max_boost, {"layer_max_boost", Dimension::dimensionless,
                                  "sand_layer: largest rise of μ0 on sanded rail (Δμ_max)",
                                  "estimate: sanded leaf-film μ ≈ 0.1–0.2 (twin-disc, tribometer), docs/model.md"},
-             between(0.0, 0.5));
+             between(0.0, 0.5, "a rise of μ0, which is at most 1; dry rail is ~0.5"));
   v.quantity(p.layer_scale, {"layer_scale", Dimension::linear_density,
                              "sand_layer: sand per metre of track giving 63 % of layer_max_boost (ρ_s)",
                              "estimate, fixed before the T1107 fit, docs/model.md §Sand layer"},
-             positive);
+             above(0.0, 1.0, "sanders lay a few grams per metre of rail; 1 kg/m is a heap"));
   v.quantity(p.layer_retention, {"layer_retention", Dimension::dimensionless,
                                  "sand_layer: part of the sand on the rail left by each passing wheelset (r)",
                                  "fitted to RSSB T1107 (axle-3 sander, 800 m): scripts/calibrate-t1107.sh"},
-             unit_interval);
+             between(0.0, 1.0, "a fraction of the sand on the rail"));
 }
 
 // What a wheelset finds at, or leaves behind on, the rail head.

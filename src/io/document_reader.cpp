@@ -1,7 +1,6 @@
 #include "io/document_reader.hpp"
 
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 namespace labrador::io {
@@ -23,6 +22,7 @@ std::string describe_bounds(const Bounds& b, Dimension dim) {
   if (has_min) s << (b.min_open ? " > " : " ≥ ") << b.min << unit;
   if (has_min && has_max) s << " and";
   if (has_max) s << (b.max_open ? " < " : " ≤ ") << b.max << unit;
+  if (!b.reason.empty()) s << " (" << b.reason << ")";
   return s.str();
 }
 
@@ -53,14 +53,11 @@ void DocumentReader::report(const Node* n, std::string_view key, std::string exp
 }
 
 bool DocumentReader::read_quantity(const Node& n, std::string_view key, Dimension dim, Bounds b, double& out) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
   double value = 0.0;
   if (n.kind == Node::Kind::integer) {
     value = static_cast<double>(n.integer);
   } else if (n.kind == Node::Kind::floating) {
     value = n.floating;
-  } else if (n.kind == Node::Kind::string && (n.string == "inf" || n.string == "-inf")) {
-    value = n.string == "inf" ? inf : -inf;  // JSON's spelling of ±∞ (io/json_document.hpp)
   } else if (n.kind == Node::Kind::string) {
     try {
       value = parse_quantity(n.string, dim);

@@ -6,6 +6,7 @@
 // Reading the text back gives the same struct, and so a bit-identical run.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -22,7 +23,12 @@ class DocumentWriter {
  public:
   explicit DocumentWriter(Node& table) : table_(table) {}
 
-  void quantity(double& x, const Field& f, Bounds) { put(f, floating(x)); }
+  // A non-finite value is never read (no bound admits one): it can only be a
+  // field's default meaning "none" (an open track end, no sanding speed
+  // limit), so it is left out and reading the echo back restores it.
+  void quantity(double& x, const Field& f, Bounds) {
+    if (std::isfinite(x)) put(f, floating(x));
+  }
   void optional_quantity(std::optional<double>& x, const Field& f, Bounds) {
     if (x) put(f, floating(*x));
   }

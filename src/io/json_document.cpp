@@ -80,11 +80,36 @@ J to_json(const Node& n) {
   return nullptr;
 }
 
+// Nesting deeper than this is refused while parsing, as toml++ refuses TOML
+// nested deeper than 256 (TOML_MAX_NESTED_VALUES): a scenario needs a few
+// levels, and from_json's recursion over 100 000 levels overflows the stack.
+constexpr int max_nesting = 256;
+struct TooDeep {};
+
+InputProblem problem_in(const std::string& source, std::string problem, std::string expected) {
+  InputProblem p;
+  p.file = source;
+  p.problem = std::move(problem);
+  p.expected = std::move(expected);
+  return p;
+}
+
 }  // namespace
 
 Node parse_json_document(std::string_view text, const std::string& source) {
+  const auto limit_nesting = [](int depth, J::parse_event_t, J&) {
+    if (depth > max_nesting) throw TooDeep{};
+    return true;
+  };
   try {
-    return from_json(J::parse(text), source);
+    return from_json(J::parse(text, limit_nesting), source);
+  } catch (const TooDeep&) {
+    throw InputError({problem_in(source, "arrays or objects nested more than " + std::to_string(max_nesting) +
+                                             " levels deep", "a valid scenario document")});
+  } catch (const J::out_of_range& e) {
+    // A number beyond the range of a double ("1e400").
+    throw InputError({problem_in(source, std::string("JSON number out of range: ") + e.what(),
+                                 "numbers within the range of a double (±1.8e308)")});
   } catch (const J::parse_error& e) {
     // e.byte counts from 1 and points just past the offending character.
     const std::size_t at = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());

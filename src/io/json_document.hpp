@@ -1,8 +1,8 @@
 // io/json_document.hpp — JSON text ⇄ document tree (io/document.hpp).
 //
-// JSON has no infinity: a quantity of ±∞ (the open ends of track segments) is
-// written as the string "inf" or "-inf", which the reader takes for any
-// quantity (io/document_reader.hpp).
+// JSON has no infinity, and no quantity needs one: a non-finite default (the
+// open ends of track segments) is left out of the echo (io/document_writer.hpp);
+// a tree that holds ±∞ anyway is written with the strings "inf" and "-inf".
 #pragma once
 
 #include <string>

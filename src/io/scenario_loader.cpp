@@ -1,12 +1,12 @@
 #include "io/scenario_loader.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
 
 #include "io/document_reader.hpp"
 #include "io/document_writer.hpp"
 #include "io/embedded_files.hpp"
+#include "io/file_text.hpp"
 #include "io/input_error.hpp"
 #include "io/json_document.hpp"
 #include "io/scenario_spec.hpp"
@@ -91,18 +91,9 @@ LoadedScenario load_scenario_json(std::string_view json, const std::string& sour
 }
 
 LoadedScenario load_scenario_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    InputProblem p;
-    p.file = path.string();
-    p.problem = "cannot read the file";
-    p.expected = "a readable scenario file (TOML, or JSON if it ends in .json)";
-    throw InputError({p});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (path.extension() == ".json") return load_scenario_json(text.str(), path.string());
-  return load_scenario_text(text.str(), path.string());
+  const std::string text = read_scenario_file_text(path);
+  if (path.extension() == ".json") return load_scenario_json(text, path.string());
+  return load_scenario_text(text, path.string());
 }
 
 LoadedScenario load_default_scenario() {

@@ -39,7 +39,7 @@ TEST_F(CliJson, ProblemsNameTheJsonPath) {
   EXPECT_EQ(r.exit_code, 2);
   const std::vector<std::string> lines = lines_with(r.err, "'train.vehicles[1].mass'");
   ASSERT_EQ(lines.size(), 1u) << r.err;
-  EXPECT_EQ(lines[0].rfind(file.string() + ": 'train.vehicles[1].mass' = \"-3 t\": expected a value > 0 kg", 0), 0u)
+  EXPECT_EQ(lines[0].rfind(file.string() + ": 'train.vehicles[1].mass' = \"-3 t\": expected a value ≥ 1000 kg", 0), 0u)
       << lines[0];
 }
 
