@@ -12,6 +12,32 @@ option(LABRADOR_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(LABRADOR_TESTS "Build the test suite" ON)
 option(LABRADOR_BENCH "Build the benchmarks (bench/; run with scripts/bench.sh)" ON)
 
+# The Python module (python/, docs/python.md), built where pybind11 and a
+# Python with numpy are found. Debian's interpreter is the one
+# scripts/install-deps.sh gives numpy and pytest; a python3 earlier on PATH
+# (pyenv) may lack them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(labrador_python_default ON)
+else()
+  set(labrador_python_default OFF)
+endif()
+option(LABRADOR_PYTHON "Build the Python module (needs pybind11, Python 3 and numpy)" ${labrador_python_default})
+if(LABRADOR_PYTHON)
+  # The extension is a shared object linking the labrador libraries, so they
+  # are compiled as position-independent code. -fno-semantic-interposition
+  # keeps GCC inlining and calling them directly, as without -fPIC, so the
+  # static CLI's step loop is not slowed by the change.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 add_library(labrador_warnings INTERFACE)
 target_compile_options(labrador_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   # g++ 12 reports false -Wrestrict errors inside std::string's operator+ (GCC bug 105329).
@@ -46,6 +72,9 @@ target_link_libraries(labrador_hdf5 INTERFACE ${LABRADOR_HDF5_ARCHIVE} ${LABRADO
 
 add_subdirectory(src)
 add_subdirectory(apps)
+if(LABRADOR_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(LABRADOR_TESTS)
   enable_testing()

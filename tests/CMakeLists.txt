@@ -46,3 +46,11 @@ if(labrador_h5py_python)
 else()
   message(STATUS "No Python with h5py and pandas: the test reading timeseries.h5 from Python (hdf5_python) is skipped")
 endif()
+
+# The Python package's tests (tests/python/), with the interpreter it was built
+# for and the package as built (build/python).
+if(TARGET labrador_python)
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LABRADOR_EXE=$<TARGET_FILE:labrador_cli>;LABRADOR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

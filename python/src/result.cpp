@@ -1,0 +1,118 @@
+#include "result.hpp"
+
+#include <algorithm>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "io/summary_json.hpp"
+#include "json_to_python.hpp"
+
+namespace py = pybind11;
+
+namespace labrador::python {
+namespace {
+
+std::vector<double> contiguous_rows(const Recorder& rec) {
+  const std::size_t width = 1 + rec.columns().size();
+  std::vector<double> out(rec.rows() * width);
+  for (std::size_t r = 0; r < rec.rows(); ++r) std::ranges::copy(rec.row(r), out.begin() + static_cast<std::ptrdiff_t>(r * width));
+  return out;
+}
+
+std::size_t width(const Result& r) { return 1 + r.columns.size(); }
+
+// A read-only view of `r`'s samples with the Result `self` as its base.
+py::array view(const py::object& self, const Result& r, std::vector<py::ssize_t> shape, std::vector<py::ssize_t> strides,
+               std::size_t first_column) {
+  py::array a(py::dtype::of<double>(), std::move(shape), std::move(strides), r.samples.data() + first_column, self);
+  a.attr("flags").attr("writeable") = false;
+  return a;
+}
+
+py::array column(const py::object& self, std::size_t c) {
+  const Result& r = self.cast<const Result&>();
+  const auto stride = static_cast<py::ssize_t>(width(r) * sizeof(double));
+  return view(self, r, {static_cast<py::ssize_t>(r.rows)}, {stride}, c);
+}
+
+py::dict signal(std::string_view name, std::string_view unit, std::string_view meaning) {
+  py::dict d;
+  d["name"] = name;
+  d["unit"] = unit;
+  d["meaning"] = meaning;
+  return d;
+}
+
+// As events.csv writes them (io/events_csv.hpp): numbers 1-based.
+py::list event_list(const Result& r) {
+  py::list list;
+  for (const RunEvent& e : r.events) {
+    py::dict d;
+    d["time"] = e.time;
+    d["position"] = e.position;
+    d["event"] = event_name(e.kind);
+    d["subject"] = subject_name(event_subject(e.kind));
+    d["number"] = e.index + 1;
+    d["vehicle"] = e.vehicle + 1;
+    list.append(std::move(d));
+  }
+  return list;
+}
+
+}  // namespace
+
+Result run_scenario(const io::LoadedScenario& s) {
+  RunResult run_result = run(s.model);
+  Result r;
+  r.name = s.scenario.name;
+  r.source = s.source;
+  r.summary = summarise(s.model, run_result);
+  r.events = std::move(run_result.events);
+  const Recorder& rec = *run_result.recording;
+  r.columns = rec.columns();
+  r.rows = rec.rows();
+  r.samples = contiguous_rows(rec);
+  return r;
+}
+
+void bind_result(py::module_& m) {
+  py::class_<Result>(m, "Result", "One run: its summary, events and recorded time series")
+      .def_readonly("name", &Result::name, "The scenario's name")
+      .def_readonly("source", &Result::source, "Where the scenario was read from")
+      .def_property_readonly(
+          "summary_dict", [](const Result& r) { return to_python(io::summary_json(r.summary)); },
+          "The summary as a dict: summary.json without its scenario and source")
+      .def_property_readonly("events", &event_list,
+                             "The events in time order, as events.csv: time [s], position [m], event, subject, number, "
+                             "vehicle (numbers 1-based)")
+      .def_property_readonly(
+          "signals",
+          [](const Result& r) {
+            py::list list;
+            list.append(signal("time", "s", "Simulation time"));
+            for (const Column& c : r.columns) list.append(signal(c.name, c.signal->unit, c.signal->meaning));
+            return list;
+          },
+          "The recorded columns, time first: name (as in timeseries.csv), unit, meaning")
+      .def_property_readonly(
+          "samples",
+          [](const py::object& self) {
+            const Result& r = self.cast<const Result&>();
+            const auto w = static_cast<py::ssize_t>(width(r));
+            return view(self, r, {static_cast<py::ssize_t>(r.rows), w}, {w * py::ssize_t{sizeof(double)}, sizeof(double)}, 0);
+          },
+          "The whole time series, rows × signals (time first), read-only, without a copy")
+      .def_property_readonly(
+          "timeseries",
+          [](const py::object& self) {
+            const Result& r = self.cast<const Result&>();
+            py::dict d;
+            d["time"] = column(self, 0);
+            for (std::size_t c = 0; c < r.columns.size(); ++c) d[py::str(r.columns[c].name)] = column(self, c + 1);
+            return d;
+          },
+          "Each signal by name, time included: read-only strided views of .samples, without a copy");
+}
+
+}  // namespace labrador::python

@@ -1,0 +1,104 @@
+#include "scenario_binding.hpp"
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include "io/embedded_files.hpp"
+#include "io/input_error.hpp"
+#include "io/scenario_loader.hpp"
+
+namespace py = pybind11;
+
+namespace labrador::python {
+namespace {
+
+py::list problem_list(const io::InputError& e) {
+  py::list list;
+  for (const io::InputProblem& p : e.problems()) {
+    py::dict d;
+    d["file"] = p.file;
+    d["line"] = p.line;
+    d["column"] = p.column;
+    d["key"] = p.key;
+    d["value"] = p.value;
+    d["problem"] = p.problem;
+    d["expected"] = p.expected;
+    d["message"] = p.message();
+    list.append(std::move(d));
+  }
+  return list;
+}
+
+// ScenarioError(ValueError) with `.problems`; its message is InputError's
+// what(), the text `labrador run` prints.
+void register_scenario_error(py::module_& m) {
+  // Released on purpose: the type lives as long as the interpreter, and a
+  // static py::object would be destroyed after it (pybind11's documented idiom).
+  static const py::handle type = py::exception<io::InputError>(m, "ScenarioError", PyExc_ValueError).release();
+  type.attr("__doc__") =
+      "A scenario that cannot be read or compiled. str() is the message `labrador run` prints; .problems lists "
+      "each problem as a dict: file, line, column (0: unknown), key (dotted path), value, problem, expected, message.";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const io::InputError& e) {
+      py::object error = type(e.what());
+      error.attr("problems") = problem_list(e);
+      PyErr_SetObject(type.ptr(), error.ptr());
+    }
+  });
+}
+
+// The scenario with `simulation.outputs` replaced, compiled again. A bad
+// pattern is reported like one written in the file, under its key path.
+io::LoadedScenario with_outputs(const io::LoadedScenario& s, std::vector<std::string> outputs) {
+  io::LoadedScenario out{s.source, s.scenario, {}};
+  out.scenario.simulation.outputs = std::move(outputs);
+  try {
+    out.model = compile(out.scenario);
+  } catch (const ScenarioError& e) {
+    io::InputProblem p;
+    p.file = s.source;
+    p.key = e.path();
+    p.expected = e.what();
+    throw io::InputError({p});
+  }
+  return out;
+}
+
+io::LoadedScenario load_library(const std::string& name) {
+  const auto text = io::find_embedded_file(name + ".toml");
+  if (!text) {
+    io::InputProblem p;
+    p.file = name;
+    p.problem = "no such scenario in the built-in library";
+    p.expected = "one of labrador.library()";
+    throw io::InputError({p});
+  }
+  return io::load_scenario_text(*text, "scenarios/" + name + ".toml (built in)");
+}
+
+}  // namespace
+
+void bind_scenario(py::module_& m) {
+  register_scenario_error(m);
+
+  py::class_<io::LoadedScenario>(m, "Scenario",
+                                 "A scenario read, checked and compiled; made by labrador.load(), run by labrador.run().")
+      .def_readonly("source", &io::LoadedScenario::source, "Where it was read from")
+      .def("resolved_toml", [](const io::LoadedScenario& s) { return io::resolved_scenario_toml(s.scenario, s.source); },
+           "Every parameter, presets expanded, in SI units: the scenario.resolved.toml `labrador run` writes")
+      .def("resolved_json", [](const io::LoadedScenario& s) { return io::resolved_scenario_json(s.scenario); },
+           "The resolved scenario as JSON text (json.loads gives the dict form)")
+      .def("__repr__", [](const io::LoadedScenario& s) { return "<labrador.Scenario from " + s.source + ">"; });
+
+  m.def("load_file", &io::load_scenario_file, py::arg("path"), "A TOML file, or JSON for a name ending in .json");
+  m.def("load_text", &io::load_scenario_text, py::arg("toml"), py::arg("source"), "TOML text");
+  m.def("load_json", &io::load_scenario_json, py::arg("json"), py::arg("source"), "JSON text");
+  m.def("load_default", &io::load_default_scenario, "The built-in default scenario");
+  m.def("load_library", &load_library, py::arg("name"), "A scenario of the built-in library, e.g. 'library/t1107-none'");
+  m.def("with_outputs", &with_outputs, py::arg("scenario"), py::arg("outputs"),
+        "The scenario recording the signals `outputs` select instead");
+}
+
+}  // namespace labrador::python
