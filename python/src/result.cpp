@@ -112,7 +112,12 @@ void bind_result(py::module_& m) {
             for (std::size_t c = 0; c < r.columns.size(); ++c) d[py::str(r.columns[c].name)] = column(self, c + 1);
             return d;
           },
-          "Each signal by name, time included: read-only strided views of .samples, without a copy");
+          "Each signal by name, time included: read-only strided views of .samples, without a copy")
+      .def("__repr__", [](const Result& r) {
+        return "<labrador.Result " + r.name + ": " + end_reason_name(r.summary.end) + " after " +
+               std::to_string(r.summary.stopping_distance) + " m, " + std::to_string(r.rows) + " samples of " +
+               std::to_string(width(r)) + " signals>";
+      });
 }
 
 }  // namespace labrador::python
