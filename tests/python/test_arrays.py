@@ -28,11 +28,14 @@ def test_access_does_not_copy():
 
 
 def test_arrays_outlive_the_result_name():
-    expected = labrador.run().timeseries["speed"].copy()
-    speed = labrador.run().timeseries["speed"]  # the Result is referenced only by the array
+    result = labrador.run()
+    speed, samples = result.timeseries["speed"], result.samples
+    expected = speed.copy(), samples.copy()
+    del result  # the arrays are now the only references to the Result
     gc.collect()
-    [labrador.run() for _ in range(2)]  # reuse freed memory, if any was freed
-    assert np.array_equal(speed, expected)
+    [labrador.run() for _ in range(2)]  # would reuse the buffer, had it been freed
+    assert np.array_equal(speed, expected[0]) and np.array_equal(samples, expected[1])
+    assert isinstance(speed.base, labrador.Result)
 
 
 def test_signals_have_units_and_meanings():

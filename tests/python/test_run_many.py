@@ -1,4 +1,7 @@
-"""run_many on two threads gives exactly the serial results."""
+"""Runs in parallel — run_many, or run() from Python threads, both without the
+GIL — give exactly the serial results."""
+
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -15,3 +18,13 @@ def test_two_threads_equal_serial():
         assert p.summary == s.summary
         assert p.events == s.events
         assert np.array_equal(p.samples, s.samples)
+
+
+def test_python_threads_equal_serial():
+    names = ["default", "library/class158-leaf-patch", "library/t1107-none"]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        threaded = list(pool.map(labrador.run, names))
+    for t, name in zip(threaded, names):
+        s = labrador.run(name)
+        assert t.summary == s.summary
+        assert np.array_equal(t.samples, s.samples)
