@@ -10,7 +10,8 @@ target_include_directories(labrador_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_link_libraries(labrador_python PRIVATE labrador Python3::NumPy labrador_warnings)
 
 # The Python files, copied beside the extension whenever they change.
-file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/labrador/*)
+file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/labrador/*.py ${CMAKE_CURRENT_SOURCE_DIR}/labrador/*.pyi
+     ${CMAKE_CURRENT_SOURCE_DIR}/labrador/py.typed)
 foreach(file IN LISTS package_files)
   get_filename_component(name ${file} NAME)
   configure_file(${file} ${labrador_package_dir}/${name} COPYONLY)
