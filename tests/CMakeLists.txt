@@ -75,3 +75,11 @@ labrador_upward_include(labrador_vehicle train/train.hpp)
 labrador_upward_include(labrador_train simulation/model.hpp)
 labrador_upward_include(labrador_simulation io/results.hpp)
 labrador_upward_include(labrador_io studies/batch.hpp)
+
+# The Python package's tests (tests/python/), with the interpreter it was built
+# for and the package as built (build/python).
+if(TARGET labrador_python)
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LABRADOR_EXE=$<TARGET_FILE:labrador_cli>;LABRADOR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
