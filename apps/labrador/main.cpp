@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "io/document_edit.hpp"
 #include "io/input_error.hpp"
 #include "io/param_reference.hpp"
 #include "io/progress_line.hpp"
@@ -26,6 +27,7 @@
 #include "simulation/run.hpp"
 #include "simulation/summary.hpp"
 #include "studies/batch.hpp"
+#include "studies/study_run.hpp"
 #include "studies/validation.hpp"
 
 namespace {
@@ -87,8 +89,15 @@ class RunMonitor {
   Clock::time_point last_;
 };
 
-io::LoadedScenario load(const std::string& path) {
-  return path.empty() ? io::load_default_scenario() : io::load_scenario_file(path);
+io::LoadedScenario load(const std::string& path, const std::vector<io::Assignment>& edits = {}) {
+  return path.empty() ? io::load_default_scenario(edits) : io::load_scenario_file(path, edits);
+}
+
+// --set KEY=VALUE, in the order given (a later one wins).
+std::vector<io::Assignment> assignments(const std::vector<std::string>& args) {
+  std::vector<io::Assignment> edits;
+  for (const std::string& arg : args) edits.push_back(io::parse_assignment(arg, "--set " + arg));
+  return edits;
 }
 
 // The scenario files named: files as given, directories expanded to their
@@ -121,8 +130,9 @@ FormatFlag format_flag(const std::string& name) {
   return std::nullopt;  // not given (CLI11 has checked the name)
 }
 
-int run_one(const std::string& scenario, std::string output, bool force, bool quiet, FormatFlag format) {
-  io::LoadedScenario loaded = load(scenario);
+int run_one(const std::string& scenario, std::string output, bool force, bool quiet, FormatFlag format,
+            const std::vector<io::Assignment>& edits) {
+  io::LoadedScenario loaded = load(scenario, edits);
   if (format) loaded.scenario.simulation.format = *format;
   if (output.empty()) output = "results/" + (scenario.empty() ? std::string("default") : fs::path(scenario).stem().string());
   io::check_output_directory(output, force);
@@ -156,14 +166,14 @@ int run_one(const std::string& scenario, std::string output, bool force, bool qu
 
 // Several scenarios on all cores: one output directory each under `parent`.
 int run_many(const std::vector<std::string>& files, std::string parent, bool force, bool quiet, unsigned threads,
-             FormatFlag format) {
+             FormatFlag format, const std::vector<io::Assignment>& edits) {
   if (parent.empty()) parent = "results";
   std::vector<io::LoadedScenario> loaded;
   std::vector<std::string> outputs;
   std::vector<io::InputProblem> problems;
   for (const std::string& file : files) {
     try {
-      loaded.push_back(io::load_scenario_file(file));
+      loaded.push_back(io::load_scenario_file(file, edits));
       if (format) loaded.back().scenario.simulation.format = *format;
     } catch (const io::InputError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
@@ -210,11 +220,37 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
 }
 
 int run_command(const std::vector<std::string>& args, const std::string& output, bool force, bool quiet,
-                unsigned threads, FormatFlag format) {
-  if (args.empty()) return run_one("", output, force, quiet, format);
+                unsigned threads, FormatFlag format, const std::vector<std::string>& set_args) {
+  const std::vector<io::Assignment> edits = assignments(set_args);
+  if (args.empty()) return run_one("", output, force, quiet, format, edits);
   const std::vector<std::string> files = scenario_files(args);
-  if (files.size() == 1 && !fs::is_directory(args.front())) return run_one(files.front(), output, force, quiet, format);
-  return run_many(files, output, force, quiet, threads, format);
+  if (files.size() == 1 && !fs::is_directory(args.front())) {
+    return run_one(files.front(), output, force, quiet, format, edits);
+  }
+  return run_many(files, output, force, quiet, threads, format, edits);
+}
+
+// A study: every run on `threads` workers, then runs.csv, statistics.csv, … in one new directory.
+int study_command(const std::string& file, std::string output, bool force, bool quiet, unsigned threads) {
+  const studies::StudySpec spec = studies::read_study_file(file);
+  const studies::BaseScenario base = studies::find_base_scenario(spec.base, fs::path(file).parent_path());
+  if (output.empty()) output = "results/" + fs::path(file).stem().string();
+  io::check_output_directory(output, force);
+
+  const bool progress = !quiet && ::isatty(STDERR_FILENO) == 1;
+  const std::size_t total = studies::study_values(spec).size();
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const studies::StudyResults results = studies::run_study(spec, base, threads, [&](std::size_t finished) {
+    if (!progress) return;
+    const double eta = elapsed() / static_cast<double>(finished) * static_cast<double>(total - finished);
+    std::cerr << fmt::format("\r[{}/{}] runs, {:.1f} s, ETA {:.0f} s\033[K", finished, total, elapsed(), eta)
+              << std::flush;
+  });
+  if (progress) std::cerr << "\r\033[K" << std::flush;
+  studies::write_study(output, force, spec, base, results);
+  if (!quiet) std::cout << fmt::format("{} runs on {} threads in {:.3f} s; results in {}\n", total, threads, elapsed(), output);
+  return ok;
 }
 
 int validate_command(const std::string& output, bool force, bool quiet, unsigned threads) {
@@ -264,6 +300,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(format_names));
 
   std::string check_file;
+  std::vector<std::string> set_args;
+  run->add_option("--set", set_args, "KEY=VALUE: change one key of the scenario, as if written in the file "
+                                     "(e.g. --set 'environment.initial_speed=\"60 mph\"'); may be repeated")
+      ->allow_extra_args(false);
+
   CLI::App* check = app.add_subcommand("check", "Validate a scenario file without running it");
   check->add_option("scenario", check_file, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
 
@@ -279,6 +320,19 @@ int main(int argc, char** argv) {
   validate->add_option("-j,--threads", validation_threads, "Runs in parallel (default: all cores)")
       ->check(CLI::Range(1u, 1024u));
 
+  std::string study_file;
+  std::string study_output;
+  bool study_force = false;
+  bool study_quiet = false;
+  unsigned study_threads = studies::default_threads();
+  CLI::App* study = app.add_subcommand("study", "Run a study (a grid or Monte Carlo over a base scenario, "
+                                                "docs/studies.md) and write runs.csv, statistics.csv and overrun.csv");
+  study->add_option("study", study_file, "Study file (TOML)")->required()->check(CLI::ExistingFile);
+  study->add_option("-o,--output", study_output, "Output directory (default results/<study name>)");
+  study->add_option("-j,--threads", study_threads, "Runs in parallel (default: all cores)")->check(CLI::Range(1u, 1024u));
+  study->add_flag("--force", study_force, "Replace an existing non-empty output directory");
+  study->add_flag("-q,--quiet", study_quiet, "Print nothing on success");
+
   bool json = false;
   CLI::App* params = app.add_subcommand("params", "List every parameter with unit, default, meaning and source");
   params->add_flag("--json", json, "As JSON");
@@ -291,8 +345,9 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return run_command(scenarios, output, force, quiet, threads, format_flag(format_name));
+    if (*run) return run_command(scenarios, output, force, quiet, threads, format_flag(format_name), set_args);
     if (*check) return check_command(check_file);
+    if (*study) return study_command(study_file, study_output, study_force, study_quiet, study_threads);
     if (*validate) return validate_command(validation_output, validation_force, validation_quiet, validation_threads);
     if (*params) {
       std::cout << (json ? io::parameter_reference_json() : io::parameter_reference_text());

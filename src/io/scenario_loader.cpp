@@ -16,6 +16,7 @@ namespace labrador::io {
 namespace {
 
 constexpr std::string_view default_scenario_file = "default.toml";
+const std::string default_scenario_source = "scenarios/default.toml (built in)";
 
 // The node a dotted path names ("environment.adhesion[2].from"), or the
 // deepest existing node above it, so a semantic error points at a line.
@@ -90,7 +91,7 @@ LoadedScenario load_scenario_json(std::string_view json, const std::string& sour
   return load(parse_json_document(json, source_name), source_name);
 }
 
-LoadedScenario load_scenario_file(const std::filesystem::path& path) {
+Node read_scenario_document(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     InputProblem p;
@@ -101,14 +102,27 @@ LoadedScenario load_scenario_file(const std::filesystem::path& path) {
   }
   std::ostringstream text;
   text << in.rdbuf();
-  if (path.extension() == ".json") return load_scenario_json(text.str(), path.string());
-  return load_scenario_text(text.str(), path.string());
+  if (path.extension() == ".json") return parse_json_document(text.str(), path.string());
+  return parse_toml_document(text.str(), path.string());
 }
 
-LoadedScenario load_default_scenario() {
-  const auto text = find_embedded_file(default_scenario_file);
-  return load_scenario_text(*text, "scenarios/default.toml (built in)");
+LoadedScenario load_scenario_file(const std::filesystem::path& path, const std::vector<Assignment>& edits) {
+  Node root = read_scenario_document(path);
+  assign_all(root, edits);
+  return load(root, path.string());
 }
+
+Node default_scenario_document() {
+  return parse_toml_document(*find_embedded_file(default_scenario_file), default_scenario_source);
+}
+
+LoadedScenario load_default_scenario(const std::vector<Assignment>& edits) {
+  Node root = default_scenario_document();
+  assign_all(root, edits);
+  return load(root, std::string(default_scenario_source));
+}
+
+LoadedScenario load_scenario_document(const Node& root, const std::string& source) { return load(root, source); }
 
 std::string resolved_scenario_toml(const Scenario& scenario, const std::string& source) {
   std::ostringstream out;

@@ -15,6 +15,8 @@
 #include <string_view>
 #include <vector>
 
+#include "io/document.hpp"
+#include "io/document_edit.hpp"
 #include "simulation/model.hpp"
 #include "simulation/scenario.hpp"
 
@@ -26,11 +28,18 @@ struct LoadedScenario {
   Model model;
 };
 
-// A file ending in .json is read as JSON, any other as TOML.
-LoadedScenario load_scenario_file(const std::filesystem::path& path);
+// A file ending in .json is read as JSON, any other as TOML; `edits`
+// (io/document_edit.hpp: --set, a study's run) change its document first.
+LoadedScenario load_scenario_file(const std::filesystem::path& path, const std::vector<Assignment>& edits = {});
 LoadedScenario load_scenario_text(std::string_view toml, const std::string& source_name);
 LoadedScenario load_scenario_json(std::string_view json, const std::string& source_name);
-LoadedScenario load_default_scenario();
+LoadedScenario load_default_scenario(const std::vector<Assignment>& edits = {});
+
+// The steps of load_scenario_file apart, for a study that edits one document
+// many times: the file's document tree, then a Scenario and Model from a tree.
+Node read_scenario_document(const std::filesystem::path& path);
+Node default_scenario_document();
+LoadedScenario load_scenario_document(const Node& root, const std::string& source);
 
 // The resolved scenario (SI values), self-contained: the built-in adhesion
 // conditions that segments name are listed in adhesion_conditions. Reading

@@ -1,0 +1,360 @@
+// Reading a study file: the study's own keys, checked as strictly as a
+// scenario's (unknown keys, types and values are errors naming the key).
+// The keys of a study are few and some hold any TOML value (grid values,
+// choices), which the field list cannot describe, so they are read here by
+// hand.
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/units.hpp"
+#include "io/document_reader.hpp"
+#include "io/embedded_files.hpp"
+#include "io/input_error.hpp"
+#include "io/scenario_loader.hpp"
+#include "io/toml_document.hpp"
+#include "studies/study_spec.hpp"
+
+namespace labrador::studies {
+namespace {
+
+using io::Node;
+
+constexpr std::string_view grid_keys = "values, or from and to with step or count";
+
+// One table of the study file: typed reads of its keys, each taken once; finish() reports the rest.
+class TableReader {
+ public:
+  TableReader(const Node& table, std::string path, std::vector<io::InputProblem>& problems)
+      : table_(table), path_(std::move(path)), problems_(problems) {}
+
+  const Node* take(std::string_view key) {
+    known_.emplace(key);
+    return table_.find(key);
+  }
+  bool has(std::string_view key) const { return table_.find(key) != nullptr; }
+
+  void report(const Node* n, std::string_view key, std::string expected) {
+    problems_.push_back(io::problem_at(n, table_, key_path(key), std::move(expected)));
+  }
+
+  std::optional<std::string> text(std::string_view key) {
+    const Node* n = take(key);
+    if (!n) return std::nullopt;
+    if (n->kind != Node::Kind::string) {
+      report(n, key, "a string");
+      return std::nullopt;
+    }
+    return n->string;
+  }
+
+  std::optional<double> number(std::string_view key) {
+    const Node* n = take(key);
+    if (!n) return std::nullopt;
+    if (n->kind == Node::Kind::floating && std::isfinite(n->floating)) return n->floating;
+    if (n->kind == Node::Kind::integer) return static_cast<double>(n->integer);
+    report(n, key, "a finite number");
+    return std::nullopt;
+  }
+
+  std::optional<std::int64_t> integer(std::string_view key, std::int64_t min) {
+    const Node* n = take(key);
+    if (!n) return std::nullopt;
+    if (n->kind == Node::Kind::integer && n->integer >= min) return n->integer;
+    report(n, key, "an integer ≥ " + std::to_string(min));
+    return std::nullopt;
+  }
+
+  std::optional<bool> flag(std::string_view key) {
+    const Node* n = take(key);
+    if (!n) return std::nullopt;
+    if (n->kind == Node::Kind::boolean) return n->boolean;
+    report(n, key, "true or false");
+    return std::nullopt;
+  }
+
+  void finish() {
+    for (const auto& [key, value] : table_.members) {
+      if (known_.count(key) == 0) report(&value, key, "a key of a study (docs/studies.md)");
+    }
+  }
+
+  [[nodiscard]] std::string key_path(std::string_view key) const {
+    return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+  }
+  [[nodiscard]] const Node& table() const { return table_; }
+
+ private:
+  const Node& table_;
+  std::string path_;
+  std::vector<io::InputProblem>& problems_;
+  std::set<std::string, std::less<>> known_;
+};
+
+struct DistributionName {
+  std::string_view name;
+  DistributionKind kind;
+};
+constexpr DistributionName distribution_names[] = {{"uniform", DistributionKind::uniform},
+                                                   {"normal", DistributionKind::normal},
+                                                   {"lognormal", DistributionKind::lognormal},
+                                                   {"triangular", DistributionKind::triangular},
+                                                   {"choice", DistributionKind::choice}};
+
+// `[set]`: nested tables down to values, or quoted dotted keys ("environment.adhesion[1].mu0" = 0.05).
+void read_set(const Node& table, const std::string& prefix, std::vector<io::Assignment>& out) {
+  for (const auto& [key, value] : table.members) {
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (value.is_table()) {
+      read_set(value, path, out);
+    } else {
+      out.push_back({path, value});
+    }
+  }
+}
+
+// A grid range: from, to with step or count, both ends included.
+std::vector<double> range_values(TableReader& r, std::vector<io::InputProblem>& problems) {
+  const std::size_t before = problems.size();
+  const std::optional<double> from = r.number("from");
+  const std::optional<double> to = r.number("to");
+  const std::optional<double> step = r.number("step");
+  const std::optional<std::int64_t> count = r.integer("count", 2);
+  if (problems.size() != before) return {};
+  if (!from || !to || step.has_value() == count.has_value()) {
+    r.report(nullptr, "from", "from and to with one of step or count");
+    return {};
+  }
+  if (step && (*step <= 0.0 || *to < *from)) {
+    r.report(r.take("step"), "step", "a step > 0 with to ≥ from");
+    return {};
+  }
+  // Evenly spaced from `from` to exactly `to` when step divides the range.
+  const double intervals = step ? (*to - *from) / *step : static_cast<double>(*count - 1);
+  const double whole = std::round(intervals);
+  const bool even = std::abs(intervals - whole) < 1e-9 * std::max(1.0, whole);
+  const auto n = static_cast<std::size_t>(even ? whole : std::floor(intervals)) + 1;
+  // Rounded to 15 significant digits, so that 0.02 + 2 × 0.02 is 0.06 as
+  // written by hand, not 0.06000000000000001.
+  const auto round15 = [](double x) { return std::stod(fmt::format("{:.15g}", x)); };
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] = round15(even ? (n == 1 ? *from : *from + (*to - *from) * static_cast<double>(i) / static_cast<double>(n - 1))
+                        : *from + *step * static_cast<double>(i));
+  }
+  return v;
+}
+
+void read_distribution(TableReader& r, StudyVariable& v, std::vector<io::InputProblem>& problems) {
+  const Node* dn = r.take("distribution");
+  Distribution& d = v.distribution;
+  bool named = false;
+  for (const DistributionName& n : distribution_names) {
+    if (dn->kind == Node::Kind::string && dn->string == n.name) {
+      d.kind = n.kind;
+      named = true;
+    }
+  }
+  if (!named) return r.report(dn, "distribution", "one of \"uniform\", \"normal\", \"lognormal\", \"triangular\", \"choice\"");
+  const std::size_t before = problems.size();
+  const auto need = [&](std::string_view key) {
+    const std::optional<double> x = r.number(key);
+    if (!x && problems.size() == before) r.report(nullptr, key, "a number (" + std::string(dn->string) + " needs it)");
+    return x.value_or(0.0);
+  };
+  switch (d.kind) {
+    case DistributionKind::uniform:
+      d.a = need("low");
+      d.b = need("high");
+      if (problems.size() == before && !(d.a < d.b)) r.report(r.take("high"), "high", "high > low");
+      break;
+    case DistributionKind::normal:
+      d.a = need("mean");
+      d.b = need("standard_deviation");
+      if (problems.size() == before && !(d.b > 0)) r.report(r.take("standard_deviation"), "standard_deviation", "> 0");
+      break;
+    case DistributionKind::lognormal:
+      d.a = need("median");
+      d.b = need("sigma");
+      if (problems.size() == before && !(d.a > 0 && d.b > 0)) r.report(r.take("sigma"), "sigma", "median > 0 and sigma > 0");
+      break;
+    case DistributionKind::triangular:
+      d.a = need("low");
+      d.b = need("mode");
+      d.c = need("high");
+      if (problems.size() == before && !(d.a <= d.b && d.b <= d.c && d.a < d.c)) {
+        r.report(r.take("mode"), "mode", "low ≤ mode ≤ high, low < high");
+      }
+      break;
+    case DistributionKind::choice: {
+      const Node* values = r.take("values");
+      if (!values || !values->is_array() || values->items.empty()) {
+        return r.report(values, "values", "a non-empty array of the values to choose from");
+      }
+      v.values = values->items;
+      d.weights.assign(v.values.size(), 1.0);
+      if (const Node* w = r.take("weights")) {
+        bool ok = w->is_array() && w->items.size() == v.values.size();
+        double total = 0.0;
+        for (std::size_t i = 0; ok && i < w->items.size(); ++i) {
+          const Node& e = w->items[i];
+          const double x = e.kind == Node::Kind::integer ? static_cast<double>(e.integer) : e.floating;
+          ok = (e.kind == Node::Kind::integer || e.kind == Node::Kind::floating) && x >= 0 && std::isfinite(x);
+          d.weights[i] = x;
+          total += x;
+        }
+        if (!ok || !(total > 0)) r.report(w, "weights", "one number ≥ 0 per value, not all 0");
+      }
+      return;
+    }
+  }
+  if (const auto lo = r.number("min")) d.min = *lo;
+  if (const auto hi = r.number("max")) d.max = *hi;
+  if (d.min > d.max) r.report(r.take("max"), "max", "max ≥ min");
+}
+
+StudyVariable read_variable(const Node& table, const std::string& path, StudyKind kind,
+                            std::vector<io::InputProblem>& problems) {
+  TableReader r(table, path, problems);
+  StudyVariable v;
+  if (const auto key = r.text("key")) {
+    v.key = *key;
+  } else if (!r.has("key")) {
+    r.report(nullptr, "key", "the scenario key that varies (e.g. \"environment.adhesion[1].mu0\")");
+  }
+  v.unit = r.text("unit").value_or("");
+  if (kind == StudyKind::grid) {
+    if (r.has("distribution")) r.report(r.take("distribution"), "distribution", std::string(grid_keys) + " (a grid)");
+    if (const Node* values = r.take("values")) {
+      if (!values->is_array() || values->items.empty()) {
+        r.report(values, "values", "a non-empty array of values");
+      } else {
+        v.values = values->items;
+      }
+      if (r.has("from")) r.report(r.take("from"), "from", "values or a range, not both");
+    } else {
+      for (const double x : range_values(r, problems)) v.values.push_back(unit_value(x, v.unit));
+    }
+  } else if (!r.has("distribution")) {
+    r.report(nullptr, "distribution", "a distribution (a Monte Carlo study)");
+  } else {
+    read_distribution(r, v, problems);
+  }
+  r.finish();
+  return v;
+}
+
+}  // namespace
+
+StudySpec read_study_text(std::string_view toml, const std::string& source) {
+  const Node root = io::parse_toml_document(toml, source);
+  std::vector<io::InputProblem> problems;
+  TableReader r(root, "", problems);
+  StudySpec s;
+  s.name = r.text("name").value_or("");
+  if (const auto base = r.text("base")) {
+    s.base = *base;
+  } else if (!r.has("base")) {
+    r.report(nullptr, "base", "the base scenario: a file, or a built-in name such as \"library/class158-leaf-patch\"");
+  }
+  if (const Node* kind = r.take("kind")) {
+    if (kind->kind == Node::Kind::string && kind->string == "monte_carlo") {
+      s.kind = StudyKind::monte_carlo;
+    } else if (!(kind->kind == Node::Kind::string && kind->string == "grid")) {
+      r.report(kind, "kind", "\"grid\" or \"monte_carlo\"");
+    }
+  } else {
+    r.report(nullptr, "kind", "\"grid\" or \"monte_carlo\"");
+  }
+  if (const Node* combine = r.take("combine")) {
+    if (combine->kind == Node::Kind::string && combine->string == "zip") {
+      s.combine = Combine::zip;
+    } else if (!(combine->kind == Node::Kind::string && combine->string == "product")) {
+      r.report(combine, "combine", "\"product\" or \"zip\"");
+    }
+  }
+  if (const auto samples = r.integer("samples", 1)) s.samples = static_cast<std::size_t>(*samples);
+  if (const auto seed = r.integer("seed", 0)) s.seed = static_cast<std::uint64_t>(*seed);
+  s.latin_hypercube = r.flag("latin_hypercube").value_or(false);
+  if (const Node* limit = r.take("overrun_limit")) {
+    try {
+      if (limit->kind == Node::Kind::string) {
+        s.overrun_limit = parse_quantity(limit->string, Dimension::length);
+      } else if (limit->kind == Node::Kind::floating || limit->kind == Node::Kind::integer) {
+        s.overrun_limit = limit->kind == Node::Kind::integer ? static_cast<double>(limit->integer) : limit->floating;
+      } else {
+        r.report(limit, "overrun_limit", io::describe_quantity(Dimension::length));
+      }
+    } catch (const UnitError& e) {
+      r.report(limit, "overrun_limit", e.what());
+    }
+  }
+  if (const Node* set = r.take("set")) {
+    if (set->is_table()) {
+      read_set(*set, "", s.set);
+    } else {
+      r.report(set, "set", "a table of scenario keys and the values every run gives them");
+    }
+  }
+  if (const Node* vary = r.take("vary"); vary && vary->is_array() && !vary->items.empty()) {
+    for (std::size_t i = 0; i < vary->items.size(); ++i) {
+      const std::string path = "vary[" + std::to_string(i) + "]";
+      if (!vary->items[i].is_table()) {
+        problems.push_back(io::problem_at(&vary->items[i], root, path, "a table ([[vary]])"));
+        continue;
+      }
+      s.variables.push_back(read_variable(vary->items[i], path, s.kind, problems));
+    }
+  } else {
+    r.report(vary, "vary", "one [[vary]] table or more: the keys that vary");
+  }
+  r.finish();
+  if (problems.empty() && s.kind == StudyKind::monte_carlo && s.samples == 0) {
+    r.report(nullptr, "samples", "the number of runs of a Monte Carlo study (an integer ≥ 1)");
+  }
+  if (problems.empty() && s.kind == StudyKind::grid && s.combine == Combine::zip) {
+    for (const StudyVariable& v : s.variables) {
+      if (v.values.size() != s.variables.front().values.size()) {
+        r.report(nullptr, "combine", "as many values for every key when they are zipped");
+        break;
+      }
+    }
+  }
+  if (!problems.empty()) throw io::InputError(std::move(problems));
+  return s;
+}
+
+StudySpec read_study_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    io::InputProblem p;
+    p.file = path.string();
+    p.problem = "cannot read the file";
+    p.expected = "a readable study file (TOML)";
+    throw io::InputError({p});
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return read_study_text(text.str(), path.string());
+}
+
+BaseScenario find_base_scenario(const std::string& base, const std::filesystem::path& study_dir) {
+  const std::filesystem::path file = study_dir / base;
+  if (std::filesystem::is_regular_file(file)) return {io::read_scenario_document(file), file.string()};
+  for (const std::string& name : {base, base + ".toml"}) {
+    if (const auto text = io::find_embedded_file(name)) {
+      return {io::parse_toml_document(*text, "scenarios/" + name + " (built in)"), "scenarios/" + name + " (built in)"};
+    }
+  }
+  io::InputProblem p;
+  p.key = "base";
+  p.value = "\"" + base + "\"";
+  p.problem = "no such file beside the study file and no such built-in scenario";
+  p.expected = "a scenario file, or a name under scenarios/ such as \"library/class158-leaf-patch\"";
+  throw io::InputError({p});
+}
+
+}  // namespace labrador::studies

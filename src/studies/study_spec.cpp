@@ -1,0 +1,158 @@
+#include "studies/study_spec.hpp"
+
+#include <sstream>
+
+#include "io/toml_document.hpp"
+
+namespace labrador::studies {
+namespace {
+
+using io::Node;
+
+Node text_node(std::string s) {
+  Node n;
+  n.kind = Node::Kind::string;
+  n.string = std::move(s);
+  return n;
+}
+
+Node number_node(double x) {
+  Node n;
+  n.kind = Node::Kind::floating;
+  n.floating = x;
+  return n;
+}
+
+Node array_node(std::vector<Node> items) {
+  Node n;
+  n.kind = Node::Kind::array;
+  n.items = std::move(items);
+  return n;
+}
+
+Node drawn_value(const StudyVariable& v, double x) {
+  if (v.distribution.kind == DistributionKind::choice) return v.values[static_cast<std::size_t>(x)];
+  return unit_value(x, v.unit);
+}
+
+constexpr std::string_view distribution_name(DistributionKind k) {
+  switch (k) {
+    case DistributionKind::uniform: return "uniform";
+    case DistributionKind::normal: return "normal";
+    case DistributionKind::lognormal: return "lognormal";
+    case DistributionKind::triangular: return "triangular";
+    case DistributionKind::choice: return "choice";
+  }
+  return "";
+}
+
+Node variable_node(const StudySpec& s, const StudyVariable& v) {
+  Node t = io::table_node({});
+  t.members.emplace_back("key", text_node(v.key));
+  if (!v.unit.empty()) t.members.emplace_back("unit", text_node(v.unit));
+  if (s.kind == StudyKind::grid) {
+    t.members.emplace_back("values", array_node(v.values));
+    return t;
+  }
+  const Distribution& d = v.distribution;
+  t.members.emplace_back("distribution", text_node(std::string(distribution_name(d.kind))));
+  const auto put = [&t](const char* key, double x) { t.members.emplace_back(key, number_node(x)); };
+  switch (d.kind) {
+    case DistributionKind::uniform: put("low", d.a), put("high", d.b); break;
+    case DistributionKind::normal: put("mean", d.a), put("standard_deviation", d.b); break;
+    case DistributionKind::lognormal: put("median", d.a), put("sigma", d.b); break;
+    case DistributionKind::triangular: put("low", d.a), put("mode", d.b), put("high", d.c); break;
+    case DistributionKind::choice: {
+      t.members.emplace_back("values", array_node(v.values));
+      std::vector<Node> w;
+      for (const double x : d.weights) w.push_back(number_node(x));
+      t.members.emplace_back("weights", array_node(std::move(w)));
+      return t;
+    }
+  }
+  if (d.min > -1e300) put("min", d.min);
+  if (d.max < 1e300) put("max", d.max);
+  return t;
+}
+
+}  // namespace
+
+Node unit_value(double x, const std::string& unit) {
+  if (unit.empty()) return number_node(x);
+  return text_node(io::node_text(number_node(x)) + " " + unit);
+}
+
+std::vector<std::vector<Node>> study_values(const StudySpec& spec) {
+  std::vector<std::vector<Node>> runs;
+  const std::size_t nv = spec.variables.size();
+  if (spec.kind == StudyKind::monte_carlo) {
+    runs.assign(spec.samples, std::vector<Node>(nv));
+    for (std::size_t j = 0; j < nv; ++j) {
+      const StudyVariable& v = spec.variables[j];
+      const std::vector<double> x = sample(v.distribution, spec.seed, j, spec.samples, spec.latin_hypercube);
+      for (std::size_t i = 0; i < spec.samples; ++i) runs[i][j] = drawn_value(v, x[i]);
+    }
+    return runs;
+  }
+  if (spec.combine == Combine::zip) {
+    const std::size_t n = nv == 0 ? 0 : spec.variables.front().values.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<Node> row;
+      for (const StudyVariable& v : spec.variables) row.push_back(v.values[i]);
+      runs.push_back(std::move(row));
+    }
+    return runs;
+  }
+  // Cartesian product, the last key varying fastest.
+  std::size_t n = 1;
+  for (const StudyVariable& v : spec.variables) n *= v.values.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<Node> row(nv);
+    std::size_t rest = i;
+    for (std::size_t j = nv; j-- > 0;) {
+      const std::size_t size = spec.variables[j].values.size();
+      row[j] = spec.variables[j].values[rest % size];
+      rest /= size;
+    }
+    runs.push_back(std::move(row));
+  }
+  return runs;
+}
+
+std::string resolved_study_toml(const StudySpec& s, const std::string& base_source) {
+  Node root = io::table_node({});
+  if (!s.name.empty()) root.members.emplace_back("name", text_node(s.name));
+  root.members.emplace_back("base", text_node(s.base));
+  root.members.emplace_back("kind", text_node(s.kind == StudyKind::grid ? "grid" : "monte_carlo"));
+  if (s.kind == StudyKind::grid) {
+    root.members.emplace_back("combine", text_node(s.combine == Combine::product ? "product" : "zip"));
+  } else {
+    Node samples;
+    samples.kind = Node::Kind::integer;
+    samples.integer = static_cast<std::int64_t>(s.samples);
+    root.members.emplace_back("samples", samples);
+    Node seed = samples;
+    seed.integer = static_cast<std::int64_t>(s.seed);
+    root.members.emplace_back("seed", seed);
+    Node lhs;
+    lhs.kind = Node::Kind::boolean;
+    lhs.boolean = s.latin_hypercube;
+    root.members.emplace_back("latin_hypercube", lhs);
+  }
+  if (s.overrun_limit) root.members.emplace_back("overrun_limit", number_node(*s.overrun_limit));
+  if (!s.set.empty()) {
+    Node set = io::table_node({});
+    for (const io::Assignment& a : s.set) set.members.emplace_back(a.key, a.value);
+    root.members.emplace_back("set", set);
+  }
+  std::vector<Node> vary;
+  for (const StudyVariable& v : s.variables) vary.push_back(variable_node(s, v));
+  root.members.emplace_back("vary", array_node(std::move(vary)));
+  std::ostringstream out;
+  out << "# Resolved study written by labrador: every default written out, ranges listed,\n"
+      << "# overrun_limit in m. Base scenario read from: " << base_source << "\n\n"
+      << io::toml_text(root) << "\n";
+  return out.str();
+}
+
+}  // namespace labrador::studies

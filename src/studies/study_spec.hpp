@@ -1,0 +1,73 @@
+// studies/study_spec.hpp — a study: a base scenario and what varies.
+//
+// A study file (docs/studies.md) names a base scenario and the keys that
+// vary between its runs. Each run is the base document with a list of
+// assignments (io/document_edit.hpp) — the same edit as `labrador run --set`
+// — so every varied value is checked by the scenario reader as if written in
+// the file. Kinds:
+//   grid         listed or ranged values per key; the cartesian product of
+//                the keys, or the keys zipped (the i-th value of each);
+//   monte_carlo  `samples` runs, each key drawn from its distribution
+//                (studies/sampling.hpp) from (seed, run, key) alone.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/document.hpp"
+#include "io/document_edit.hpp"
+#include "studies/sampling.hpp"
+
+namespace labrador::studies {
+
+enum class StudyKind { grid, monte_carlo };
+enum class Combine { product, zip };
+
+struct StudyVariable {
+  std::string key;               // dotted key path of the scenario
+  std::string unit;              // appended to each number drawn or ranged ("m": "250.5 m"); empty: bare number
+  std::vector<io::Node> values;  // grid: the values; monte_carlo choice: the choices
+  Distribution distribution;     // monte_carlo
+};
+
+struct StudySpec {
+  std::string name;
+  std::string base;  // the base scenario as written: a file (relative to the study file) or a library name
+  StudyKind kind = StudyKind::grid;
+  Combine combine = Combine::product;
+  std::size_t samples = 0;  // monte_carlo
+  std::uint64_t seed = 1;
+  bool latin_hypercube = false;
+  std::optional<double> overrun_limit;  // stopping distance [m] whose exceedance probability is estimated
+  std::vector<io::Assignment> set;      // fixed changes to the base, applied to every run first
+  std::vector<StudyVariable> variables;
+};
+
+// The base scenario's document and where it came from.
+struct BaseScenario {
+  io::Node document;
+  std::string source;
+};
+
+// Reads a study file (TOML). Throws io::InputError naming file:line, key and
+// what was expected.
+StudySpec read_study_file(const std::filesystem::path& path);
+StudySpec read_study_text(std::string_view toml, const std::string& source);
+
+// `base` as a file beside the study file, else as a built-in scenario
+// ("library/class158-leaf-patch", "default"; ".toml" may be left off).
+BaseScenario find_base_scenario(const std::string& base, const std::filesystem::path& study_dir);
+
+// x as a value of the scenario: a number, or "<x> <unit>" when `unit` is given.
+io::Node unit_value(double x, const std::string& unit);
+
+// The varied values of every run: runs[i][j] is variable j's value in run i.
+std::vector<std::vector<io::Node>> study_values(const StudySpec& spec);
+
+// The study with every default written out (seed, samples, combine, …): study.resolved.toml.
+std::string resolved_study_toml(const StudySpec& spec, const std::string& base_source);
+
+}  // namespace labrador::studies
