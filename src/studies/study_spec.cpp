@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "io/toml_document.hpp"
 
 namespace labrador::studies {
@@ -79,7 +81,7 @@ Node variable_node(const StudySpec& s, const StudyVariable& v) {
 
 Node unit_value(double x, const std::string& unit) {
   if (unit.empty()) return number_node(x);
-  return text_node(io::node_text(number_node(x)) + " " + unit);
+  return text_node(fmt::format("{} {}", x, unit));  // shortest round trip: "40 mph", "0.25 m"
 }
 
 std::vector<std::vector<Node>> study_values(const StudySpec& spec) {

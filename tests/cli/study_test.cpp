@@ -1,0 +1,128 @@
+// `labrador run --set` and `labrador study` through the real executable.
+#include "cli/cli_support.hpp"
+
+#include "io/embedded_files.hpp"
+
+namespace labrador::cli_test {
+namespace {
+
+class Study : public CliTest {
+ protected:
+  fs::path leaf_patch() const {
+    return scenario("leaf.toml", std::string(*io::find_embedded_file("library/class158-leaf-patch.toml")));
+  }
+
+  // A small Monte Carlo on the leaf patch, from 40 mph to keep it quick.
+  fs::path monte_carlo(int seed) const {
+    return scenario("mc" + std::to_string(seed) + ".toml", R"(
+base = "leaf.toml"
+kind = "monte_carlo"
+samples = 8
+seed = )" + std::to_string(seed) + R"(
+overrun_limit = "200 m"
+[set]
+"environment.initial_speed" = "40 mph"
+[[vary]]
+key = "environment.adhesion[1].mu0"
+distribution = "uniform"
+low = 0.02
+high = 0.1
+[[vary]]
+key = "environment.brake_demand.demand"
+distribution = "choice"
+values = ["notch 3", "emergency"]
+weights = [3, 1]
+)");
+  }
+};
+
+TEST_F(Study, SetGivesBitForBitWhatTheSameChangeInTheFileGives) {
+  const fs::path file = leaf_patch();
+  std::string edited = read_text(file);
+  edited.replace(edited.find("\"60 mph\""), 8, "\"50 mph\"");
+  edited.replace(edited.find("mu0 = 0.03"), 10, "mu0 = 0.05");
+  edited.replace(edited.find("{ enabled = true }"), 18, "{ enabled = false }");
+  const fs::path changed = scenario("changed.toml", edited);
+
+  const CommandResult set = labrador("run " + quoted(file.string()) + " -q -o set --set " +
+                                     quoted("environment.initial_speed=\"50 mph\"") +
+                                     " --set 'environment.adhesion[1].mu0=0.05' --set train.all_vehicles.wsp.enabled=false");
+  ASSERT_EQ(set.exit_code, 0) << set.err;
+  ASSERT_EQ(labrador("run " + quoted(changed.string()) + " -q -o file").exit_code, 0);
+  ASSERT_EQ(labrador("run " + quoted(file.string()) + " -q -o plain").exit_code, 0);
+  EXPECT_EQ(read_text(work() / "set" / "timeseries.csv"), read_text(work() / "file" / "timeseries.csv"));
+  EXPECT_NE(read_text(work() / "set" / "timeseries.csv"), read_text(work() / "plain" / "timeseries.csv"));
+}
+
+TEST_F(Study, BadSetKeysAndValuesAreErrorsNamingTheKey) {
+  const CommandResult key = labrador("run -q -o a --set environment.initial_sped=3");
+  EXPECT_EQ(key.exit_code, 2);
+  EXPECT_NE(key.err.find("'environment.initial_sped': unknown key"), std::string::npos) << key.err;
+  const CommandResult value = labrador("run -q -o a --set " + quoted("environment.initial_speed=\"60 parsecs\""));
+  EXPECT_EQ(value.exit_code, 2);
+  EXPECT_NE(value.err.find("'environment.initial_speed' = \"60 parsecs\""), std::string::npos) << value.err;
+  const CommandResult index = labrador("run -q -o a --set environment.adhesion[7].mu0=0.1");
+  EXPECT_EQ(index.exit_code, 2);
+  EXPECT_NE(index.err.find("'environment.adhesion[7].mu0'"), std::string::npos) << index.err;
+}
+
+TEST_F(Study, MonteCarloIsBitIdenticalOnOneAndTwoThreadsAndSeedsDiffer) {
+  leaf_patch();
+  const fs::path study = monte_carlo(1);
+  const CommandResult one = labrador("study " + quoted(study.string()) + " -q -j 1 -o one");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  ASSERT_EQ(labrador("study " + quoted(study.string()) + " -q -j 2 -o two").exit_code, 0);
+  ASSERT_EQ(labrador("study " + quoted(monte_carlo(2).string()) + " -q -j 2 -o seed2").exit_code, 0);
+
+  EXPECT_EQ(entries(work() / "one"),
+            (std::set<std::string>{"runs.csv", "statistics.csv", "overrun.csv", "study.resolved.toml"}));
+  const std::string runs = read_text(work() / "one" / "runs.csv");
+  EXPECT_EQ(runs, read_text(work() / "two" / "runs.csv"));
+  EXPECT_EQ(read_text(work() / "one" / "statistics.csv"), read_text(work() / "two" / "statistics.csv"));
+  EXPECT_NE(runs, read_text(work() / "seed2" / "runs.csv"));
+  EXPECT_EQ(lines_with(runs, ",standstill,").size(), 8u) << runs;
+  EXPECT_EQ(runs.rfind("run,environment.adhesion[1].mu0,environment.brake_demand.demand,end,", 0), 0u) << runs;
+  EXPECT_EQ(lines_with(read_text(work() / "one" / "overrun.csv"), ",200").size(), 1u);  // N = 8 < 10: the final row only
+
+  // The resolved study runs to the same table.
+  fs::copy_file(work() / "one" / "study.resolved.toml", in() / "resolved.toml");
+  ASSERT_EQ(labrador("study " + quoted((in() / "resolved.toml").string()) + " -q -o again").exit_code, 0);
+  EXPECT_EQ(runs, read_text(work() / "again" / "runs.csv"));
+}
+
+TEST_F(Study, GridRunsTheProductAndWritesAStatisticsRowPerMeasure) {
+  leaf_patch();
+  const fs::path study = scenario("grid.toml", R"(
+base = "leaf.toml"
+kind = "grid"
+[set]
+"environment.initial_speed" = "30 mph"
+[[vary]]
+key = "environment.adhesion[1].mu0"
+values = [0.02, 0.08]
+[[vary]]
+key = "train.all_vehicles.wsp.enabled"
+values = [true, false]
+)");
+  const CommandResult r = labrador("study " + quoted(study.string()) + " -o grid");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("4 runs"), std::string::npos) << r.out;
+  const std::string runs = read_text(work() / "grid" / "runs.csv");
+  EXPECT_EQ(lines_with(runs, "0.02,true,").size(), 1u) << runs;
+  EXPECT_EQ(lines_with(runs, "0.08,false,").size(), 1u) << runs;
+  const std::string stats = read_text(work() / "grid" / "statistics.csv");
+  EXPECT_EQ(stats.rfind("measure,count,mean,standard_deviation,p5,p50,p95,p99\n", 0), 0u);
+  EXPECT_EQ(lines_with(stats, "stopping_distance_m,4,").size(), 1u) << stats;
+  EXPECT_FALSE(fs::exists(work() / "grid" / "overrun.csv"));
+}
+
+TEST_F(Study, ABadStudyFileIsAnErrorNamingTheKey) {
+  const fs::path study = scenario("bad.toml", "base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"x\"\nvalus = [1]\n");
+  const CommandResult r = labrador("study " + quoted(study.string()) + " -o bad");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'vary[0].valus'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(work() / "bad"));
+}
+
+}  // namespace
+}  // namespace labrador::cli_test
