@@ -76,6 +76,23 @@ class TableReader {
     return std::nullopt;
   }
 
+  // One of `choices` by name; false when absent or reported.
+  template <class E, std::size_t N>
+  bool choice(std::string_view key, E& x, const Choice<E> (&choices)[N]) {
+    const Node* n = take(key);
+    if (!n) return false;
+    std::string names;
+    for (const Choice<E>& c : choices) {
+      if (n->kind == Node::Kind::string && n->string == c.name) {
+        x = c.value;
+        return true;
+      }
+      names += (names.empty() ? "\"" : ", \"") + std::string(c.name) + "\"";
+    }
+    report(n, key, "one of " + names);
+    return false;
+  }
+
   void finish() {
     for (const auto& [key, value] : table_.members) {
       if (known_.count(key) == 0) report(&value, key, "a key of a study (docs/studies.md)");
@@ -94,15 +111,16 @@ class TableReader {
   std::set<std::string, std::less<>> known_;
 };
 
-struct DistributionName {
-  std::string_view name;
-  DistributionKind kind;
-};
-constexpr DistributionName distribution_names[] = {{"uniform", DistributionKind::uniform},
-                                                   {"normal", DistributionKind::normal},
-                                                   {"lognormal", DistributionKind::lognormal},
-                                                   {"triangular", DistributionKind::triangular},
-                                                   {"choice", DistributionKind::choice}};
+constexpr Choice<DistributionKind> distributions[] = {
+    {"uniform", DistributionKind::uniform, "low, high"},
+    {"normal", DistributionKind::normal, "mean, standard_deviation"},
+    {"lognormal", DistributionKind::lognormal, "median, sigma (of ln x)"},
+    {"triangular", DistributionKind::triangular, "low, mode, high"},
+    {"choice", DistributionKind::choice, "values, weights"}};
+constexpr Choice<StudyKind> kinds[] = {{"grid", StudyKind::grid, "listed or ranged values"},
+                                       {"monte_carlo", StudyKind::monte_carlo, "random samples"}};
+constexpr Choice<Combine> combines[] = {{"product", Combine::product, "every combination"},
+                                        {"zip", Combine::zip, "the i-th value of every key together"}};
 
 // `[set]`: nested tables down to values, or quoted dotted keys ("environment.adhesion[1].mu0" = 0.05).
 void read_set(const Node& table, const std::string& prefix, std::vector<io::Assignment>& out) {
@@ -149,20 +167,13 @@ std::vector<double> range_values(TableReader& r, std::vector<io::InputProblem>& 
 }
 
 void read_distribution(TableReader& r, StudyVariable& v, std::vector<io::InputProblem>& problems) {
-  const Node* dn = r.take("distribution");
   Distribution& d = v.distribution;
-  bool named = false;
-  for (const DistributionName& n : distribution_names) {
-    if (dn->kind == Node::Kind::string && dn->string == n.name) {
-      d.kind = n.kind;
-      named = true;
-    }
-  }
-  if (!named) return r.report(dn, "distribution", "one of \"uniform\", \"normal\", \"lognormal\", \"triangular\", \"choice\"");
+  if (!r.choice("distribution", d.kind, distributions)) return;
+  const std::string name(distributions[static_cast<std::size_t>(d.kind)].name);
   const std::size_t before = problems.size();
   const auto need = [&](std::string_view key) {
     const std::optional<double> x = r.number(key);
-    if (!x && problems.size() == before) r.report(nullptr, key, "a number (" + std::string(dn->string) + " needs it)");
+    if (!x && problems.size() == before) r.report(nullptr, key, "a number (" + name + " needs it)");
     return x.value_or(0.0);
   };
   switch (d.kind) {
@@ -260,22 +271,9 @@ StudySpec read_study_text(std::string_view toml, const std::string& source) {
   } else if (!r.has("base")) {
     r.report(nullptr, "base", "the base scenario: a file, or a built-in name such as \"library/class158-leaf-patch\"");
   }
-  if (const Node* kind = r.take("kind")) {
-    if (kind->kind == Node::Kind::string && kind->string == "monte_carlo") {
-      s.kind = StudyKind::monte_carlo;
-    } else if (!(kind->kind == Node::Kind::string && kind->string == "grid")) {
-      r.report(kind, "kind", "\"grid\" or \"monte_carlo\"");
-    }
-  } else {
-    r.report(nullptr, "kind", "\"grid\" or \"monte_carlo\"");
-  }
-  if (const Node* combine = r.take("combine")) {
-    if (combine->kind == Node::Kind::string && combine->string == "zip") {
-      s.combine = Combine::zip;
-    } else if (!(combine->kind == Node::Kind::string && combine->string == "product")) {
-      r.report(combine, "combine", "\"product\" or \"zip\"");
-    }
-  }
+  if (!r.has("kind")) r.report(nullptr, "kind", "\"grid\" or \"monte_carlo\"");
+  r.choice("kind", s.kind, kinds);
+  r.choice("combine", s.combine, combines);
   if (const auto samples = r.integer("samples", 1)) s.samples = static_cast<std::size_t>(*samples);
   if (const auto seed = r.integer("seed", 0)) s.seed = static_cast<std::uint64_t>(*seed);
   s.latin_hypercube = r.flag("latin_hypercube").value_or(false);
