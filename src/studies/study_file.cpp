@@ -3,6 +3,7 @@
 // The keys of a study are few and some hold any TOML value (grid values,
 // choices), which the field list cannot describe, so they are read here by
 // hand.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -14,6 +15,7 @@
 #include "io/document_reader.hpp"
 #include "io/embedded_files.hpp"
 #include "io/input_error.hpp"
+#include "io/key_bounds.hpp"
 #include "io/scenario_loader.hpp"
 #include "io/toml_document.hpp"
 #include "studies/study_spec.hpp"
@@ -224,7 +226,13 @@ void read_distribution(TableReader& r, StudyVariable& v, std::vector<io::InputPr
   }
   if (const auto lo = r.number("min")) d.min = *lo;
   if (const auto hi = r.number("max")) d.max = *hi;
-  if (d.min > d.max) r.report(r.take("max"), "max", "max ≥ min");
+  // Within the key's own bounds too, where the draw is in SI (no unit); just
+  // inside an open bound, which the value itself may not take.
+  if (const std::optional<Bounds> b = v.unit.empty() ? io::key_bounds(v.key) : std::nullopt) {
+    d.min = std::max(d.min, b->min_open ? std::nextafter(b->min, b->max) : b->min);
+    d.max = std::min(d.max, b->max_open ? std::nextafter(b->max, b->min) : b->max);
+  }
+  if (d.min > d.max) r.report(r.take("max"), "max", "max ≥ min, within the key's bounds");
 }
 
 StudyVariable read_variable(const Node& table, const std::string& path, StudyKind kind,

@@ -1,6 +1,8 @@
 // Study files: the runs a grid or Monte Carlo study makes, and its errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "io/embedded_files.hpp"
 #include "io/input_error.hpp"
 #include "studies/study_run.hpp"
@@ -95,6 +97,24 @@ values = ["notch 3", "emergency"]
   std::string other = mc;
   other.replace(other.find("seed = 5"), 8, "seed = 6");
   EXPECT_NE(column(runs, 0), column(study_values(read_study_text(other, "m.toml")), 0));
+}
+
+TEST(StudySpec, MonteCarloDrawsAreClippedToTheKeysOwnBounds) {
+  // μ0 > 0 by its field: a normal reaching below 0 is clipped just above it.
+  const auto runs = study_values(read_study_text(R"(
+base = "default"
+kind = "monte_carlo"
+samples = 500
+[[vary]]
+key = "environment.adhesion[1].mu0"
+distribution = "normal"
+mean = 0.02
+standard_deviation = 0.05
+)", "b.toml"));
+  double lowest = 1.0;
+  for (const auto& r : runs) lowest = std::min(lowest, r[0].floating);
+  EXPECT_GT(lowest, 0.0);
+  EXPECT_LT(lowest, 1e-300);
 }
 
 TEST(StudySpec, ErrorsNameTheKey) {
