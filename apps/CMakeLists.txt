@@ -5,3 +5,15 @@ target_link_libraries(labrador_cli PRIVATE labrador CLI11::CLI11 labrador_warnin
 # Start-up (README "Performance"): a static executable needs no dynamic loader
 # — relocating libstdc++ was most of `labrador check`'s time.
 target_link_options(labrador_cli PRIVATE -static)
+
+# `labrador --version`: the project version and, where the sources are a git
+# checkout, `git describe` of it when CMake was configured.
+find_package(Git QUIET)
+set(LABRADOR_GIT_DESCRIBE "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE LABRADOR_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+target_compile_definitions(labrador_cli PRIVATE LABRADOR_VERSION="${PROJECT_VERSION}"
+                                                LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")

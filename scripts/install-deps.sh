@@ -3,7 +3,7 @@
 # (python3-h5py and python3-pandas: the test that reads timeseries.h5 from Python).
 set -euo pipefail
 packages=(build-essential cmake g++ libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-          libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev python3-h5py python3-pandas)
+          libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev python3-h5py python3-pandas clang)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -10,10 +10,14 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <stop_token>
+#include <limits>
 #include <optional>
+#include <stop_token>
+#include <string_view>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -23,6 +27,7 @@
 #include "io/param_reference.hpp"
 #include "io/progress_line.hpp"
 #include "io/results.hpp"
+#include "io/scenario_library.hpp"
 #include "io/scenario_loader.hpp"
 #include "simulation/run.hpp"
 #include "simulation/summary.hpp"
@@ -34,6 +39,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace labrador;
+
+// How a scenario's source ends when it came from the built-in library.
+constexpr std::string_view builtin = " (built in)";
 
 enum ExitCode { ok = 0, internal_error = 1, bad_input = 2, run_failed = 3, validation_failed = 4, interrupted = 130 };
 
@@ -89,8 +97,46 @@ class RunMonitor {
   Clock::time_point last_;
 };
 
+// A valid scenario cannot make a run go non-finite, so the tests of that path
+// (exit 3, nothing written) set LABRADOR_TEST_NON_FINITE=1: the compiled model
+// is corrupted as tests/simulation/non_finite_test.cpp does.
+void inject_test_fault(io::LoadedScenario& loaded) {
+  const char* fault = std::getenv("LABRADOR_TEST_NON_FINITE");
+  if (fault != nullptr && std::string_view(fault) == "1" && !loaded.model.wheelsets.empty()) {
+    loaded.model.wheelsets.front().wheel_load = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+// A name that is not what the command takes: bad input, naming what it may be.
+[[noreturn]] void bad_name(const std::string& name, std::string problem, std::string expected) {
+  io::InputProblem p;
+  p.file = name;
+  p.problem = std::move(problem);
+  p.expected = std::move(expected);
+  throw io::InputError({p});
+}
+
+// A file, or else a scenario of the built-in library by name (`labrador list`).
+io::LoadedScenario load_named(const std::string& name, const std::vector<io::Assignment>& edits) {
+  if (fs::exists(name)) return io::load_scenario_file(name, edits);
+  const io::LibraryEntry* entry = io::find_library_entry(name);
+  if (entry != nullptr && entry->kind == io::LibraryKind::study) {
+    bad_name(name, "this is a study, not a scenario", "labrador study " + name);
+  }
+  if (entry != nullptr && entry->kind != io::LibraryKind::preset) {
+    return io::load_scenario_text(entry->text, "scenarios/" + std::string(entry->path) + std::string(builtin), edits);
+  }
+  if (entry != nullptr) {
+    bad_name(name, "this is a train preset, not a scenario", "a scenario that uses it: [train] preset = \"" + name + "\"");
+  }
+  bad_name(name, "no such file, nor a built-in scenario of that name",
+           "a scenario file or one of (labrador list): " + io::runnable_names());
+}
+
 io::LoadedScenario load(const std::string& path, const std::vector<io::Assignment>& edits = {}) {
-  return path.empty() ? io::load_default_scenario(edits) : io::load_scenario_file(path, edits);
+  io::LoadedScenario loaded = path.empty() ? io::load_default_scenario(edits) : load_named(path, edits);
+  inject_test_fault(loaded);
+  return loaded;
 }
 
 // --set KEY=VALUE, in the order given (a later one wins).
@@ -133,6 +179,8 @@ FormatFlag format_flag(const std::string& name) {
 int run_one(const std::string& scenario, std::string output, bool force, bool quiet, FormatFlag format,
             const std::vector<io::Assignment>& edits) {
   io::LoadedScenario loaded = load(scenario, edits);
+  // Say which scenario runs when a name chose one from the library.
+  if (!quiet && loaded.source.ends_with(builtin)) std::cout << "running " << loaded.source << "\n";
   if (format) loaded.scenario.simulation.format = *format;
   if (output.empty()) output = "results/" + (scenario.empty() ? std::string("default") : fs::path(scenario).stem().string());
   io::check_output_directory(output, force);
@@ -151,13 +199,15 @@ int run_one(const std::string& scenario, std::string output, bool force, bool qu
     return interrupted;
   }
 
+  // A failed run writes nothing and keeps what the directory held.
+  const bool failed = result.reason == EndReason::non_finite;
   const RunSummary summary = summarise(loaded.model, result);
-  io::write_results(output, force, loaded, result, summary);
+  if (!failed) io::write_results(output, force, loaded, result, summary);
   if (!quiet) {
     std::cout << io::summary_text(loaded, summary);
-    std::cout << fmt::format("  wall time {:.3f} s; results in {}\n", wall, output);
+    std::cout << fmt::format("  wall time {:.3f} s; {} {}\n", wall, failed ? "nothing written to" : "results in", output);
   }
-  if (result.reason == EndReason::non_finite) {
+  if (failed) {
     std::cerr << "labrador: " << result.failure << "\n";
     return run_failed;
   }
@@ -173,7 +223,7 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
   std::vector<io::InputProblem> problems;
   for (const std::string& file : files) {
     try {
-      loaded.push_back(io::load_scenario_file(file, edits));
+      loaded.push_back(load(file, edits));
       if (format) loaded.back().scenario.simulation.format = *format;
     } catch (const io::InputError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
@@ -194,7 +244,9 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
       loaded.size(), threads,
       [&](std::size_t i) {
         results[i] = labrador::run(loaded[i].model);
-        io::write_results(outputs[i], force, loaded[i], results[i], summarise(loaded[i].model, results[i]));
+        if (results[i].reason != EndReason::non_finite) {
+          io::write_results(outputs[i], force, loaded[i], results[i], summarise(loaded[i].model, results[i]));
+        }
       },
       [&](std::size_t finished) {
         if (!quiet) std::cerr << fmt::format("\r[{}/{}] runs finished", finished, loaded.size()) << std::flush;
@@ -232,8 +284,14 @@ int run_command(const std::vector<std::string>& args, const std::string& output,
 
 // A study: every run on `threads` workers, then runs.csv, statistics.csv, … in one new directory.
 int study_command(const std::string& file, std::string output, bool force, bool quiet, unsigned threads) {
-  const studies::StudySpec spec = studies::read_study_file(file);
-  const studies::BaseScenario base = studies::find_base_scenario(spec.base, fs::path(file).parent_path());
+  // A file, or else a study of the built-in library by name (`labrador list`).
+  const io::LibraryEntry* entry = fs::exists(file) ? nullptr : io::find_library_entry(file);
+  if (!fs::exists(file) && (entry == nullptr || entry->kind != io::LibraryKind::study)) {
+    bad_name(file, "no such file, nor a built-in study of that name", "a study file, or a study of labrador list");
+  }
+  const studies::StudySpec spec = entry ? studies::read_study_text(entry->text, "scenarios/" + std::string(entry->path))
+                                        : studies::read_study_file(file);
+  const studies::BaseScenario base = studies::find_base_scenario(spec.base, entry ? "" : fs::path(file).parent_path());
   if (output.empty()) output = "results/" + fs::path(file).stem().string();
   io::check_output_directory(output, force);
 
@@ -261,6 +319,36 @@ int validate_command(const std::string& output, bool force, bool quiet, unsigned
   return report.passed() ? ok : validation_failed;
 }
 
+int list_command() {
+  constexpr std::pair<io::LibraryKind, const char*> groups[] = {
+      {io::LibraryKind::preset, "Train presets ([train] preset = \"NAME\"; labrador show NAME):"},
+      {io::LibraryKind::scenario, "Scenarios (labrador run NAME; labrador show NAME):"},
+      {io::LibraryKind::validation, "Validation cases (labrador validate runs them all):"},
+      {io::LibraryKind::benchmark, "Benchmark stops (scripts/bench.sh):"},
+      {io::LibraryKind::study, "Studies (labrador study NAME; docs/studies.md):"},
+  };
+  const std::vector<io::LibraryEntry> entries = io::library_entries();
+  std::size_t width = 0;
+  for (const io::LibraryEntry& e : entries) width = std::max(width, e.name.size());
+  for (const auto& [kind, heading] : groups) {
+    std::cout << heading << "\n";
+    for (const io::LibraryEntry& e : entries) {
+      if (e.kind == kind) std::cout << fmt::format("  {:<{}}  {}\n", e.name, width, e.title);
+    }
+  }
+  return ok;
+}
+
+int show_command(const std::string& name) {
+  const io::LibraryEntry* entry = io::find_library_entry(name);
+  if (entry == nullptr) {
+    bad_name(name, "no built-in scenario or preset of that name",
+             "one of (labrador list): " + io::runnable_names() + ", or a preset");
+  }
+  std::cout << entry->text;
+  return ok;
+}
+
 int check_command(const std::string& scenario) {
   const io::LoadedScenario loaded = load(scenario);
   std::cout << fmt::format("{}: OK — {} vehicle(s), {} wheelsets\n", loaded.source, loaded.model.vehicles.size(),
@@ -268,11 +356,19 @@ int check_command(const std::string& scenario) {
   return ok;
 }
 
+// The project version, with `git describe` of the checkout it was configured from.
+std::string version_text() {
+  std::string text = "labrador " LABRADOR_VERSION;
+  if (!std::string_view(LABRADOR_GIT_DESCRIBE).empty()) text += " (git " LABRADOR_GIT_DESCRIBE ")";
+  return text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   studies::keep_freed_memory();
   CLI::App app{"labrador — passenger-train braking under low wheel–rail adhesion (LABRADOR model)"};
+  app.set_version_flag("--version", version_text());
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 1 internal error, 2 bad input (scenario, command line, output directory), "
              "3 run failed (non-finite state), 4 a validation case failed, 130 interrupted (Ctrl-C; nothing written).");
@@ -284,7 +380,8 @@ int main(int argc, char** argv) {
   unsigned threads = studies::default_threads();
   CLI::App* run = app.add_subcommand("run", "Run scenarios (the built-in default when none is given) and write "
                                             "timeseries.csv (or .h5), events.csv, summary.json and scenario.resolved.toml for each");
-  run->add_option("scenarios", scenarios, "Scenario files (TOML) or directories of them")->check(CLI::ExistingPath);
+  run->add_option("scenarios", scenarios,
+                  "Scenario files (TOML or JSON), directories of them, or names of built-in scenarios (labrador list)");
   run->add_option("-o,--output", output,
                   "Output directory of one scenario (default results/<name>); with several, the parent of one "
                   "directory per scenario (default results)");
@@ -327,11 +424,17 @@ int main(int argc, char** argv) {
   unsigned study_threads = studies::default_threads();
   CLI::App* study = app.add_subcommand("study", "Run a study (a grid or Monte Carlo over a base scenario, "
                                                 "docs/studies.md) and write runs.csv, statistics.csv and overrun.csv");
-  study->add_option("study", study_file, "Study file (TOML)")->required()->check(CLI::ExistingFile);
+  study->add_option("study", study_file, "Study file (TOML), or a built-in study by name (labrador list)")->required();
   study->add_option("-o,--output", study_output, "Output directory (default results/<study name>)");
   study->add_option("-j,--threads", study_threads, "Runs in parallel (default: all cores)")->check(CLI::Range(1u, 1024u));
   study->add_flag("--force", study_force, "Replace an existing non-empty output directory");
   study->add_flag("-q,--quiet", study_quiet, "Print nothing on success");
+
+  CLI::App* list = app.add_subcommand("list", "List the built-in train presets and scenarios with their titles");
+
+  std::string show_name;
+  CLI::App* show = app.add_subcommand("show", "Print a built-in scenario or preset (TOML), to start a scenario from");
+  show->add_option("name", show_name, "Its name, as labrador list gives it")->required();
 
   bool json = false;
   CLI::App* params = app.add_subcommand("params", "List every parameter with unit, default, meaning and source");
@@ -348,6 +451,8 @@ int main(int argc, char** argv) {
     if (*run) return run_command(scenarios, output, force, quiet, threads, format_flag(format_name), set_args);
     if (*check) return check_command(check_file);
     if (*study) return study_command(study_file, study_output, study_force, study_quiet, study_threads);
+    if (*list) return list_command();
+    if (*show) return show_command(show_name);
     if (*validate) return validate_command(validation_output, validation_force, validation_quiet, validation_threads);
     if (*params) {
       std::cout << (json ? io::parameter_reference_json() : io::parameter_reference_text());

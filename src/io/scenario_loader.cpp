@@ -83,8 +83,11 @@ Node resolved_document(const Scenario& scenario) {
 
 }  // namespace
 
-LoadedScenario load_scenario_text(std::string_view toml, const std::string& source_name) {
-  return load(parse_toml_document(toml, source_name), source_name);
+LoadedScenario load_scenario_text(std::string_view toml, const std::string& source_name,
+                                  const std::vector<Assignment>& edits) {
+  Node root = parse_toml_document(toml, source_name);
+  assign_all(root, edits);
+  return load(root, source_name);
 }
 
 LoadedScenario load_scenario_json(std::string_view json, const std::string& source_name) {

@@ -31,7 +31,8 @@ struct LoadedScenario {
 // A file ending in .json is read as JSON, any other as TOML; `edits`
 // (io/document_edit.hpp: --set, a study's run) change its document first.
 LoadedScenario load_scenario_file(const std::filesystem::path& path, const std::vector<Assignment>& edits = {});
-LoadedScenario load_scenario_text(std::string_view toml, const std::string& source_name);
+LoadedScenario load_scenario_text(std::string_view toml, const std::string& source_name,
+                                  const std::vector<Assignment>& edits = {});
 LoadedScenario load_scenario_json(std::string_view json, const std::string& source_name);
 LoadedScenario load_default_scenario(const std::vector<Assignment>& edits = {});
 

@@ -76,7 +76,8 @@ struct WheelsetSummary {
   double slide_distance = 0.0;
   double locked_time = 0.0;
   double longest_lock = 0.0;
-  double max_temperature = 0.0;
+  double max_contact_temperature = 0.0;  // rail temperature + the largest rise
+  double max_temperature_rise = 0.0;
 };
 
 template <class V>
@@ -88,7 +89,9 @@ void visit(V& v, const WheelsetSummary& w) {
   v.number(w.slide_distance, {"slide_distance_m", "m", "Train distance run while it slid"});
   v.number(w.locked_time, {"locked_time_s", "s", "Time held at θ̇ = 0 by its brake"});
   v.number(w.longest_lock, {"longest_lock_s", "s", "Longest continuous time held at θ̇ = 0"});
-  v.number(w.max_temperature, {"max_temperature_K", "K", "Largest contact temperature θ_w, eq. (14)"});
+  v.number(w.max_contact_temperature,
+           {"max_contact_temperature_K", "K", "Largest absolute contact temperature: rail temperature + the rise"});
+  v.number(w.max_temperature_rise, {"max_temperature_rise_K", "K", "Largest flash temperature rise θ_w, eq. (14)"});
 }
 
 struct ChannelSummary {
@@ -158,7 +161,9 @@ struct RunSummary {
   double mean_deceleration = 0.0;           // Δv/t
   double mean_deceleration_distance = 0.0;  // (v0² − v²)/2s
   std::optional<double> adhesion_utilisation;  // simulation/utilisation.hpp; needs the recorded signals
-  double max_temperature = 0.0;
+  double rail_temperature = 0.0;
+  double max_contact_temperature = 0.0;  // the rail temperature is constant: rail + the largest rise
+  double max_temperature_rise = 0.0;
   EnergySummary energy;
   WspSummary wsp;
   SandingSummary sanding;
@@ -183,7 +188,10 @@ void visit(V& v, const RunSummary& s) {
                     {"adhesion_utilisation", "1",
                      "Σ wheel–rail force / Σ peak of the Polach curve at each sample above 2 m/s (UIC 541-05 "
                      "strict form, docs/model.md); absent when the time series lacks the signals it needs"});
-  v.number(s.max_temperature, {"max_temperature_K", "K", "Largest contact temperature of any wheelset"});
+  v.number(s.rail_temperature, {"rail_temperature_K", "K", "Rail (ambient) temperature, environment.rail_temperature"});
+  v.number(s.max_contact_temperature,
+           {"max_contact_temperature_K", "K", "Largest absolute contact temperature of any wheelset"});
+  v.number(s.max_temperature_rise, {"max_temperature_rise_K", "K", "Largest flash temperature rise of any wheelset"});
   v.table(s.energy, {"energy_J", "J", "Energy by sink, trapezoidal integral of each power"});
   v.table(s.wsp, {"wsp", "", "Wheel slide protection, paper §3.6"});
   v.table(s.sanding, {"sanding", "", "Sanders, paper §3.7"});

@@ -13,9 +13,9 @@
 
 #include "core/units.hpp"
 #include "io/document_reader.hpp"
-#include "io/embedded_files.hpp"
 #include "io/input_error.hpp"
 #include "io/key_bounds.hpp"
+#include "io/scenario_library.hpp"
 #include "io/scenario_loader.hpp"
 #include "io/toml_document.hpp"
 #include "studies/study_spec.hpp"
@@ -277,7 +277,7 @@ StudySpec read_study_text(std::string_view toml, const std::string& source) {
   if (const auto base = r.text("base")) {
     s.base = *base;
   } else if (!r.has("base")) {
-    r.report(nullptr, "base", "the base scenario: a file, or a built-in name such as \"library/class158-leaf-patch\"");
+    r.report(nullptr, "base", "the base scenario: a file, or a built-in name such as \"class158-leaf-patch\"");
   }
   if (!r.has("kind")) r.report(nullptr, "kind", "\"grid\" or \"monte_carlo\"");
   r.choice("kind", s.kind, kinds);
@@ -350,16 +350,16 @@ StudySpec read_study_file(const std::filesystem::path& path) {
 BaseScenario find_base_scenario(const std::string& base, const std::filesystem::path& study_dir) {
   const std::filesystem::path file = study_dir / base;
   if (std::filesystem::is_regular_file(file)) return {io::read_scenario_document(file), file.string()};
-  for (const std::string& name : {base, base + ".toml"}) {
-    if (const auto text = io::find_embedded_file(name)) {
-      return {io::parse_toml_document(*text, "scenarios/" + name + " (built in)"), "scenarios/" + name + " (built in)"};
-    }
+  const io::LibraryEntry* entry = io::find_library_entry(base);
+  if (entry != nullptr && entry->kind != io::LibraryKind::preset && entry->kind != io::LibraryKind::study) {
+    const std::string source = "scenarios/" + std::string(entry->path) + " (built in)";
+    return {io::parse_toml_document(entry->text, source), source};
   }
   io::InputProblem p;
   p.key = "base";
   p.value = "\"" + base + "\"";
   p.problem = "no such file beside the study file and no such built-in scenario";
-  p.expected = "a scenario file, or a name under scenarios/ such as \"library/class158-leaf-patch\"";
+  p.expected = "a scenario file, or a built-in scenario of labrador list: " + io::runnable_names();
   throw io::InputError({p});
 }
 

@@ -57,8 +57,8 @@ struct BaseScenario {
 StudySpec read_study_file(const std::filesystem::path& path);
 StudySpec read_study_text(std::string_view toml, const std::string& source);
 
-// `base` as a file beside the study file, else as a built-in scenario
-// ("library/class158-leaf-patch", "default"; ".toml" may be left off).
+// `base` as a file beside the study file, else as a built-in scenario by its
+// `labrador list` name ("class158-leaf-patch", "default", "validation/ideal-stop").
 BaseScenario find_base_scenario(const std::string& base, const std::filesystem::path& study_dir);
 
 // x as a value of the scenario: a number, or "<x> <unit>" when `unit` is given.

@@ -1,10 +1,11 @@
 // train/train.hpp — Train module, paper §2.2, §3.1.1 and §3.4.
 //
-// A rigid train of any number of vehicles (the paper stops at four). It
-// computes the Davis drag (eq. 12) and the gradient force of each vehicle at
-// its geometric centre (eq. 13), the train's acceleration from eq. (5)
-// summed over all vehicles, and allocates the driver's brake demand to the
-// vehicles (§2.2 item 3) by one of two strategies:
+// A rigid train of any number of vehicles (the paper stops at four). Here:
+// its parameters, the Davis drag (eq. 12), the gradient force of a vehicle at
+// its geometric centre (eq. 13) and the placement of the vehicles (eq. 1).
+// The stages that sum over the vehicles are in simulation/step.cpp: the
+// train's acceleration from eq. (5), and the allocation of the driver's brake
+// demand to the vehicles (§2.2 item 3) by one of two strategies:
 //   by_mass:        each vehicle is asked for the demanded deceleration times
 //                   its own (equivalent) mass, so every vehicle brakes alike;
 //   compensate_wsp: as by_mass, but the brake force a vehicle cannot give
@@ -74,7 +75,7 @@ struct TrainParams {
 
 template <class V>
 void visit(V& v, DavisParams& p) {
-  constexpr std::string_view src = "paper eq. (12); coefficients estimates (physics.md §4.4)";
+  constexpr std::string_view src = "paper eq. (12); coefficients estimates (docs/sources.md §4.4)";
   v.quantity(p.A, {"A", Dimension::force, "Davis A: constant resistance", src}, non_negative);
   v.quantity(p.B, {"B", Dimension::force_per_speed, "Davis B: resistance per speed", src}, non_negative);
   v.quantity(p.C, {"C", Dimension::force_per_speed_squared, "Davis C: resistance per speed squared", src}, non_negative);

@@ -75,7 +75,7 @@ TEST_F(Study, MonteCarloIsBitIdenticalOnOneAndTwoThreadsAndSeedsDiffer) {
   ASSERT_EQ(labrador("study " + quoted(monte_carlo(2).string()) + " -q -j 2 -o seed2").exit_code, 0);
 
   EXPECT_EQ(entries(work() / "one"),
-            (std::set<std::string>{"runs.csv", "statistics.csv", "overrun.csv", "study.resolved.toml"}));
+            (std::set<std::string>{".labrador-manifest", "runs.csv", "statistics.csv", "overrun.csv", "study.resolved.toml"}));
   const std::string runs = read_text(work() / "one" / "runs.csv");
   EXPECT_EQ(runs, read_text(work() / "two" / "runs.csv"));
   EXPECT_EQ(read_text(work() / "one" / "statistics.csv"), read_text(work() / "two" / "statistics.csv"));
@@ -122,6 +122,18 @@ TEST_F(Study, ABadStudyFileIsAnErrorNamingTheKey) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("'vary[0].valus'"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(work() / "bad"));
+}
+
+TEST_F(Study, ShippedStudiesAreListedAndAreNotScenarios) {
+  const CommandResult list = labrador("list");
+  ASSERT_EQ(list.exit_code, 0) << list.err;
+  EXPECT_EQ(lines_with(list.out, "studies/autumn-monte-carlo").size(), 1u) << list.out;
+  const CommandResult run = labrador("run studies/autumn-monte-carlo -o a");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("labrador study studies/autumn-monte-carlo"), std::string::npos) << run.err;
+  const CommandResult missing = labrador("study studies/no-such-study -o a");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("nor a built-in study"), std::string::npos) << missing.err;
 }
 
 }  // namespace

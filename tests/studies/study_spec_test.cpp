@@ -156,7 +156,7 @@ TEST(StudySpec, ShippedStudiesReadAndFindTheirBaseScenarios) {
 
 TEST(StudyRun, MonteCarloTableIsBitIdenticalOnOneAndTwoThreads) {
   const StudySpec s = read_study_text(R"(
-base = "library/class158-leaf-patch"
+base = "class158-leaf-patch"
 kind = "monte_carlo"
 samples = 6
 seed = 3

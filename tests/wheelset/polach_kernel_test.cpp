@@ -63,7 +63,7 @@ TEST(PolachKernel, ZeroCreepageAndStandstillNeedNoSpecialCase) {
   for (const double V : {0.0, 20.0}) {
     const CreepForce f = polach_creep_force(wet, polach_scale(geometry, G, 60e3), 0.0, V);
     EXPECT_EQ(f.force, 0.0);
-    // physics.md §2.1: the linear-theory slope (kA + kS)·G·a·b·c11/2.
+    // docs/sources.md §2.1: the linear-theory slope (kA + kS)·G·a·b·c11/2.
     EXPECT_NEAR(f.dforce_dcreepage, (wet.kA + wet.kS) * G * geometry.a * geometry.b * geometry.c11 / 2.0,
                 1e-12 * f.dforce_dcreepage);
   }
