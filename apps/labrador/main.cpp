@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "io/document_edit.hpp"
 #include "io/input_error.hpp"
 #include "io/param_reference.hpp"
 #include "io/progress_line.hpp"
@@ -31,6 +32,7 @@
 #include "simulation/run.hpp"
 #include "simulation/summary.hpp"
 #include "studies/batch.hpp"
+#include "studies/study_run.hpp"
 #include "studies/validation.hpp"
 
 namespace {
@@ -115,11 +117,14 @@ void inject_test_fault(io::LoadedScenario& loaded) {
 }
 
 // A file, or else a scenario of the built-in library by name (`labrador list`).
-io::LoadedScenario load_named(const std::string& name) {
-  if (fs::exists(name)) return io::load_scenario_file(name);
+io::LoadedScenario load_named(const std::string& name, const std::vector<io::Assignment>& edits) {
+  if (fs::exists(name)) return io::load_scenario_file(name, edits);
   const io::LibraryEntry* entry = io::find_library_entry(name);
+  if (entry != nullptr && entry->kind == io::LibraryKind::study) {
+    bad_name(name, "this is a study, not a scenario", "labrador study " + name);
+  }
   if (entry != nullptr && entry->kind != io::LibraryKind::preset) {
-    return io::load_scenario_text(entry->text, "scenarios/" + std::string(entry->path) + std::string(builtin));
+    return io::load_scenario_text(entry->text, "scenarios/" + std::string(entry->path) + std::string(builtin), edits);
   }
   if (entry != nullptr) {
     bad_name(name, "this is a train preset, not a scenario", "a scenario that uses it: [train] preset = \"" + name + "\"");
@@ -128,10 +133,17 @@ io::LoadedScenario load_named(const std::string& name) {
            "a scenario file or one of (labrador list): " + io::runnable_names());
 }
 
-io::LoadedScenario load(const std::string& path) {
-  io::LoadedScenario loaded = path.empty() ? io::load_default_scenario() : load_named(path);
+io::LoadedScenario load(const std::string& path, const std::vector<io::Assignment>& edits = {}) {
+  io::LoadedScenario loaded = path.empty() ? io::load_default_scenario(edits) : load_named(path, edits);
   inject_test_fault(loaded);
   return loaded;
+}
+
+// --set KEY=VALUE, in the order given (a later one wins).
+std::vector<io::Assignment> assignments(const std::vector<std::string>& args) {
+  std::vector<io::Assignment> edits;
+  for (const std::string& arg : args) edits.push_back(io::parse_assignment(arg, "--set " + arg));
+  return edits;
 }
 
 // The scenario files named: files as given, directories expanded to their
@@ -164,8 +176,9 @@ FormatFlag format_flag(const std::string& name) {
   return std::nullopt;  // not given (CLI11 has checked the name)
 }
 
-int run_one(const std::string& scenario, std::string output, bool force, bool quiet, FormatFlag format) {
-  io::LoadedScenario loaded = load(scenario);
+int run_one(const std::string& scenario, std::string output, bool force, bool quiet, FormatFlag format,
+            const std::vector<io::Assignment>& edits) {
+  io::LoadedScenario loaded = load(scenario, edits);
   // Say which scenario runs when a name chose one from the library.
   if (!quiet && loaded.source.ends_with(builtin)) std::cout << "running " << loaded.source << "\n";
   if (format) loaded.scenario.simulation.format = *format;
@@ -203,14 +216,14 @@ int run_one(const std::string& scenario, std::string output, bool force, bool qu
 
 // Several scenarios on all cores: one output directory each under `parent`.
 int run_many(const std::vector<std::string>& files, std::string parent, bool force, bool quiet, unsigned threads,
-             FormatFlag format) {
+             FormatFlag format, const std::vector<io::Assignment>& edits) {
   if (parent.empty()) parent = "results";
   std::vector<io::LoadedScenario> loaded;
   std::vector<std::string> outputs;
   std::vector<io::InputProblem> problems;
   for (const std::string& file : files) {
     try {
-      loaded.push_back(load(file));
+      loaded.push_back(load(file, edits));
       if (format) loaded.back().scenario.simulation.format = *format;
     } catch (const io::InputError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
@@ -259,11 +272,43 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
 }
 
 int run_command(const std::vector<std::string>& args, const std::string& output, bool force, bool quiet,
-                unsigned threads, FormatFlag format) {
-  if (args.empty()) return run_one("", output, force, quiet, format);
+                unsigned threads, FormatFlag format, const std::vector<std::string>& set_args) {
+  const std::vector<io::Assignment> edits = assignments(set_args);
+  if (args.empty()) return run_one("", output, force, quiet, format, edits);
   const std::vector<std::string> files = scenario_files(args);
-  if (files.size() == 1 && !fs::is_directory(args.front())) return run_one(files.front(), output, force, quiet, format);
-  return run_many(files, output, force, quiet, threads, format);
+  if (files.size() == 1 && !fs::is_directory(args.front())) {
+    return run_one(files.front(), output, force, quiet, format, edits);
+  }
+  return run_many(files, output, force, quiet, threads, format, edits);
+}
+
+// A study: every run on `threads` workers, then runs.csv, statistics.csv, … in one new directory.
+int study_command(const std::string& file, std::string output, bool force, bool quiet, unsigned threads) {
+  // A file, or else a study of the built-in library by name (`labrador list`).
+  const io::LibraryEntry* entry = fs::exists(file) ? nullptr : io::find_library_entry(file);
+  if (!fs::exists(file) && (entry == nullptr || entry->kind != io::LibraryKind::study)) {
+    bad_name(file, "no such file, nor a built-in study of that name", "a study file, or a study of labrador list");
+  }
+  const studies::StudySpec spec = entry ? studies::read_study_text(entry->text, "scenarios/" + std::string(entry->path))
+                                        : studies::read_study_file(file);
+  const studies::BaseScenario base = studies::find_base_scenario(spec.base, entry ? "" : fs::path(file).parent_path());
+  if (output.empty()) output = "results/" + fs::path(file).stem().string();
+  io::check_output_directory(output, force);
+
+  const bool progress = !quiet && ::isatty(STDERR_FILENO) == 1;
+  const std::size_t total = studies::study_values(spec).size();
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const studies::StudyResults results = studies::run_study(spec, base, threads, [&](std::size_t finished) {
+    if (!progress) return;
+    const double eta = elapsed() / static_cast<double>(finished) * static_cast<double>(total - finished);
+    std::cerr << fmt::format("\r[{}/{}] runs, {:.1f} s, ETA {:.0f} s\033[K", finished, total, elapsed(), eta)
+              << std::flush;
+  });
+  if (progress) std::cerr << "\r\033[K" << std::flush;
+  studies::write_study(output, force, spec, base, results);
+  if (!quiet) std::cout << fmt::format("{} runs on {} threads in {:.3f} s; results in {}\n", total, threads, elapsed(), output);
+  return ok;
 }
 
 int validate_command(const std::string& output, bool force, bool quiet, unsigned threads) {
@@ -280,6 +325,7 @@ int list_command() {
       {io::LibraryKind::scenario, "Scenarios (labrador run NAME; labrador show NAME):"},
       {io::LibraryKind::validation, "Validation cases (labrador validate runs them all):"},
       {io::LibraryKind::benchmark, "Benchmark stops (scripts/bench.sh):"},
+      {io::LibraryKind::study, "Studies (labrador study NAME; docs/studies.md):"},
   };
   const std::vector<io::LibraryEntry> entries = io::library_entries();
   std::size_t width = 0;
@@ -351,6 +397,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(format_names));
 
   std::string check_file;
+  std::vector<std::string> set_args;
+  run->add_option("--set", set_args, "KEY=VALUE: change one key of the scenario, as if written in the file "
+                                     "(e.g. --set 'environment.initial_speed=\"60 mph\"'); may be repeated")
+      ->allow_extra_args(false);
+
   CLI::App* check = app.add_subcommand("check", "Validate a scenario file without running it");
   check->add_option("scenario", check_file, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
 
@@ -365,6 +416,19 @@ int main(int argc, char** argv) {
   validate->add_flag("-q,--quiet", validation_quiet, "Print only failures");
   validate->add_option("-j,--threads", validation_threads, "Runs in parallel (default: all cores)")
       ->check(CLI::Range(1u, 1024u));
+
+  std::string study_file;
+  std::string study_output;
+  bool study_force = false;
+  bool study_quiet = false;
+  unsigned study_threads = studies::default_threads();
+  CLI::App* study = app.add_subcommand("study", "Run a study (a grid or Monte Carlo over a base scenario, "
+                                                "docs/studies.md) and write runs.csv, statistics.csv and overrun.csv");
+  study->add_option("study", study_file, "Study file (TOML), or a built-in study by name (labrador list)")->required();
+  study->add_option("-o,--output", study_output, "Output directory (default results/<study name>)");
+  study->add_option("-j,--threads", study_threads, "Runs in parallel (default: all cores)")->check(CLI::Range(1u, 1024u));
+  study->add_flag("--force", study_force, "Replace an existing non-empty output directory");
+  study->add_flag("-q,--quiet", study_quiet, "Print nothing on success");
 
   CLI::App* list = app.add_subcommand("list", "List the built-in train presets and scenarios with their titles");
 
@@ -384,8 +448,9 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return run_command(scenarios, output, force, quiet, threads, format_flag(format_name));
+    if (*run) return run_command(scenarios, output, force, quiet, threads, format_flag(format_name), set_args);
     if (*check) return check_command(check_file);
+    if (*study) return study_command(study_file, study_output, study_force, study_quiet, study_threads);
     if (*list) return list_command();
     if (*show) return show_command(show_name);
     if (*validate) return validate_command(validation_output, validation_force, validation_quiet, validation_threads);

@@ -16,14 +16,16 @@ namespace labrador::python {
 namespace {
 
 constexpr std::string_view preset_dir = "presets/";
+constexpr std::string_view study_dir = "studies/";  // study files, not scenarios (docs/studies.md)
 constexpr std::string_view toml_suffix = ".toml";
 
 // The embedded scenarios a user can run, named by their path under
-// scenarios/ without ".toml"; presets are listed by presets().
+// scenarios/ without ".toml"; presets are listed by presets(), and study
+// files are not scenarios.
 std::vector<std::string> library_names() {
   std::vector<std::string> names;
   for (const io::EmbeddedFile& f : io::embedded_files()) {
-    if (f.path.starts_with(preset_dir) || !f.path.ends_with(toml_suffix)) continue;
+    if (f.path.starts_with(preset_dir) || f.path.starts_with(study_dir) || !f.path.ends_with(toml_suffix)) continue;
     names.emplace_back(f.path.substr(0, f.path.size() - toml_suffix.size()));
   }
   return names;

@@ -92,10 +92,11 @@ void bind_scenario(py::module_& m) {
            "The resolved scenario as JSON text (json.loads gives the dict form)")
       .def("__repr__", [](const io::LoadedScenario& s) { return "<labrador.Scenario from " + s.source + ">"; });
 
-  m.def("load_file", &io::load_scenario_file, py::arg("path"), "A TOML file, or JSON for a name ending in .json");
-  m.def("load_text", &io::load_scenario_text, py::arg("toml"), py::arg("source"), "TOML text");
+  m.def("load_file", [](const std::filesystem::path& path) { return io::load_scenario_file(path); }, py::arg("path"), "A TOML file, or JSON for a name ending in .json");
+  m.def("load_text", [](std::string_view toml, const std::string& source) { return io::load_scenario_text(toml, source); },
+        py::arg("toml"), py::arg("source"), "TOML text");
   m.def("load_json", &io::load_scenario_json, py::arg("json"), py::arg("source"), "JSON text");
-  m.def("load_default", &io::load_default_scenario, "The built-in default scenario");
+  m.def("load_default", [] { return io::load_default_scenario(); }, "The built-in default scenario");
   m.def("load_library", &load_library, py::arg("name"), "A scenario of the built-in library, e.g. 'library/t1107-none'");
   m.def("with_outputs", &with_outputs, py::arg("scenario"), py::arg("outputs"),
         "The scenario recording the signals `outputs` select instead");

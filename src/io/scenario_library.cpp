@@ -19,6 +19,7 @@ struct Folder {
 constexpr Folder folders[] = {
     {"presets/", LibraryKind::preset, false},       {"library/", LibraryKind::scenario, false},
     {"validation/", LibraryKind::validation, true}, {"benchmark/", LibraryKind::benchmark, true},
+    {"studies/", LibraryKind::study, true},
 };
 
 // The first sentence of the comment block that opens a file.

@@ -4,7 +4,8 @@
 // Names are the file's path under scenarios/ without ".toml", with the
 // "presets/" and "library/" folders left out: "class158-tare" (a train
 // preset), "default", "class158-leaf-patch" (a library scenario),
-// "validation/ideal-stop", "benchmark/stop-1car".
+// "validation/ideal-stop", "benchmark/stop-1car", "studies/autumn-monte-carlo"
+// (a study file, docs/studies.md: `labrador study NAME`, not `run`).
 #pragma once
 
 #include <string>
@@ -13,7 +14,7 @@
 
 namespace labrador::io {
 
-enum class LibraryKind { preset, scenario, validation, benchmark };
+enum class LibraryKind { preset, scenario, validation, benchmark, study };
 
 struct LibraryEntry {
   std::string name;
