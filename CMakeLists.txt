@@ -37,7 +37,9 @@ find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
 if(Python3_FOUND)
   find_package(pybind11 CONFIG)
 endif()
-if(Python3_FOUND AND pybind11_FOUND)
+# Not in a sanitizer build: an instrumented extension cannot be loaded into
+# Debian's uninstrumented interpreter.
+if(Python3_FOUND AND pybind11_FOUND AND NOT LABRADOR_SANITIZE)
   set(labrador_python_default ON)
 else()
   set(labrador_python_default OFF)
@@ -64,7 +66,11 @@ endif()
 # Every target, tests included, so that a memory or undefined-behaviour error
 # anywhere stops the test that reaches it.
 if(LABRADOR_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # float-cast-overflow stays recoverable so that .ci/ubsan.supp can silence it
+  # in toml++'s formatter alone (its width estimate casts log10 of a float below
+  # 1 to size_t); halt_on_error=1 in .ci/run still stops on any other report.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize-recover=float-cast-overflow
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

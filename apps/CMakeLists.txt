@@ -4,7 +4,11 @@ set_target_properties(labrador_cli PROPERTIES OUTPUT_NAME labrador RUNTIME_OUTPU
 target_link_libraries(labrador_cli PRIVATE labrador CLI11::CLI11 labrador_warnings)
 # Start-up (README "Performance"): a static executable needs no dynamic loader
 # — relocating libstdc++ was most of `labrador check`'s time.
-target_link_options(labrador_cli PRIVATE -static)
+# The sanitizers' runtimes cannot be linked statically, so a sanitizer build
+# (CI's build-asan/) links the CLI dynamically.
+if(NOT LABRADOR_SANITIZE)
+  target_link_options(labrador_cli PRIVATE -static)
+endif()
 
 # `labrador --version`: the project version and, where the sources are a git
 # checkout, `git describe` of it when CMake was configured.

@@ -137,7 +137,8 @@ TEST_F(CliSummaryEvents, SummaryHoldsUtilisationSlideAndSandMeasures) {
 TEST_F(CliSummaryEvents, DynamicBrakeIsolationIsReportedOnlyWhereOneIsFitted) {
   // Class 158: no dynamic brake, so no channel says whether it isolated one.
   const fs::path dmu = run_library("class158-low-adhesion-wsp");
-  for (const nlohmann::json& c : nlohmann::json::parse(read_text(dmu / "summary.json")).at("wsp").at("channels")) {
+  const nlohmann::json dmu_summary = nlohmann::json::parse(read_text(dmu / "summary.json"));
+  for (const nlohmann::json& c : dmu_summary.at("wsp").at("channels")) {
     EXPECT_FALSE(c.contains("dynamic_brake_isolated")) << c.dump();
   }
   // 4-car EMU: the driving and motor cars have one, the trailer (vehicle 2) has none.
