@@ -3,8 +3,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "io/embedded_files.hpp"
 #include "io/param_reference.hpp"
+#include "io/scenario_library.hpp"
 #include "io/scenario_loader.hpp"
 #include "result.hpp"
 #include "scenario_binding.hpp"
@@ -15,18 +15,14 @@ namespace py = pybind11;
 namespace labrador::python {
 namespace {
 
-constexpr std::string_view preset_dir = "presets/";
-constexpr std::string_view study_dir = "studies/";  // study files, not scenarios (docs/studies.md)
-constexpr std::string_view toml_suffix = ".toml";
-
 // The embedded scenarios a user can run, named by their path under
 // scenarios/ without ".toml"; presets are listed by presets(), and study
-// files are not scenarios.
+// files are not scenarios (io/scenario_library classifies them).
 std::vector<std::string> library_names() {
   std::vector<std::string> names;
-  for (const io::EmbeddedFile& f : io::embedded_files()) {
-    if (f.path.starts_with(preset_dir) || f.path.starts_with(study_dir) || !f.path.ends_with(toml_suffix)) continue;
-    names.emplace_back(f.path.substr(0, f.path.size() - toml_suffix.size()));
+  for (const io::LibraryEntry& e : io::library_entries()) {
+    if (e.kind == io::LibraryKind::preset || e.kind == io::LibraryKind::study) continue;
+    names.emplace_back(e.path.substr(0, e.path.size() - std::string_view(".toml").size()));
   }
   return names;
 }
