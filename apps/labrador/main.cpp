@@ -108,10 +108,13 @@ void inject_test_fault(io::LoadedScenario& loaded) {
 }
 
 // A name that is not what the command takes: bad input, naming what it may be.
-[[noreturn]] void bad_name(const std::string& name, std::string problem, std::string expected) {
+// `near`: the library name closest to a misspelt one, if any.
+[[noreturn]] void bad_name(const std::string& name, std::string problem, std::string expected,
+                           const std::optional<std::string>& near = std::nullopt) {
   io::InputProblem p;
   p.file = name;
   p.problem = std::move(problem);
+  if (near) p.suggestion = *near;
   p.expected = std::move(expected);
   throw io::InputError({p});
 }
@@ -130,13 +133,27 @@ io::LoadedScenario load_named(const std::string& name, const std::vector<io::Ass
     bad_name(name, "this is a train preset, not a scenario", "a scenario that uses it: [train] preset = \"" + name + "\"");
   }
   bad_name(name, "no such file, nor a built-in scenario of that name",
-           "a scenario file or one of (labrador list): " + io::runnable_names());
+           "a scenario file or one of (labrador list): " + io::runnable_names(),
+           io::closest_library_name(name, {io::LibraryKind::scenario, io::LibraryKind::validation,
+                                           io::LibraryKind::benchmark}));
 }
 
 io::LoadedScenario load(const std::string& path, const std::vector<io::Assignment>& edits = {}) {
   io::LoadedScenario loaded = path.empty() ? io::load_default_scenario(edits) : load_named(path, edits);
   inject_test_fault(loaded);
   return loaded;
+}
+
+// Unusual values, before the run; -q leaves them to summary.json.
+void print_warnings(const io::LoadedScenario& loaded) {
+  for (const io::InputProblem& w : loaded.warnings) std::cerr << w.message() << "\n";
+}
+
+// The run's summary with the warnings found when its scenario was read.
+RunSummary summary_of(const io::LoadedScenario& loaded, const RunResult& result) {
+  RunSummary summary = summarise(loaded.model, result);
+  summary.warnings = io::warning_summaries(loaded);
+  return summary;
 }
 
 // --set KEY=VALUE, in the order given (a later one wins).
@@ -181,6 +198,7 @@ int run_one(const std::string& scenario, std::string output, bool force, bool qu
   io::LoadedScenario loaded = load(scenario, edits);
   // Say which scenario runs when a name chose one from the library.
   if (!quiet && loaded.source.ends_with(builtin)) std::cout << "running " << loaded.source << "\n";
+  if (!quiet) print_warnings(loaded);
   if (format) loaded.scenario.simulation.format = *format;
   if (output.empty()) output = "results/" + (scenario.empty() ? std::string("default") : fs::path(scenario).stem().string());
   io::check_output_directory(output, force);
@@ -201,7 +219,7 @@ int run_one(const std::string& scenario, std::string output, bool force, bool qu
 
   // A failed run writes nothing and keeps what the directory held.
   const bool failed = result.reason == EndReason::non_finite;
-  const RunSummary summary = summarise(loaded.model, result);
+  const RunSummary summary = summary_of(loaded, result);
   if (!failed) io::write_results(output, force, loaded, result, summary);
   if (!quiet) {
     std::cout << io::summary_text(loaded, summary);
@@ -225,6 +243,7 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
     try {
       loaded.push_back(load(file, edits));
       if (format) loaded.back().scenario.simulation.format = *format;
+      if (!quiet) print_warnings(loaded.back());
     } catch (const io::InputError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
       continue;
@@ -245,7 +264,7 @@ int run_many(const std::vector<std::string>& files, std::string parent, bool for
       [&](std::size_t i) {
         results[i] = labrador::run(loaded[i].model);
         if (results[i].reason != EndReason::non_finite) {
-          io::write_results(outputs[i], force, loaded[i], results[i], summarise(loaded[i].model, results[i]));
+          io::write_results(outputs[i], force, loaded[i], results[i], summary_of(loaded[i], results[i]));
         }
       },
       [&](std::size_t finished) {
@@ -287,7 +306,8 @@ int study_command(const std::string& file, std::string output, bool force, bool 
   // A file, or else a study of the built-in library by name (`labrador list`).
   const io::LibraryEntry* entry = fs::exists(file) ? nullptr : io::find_library_entry(file);
   if (!fs::exists(file) && (entry == nullptr || entry->kind != io::LibraryKind::study)) {
-    bad_name(file, "no such file, nor a built-in study of that name", "a study file, or a study of labrador list");
+    bad_name(file, "no such file, nor a built-in study of that name", "a study file, or a study of labrador list",
+             io::closest_library_name(file, {io::LibraryKind::study}));
   }
   const studies::StudySpec spec = entry ? studies::read_study_text(entry->text, "scenarios/" + std::string(entry->path))
                                         : studies::read_study_file(file);
@@ -343,7 +363,10 @@ int show_command(const std::string& name) {
   const io::LibraryEntry* entry = io::find_library_entry(name);
   if (entry == nullptr) {
     bad_name(name, "no built-in scenario or preset of that name",
-             "one of (labrador list): " + io::runnable_names() + ", or a preset");
+             "one of (labrador list): " + io::runnable_names() + ", or a preset",
+             io::closest_library_name(name, {io::LibraryKind::preset, io::LibraryKind::scenario,
+                                             io::LibraryKind::validation, io::LibraryKind::benchmark,
+                                             io::LibraryKind::study}));
   }
   std::cout << entry->text;
   return ok;
@@ -351,6 +374,7 @@ int show_command(const std::string& name) {
 
 int check_command(const std::string& scenario) {
   const io::LoadedScenario loaded = load(scenario);
+  print_warnings(loaded);
   std::cout << fmt::format("{}: OK — {} vehicle(s), {} wheelsets\n", loaded.source, loaded.model.vehicles.size(),
                            loaded.model.wheelsets.size());
   return ok;
@@ -388,7 +412,7 @@ int main(int argc, char** argv) {
   run->add_option("-j,--threads", threads, "Runs in parallel when several scenarios are given (default: all cores)")
       ->check(CLI::Range(1u, 1024u));
   run->add_flag("--force", force, "Replace an existing non-empty output directory");
-  run->add_flag("-q,--quiet", quiet, "Print nothing on success");
+  run->add_flag("-q,--quiet", quiet, "Print nothing on success (warnings too: summary.json keeps them)");
   std::vector<std::string> format_names;
   for (const Choice<OutputFormat>& c : output_format_choices) format_names.emplace_back(c.name);
   std::string format_name;

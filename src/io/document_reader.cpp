@@ -39,6 +39,28 @@ InputProblem problem_at(const Node* n, const Node& fallback, std::string key, st
   return p;
 }
 
+const Node* locate(const Node& root, std::string_view path) {
+  const Node* node = &root;
+  std::size_t pos = 0;
+  while (pos < path.size()) {
+    const std::size_t end = path.find_first_of(".[", pos);
+    const std::string_view key = path.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    const Node* child = node->find(key);
+    if (!child) return node;
+    node = child;
+    pos = end == std::string::npos ? path.size() : end;
+    while (pos < path.size() && path[pos] == '[') {
+      const std::size_t close = path.find(']', pos);
+      const std::size_t index = std::stoul(std::string(path.substr(pos + 1, close - pos - 1)));
+      if (!node->is_array() || index >= node->items.size()) return node;
+      node = &node->items[index];
+      pos = close + 1;
+    }
+    if (pos < path.size() && path[pos] == '.') ++pos;
+  }
+  return node;
+}
+
 const Node* DocumentReader::take(std::string_view key) {
   known_.insert(std::string(key));
   return table_.find(key);
@@ -48,8 +70,11 @@ std::string DocumentReader::key_path(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
 }
 
-void DocumentReader::report(const Node* n, std::string_view key, std::string expected) {
-  problems_.push_back(problem_at(n, table_, key_path(key), std::move(expected)));
+void DocumentReader::report(const Node* n, std::string_view key, std::string expected,
+                            const std::optional<std::string>& suggestion) {
+  InputProblem p = problem_at(n, table_, key_path(key), std::move(expected));
+  if (suggestion) p.suggestion = "\"" + *suggestion + "\"";
+  problems_.push_back(std::move(p));
 }
 
 bool DocumentReader::read_quantity(const Node& n, std::string_view key, Dimension dim, Bounds b, double& out) {
@@ -165,6 +190,7 @@ void DocumentReader::finish() {
     InputProblem p = problem_at(&node, table_, key_path(key), "one of the keys known here: " + names);
     p.value.clear();
     p.problem = "unknown key";
+    if (const auto near = closest_name(key, known_)) p.suggestion = "'" + *near + "'";
     problems_.push_back(std::move(p));
   }
 }

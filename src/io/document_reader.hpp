@@ -7,8 +7,8 @@
 // default). Problems are collected, each with where it came from
 // (file:line:column, or the file alone for JSON), key path, value and what was
 // expected, so that one run of `labrador check` reports them all. Unknown keys
-// are reported with every key known at that place, which is what a later
-// "did you mean" needs.
+// and names are reported with the known one closest to them ("did you mean",
+// core/suggest.hpp) and every one known at that place.
 //
 // Besides the core field kinds it reads two kinds the scenario spec uses
 // (io/scenario_spec.hpp): an overlay — a partial table of T's keys, kept as a
@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/fields.hpp"
+#include "core/suggest.hpp"
 #include "io/document.hpp"
 #include "io/input_error.hpp"
 
@@ -33,6 +34,10 @@ namespace labrador::io {
 std::string describe_quantity(Dimension dim);
 // "a value > 0 m/s".
 std::string describe_bounds(const Bounds& b, Dimension dim);
+// The node a dotted path names ("environment.adhesion[2].from"), or the
+// deepest existing node above it, so that a problem found after reading
+// (compile, warnings) points at a line.
+const Node* locate(const Node& root, std::string_view path);
 // Problem located at node n (or at `fallback` when n is null).
 InputProblem problem_at(const Node* n, const Node& fallback, std::string key, std::string expected);
 
@@ -82,14 +87,16 @@ class DocumentReader {
     const Node* n = take(f.key);
     if (!n) return;
     std::string names;
+    ClosestName closest(n->kind == Node::Kind::string ? n->string : "");
     for (const Choice<E>& c : choices) {
       if (n->kind == Node::Kind::string && n->string == c.name) {
         x = c.value;
         return;
       }
       names += (names.empty() ? "\"" : ", \"") + std::string(c.name) + "\"";
+      closest.consider(c.name);
     }
-    report(n, f.key, "one of " + names);
+    report(n, f.key, "one of " + names, closest.best());
   }
 
   template <class T>
@@ -153,7 +160,8 @@ class DocumentReader {
 
  private:
   const Node* take(std::string_view key);
-  void report(const Node* n, std::string_view key, std::string expected);
+  void report(const Node* n, std::string_view key, std::string expected,
+              const std::optional<std::string>& suggestion = std::nullopt);
   [[nodiscard]] std::string key_path(std::string_view key) const;
   bool read_quantity(const Node& n, std::string_view key, Dimension dim, Bounds b, double& out);
 

@@ -30,12 +30,18 @@ std::string join(const std::vector<InputProblem>& problems) {
 std::string InputProblem::message() const {
   std::string s = file;
   if (line > 0) s.append(":").append(std::to_string(line)).append(":").append(std::to_string(column));
-  s.append(": ");
+  s.append(warning ? ": warning: " : ": ");
   if (!key.empty()) s.append("'").append(excerpt(key, max_key_length)).append("'");
   if (!value.empty()) s.append(" = ").append(excerpt(value));
   if (!key.empty() || !value.empty()) s.append(": ");
-  if (!problem.empty()) s.append(excerpt(problem, max_expected_length)).append("; ");
-  s.append("expected ").append(excerpt(expected, max_expected_length));
+  if (!problem.empty()) s.append(excerpt(problem, max_expected_length));
+  if (!suggestion.empty()) {
+    s.append(problem.empty() ? "" : "; ").append("did you mean ").append(excerpt(suggestion)).append("? (");
+  } else if (!problem.empty() && !expected.empty()) {
+    s.append("; ");
+  }
+  if (!expected.empty()) s.append("expected ").append(excerpt(expected, max_expected_length));
+  if (!suggestion.empty()) s.append(")");
   return s;
 }
 

@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 
+#include "core/suggest.hpp"
 #include "io/embedded_files.hpp"
 
 namespace labrador::io {
@@ -92,6 +93,14 @@ std::string runnable_names() {
     names += e.name;
   }
   return names;
+}
+
+std::optional<std::string> closest_library_name(std::string_view name, std::initializer_list<LibraryKind> kinds) {
+  ClosestName closest(name);
+  for (const LibraryEntry& e : library_entries()) {
+    if (std::find(kinds.begin(), kinds.end(), e.kind) != kinds.end()) closest.consider(e.name);
+  }
+  return closest.best();
 }
 
 }  // namespace labrador::io

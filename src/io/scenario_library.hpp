@@ -8,6 +8,8 @@
 // (a study file, docs/studies.md: `labrador study NAME`, not `run`).
 #pragma once
 
+#include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,5 +34,9 @@ const LibraryEntry* find_library_entry(std::string_view name);
 
 // "default, class158-dry-wet-patch, …": the names of the runnable entries, for messages.
 std::string runnable_names();
+
+// The name of an entry of one of `kinds` closest to a misspelt `name`
+// (core/suggest.hpp), or none when no name is close.
+std::optional<std::string> closest_library_name(std::string_view name, std::initializer_list<LibraryKind> kinds);
 
 }  // namespace labrador::io

@@ -10,6 +10,7 @@
 #include "io/input_error.hpp"
 #include "io/json_document.hpp"
 #include "io/scenario_spec.hpp"
+#include "io/scenario_warnings.hpp"
 #include "io/toml_document.hpp"
 
 namespace labrador::io {
@@ -18,32 +19,32 @@ namespace {
 constexpr std::string_view default_scenario_file = "default.toml";
 const std::string default_scenario_source = "scenarios/default.toml (built in)";
 
-// The node a dotted path names ("environment.adhesion[2].from"), or the
-// deepest existing node above it, so a semantic error points at a line.
-const Node* locate(const Node& root, const std::string& path) {
-  const Node* node = &root;
-  std::size_t pos = 0;
-  while (pos < path.size()) {
-    const std::size_t end = path.find_first_of(".[", pos);
-    const std::string key = path.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-    const Node* child = node->find(key);
-    if (!child) return node;
-    node = child;
-    pos = end == std::string::npos ? path.size() : end;
-    while (pos < path.size() && path[pos] == '[') {
-      const std::size_t close = path.find(']', pos);
-      const std::size_t index = std::stoul(path.substr(pos + 1, close - pos - 1));
-      if (!node->is_array() || index >= node->items.size()) return node;
-      node = &node->items[index];
-      pos = close + 1;
-    }
-    if (pos < path.size() && path[pos] == '.') ++pos;
+// A scenario says what train it is: an empty file, a bare [train] or a JSON
+// {} would otherwise run a default car nobody asked for (issue 8).
+void require_train(const Node& root, std::vector<InputProblem>& problems) {
+  constexpr std::string_view what = "train.preset = \"class158-tare\" (or another preset of labrador list), or the "
+                                    "train car by car as [[train.vehicles]] tables";
+  if (!root.is_table()) {
+    InputProblem p = problem_at(&root, root, "", "a table of scenario keys (in JSON an object, {\"train\": {\"preset\": "
+                                                 "\"class158-tare\"}, …}) with " + std::string(what));
+    p.value.clear();
+    p.problem = "the document is not a table";
+    problems.push_back(std::move(p));
+    return;
   }
-  return node;
+  const Node* train = root.find("train");
+  if (train && train->is_table() && (train->find("preset") || train->find("vehicles"))) return;
+  if (train && !train->is_table()) return;  // the reader reports it
+  InputProblem p = problem_at(train, root, "train", std::string(what));
+  p.value.clear();
+  p.problem = "the scenario does not say what train it is";
+  problems.push_back(std::move(p));
 }
 
 LoadedScenario load(const Node& root, const std::string& source) {
   std::vector<InputProblem> problems;
+  require_train(root, problems);
+  if (!root.is_table()) throw InputError(std::move(problems));
   ScenarioSpec spec;
   read_table(root, "", spec, problems);
   Scenario sc = expand(spec, problems);
@@ -51,10 +52,12 @@ LoadedScenario load(const Node& root, const std::string& source) {
 
   try {
     Model model = compile(sc);
-    return {source, std::move(sc), std::move(model)};
+    std::vector<InputProblem> warnings = scenario_warnings(root, sc);
+    return {source, std::move(sc), std::move(model), std::move(warnings)};
   } catch (const ScenarioError& e) {
     const Node* n = locate(root, e.path());
     InputProblem p = problem_at(n, root, e.path(), e.what());
+    p.suggestion = e.suggestion();
     if (n == &root || n->is_table() || n->is_array()) p.value.clear();
     throw InputError({p});
   }
@@ -117,6 +120,12 @@ LoadedScenario load_default_scenario(const std::vector<Assignment>& edits) {
 }
 
 LoadedScenario load_scenario_document(const Node& root, const std::string& source) { return load(root, source); }
+
+std::vector<WarningSummary> warning_summaries(const LoadedScenario& loaded) {
+  std::vector<WarningSummary> out;
+  for (const InputProblem& w : loaded.warnings) out.push_back({w.key, w.message()});
+  return out;
+}
 
 std::string resolved_scenario_toml(const Scenario& scenario, const std::string& source) {
   std::ostringstream out;

@@ -7,7 +7,13 @@
 //        ─ compile ─→ Model.
 // Everything is checked strictly; every problem is reported with where it
 // came from (file:line:column for TOML; the JSON path for JSON), key, value
-// and expectation (InputError).
+// and expectation (InputError). The problems of reading — syntax aside — are
+// collected over the whole file and reported together (unknown keys, types,
+// units, ranges, cross-field rules, the train's set-up); those compile finds
+// (segments, names of conditions and signals, resource limits) need a
+// readable scenario and come one at a time after them. A scenario must name
+// its train (train.preset or [[train.vehicles]]). A valid scenario may still
+// carry warnings (io/scenario_warnings.hpp).
 #pragma once
 
 #include <filesystem>
@@ -17,8 +23,10 @@
 
 #include "io/document.hpp"
 #include "io/document_edit.hpp"
+#include "io/input_error.hpp"
 #include "simulation/model.hpp"
 #include "simulation/scenario.hpp"
+#include "simulation/summary.hpp"
 
 namespace labrador::io {
 
@@ -26,7 +34,11 @@ struct LoadedScenario {
   std::string source;  // file path, or "built-in default scenario"
   Scenario scenario;   // resolved: presets expanded, defaults filled, SI
   Model model;
+  std::vector<InputProblem> warnings;  // unusual values, used as given (io/scenario_warnings.hpp)
 };
+
+// The warnings as RunSummary lists them (summary.json).
+std::vector<WarningSummary> warning_summaries(const LoadedScenario& loaded);
 
 // A file ending in .json is read as JSON, any other as TOML; `edits`
 // (io/document_edit.hpp: --set, a study's run) change its document first.

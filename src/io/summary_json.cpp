@@ -15,6 +15,7 @@ class JsonWriter {
     for (const std::size_t i : list) a.push_back(i + 1);
   }
   void flag(const bool& b, const OutputField& f) { out_[key(f)] = b; }
+  void text(const std::string& t, const OutputField& f) { out_[key(f)] = t; }
   template <class E>
   void choice(const E& e, const OutputField& f, std::span<const Choice<E>> choices) {
     for (const Choice<E>& c : choices) {

@@ -10,6 +10,7 @@
 #include "core/constants.hpp"
 #include "core/excerpt.hpp"
 #include "core/ranges.hpp"
+#include "core/suggest.hpp"
 #include "driver/brake_controller.hpp"
 #include "simulation/model.hpp"
 #include "simulation/output_selection.hpp"
@@ -73,8 +74,16 @@ AdhesionCondition resolve_condition(const Scenario& sc, const AdhesionSegmentPar
   }
   if (!found) {
     std::string names = "\"dry\", \"wet\"";
-    for (const NamedConditionParams& user : sc.adhesion_conditions) names += ", \"" + user.name + "\"";
-    throw ScenarioError(path + ".condition", "a known adhesion condition (" + names + "), got \"" + excerpt(seg.condition) + "\"");
+    ClosestName closest(seg.condition);
+    closest.consider("dry");
+    closest.consider("wet");
+    for (const NamedConditionParams& user : sc.adhesion_conditions) {
+      names += ", \"" + user.name + "\"";
+      closest.consider(user.name);
+    }
+    const auto near = closest.best();
+    throw ScenarioError(path + ".condition", "a known adhesion condition (" + names + "), got \"" + excerpt(seg.condition) + "\"",
+                        near ? "\"" + *near + "\"" : "");
   }
   if (seg.mu0) c.mu0 = *seg.mu0;
   if (seg.A) c.A = *seg.A;

@@ -112,12 +112,15 @@ struct Model {
 // ("environment.adhesion[2].from"), `message` what was expected.
 class ScenarioError : public std::runtime_error {
  public:
-  ScenarioError(std::string path, const std::string& message)
-      : std::runtime_error(message), path_(std::move(path)) {}
+  // `suggestion`: the known name closest to a misspelt one, quoted (core/suggest.hpp), or empty.
+  ScenarioError(std::string path, const std::string& message, std::string suggestion = {})
+      : std::runtime_error(message), path_(std::move(path)), suggestion_(std::move(suggestion)) {}
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
+  [[nodiscard]] const std::string& suggestion() const noexcept { return suggestion_; }
 
  private:
   std::string path_;
+  std::string suggestion_;
 };
 
 // Validates what the field list cannot (segments contiguous, names known,

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string_view>
 
+#include "core/suggest.hpp"
 #include "simulation/signals.hpp"
 
 namespace labrador {
@@ -110,15 +111,20 @@ class Selector {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& expected) const {
+  [[noreturn]] void fail(const std::string& expected, const std::string& suggestion = {}) const {
     throw ScenarioError(path_ + "[" + std::to_string(index_) + "]",
-                        expected + ", got \"" + std::string(pattern_) + "\"");
+                        expected + ", got \"" + std::string(pattern_) + "\"", suggestion);
   }
 
+  // A misspelt name gets the closest signal, written as the whole pattern would be.
   const Signal& signal(std::string_view name) const {
     if (const Signal* s = find_signal(name)) return *s;
     if (name.empty()) fail(std::string("a pattern ") + std::string(syntax));
-    fail("a signal name or * (" + signal_names() + ")");
+    ClosestName closest(name);
+    for (const Signal& s : signals()) closest.consider(s.name);
+    const auto near = closest.best();
+    const std::string place(pattern_.substr(0, pattern_.size() - name.size()));
+    fail("a signal name or * (" + signal_names() + ")", near ? "\"" + place + *near + "\"" : "");
   }
 
   // "ws3", "ws3-6", "ws*", "veh2", …

@@ -14,6 +14,7 @@
 //   index_list(const std::vector<std::size_t>&, const OutputField&)
 //   flag(const bool&, const OutputField&)
 //   choice(const E&, const OutputField&, std::span<const Choice<E>>)
+//   text(const std::string&, const OutputField&)
 //   optional_number, optional_flag, optional_text     written only when they hold a value
 //   table(const T&, const OutputField&)               a nested struct with its own visit()
 //   table_list(const std::vector<T>&, const OutputField&)
@@ -150,6 +151,18 @@ void visit(V& v, const SandingSummary& s) {
   v.table_list(s.sanders, {"sanders", "", "Per sander"});
 }
 
+// A value of the scenario that is possible but unusual (io/scenario_warnings.hpp).
+struct WarningSummary {
+  std::string key;      // dotted key path
+  std::string message;  // as printed: "file:line:col: warning: 'key' = value: …"
+};
+
+template <class V>
+void visit(V& v, const WarningSummary& w) {
+  v.text(w.key, {"key", "", "The key it is about"});
+  v.text(w.message, {"message", "", "The warning as run and check print it (file:line:column: warning: …)"});
+}
+
 struct RunSummary {
   EndReason end = EndReason::standstill;
   std::optional<std::string> failure;  // for a non-finite run: time, wheelset and quantity
@@ -170,6 +183,9 @@ struct RunSummary {
   std::vector<WheelsetSummary> wheelsets;
   double slide_creepage_threshold = 0.0;
   double time_step = 0.0;
+  // Found when the scenario was read, not by the run: summarise() leaves it
+  // empty and the front end that read the scenario copies them in.
+  std::vector<WarningSummary> warnings;
 };
 
 template <class V>
@@ -199,6 +215,7 @@ void visit(V& v, const RunSummary& s) {
   v.number(s.slide_creepage_threshold,
            {"slide_creepage_threshold", "1", "Creepage above which a wheelset counts as sliding"});
   v.number(s.time_step, {"time_step_s", "s", "Integration time step"});
+  v.table_list(s.warnings, {"warnings", "", "Unusual values of the scenario, used as given (docs/bounds.md, Warnings)"});
 }
 
 // What the run `r` of `m` amounts to.

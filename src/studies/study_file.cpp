@@ -84,21 +84,36 @@ class TableReader {
     const Node* n = take(key);
     if (!n) return false;
     std::string names;
+    ClosestName closest(n->kind == Node::Kind::string ? n->string : "");
     for (const Choice<E>& c : choices) {
       if (n->kind == Node::Kind::string && n->string == c.name) {
         x = c.value;
         return true;
       }
       names += (names.empty() ? "\"" : ", \"") + std::string(c.name) + "\"";
+      closest.consider(c.name);
     }
     report(n, key, "one of " + names);
+    if (const auto near = closest.best()) problems_.back().suggestion = "\"" + *near + "\"";
     return false;
   }
 
+  // Unknown keys, each with the known key closest to it ("did you mean").
   void finish() {
     for (const auto& [key, value] : table_.members) {
-      if (known_.count(key) == 0) report(&value, key, "a key of a study (docs/studies.md)");
+      if (known_.count(key) != 0) continue;
+      report(&value, key, "a key of a study (docs/studies.md) known here: " + known_names());
+      io::InputProblem& p = problems_.back();
+      p.value.clear();
+      p.problem = "unknown key";
+      if (const auto near = closest_name(key, known_)) p.suggestion = "'" + *near + "'";
     }
+  }
+
+  [[nodiscard]] std::string known_names() const {
+    std::string names;
+    for (const std::string& k : known_) names += (names.empty() ? "" : ", ") + k;
+    return names;
   }
 
   [[nodiscard]] std::string key_path(std::string_view key) const {

@@ -24,6 +24,7 @@ struct Flatten {
   void optional_number(const std::optional<double>& x, const OutputField& f) { put(f, x.value_or(nan)); }
   void optional_flag(const std::optional<bool>& x, const OutputField& f) { put(f, x ? (*x ? 1.0 : 0.0) : nan); }
   void optional_text(const std::optional<std::string>&, const OutputField&) {}
+  void text(const std::string&, const OutputField&) {}
   void index(const std::size_t&, const OutputField&) {}
   void index_list(const std::vector<std::size_t>&, const OutputField&) {}
   template <class E, class C>

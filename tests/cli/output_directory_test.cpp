@@ -9,7 +9,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -130,11 +132,23 @@ TEST_F(OutputDirectory, AFailedRunWritesNothingAndKeepsTheOldResults) {
 }
 
 TEST_F(OutputDirectory, AFailedRunAmongSeveralWritesNothingForThatRun) {
-  scenario("a.toml", "name = \"a\"\n[environment]\ninitial_speed = \"20 mph\"\n");
-  scenario("b.toml", "name = \"b\"\n[environment]\ninitial_speed = \"30 mph\"\n");
+  scenario("a.toml", "name = \"a\"\n[train]\npreset = \"class153\"\n[environment]\ninitial_speed = \"20 mph\"\n");
+  scenario("b.toml", "name = \"b\"\n[train]\npreset = \"class153\"\n[environment]\ninitial_speed = \"30 mph\"\n");
   const CommandResult r = labrador("run -q " + quoted(in().string()) + " -o batch", "LABRADOR_TEST_NON_FINITE=1");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_TRUE(entries(work() / "batch").empty());
+}
+
+// A full disk, as a file-size limit (ulimit -f; SIGXFSZ ignored, so write()
+// fails with EFBIG as on ENOSPC): the message gives the file and the reason,
+// never the temporary path, and nothing is left.
+TEST_F(OutputDirectory, AWriteThatFailsNamesTheFileAndTheReason) {
+  const CommandResult r = labrador("run -q -o out", "ulimit -f 64 && trap '' XFSZ &&");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("cannot write " + (work() / "out").string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(std::strerror(EFBIG)), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(".labrador"), std::string::npos) << "a temporary path the user never sees:\n" << r.err;
+  EXPECT_TRUE(entries(work()).empty()) << "no directory or temporary may be left";
 }
 
 TEST_F(OutputDirectory, LeftoversOfDeadProcessesAreCleanedAndLiveOnesKept) {

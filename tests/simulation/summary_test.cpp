@@ -31,6 +31,7 @@ class FieldCollector {
   void optional_number(const std::optional<double>&, const OutputField& f) { add(f); }
   void optional_flag(const std::optional<bool>&, const OutputField& f) { add(f); }
   void optional_text(const std::optional<std::string>&, const OutputField& f) { add(f); }
+  void text(const std::string&, const OutputField& f) { add(f); }
   template <class T>
   void table(const T& t, const OutputField& f) {
     add(f);
