@@ -43,11 +43,14 @@ void require_train(const Node& root, std::vector<InputProblem>& problems) {
 
 LoadedScenario load(const Node& root, const std::string& source) {
   std::vector<InputProblem> problems;
-  require_train(root, problems);
-  if (!root.is_table()) throw InputError(std::move(problems));
+  if (!root.is_table()) {
+    require_train(root, problems);
+    throw InputError(std::move(problems));
+  }
   ScenarioSpec spec;
   read_table(root, "", spec, problems);
   Scenario sc = expand(spec, problems);
+  require_train(root, problems);
   if (!problems.empty()) throw InputError(std::move(problems));
 
   try {

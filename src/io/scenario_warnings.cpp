@@ -55,9 +55,11 @@ void demand_above_emergency(const Scenario& sc, Warnings& w) {
   const auto check = [&](const std::string& key, const std::string& text) {
     const double demand = brake_demand_from_text(sc.brake_controller, text);
     if (demand <= emergency * (1.0 + 1e-12)) return;
+    const auto percent_g = [](double a) { return a / standard_gravity * 100.0; };
     w.add(key, fmt::format("a demand of {:.3g} m/s² ({:.3g} %g) is above the emergency rate of the brake controller, "
-                           "{:.3g} m/s² (brake_controller.emergency): a train's brakes are designed to give at most that",
-                           demand, demand / standard_gravity * 100.0, emergency));
+                           "{:.3g} m/s² ({:.3g} %g, brake_controller.emergency): a train's brakes are designed to give "
+                           "at most that",
+                           demand, percent_g(demand), emergency, percent_g(emergency)));
   };
   const BrakeDemandParams& d = sc.environment.brake_demand;
   check("environment.brake_demand.demand", d.demand);

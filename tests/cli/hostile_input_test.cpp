@@ -6,7 +6,8 @@
 // values (TOML inf/nan, "inf <unit>") and values outside its range; then
 // resource requests (a huge adhesion map, a run of billions of steps, a
 // thousand-and-one vehicles), special and oversized files, megabyte-long
-// strings, and JSON's own hazards (overflowing numbers, deep nesting). Every case must be refused with exit 2 by a message that names
+// strings, JSON's own hazards (overflowing numbers, deep nesting) and scenarios
+// that name no train. Every case must be refused with exit 2 by a message that names
 // the user's own key, stays short, and comes within a timeout: no crash, no
 // hang, no internal error, nothing accepted. The figures (cases, refused,
 // accepted, crashes, hangs) are printed and asserted.
@@ -219,6 +220,15 @@ class HostileInput : public CliTest {
     add("TOML nested 100000 deep", "a = " + std::string(100000, '[') + std::string(100000, ']') + "\n", "");
   }
 
+  // A scenario that does not say what train it is would run a default car.
+  void add_no_train_cases() {
+    add("empty file", "", "train.preset");
+    add("bare [train]", "[train]\n", "train.preset");
+    add("train of units only", "[train]\nunits = 3\n", "train.preset");
+    add("JSON {}", "{}", "train.preset", ".json");
+    add("JSON array", "[{\"train\": {\"preset\": \"class153\"}}]", "train.preset", ".json");
+  }
+
   std::vector<HostileCase> cases_;
 };
 
@@ -228,6 +238,7 @@ TEST_F(HostileInput, EveryCaseIsRefusedClearlyAndQuickly) {
   add_file_cases();
   add_long_string_cases();
   add_json_cases();
+  add_no_train_cases();
 
   int refused = 0;
   int accepted = 0;

@@ -4,6 +4,7 @@
 // word gets none.
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,9 @@ struct Case {
   std::string suggestion;  // as the message quotes it
 };
 
+// Test names and failure messages show the case's name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 class SuggestionOfValue : public CliTest, public ::testing::WithParamInterface<Case> {};
 
 TEST_P(SuggestionOfValue, NamesTheClosestKnownValue) {
@@ -81,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(
              "simulation.outputs[1]", "\"creepage\""},
         Case{"output_signal_at_a_place", "[train]\npreset = \"class153\"\n[simulation]\noutputs = [\"ws2.adhesoin\"]\n",
              "simulation.outputs[0]", "\"ws2.adhesion\""}),
-    [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
 
 TEST_F(Suggestion, MisspeltSetKeyIsNamedAsGiven) {
   const CommandResult r = labrador("run -q -o out --set environment.initial_sped=10");

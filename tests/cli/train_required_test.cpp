@@ -3,6 +3,7 @@
 // message that says what to write; the built-in default, and --set on it, run.
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 
 #include "cli/cli_support.hpp"
@@ -15,6 +16,9 @@ struct Case {
   std::string file;
   std::string text;
 };
+
+// Test names and failure messages show the case's name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class TrainRequired : public CliTest, public ::testing::WithParamInterface<Case> {};
 
@@ -39,7 +43,7 @@ INSTANTIATE_TEST_SUITE_P(Cli, TrainRequired,
                                            Case{"json_empty_object", "empty.json", "{}"},
                                            Case{"json_bare_train", "train.json", "{\"train\": {}}"},
                                            Case{"json_array", "array.json", "[{\"train\": {\"preset\": \"class153\"}}]"}),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
 
 using TrainGiven = CliTest;
 

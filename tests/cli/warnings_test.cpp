@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct Case {
   std::string key;
   std::vector<std::string> says;
 };
+
+// Test names and failure messages show the case's name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class Warning : public CliTest, public ::testing::WithParamInterface<Case> {};
 
@@ -76,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"time_step_coarser_than_wsp",
              "all_vehicles.wsp = { enabled = true, release_time = \"2 ms\" }\n[simulation]\ntime_step = \"5 ms\"\n", 5,
              "simulation.time_step", {"train.vehicles[0].wsp.release_time", "0.002 s", "whole steps"}}),
-    [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
 
 using Warnings = CliTest;
 

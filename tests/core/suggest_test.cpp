@@ -19,7 +19,7 @@ TEST(EditDistance, CountsEachKindOfEditOnce) {
   EXPECT_EQ(edit_distance("initial_sped", "initial_speed"), 1u);  // insertion
   EXPECT_EQ(edit_distance("initial_speeed", "initial_speed"), 1u);  // deletion
   EXPECT_EQ(edit_distance("mass", "mast"), 1u);                    // substitution
-  EXPECT_EQ(edit_distance("mssa", "mass"), 1u);                    // swap of neighbours
+  EXPECT_EQ(edit_distance("msas", "mass"), 1u);                    // swap of neighbours
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
 }
 
@@ -47,7 +47,7 @@ TEST(ClosestName, SuggestsNothingForAnUnrelatedWord) {
 TEST(ClosestName, AllowsMoreEditsInLongerNames) {
   // Three edits in a 13-character name (limit 13/3 = 4), not in a 5-character one (limit 2).
   EXPECT_EQ(closest_name("klass158-tor", std::vector<std::string>{"class153", "class158-tare"}), "class158-tare");
-  EXPECT_EQ(closest_name("spxxd", std::vector<std::string>{"speed"}), std::nullopt);
+  EXPECT_EQ(closest_name("sxxxd", std::vector<std::string>{"speed"}), std::nullopt);
   EXPECT_EQ(closest_name("spxed", std::vector<std::string>{"speed"}), "speed");
 }
 

@@ -34,17 +34,17 @@ def test_outputs_replace_the_recorded_signals():
 
 def test_bad_toml_text_names_key_and_line():
     with pytest.raises(labrador.ScenarioError) as caught:
-        labrador.run("[simulation]\ntime_step = -0.001\n")
+        labrador.run("[train]\npreset = \"class153\"\n[simulation]\ntime_step = -0.001\n")
     problem = caught.value.problems[0]
     assert problem["key"] == "simulation.time_step"
-    assert problem["line"] == 2
-    assert str(caught.value).startswith("<string>:2:")
+    assert problem["line"] == 4
+    assert str(caught.value).startswith("<string>:4:")
     assert isinstance(caught.value, ValueError)
 
 
 def test_unknown_key_in_dict_names_its_path():
     with pytest.raises(labrador.ScenarioError) as caught:
-        labrador.run({"simulation": {"time_stepp": 0.001}})
+        labrador.run({"train": {"preset": "class153"}, "simulation": {"time_stepp": 0.001}})
     assert [p["key"] for p in caught.value.problems] == ["simulation.time_stepp"]
 
 
@@ -56,7 +56,8 @@ def test_bad_output_pattern_names_its_index():
 
 def test_message_is_the_clis(cli, tmp_path):
     bad = tmp_path / "bad.toml"
-    bad.write_text("[simulation]\ntime_step = -0.001\nno_such_key = 1\n", encoding="utf-8")
+    bad.write_text("[train]\npreset = \"class153\"\n[simulation]\ntime_step = -0.001\nno_such_key = 1\n",
+                   encoding="utf-8")
     cli_run = subprocess.run([cli, "run", "-q", "-o", str(tmp_path / "out"), str(bad)], capture_output=True, text=True)
     assert cli_run.returncode == 2
     with pytest.raises(labrador.ScenarioError) as caught:
