@@ -269,6 +269,14 @@ std::vector<BadInputCase> bad_input_cases() {
 
 class BadInput : public CliTest, public ::testing::WithParamInterface<BadInputCase> {
  protected:
+  // The case's file. A scenario must name its train, and one without would
+  // stop at that before the later checks that most cases probe, so a case
+  // that names none is given one at its end (its line numbers unchanged).
+  fs::path bad_file() const {
+    const std::string& toml = GetParam().toml;
+    return scenario("bad.toml", toml.find("train") == std::string::npos ? toml + "\n[train]\npreset = \"class158-tare\"\n" : toml);
+  }
+
   // The one stderr line that reports the case's problem, checked in full.
   void expect_reported(const fs::path& file, const std::string& err) const {
     const BadInputCase& c = GetParam();
@@ -303,7 +311,7 @@ class BadInput : public CliTest, public ::testing::WithParamInterface<BadInputCa
 };
 
 TEST_P(BadInput, CheckExitsWithBadInputAndLocatesTheProblem) {
-  const fs::path file = scenario("bad.toml", GetParam().toml);
+  const fs::path file = bad_file();
   const CommandResult r = labrador("check " + quoted(file.string()));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.out.find("OK"), std::string::npos) << r.out;
@@ -311,7 +319,7 @@ TEST_P(BadInput, CheckExitsWithBadInputAndLocatesTheProblem) {
 }
 
 TEST_P(BadInput, RunExitsWithBadInputAndWritesNothing) {
-  const fs::path file = scenario("bad.toml", GetParam().toml);
+  const fs::path file = bad_file();
   const fs::path out = work() / "out";
   const CommandResult r = labrador("run " + quoted(file.string()) + " -o " + quoted(out.string()));
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -322,7 +330,7 @@ TEST_P(BadInput, RunExitsWithBadInputAndWritesNothing) {
 }
 
 TEST_P(BadInput, RunWithTheDefaultOutputDirectoryWritesNothing) {
-  const fs::path file = scenario("bad.toml", GetParam().toml);
+  const fs::path file = bad_file();
   const CommandResult r = labrador("run -q " + quoted(file.string()));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(entries(work()).empty()) << "results/ must not be created for bad input";
@@ -435,7 +443,7 @@ TEST_F(CliOutput, DefaultOutputDirectoryIsResultsSlashScenarioName) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(entries(work() / "results" / "default"), result_files);
 
-  const fs::path file = scenario("slow.toml", "[environment]\ninitial_speed = \"10 mph\"\n");
+  const fs::path file = scenario("slow.toml", "[train]\npreset = \"class153\"\n[environment]\ninitial_speed = \"10 mph\"\n");
   const CommandResult named = labrador("run -q " + quoted(file.string()));
   EXPECT_EQ(named.exit_code, 0) << named.err;
   EXPECT_EQ(entries(work() / "results" / "slow"), result_files);

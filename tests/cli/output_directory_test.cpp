@@ -93,7 +93,7 @@ TEST_F(OutputDirectory, ForceRefusesAFileChangedSinceLabradorWroteIt) {
 }
 
 TEST_F(OutputDirectory, TheScenarioFileInTheOutputDirectoryIsNeverDeleted) {
-  const std::string text = "name = \"here\"\n[environment]\ninitial_speed = \"20 mph\"\n";
+  const std::string text = "name = \"here\"\n[train]\npreset = \"class153\"\n[environment]\ninitial_speed = \"20 mph\"\n";
   fs::create_directories(work() / "study");
   write_text(work() / "study" / "here.toml", text);
   const CommandResult r = labrador("run -q study/here.toml -o study --force");
@@ -205,7 +205,7 @@ pid_t spawn(const fs::path& exe, const fs::path& cwd, const std::vector<std::str
 TEST_F(OutputDirectory, ARunKilledAtAnyMomentLeavesTheOldOrTheNewResultsComplete) {
   // Two scenarios with large time series (every step recorded), so that
   // writing the new results and removing the old ones take a while.
-  const std::string body = "[simulation]\noutput_interval = \"5 ms\"\n";
+  const std::string body = "[train]\npreset = \"class158-tare\"\n[simulation]\noutput_interval = \"5 ms\"\n";
   const fs::path a = scenario("a.toml", "name = \"A\"\n" + body);
   const fs::path b = scenario("b.toml", "name = \"B\"\n" + body);
   ASSERT_EQ(labrador("run -q " + quoted(a.string()) + " -o out").exit_code, 0);

@@ -53,7 +53,7 @@ TEST_F(CliOutputFormat, FormatFlagWritesHdf5AndTheEchoSaysSo) {
 }
 
 TEST_F(CliOutputFormat, ScenarioChoosesHdf5AndTheFlagOverridesIt) {
-  const fs::path file = scenario("h5.toml", "[simulation]\nformat = \"hdf5\"\n");
+  const fs::path file = scenario("h5.toml", "[train]\npreset = \"class153\"\n[simulation]\nformat = \"hdf5\"\n");
   const fs::path from_file = work() / "from-file";
   CommandResult r = labrador("run -q " + quoted(file.string()) + " -o " + quoted(from_file.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -70,7 +70,7 @@ TEST_F(CliOutputFormat, ScenarioChoosesHdf5AndTheFlagOverridesIt) {
 
 TEST_F(CliOutputFormat, ParallelRunsEachWriteTheirHdf5) {
   for (const char* name : {"a.toml", "b.toml", "c.toml"}) {
-    scenario(name, "[simulation]\noutputs = [\"speed\", \"ws*.creepage\"]\n");
+    scenario(name, "[train]\npreset = \"class153\"\n[simulation]\noutputs = [\"speed\", \"ws*.creepage\"]\n");
   }
   const CommandResult r = labrador("run -q -j 3 --format hdf5 " + quoted(in().string()) + " -o " +
                                    quoted((work() / "all").string()));
@@ -84,7 +84,7 @@ TEST_F(CliOutputFormat, UnknownFormatIsBadInputAndRunsNothing) {
   EXPECT_NE(r.err.find("--format"), std::string::npos) << r.err;
   EXPECT_TRUE(entries(work()).empty());
 
-  const fs::path file = scenario("bad.toml", "[simulation]\nformat = \"xml\"\n");
+  const fs::path file = scenario("bad.toml", "[train]\npreset = \"class153\"\n[simulation]\nformat = \"xml\"\n");
   const CommandResult r2 = labrador("check " + quoted(file.string()));
   EXPECT_EQ(r2.exit_code, 2);
   EXPECT_NE(r2.err.find("simulation.format"), std::string::npos) << r2.err;

@@ -188,7 +188,7 @@ TEST(JsonScenario, ProblemsDeepInsideAVehicleNameTheJsonPath) {
 }
 
 TEST(JsonScenario, SemanticProblemNamesTheJsonPath) {
-  const std::vector<InputProblem> problems = json_problems(R"({"environment": {"adhesion": [
+  const std::vector<InputProblem> problems = json_problems(R"({"train": {"preset": "class153"}, "environment": {"adhesion": [
       {"to": "300 m"}, {"from": "350 m", "condition": "wet"}]}})");
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].key, "environment.adhesion[1].from");

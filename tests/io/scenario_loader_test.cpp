@@ -21,7 +21,12 @@ namespace {
 
 constexpr double mph = 0.44704;  // m/s, by definition
 
-LoadedScenario load(const std::string& text) { return load_scenario_text(text, "test.toml"); }
+// A scenario must name its train; the many tests here about other keys get
+// one appended when they name none (their line numbers unchanged).
+LoadedScenario load(const std::string& text) {
+  const bool names_train = text.find("train") != std::string::npos;
+  return load_scenario_text(names_train ? text : text + "\n[train]\npreset = \"class158-tare\"\n", "test.toml");
+}
 
 std::vector<InputProblem> problems_of(const std::string& text) { return testing::problems_of(load, text); }
 
