@@ -52,7 +52,7 @@ void register_scenario_error(py::module_& m) {
 // The scenario with `simulation.outputs` replaced, compiled again. A bad
 // pattern is reported like one written in the file, under its key path.
 io::LoadedScenario with_outputs(const io::LoadedScenario& s, std::vector<std::string> outputs) {
-  io::LoadedScenario out{s.source, s.scenario, {}};
+  io::LoadedScenario out{s.source, s.scenario, {}, s.warnings};
   out.scenario.simulation.outputs = std::move(outputs);
   try {
     out.model = compile(out.scenario);
