@@ -150,10 +150,10 @@ TEST(TrainOverrides, KeysOfAnOverrideAreCheckedLikeVehicleKeys) {
 }
 
 TEST(TrainOverrides, AllVehiclesMustBeATable) {
-  const std::vector<InputProblem> problems = problems_of("[train]\nall_vehicles = 3\n");
+  const std::vector<InputProblem> problems = problems_of("[train]\npreset = \"class153\"\nall_vehicles = 3\n");
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].key, "train.all_vehicles");
-  EXPECT_EQ(problems[0].line, 2);
+  EXPECT_EQ(problems[0].line, 3);
   EXPECT_NE(problems[0].expected.find("a table"), std::string::npos);
 }
 
