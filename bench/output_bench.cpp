@@ -1,7 +1,7 @@
 // bench/output_bench.cpp — what writing the time series costs beside the
 // simulation itself: labrador_bench_outputs.
 //
-//   labrador_bench_outputs [CASE] [--min-time SECONDS]
+//   labrador_bench_outputs [CASE] [--min-time SECONDS] [--only csv|hdf5]
 //
 // CASE as for labrador_bench_stop (default 4: scenarios/benchmark/stop-4car.toml,
 // every signal at 50 Hz). The scenario is loaded once; then, each repeated as
@@ -15,7 +15,10 @@
 // the same as this thread's CPU time (…_cpu_s, steadier on a loaded machine);
 // csv_mb, hdf5_mb; each writer's wall time as a fraction of the simulation's
 // (csv_over_simulate, hdf5_over_simulate).
-// The files go to a temporary directory, removed at the end.
+// The files go to a temporary directory, removed at the end. `--only` times
+// one writer and not the simulation (run once): for a profiler, e.g.
+//   valgrind --tool=callgrind --toggle-collect='labrador::io::write_timeseries_hdf5*'
+//            labrador_bench_outputs 4 --min-time 0 --only hdf5
 #include <unistd.h>
 
 #include <ctime>
@@ -53,6 +56,7 @@ using benchmarks::median;
 struct Options {
   std::string scenario_case = "4";
   double min_time = 2.0;  // [s]
+  std::string only;       // "", "csv" or "hdf5"
 };
 
 Options parse_options(int argc, char** argv) {
@@ -63,6 +67,9 @@ Options parse_options(int argc, char** argv) {
     if (arg == "--min-time" && i + 1 < argc) {
       o.min_time = std::strtod(argv[++i], nullptr);
       if (!(o.min_time >= 0.0)) throw std::invalid_argument("--min-time: seconds ≥ 0");
+    } else if (arg == "--only" && i + 1 < argc) {
+      o.only = argv[++i];
+      if (o.only != "csv" && o.only != "hdf5") throw std::invalid_argument("--only: csv or hdf5");
     } else if (!have_case && !arg.starts_with("--")) {
       o.scenario_case = arg;
       have_case = true;
@@ -114,39 +121,45 @@ int bench(const Options& o) {
   const io::LoadedScenario loaded = load_case(o.scenario_case);
   const Model& m = loaded.model;
   RunResult r = run(m);
-  const Timing simulate = median_time(o.min_time, [&] { r = run(m); });
+  const bool all = o.only.empty();
+  const Timing simulate = all ? median_time(o.min_time, [&] { r = run(m); }) : Timing{};
   const Recorder& rec = *r.recording;
 
   const fs::path dir = fs::temp_directory_path() / ("labrador-bench-outputs-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const fs::path csv_file = dir / "timeseries.csv";
-  const auto [csv, csv_mb] = time_file(o.min_time, csv_file, [&] {
-    std::ofstream out(csv_file, std::ios::binary | std::ios::trunc);
-    io::write_timeseries_csv(rec, out);
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + csv_file.string());
-  });
-  const std::string summary = io::summary_document(loaded, summarise(loaded.model, r)).dump(2) + '\n';
-  const std::string resolved = io::resolved_scenario_toml(loaded.scenario, loaded.source);
-  const fs::path h5_file = dir / "timeseries.h5";
-  const auto [hdf5, hdf5_mb] =
-      time_file(o.min_time, h5_file, [&] { io::write_timeseries_hdf5(rec, summary, resolved, h5_file); });
-  fs::remove_all(dir);
-
   nlohmann::ordered_json j;
   j["case"] = o.scenario_case;
   j["columns"] = rec.columns().size();
   j["rows"] = rec.rows();
-  j["simulate_s"] = simulate.wall_s;
-  j["csv_s"] = csv.wall_s;
-  j["hdf5_s"] = hdf5.wall_s;
-  j["simulate_cpu_s"] = simulate.cpu_s;
-  j["csv_cpu_s"] = csv.cpu_s;
-  j["hdf5_cpu_s"] = hdf5.cpu_s;
-  j["csv_mb"] = csv_mb;
-  j["hdf5_mb"] = hdf5_mb;
-  j["csv_over_simulate"] = csv.wall_s / simulate.wall_s;
-  j["hdf5_over_simulate"] = hdf5.wall_s / simulate.wall_s;
+  if (all) {
+    j["simulate_s"] = simulate.wall_s;
+    j["simulate_cpu_s"] = simulate.cpu_s;
+  }
+  if (all || o.only == "csv") {
+    const fs::path csv_file = dir / "timeseries.csv";
+    const auto [csv, csv_mb] = time_file(o.min_time, csv_file, [&] {
+      std::ofstream out(csv_file, std::ios::binary | std::ios::trunc);
+      io::write_timeseries_csv(rec, out);
+      out.close();
+      if (!out) throw std::runtime_error("cannot write " + csv_file.string());
+    });
+    j["csv_s"] = csv.wall_s;
+    j["csv_cpu_s"] = csv.cpu_s;
+    j["csv_mb"] = csv_mb;
+    if (all) j["csv_over_simulate"] = csv.wall_s / simulate.wall_s;
+  }
+  if (all || o.only == "hdf5") {
+    const std::string summary = io::summary_document(loaded, summarise(loaded.model, r)).dump(2) + '\n';
+    const std::string resolved = io::resolved_scenario_toml(loaded.scenario, loaded.source);
+    const fs::path h5_file = dir / "timeseries.h5";
+    const auto [hdf5, hdf5_mb] =
+        time_file(o.min_time, h5_file, [&] { io::write_timeseries_hdf5(rec, summary, resolved, h5_file); });
+    j["hdf5_s"] = hdf5.wall_s;
+    j["hdf5_cpu_s"] = hdf5.cpu_s;
+    j["hdf5_mb"] = hdf5_mb;
+    if (all) j["hdf5_over_simulate"] = hdf5.wall_s / simulate.wall_s;
+  }
+  fs::remove_all(dir);
   std::cout << j.dump() << "\n";
   return 0;
 }
@@ -158,7 +171,7 @@ int main(int argc, char** argv) {
   try {
     return bench(parse_options(argc, argv));
   } catch (const std::invalid_argument& e) {
-    std::cerr << "labrador_bench_outputs: " << e.what() << "\nusage: labrador_bench_outputs [CASE] [--min-time SECONDS]\n";
+    std::cerr << "labrador_bench_outputs: " << e.what() << "\nusage: labrador_bench_outputs [CASE] [--min-time SECONDS] [--only csv|hdf5]\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "labrador_bench_outputs: " << e.what() << "\n";

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <mutex>
+#include <string_view>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -58,13 +59,75 @@ void write_text(hid_t parent, const char* name, std::string_view text, hid_t str
   const Handle dcpl = creation_properties(H5P_DATASET_CREATE);
   Handle d(H5Dcreate2(parent, name, string_type, scalar, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
            "create a text dataset");
-  check(H5Dwrite(d, string_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &data), "write a text dataset");
+  // One string is converted: HDF5's default 1 MiB conversion buffer, cleared
+  // for every write, cost more than the rest of the file's metadata.
+  Handle dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose, "create transfer properties");
+  check(H5Pset_buffer(dxpl, 4096, nullptr, nullptr), "size the conversion buffer");
+  check(H5Dwrite(d, string_type, H5S_ALL, H5S_ALL, dxpl, &data), "write a text dataset");
+}
+
+// One dataset: time, a train signal (1-D), or a vehicle or wheelset signal
+// at each recorded place (2-D, a column per place): `width` columns of a row
+// as stored from `first` (0: time).
+struct Series {
+  std::string name;  // "time", "speed", "ws.creepage"
+  std::string_view unit;
+  std::string_view meaning;
+  bool per_place = false;
+  std::size_t first = 0;
+  std::size_t width = 1;
+  std::vector<std::string> column_names;  // per_place only: "ws3.creepage", …
+};
+
+// "ws3.creepage" → "ws.creepage": the dataset of a signal at every place.
+std::string per_place_name(const std::string& column) {
+  const std::size_t dot = column.find('.');
+  std::string place = column.substr(0, dot);
+  std::erase_if(place, [](char c) { return c >= '0' && c <= '9'; });
+  return place + column.substr(dot);
+}
+
+// The datasets in recording order. output_selection records a signal's
+// places side by side, so each dataset is a block of adjacent columns.
+std::vector<Series> series_of(const Recorder& rec) {
+  std::vector<Series> out{{"time", "s", "Time of the sample", false, 0, 1, {}}};
+  const Signal* last = nullptr;
+  for (std::size_t c = 0; c < rec.columns().size(); ++c) {
+    const Column& column = rec.columns()[c];
+    const Signal* signal = column.signal;
+    const bool per_place = signal->scope != SignalScope::train;
+    if (per_place && signal == last) {
+      ++out.back().width;
+    } else {
+      const std::string name = per_place ? per_place_name(column.name) : column.name;
+      if (std::any_of(out.begin(), out.end(), [&](const Series& s) { return s.name == name; }))
+        throw std::logic_error("HDF5: the columns of " + name + " are not side by side");
+      out.push_back({name, signal->unit, signal->meaning, per_place, c + 1, 1, {}});
+    }
+    if (per_place) out.back().column_names.push_back(column.name);
+    last = signal;
+  }
+  return out;
+}
+
+// A 1-D array of strings as attribute `name` of `object`.
+void write_names(hid_t object, const char* name, const std::vector<std::string>& names, hid_t string_type) {
+  std::vector<const char*> data;
+  for (const std::string& n : names) data.push_back(n.c_str());
+  const hsize_t dims[1] = {data.size()};
+  Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, "create a dataspace");
+  Handle a(H5Acreate2(object, name, string_type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, "create an attribute");
+  check(H5Awrite(a, string_type, data.data()), "write an attribute");
 }
 
 // Not every HDF5 build is thread-safe, and the thread-safe ones serialise
 // their calls anyway: one file at a time (runs of `labrador run -j` write
 // in parallel).
 std::mutex hdf5_mutex;
+
+// Rows gathered per pass: about 1 MiB of them, read once, in order, and
+// written as one slab of each dataset.
+constexpr std::size_t block_doubles = std::size_t{1} << 17;
 
 }  // namespace
 
@@ -73,9 +136,12 @@ void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, s
   const std::lock_guard lock(hdf5_mutex);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // failures are reported by the exception, not printed
 
-  const std::size_t rows = rec.rows();
-  const std::size_t series = rec.columns().size() + 1;  // time, then each column: a row as stored
-  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create the file");
+  // Each dataset is written in slabs far larger than HDF5's sieve buffer
+  // would help with; without it the data goes straight to the file instead of
+  // through a 1 MiB buffer cleared for every dataset.
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access properties");
+  check(H5Pset_sieve_buf_size(fapl, 0), "switch off the sieve buffer");
+  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, "create the file");
 
   Handle string_type(H5Tcopy(H5T_C_S1), H5Tclose, "create a string type");
   check(H5Tset_size(string_type, H5T_VARIABLE), "size a string type");
@@ -84,38 +150,48 @@ void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, s
   const Handle gcpl = creation_properties(H5P_GROUP_CREATE);
   check(H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), "track creation order");
   Handle group(H5Gcreate2(file, "timeseries", H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose, "create /timeseries");
-
-  const hsize_t dims[1] = {rows};
-  Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, "create a dataspace");
   // Every value is written once: no fill values first.
   const Handle dcpl = creation_properties(H5P_DATASET_CREATE);
   check(H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER), "disable fill values");
 
-  // The series are gathered from the row-major rows eight at a time (a
-  // cache line of each row) into column buffers, each written whole. The
-  // buffers are small enough to come from the heap: fresh memory is
-  // page-faulted in, which costs more than the copy.
-  std::vector<const double*> row(rows);
-  for (std::size_t r = 0; r < rows; ++r) row[r] = rec.row(r).data();
-  constexpr std::size_t tile = 8;  // doubles in a cache line
-  std::vector<std::vector<double>> columns(tile, std::vector<double>(rows));
-  for (std::size_t s = 0; s < series; ++s) {
-    if (s % tile == 0) {
-      const std::size_t n = std::min(tile, series - s);
-      for (std::size_t r = 0; r < rows; ++r) {
-        const double* x = row[r] + s;
-        for (std::size_t k = 0; k < n; ++k) columns[k][r] = x[k];
-      }
+  const std::size_t rows = rec.rows();
+  const std::vector<Series> series = series_of(rec);
+  std::vector<Handle> datasets;
+  std::vector<Handle> file_spaces;
+  for (const Series& s : series) {
+    const hsize_t dims[2] = {rows, s.width};
+    Handle& space = file_spaces.emplace_back(H5Screate_simple(s.per_place ? 2 : 1, dims, nullptr), H5Sclose,
+                                             "create a dataspace");
+    const Handle& d = datasets.emplace_back(
+        H5Dcreate2(group, s.name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
+        "create a dataset");
+    write_attribute(d, "unit", s.unit, string_type, scalar);
+    write_attribute(d, "meaning", s.meaning, string_type, scalar);
+    if (s.per_place) write_names(d, "columns", s.column_names, string_type);
+  }
+
+  // The row-major rows are gathered a block at a time into each dataset's
+  // slab [rows of the block, its columns], which is contiguous in the file.
+  const std::size_t row_length = rec.columns().size() + 1;
+  const std::size_t block_rows = std::max<std::size_t>(1, block_doubles / row_length);
+  std::vector<double> buffer(std::min(block_rows, rows) * row_length);
+  for (std::size_t r0 = 0; r0 < rows; r0 += block_rows) {
+    const std::size_t n = std::min(block_rows, rows - r0);
+    double* slab = buffer.data();
+    for (const Series& s : series) {
+      for (std::size_t r = 0; r < n; ++r) std::copy_n(rec.row(r0 + r).data() + s.first, s.width, slab + r * s.width);
+      slab += n * s.width;
     }
-    const std::vector<double>& column = columns[s % tile];
-    const bool is_time = s == 0;
-    const std::string name = is_time ? "time" : rec.columns()[s - 1].name;
-    Handle d(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
-             "create a dataset");
-    check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, column.data()), "write a dataset");
-    write_attribute(d, "unit", is_time ? "s" : rec.columns()[s - 1].signal->unit, string_type, scalar);
-    write_attribute(d, "meaning", is_time ? "Time of the sample" : rec.columns()[s - 1].signal->meaning, string_type,
-                    scalar);
+    slab = buffer.data();
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      const hsize_t start[2] = {r0, 0};
+      const hsize_t count[2] = {n, series[k].width};
+      check(H5Sselect_hyperslab(file_spaces[k], H5S_SELECT_SET, start, nullptr, count, nullptr), "select rows");
+      const hsize_t values[1] = {n * count[1]};
+      Handle memory(H5Screate_simple(1, values, nullptr), H5Sclose, "create a dataspace");
+      check(H5Dwrite(datasets[k], H5T_NATIVE_DOUBLE, memory, file_spaces[k], H5P_DEFAULT, slab), "write a dataset");
+      slab += values[0];
+    }
   }
   write_text(file, "summary", summary_json, string_type, scalar);
   write_text(file, "scenario", scenario_toml, string_type, scalar);
