@@ -3,18 +3,25 @@
 //
 // Layout (readable by h5py/pandas and MATLAB's h5read; README shows both):
 //   /timeseries/time          double[rows]  attributes unit = "s", meaning
-//   /timeseries/<column>      double[rows]  one per recorded column ("speed",
-//                                           "ws3.creepage"), attributes unit
-//                                           (plain ASCII) and meaning; in
-//                                           recording order (creation order
-//                                           is tracked)
+//   /timeseries/<signal>      double[rows]  a train signal ("speed"),
+//                                           attributes unit (plain ASCII) and
+//                                           meaning
+//   /timeseries/<place>.<signal>
+//                             double[rows][places]  a vehicle or wheelset
+//                                           signal ("ws.creepage") at each
+//                                           recorded place, attributes unit,
+//                                           meaning and columns (string[places]:
+//                                           "ws1.creepage", …, the CSV's names)
 //   /summary                  string        summary.json's text
 //   /scenario                 string        scenario.resolved.toml's text
-// Strings are variable-length UTF-8. Datasets are contiguous and
+// Datasets are in recording order (creation order is tracked). A dataset per
+// signal, not per column: creating an HDF5 object costs about 40 µs, and a
+// 4-car stop records time and 354 columns in 31 datasets (README "Writing the time
+// series"). Strings are variable-length UTF-8. Datasets are contiguous and
 // uncompressed: written once, read whole, so chunking would only add cost.
 // HDF5 seeks and rewrites its metadata, so the writer is given a path (in the
 // output directory's temporary sibling, io/results), not a stream: the data
-// then goes straight from a small gathering buffer to the file, with no image
+// then goes straight from a gathering buffer to the file, with no image
 // of the whole file in memory.
 #pragma once
 

@@ -5,9 +5,11 @@ timeseries.csv, summary.json and scenario.resolved.toml of the same run.
     read_hdf5.py LABRADOR_EXE
 
 Runs the built-in default scenario twice (--format csv, --format hdf5) into a
-temporary directory; exits 0 when every dataset equals its CSV column bit for
-bit, the CSV header is "<dataset> [<unit attribute>]", every dataset has a
-meaning, and the stored summary and scenario are the files written beside it.
+temporary directory; exits 0 when the datasets, a 2-D one split into the
+columns its `columns` attribute names, equal the CSV's columns bit for bit in
+the CSV's order, the CSV header is "<column> [<unit attribute>]", every
+dataset has a meaning, and the stored summary and scenario are the files
+written beside it.
 """
 import json
 import pathlib
@@ -28,11 +30,13 @@ def main(exe):
 
         # As in README.
         with h5py.File(out / "hdf5" / "timeseries.h5", "r") as f:
-            ts = pd.DataFrame({name: f["timeseries"][name][:] for name in f["timeseries"]})
-            units = {name: f["timeseries"][name].attrs["unit"] for name in f["timeseries"]}
-            meanings = {name: f["timeseries"][name].attrs["meaning"] for name in f["timeseries"]}
-            summary = json.loads(f["summary"][()])
+            ts, summary = pd.concat([pd.DataFrame(d[:], columns=d.attrs.get("columns", [k])) for k, d in f["timeseries"].items()], axis=1), json.loads(f["summary"][()])
+            units = {c: d.attrs["unit"] for k, d in f["timeseries"].items() for c in d.attrs.get("columns", [k])}
+            meanings = {k: d.attrs["meaning"] for k, d in f["timeseries"].items()}
+            shapes_ok = all(d.ndim == 1 if "columns" not in d.attrs else d.shape[1:] == (len(d.attrs["columns"]),)
+                            for d in f["timeseries"].values())
             scenario = f["scenario"].asstr()[()]
+            datasets = len(f["timeseries"])
 
         csv = pd.read_csv(out / "csv" / "timeseries.csv", float_precision="round_trip")
         problems = []
@@ -41,6 +45,10 @@ def main(exe):
             problems.append("CSV header differs from the datasets and their units")
         elif not np.array_equal(ts.to_numpy().view(np.uint64), csv.to_numpy().view(np.uint64)):
             problems.append("a dataset differs from its CSV column")
+        if not shapes_ok:
+            problems.append("a 1-D dataset with a columns attribute, or a 2-D one whose columns it does not name")
+        if "ws1.creepage" not in ts.columns:
+            problems.append("expected ws.creepage split into the columns it names (ws1.creepage, …)")
         if ts.columns[0] != "time" or len(ts) < 2:
             problems.append(f"expected a time column first and rows, got {list(ts.columns[:3])}, {len(ts)} rows")
         if not all(isinstance(m, str) and m for m in meanings.values()):
@@ -52,7 +60,7 @@ def main(exe):
         for p in problems:
             print("read_hdf5.py:", p, file=sys.stderr)
         if not problems:
-            print(f"read_hdf5.py: {len(ts.columns)} datasets × {len(ts)} rows equal to timeseries.csv")
+            print(f"read_hdf5.py: {datasets} datasets, {len(ts.columns)} columns × {len(ts)} rows equal to timeseries.csv")
         return 1 if problems else 0
 
 
