@@ -1,14 +1,18 @@
 // tests/io/csv_writer_test.cpp — timeseries.csv reads back to the recorded
-// doubles bit for bit, in the shortest text that does, under a header of
-// plain ASCII names and units.
+// doubles bit for bit, in the shortest text that does (exactly std::to_chars'
+// text), under a header of plain ASCII names and units.
 #include "io/csv_writer.hpp"
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,6 +58,31 @@ class CsvWriter : public ::testing::Test {
   std::vector<std::string> lines_;
 };
 
+// The writer's own shortest formatting, on values a stop does not record:
+// every magnitude and sign, integers above 2^53, subnormals, the extremes.
+TEST(CsvValues, AreStdToCharsTextForEveryKindOfDouble) {
+  std::vector<double> values{-0.0, 1e-7, 123456789012345680.0, 9007199254740993.0, 1e22, 1e23, -1e100, 5e-324,
+                             std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
+                             -std::numeric_limits<double>::max(), 0.1, 1.5, 100000.0, 123456.0, 1e15, 1e16, 1e17};
+  std::uint64_t bits = 0x9E3779B97F4A7C15;  // a fixed pseudo-random sequence of bit patterns
+  for (int i = 0; i < 200000; ++i) {
+    bits = bits * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double x = std::bit_cast<double>(bits);
+    if (std::isfinite(x)) values.push_back(x);
+  }
+  for (int k = -2000; k <= 2000; ++k) {
+    for (const double scale : {1e-9, 1e-3, 0.01, 1.0, 1e3, 1e9, 1e15, 1e18, 1e21}) values.push_back(scale * k / 7.0);
+  }
+  values.push_back(std::numeric_limits<double>::infinity());
+  values.push_back(std::numeric_limits<double>::quiet_NaN());
+  for (const double x : values) {
+    char want[64];
+    char got[64];
+    ASSERT_EQ(std::string(got, write_csv_value(got, x)), std::string(want, std::to_chars(want, want + sizeof want, x).ptr))
+        << std::bit_cast<std::uint64_t>(x);
+  }
+}
+
 TEST_F(CsvWriter, HeaderNamesEveryColumnWithAnAsciiUnit) {
   const Recorder& rec = *result_.recording;
   std::vector<std::string> expected{"time [s]"};
@@ -77,6 +106,8 @@ TEST_F(CsvWriter, EveryValueReadsBackBitForBitInItsShortestText) {
       ASSERT_TRUE(error == std::errc() && end == cell.data() + cell.size()) << "row " << r << ": \"" << cell << "\"";
       ASSERT_EQ(std::memcmp(&x, &row[c], sizeof x), 0) << "row " << r << " column " << c << ": " << cell;
       ASSERT_LE(cell.size(), shortest_printf(row[c]).size()) << "row " << r << " column " << c << ": " << cell;
+      char text[64];
+      ASSERT_EQ(cell, std::string(text, std::to_chars(text, text + sizeof text, row[c]).ptr)) << "row " << r;
     }
   }
 }
