@@ -18,6 +18,9 @@ namespace {
 
 // The longest shortest-round-trip double, "-2.2250738585072014e-308", and its comma.
 constexpr std::size_t max_value_chars = 25;
+// Room past a value's start that the fixed-size copies may write into
+// ("-0.000" and 24 characters of digits).
+constexpr std::size_t slack_chars = 32;
 // 265 writes for the 17 MB of a 4-car stop; below glibc's mmap threshold, so
 // the buffer comes from the heap and is not page-faulted in afresh each time.
 constexpr std::size_t buffer_bytes = std::size_t{64} << 10;
@@ -75,16 +78,19 @@ int write_digits(std::uint64_t s, char* end) {
   return static_cast<int>(end - p);
 }
 
-// Exactly std::to_chars(x) for finite non-zero x, in about half its time: the
-// shortest digits that read back to x come from fmt's Dragonbox (the same
-// digits as libstdc++'s Ryu: the shortest, nearest to x), laid out as
-// to_chars does — fixed or scientific, whichever is shorter, fixed on a tie.
+// Exactly std::to_chars(x) for finite non-zero x, in about two thirds of its
+// time: the shortest digits that read back to x come from fmt's Dragonbox
+// (the same digits as libstdc++'s Ryu: the shortest, nearest to x), laid out
+// as to_chars does — fixed or scientific, whichever is shorter, fixed on a
+// tie. Digits are moved in fixed-size copies of `copy_chars` (inlined, no
+// call per piece), so `p` needs `slack_chars` of room.
+constexpr std::size_t copy_chars = 24;  // ≥ the 17 digits of a double
 char* write_shortest(char* p, double x) {
   if (std::signbit(x)) *p++ = '-';
   const auto d = fmt::detail::dragonbox::to_decimal(std::fabs(x));
-  char digits[24];
-  const int n = write_digits(d.significand, digits + sizeof digits);
-  const char* const first = digits + sizeof digits - n;
+  char digits[2 * copy_chars] = {};
+  const int n = write_digits(d.significand, digits + copy_chars);
+  const char* const first = digits + copy_chars - n;
   const int e = d.exponent;    // x = digits × 10^e
   const int point = n + e;     // digits before the decimal point
   const int exp10 = point - 1;  // scientific exponent
@@ -95,29 +101,36 @@ char* write_shortest(char* p, double x) {
     // An integer: to_chars writes its exact digits, not the shortest ones
     // padded with zeros (they differ above 2^53); rare in a time series.
     if (e > 0) return std::to_chars(p, p + max_value_chars, std::fabs(x)).ptr;
-    if (e == 0) return std::copy_n(first, n, p);
-    if (point > 0) {
-      p = std::copy_n(first, point, p);
-      *p++ = '.';
-      return std::copy_n(first + point, n - point, p);
+    if (e == 0) {
+      std::memcpy(p, first, copy_chars);
+      return p + n;
     }
-    *p++ = '0';
-    *p++ = '.';
-    p = std::fill_n(p, -point, '0');
-    return std::copy_n(first, n, p);
+    if (point > 0) {
+      std::memcpy(p, first, copy_chars);
+      p[point] = '.';
+      std::memcpy(p + point + 1, first + point, copy_chars);
+      return p + n + 1;
+    }
+    // "0.000ddd": at most three zeros, or scientific would be shorter.
+    std::memcpy(p, "0.000", 5);
+    p += 2 - point;
+    std::memcpy(p, first, copy_chars);
+    return p + n;
   }
-  *p++ = first[0];
+  p[0] = first[0];
   if (n > 1) {
-    *p++ = '.';
-    p = std::copy_n(first + 1, n - 1, p);
+    p[1] = '.';
+    std::memcpy(p + 2, first + 1, copy_chars);
+    p += n + 1;
+  } else {
+    p += 1;
   }
   *p++ = 'e';
   *p++ = exp10 < 0 ? '-' : '+';
   const int a = std::abs(exp10);
-  if (a >= 100) {
-    *p++ = static_cast<char>('0' + a / 100);
-  }
-  return std::copy_n(&digit_pairs[2 * (a % 100)], 2, p);
+  if (a >= 100) *p++ = static_cast<char>('0' + a / 100);
+  std::memcpy(p, &digit_pairs[2 * (a % 100)], 2);
+  return p + 2;
 }
 
 // std::to_chars(x), with shortcuts for the values that fill most cells: zeros
@@ -132,11 +145,14 @@ char* write_value(char* p, double x, LastValue& last) {
     return p + 1;
   }
   const auto bits = std::bit_cast<std::uint64_t>(x);
-  if (last.size > 0 && bits == last.bits) return std::copy_n(last.text, last.size, p);
+  if (last.size > 0 && bits == last.bits) {
+    std::memcpy(p, last.text, sizeof last.text);
+    return p + last.size;
+  }
   char* const q = write_csv_value(p, x);
   last.bits = bits;
   last.size = static_cast<std::size_t>(q - p);
-  std::copy(p, q, last.text);
+  std::memcpy(last.text, p, sizeof last.text);
   return q;
 }
 
@@ -154,9 +170,9 @@ void write_timeseries_csv(const Recorder& rec, std::ostream& out) {
   out.write(header.data(), static_cast<std::streamsize>(header.size()));
 
   const std::size_t row_chars = (rec.columns().size() + 1) * max_value_chars + 1;
-  std::vector<char> buffer(std::max(buffer_bytes, row_chars));
+  std::vector<char> buffer(std::max(buffer_bytes, row_chars) + slack_chars);
   char* const begin = buffer.data();
-  char* const end = begin + buffer.size();
+  char* const end = begin + buffer.size() - slack_chars;
   char* p = begin;
   std::vector<LastValue> last(rec.columns().size() + 1);
   for (std::size_t r = 0; r < rec.rows(); ++r) {

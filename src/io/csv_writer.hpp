@@ -15,8 +15,9 @@ namespace labrador::io {
 
 void write_timeseries_csv(const Recorder& rec, std::ostream& out);
 
-// One value's text at `p` (room for 24 characters), exactly what
-// std::to_chars(x) writes, in about two thirds of its time; returns its end.
+// One value's text at `p`, exactly what std::to_chars(x) writes, in about two
+// thirds of its time; returns its end. `p` needs room for 32 characters: the
+// text is moved in fixed-size pieces.
 char* write_csv_value(char* p, double x) noexcept;
 
 }  // namespace labrador::io
