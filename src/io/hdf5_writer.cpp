@@ -126,7 +126,9 @@ void write_names(hid_t object, const char* name, const std::vector<std::string>&
 std::mutex hdf5_mutex;
 
 // Rows gathered per pass: about 1 MiB of them, read once, in order, and
-// written as one slab of each dataset.
+// written as one slab of each dataset. Measured for the 4-car stop
+// (bench/output_bench.cpp --only hdf5, CPU): 64 KiB and 256 KiB cost 2.3× and
+// 1.4× as much (more, smaller writes), 4 MiB 1.7× (a fresh mapping to fault in).
 constexpr std::size_t block_doubles = std::size_t{1} << 17;
 
 }  // namespace
