@@ -16,7 +16,8 @@
 // csv_mb, hdf5_mb; each writer's wall time as a fraction of the simulation's
 // (csv_over_simulate, hdf5_over_simulate).
 // The files go to a temporary directory, removed at the end. `--only` times
-// one writer and not the simulation (run once): for a profiler, e.g.
+// one writer and not the simulation (run once; only that writer's fields are
+// printed): for a profiler, e.g.
 //   valgrind --tool=callgrind --toggle-collect='labrador::io::write_timeseries_hdf5*'
 //            labrador_bench_outputs 4 --min-time 0 --only hdf5
 #include <unistd.h>

@@ -1,8 +1,10 @@
 // tests/cli/output_format_test.cpp — choosing the time series through the real
 // command line: simulation.format and --format (the flag wins, and the
 // resolved echo says what was written), HDF5 from parallel runs, and signals
-// selected by place.
+// selected by place, in CSV and in HDF5 (a dataset per signal, the places as
+// columns).
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <set>
 #include <sstream>
@@ -103,6 +105,42 @@ TEST_F(CliOutputFormat, SignalsSelectedByPlace) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(first_line(out / "timeseries.csv"),
             "time [s],speed [m/s],veh2.gradient [1],ws1.creepage [1],ws7.locked [1],ws8.locked [1]");
+
+  // The same selection as HDF5: one dataset per signal, its places named.
+  const fs::path h5 = work() / "places-h5";
+  const CommandResult r5 = labrador("run -q --format hdf5 " + quoted(file.string()) + " -o " + quoted(h5.string()));
+  ASSERT_EQ(r5.exit_code, 0) << r5.err;
+  const hid_t f = H5Fopen((h5 / "timeseries.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  std::vector<std::string> names;
+  const auto add = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->push_back(name);
+    return 0;
+  };
+  const hid_t g = H5Gopen2(f, "timeseries", H5P_DEFAULT);
+  ASSERT_GE(H5Literate(g, H5_INDEX_CRT_ORDER, H5_ITER_INC, nullptr, add, &names), 0);
+  EXPECT_EQ(names, (std::vector<std::string>{"time", "speed", "veh.gradient", "ws.creepage", "ws.locked"}));
+  const hid_t d = H5Dopen2(g, "ws.locked", H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  const hid_t space = H5Dget_space(d);
+  hsize_t dims[2] = {0, 0};
+  ASSERT_EQ(H5Sget_simple_extent_ndims(space), 2);
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  EXPECT_EQ(dims[1], 2U);
+  const hid_t a = H5Aopen(d, "columns", H5P_DEFAULT);
+  ASSERT_GE(a, 0);
+  const hid_t type = H5Aget_type(a);
+  char* columns[2] = {nullptr, nullptr};
+  ASSERT_GE(H5Aread(a, type, columns), 0);
+  EXPECT_STREQ(columns[0], "ws7.locked");
+  EXPECT_STREQ(columns[1], "ws8.locked");
+  for (char* c : columns) H5free_memory(c);
+  H5Tclose(type);
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Gclose(g);
+  H5Fclose(f);
 }
 
 TEST_F(CliOutputFormat, ParamsDescribesPatternsAndFormat) {
