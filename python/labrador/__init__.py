@@ -12,14 +12,15 @@ Scenario from load(), or None for the built-in default. See docs/python.md.
 """
 
 import copy
+import io
 import json
 import os
 
 from . import _labrador as _core
 from ._labrador import Result, Scenario, ScenarioError
 
-__all__ = ["Result", "Scenario", "ScenarioError", "Summary", "load", "run", "run_many", "params", "presets",
-           "library"]
+__all__ = ["Result", "Scenario", "ScenarioError", "Simulation", "StudyResult", "Summary", "load", "run", "run_many", "study",
+           "params", "presets", "library"]
 
 
 def load(scenario=None, outputs=None):
@@ -64,6 +65,40 @@ def run_many(scenarios, threads=None, outputs=None):
     return _core.run_many(loaded, threads or 0)
 
 
+class StudyResult:
+    """A study's results: .name; .runs, a DataFrame with a row per run (run
+    number, varied keys, end reason, every summary measure: runs.csv);
+    .statistics, per measure count, mean, standard deviation and percentiles
+    (statistics.csv); .overrun, P(stopping distance > limit) with its Wilson
+    interval as runs accumulate (overrun.csv), or None without overrun_limit."""
+
+    def __init__(self, tables):
+        import pandas
+
+        def frame(text):
+            return None if text is None else pandas.read_csv(io.StringIO(text))
+
+        self.name = tables.name
+        self.runs = frame(tables.runs)
+        self.statistics = frame(tables.statistics)
+        self.overrun = frame(tables.overrun)
+
+    def __repr__(self):
+        return f"<labrador.StudyResult {self.name}: {len(self.runs)} runs>"
+
+
+def study(study, threads=None, samples=None, seed=None):
+    """Runs a study — grid, Monte Carlo or any kind `labrador study` runs — and
+    returns a StudyResult (DataFrames; needs pandas). `study` is a study file
+    (str ending in .toml, or a pathlib.Path), a built-in study by name
+    ("studies/autumn-monte-carlo"), or TOML text. `samples` and `seed`
+    replace the file's (Monte Carlo). Runs on `threads` workers (default:
+    every core) without the GIL; the tables are those `labrador study` writes,
+    bit-identical with any number of threads."""
+    is_file = isinstance(study, os.PathLike) or ("\n" not in study and study.endswith(".toml"))
+    return StudyResult(_core.study(os.fspath(study), is_file, threads or 0, samples, seed))
+
+
 def params():
     """Every scenario parameter, as `labrador params --json` lists it: dicts of
     key, kind, unit, default, meaning and source."""
@@ -78,6 +113,45 @@ def presets():
 def library():
     """The built-in scenarios, by name ("default", "library/t1107-none", …): run(name) runs one."""
     return _core.library()
+
+
+class Simulation(_core.Simulation):
+    """A run stepped from Python, for a controller written in Python.
+
+        sim = labrador.Simulation("library/class158-low-adhesion-wsp")
+        while sim.step():                     # one time step; False at the end
+            if sim.creepage.max() > 0.1:      # live views of the state
+                sim.set_wsp_release(True)     # inputs hold until changed
+        result = sim.result()                 # a Result, as run() gives
+
+    It runs the same step as run(): with no inputs set, its result equals
+    run()'s bit for bit. `sim.run_until(t=…, x=…)` steps in C++ without the GIL.
+
+    State, read between steps (floats): time, position, speed, acceleration,
+    brake_demand, step_count, finished, end. Per wheelset, read-only numpy views
+    that follow the run (no copy; the Simulation is their base): angular_speed
+    [rad/s], creepage, adhesion (incoming μ0, sand included), force_per_load
+    (utilised adhesion), wheel_load [N], wheel_rail_force [N], friction_torque
+    [N·m], friction_brake_demand and dynamic_brake_demand [N], wsp_slide; per WSP
+    channel: wsp_releasing, sanding_request; per sander: sander_laying.
+    sim.signal(name) evaluates any recorded signal ('veh1.reference_speed' is
+    sim.signal('reference_speed')[0]).
+
+    Inputs, set between steps and held until changed (None: labrador's own):
+    set_brake_demand(m/s² | None), set_friction_brake_demand(N | list | None),
+    set_wsp_release(bool | list | None), set_sanding_request(bool | list | None).
+    See docs/python.md "Step by step".
+    """
+
+    _views = ("angular_speed", "friction_torque", "creepage", "wheel_rail_force", "force_per_load", "adhesion",
+              "wheel_load", "wsp_slide", "friction_brake_demand", "dynamic_brake_demand", "wsp_releasing",
+              "sanding_request", "sander_laying")
+
+    def __init__(self, scenario=None, outputs=None):
+        super().__init__(load(scenario, outputs))
+        # Made once: each is a live view, so reading one per step costs an attribute lookup.
+        for name in self._views:
+            setattr(self, name, self._view(name))
 
 
 class Summary:
@@ -104,6 +178,10 @@ class Summary:
 
     def __repr__(self):
         return f"Summary({self._fields!r})"
+
+    # __getattr__ would recurse on a Summary being unpickled (no _fields yet).
+    def __reduce__(self):
+        return Summary, (self._fields,)
 
     def to_dict(self):
         """The summary as a dict: json.load() of summary.json, less the

@@ -8,6 +8,8 @@
 #include "io/scenario_loader.hpp"
 #include "result.hpp"
 #include "scenario_binding.hpp"
+#include "simulation_binding.hpp"
+#include "study_binding.hpp"
 #include "studies/batch.hpp"
 
 namespace py = pybind11;
@@ -49,6 +51,8 @@ PYBIND11_MODULE(_labrador, m) {
   m.doc() = "labrador's compiled core; use the labrador package (docs/python.md)";
   python::bind_scenario(m);
   python::bind_result(m);
+  python::bind_simulation(m);
+  python::bind_study(m);
   m.def("run", &python::run_one, py::arg("scenario"), "Runs a Scenario to its end, without the GIL");
   m.def("run_many", &python::run_many, py::arg("scenarios"), py::arg("threads") = 0,
         "Runs Scenarios on `threads` workers (0: every core), without the GIL; results in input order");

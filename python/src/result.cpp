@@ -62,13 +62,14 @@ py::list event_list(const Result& r) {
 
 }  // namespace
 
-Result run_scenario(const io::LoadedScenario& s) {
-  RunResult run_result = run(s.model);
+Result run_scenario(const io::LoadedScenario& s) { return make_result(s, run(s.model)); }
+
+Result make_result(const io::LoadedScenario& s, const RunResult& run_result) {
   Result r;
   r.name = s.scenario.name;
   r.source = s.source;
   r.summary = summarise(s.model, run_result);
-  r.events = std::move(run_result.events);
+  r.events = run_result.events;
   const Recorder& rec = *run_result.recording;
   r.columns = rec.columns();
   r.rows = rec.rows();

@@ -32,6 +32,9 @@ struct Result {
 
 // Runs `s` (without touching Python objects: safe without the GIL).
 [[nodiscard]] Result run_scenario(const io::LoadedScenario& s);
+// The Result of a run of `s` so far (RunResult::recording set), copied: the
+// run may go on.
+[[nodiscard]] Result make_result(const io::LoadedScenario& s, const RunResult& run_result);
 
 void bind_result(pybind11::module_& m);
 

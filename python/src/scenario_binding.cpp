@@ -90,7 +90,13 @@ void bind_scenario(py::module_& m) {
            "Every parameter, presets expanded, in SI units: the scenario.resolved.toml `labrador run` writes")
       .def("resolved_json", [](const io::LoadedScenario& s) { return io::resolved_scenario_json(s.scenario); },
            "The resolved scenario as JSON text (json.loads gives the dict form)")
-      .def("__repr__", [](const io::LoadedScenario& s) { return "<labrador.Scenario from " + s.source + ">"; });
+      .def("__repr__", [](const io::LoadedScenario& s) { return "<labrador.Scenario from " + s.source + ">"; })
+      // Pickled as its resolved JSON, which compiles to the same Model (tests/python/test_pickle.py):
+      // what a Dask worker or multiprocessing pool receives.
+      .def(py::pickle([](const io::LoadedScenario& s) { return py::make_tuple(io::resolved_scenario_json(s.scenario), s.source); },
+                      [](const py::tuple& t) {
+                        return io::load_scenario_json(t[0].cast<std::string>(), t[1].cast<std::string>());
+                      }));
 
   m.def("load_file", [](const std::filesystem::path& path) { return io::load_scenario_file(path); }, py::arg("path"), "A TOML file, or JSON for a name ending in .json");
   m.def("load_text", [](std::string_view toml, const std::string& source) { return io::load_scenario_text(toml, source); },

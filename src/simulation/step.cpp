@@ -195,19 +195,23 @@ void initial_outputs(const Model& m, const State& s, StepOutputs& out) noexcept 
   load_stage(m, s, out);
 }
 
-StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {
+StepResult step(const Model& m, const ExternalInputs& external, State& s, StepOutputs& out) noexcept {
   const double dt = m.time_step;
   const double v = s.speed;
   const double x = s.position;
 
   // §2.1 environment layer; §3.6 the WSP's view of speed and slide; §2.3 loads.
   environment_stage(m, s, out);
+  if (external.brake_demand) out.brake_demand = *external.brake_demand;  // external_inputs.hpp
   reference_speed_stage(m, s, dt);
   wsp_stage(m, s, out);
   load_stage(m, s, out);
   // §2.2 train: demand per vehicle; §2.3/§3.8 vehicles: dynamic and friction per wheelset.
   allocation_stage(m, s, out);
   blending_stage(m, s, out);
+  for (std::size_t j = 0; j < external.friction_force_demand.size(); ++j) {
+    if (external.friction_force_demand[j]) out.friction_force_demand[j] = *external.friction_force_demand[j];
+  }
 
   double wheel_rail_force = 0.0;
   double gradient_force_sum = 0.0;
@@ -223,7 +227,8 @@ StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {
     SanderOutputs sand;
     if (wm.sander >= 0) {
       const auto k = static_cast<std::size_t>(wm.sander);
-      sand = sander_update(m.sanders[k].params, {wsp.sanding_request, out.brake_demand, v}, dt, s.sanders[k]);
+      const bool request = external_input(external.sanding_request, k).value_or(wsp.sanding_request);
+      sand = sander_update(m.sanders[k].params, {request, out.brake_demand, v}, dt, s.sanders[k]);
     }
     const RailConditioning& found = out.rail_found[j];
     out.rail_under[j] = with_own_sand(m.conditioning, found, sand.boost, v > 0.0 ? sand.rate / v : 0.0);
@@ -236,7 +241,8 @@ StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {
     // §2.7: dead time of the demand, then WSP release at the cylinder.
     const double R = wm.wheel.radius;
     const double delayed = delayed_demand(wm, out.friction_force_demand[j] * R, s.wheelsets[j], s);
-    const WheelsetInputs in{v, wsp.releasing ? 0.0 : delayed, out.dynamic_force_demand[j] * R, &adhesion,
+    const bool releasing = external_input(external.wsp_release, j).value_or(wsp.releasing);
+    const WheelsetInputs in{v, releasing ? 0.0 : delayed, out.dynamic_force_demand[j] * R, &adhesion,
                             out.wheel_load[j] / (2.0 * wm.wheel_load)};
     // §2.4: the wheelset with its brakes, wheel and contact patch.
     out.wheelsets[j] = wheelset_step(wm, in, dt, s.wheelsets[j]);

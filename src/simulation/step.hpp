@@ -20,6 +20,7 @@
 
 #include <cstddef>
 
+#include "simulation/external_inputs.hpp"
 #include "simulation/model.hpp"
 #include "simulation/state.hpp"
 
@@ -43,7 +44,14 @@ struct StepResult {
 // layer's inputs (demand, gradients, incoming adhesion) and the wheel loads.
 void initial_outputs(const Model& m, const State& s, StepOutputs& out) noexcept;
 
-// Advances `s` by m.time_step. Allocates nothing; noexcept.
-StepResult step(const Model& m, State& s, StepOutputs& out) noexcept;
+// Advances `s` by m.time_step, honouring the overrides in `in`
+// (external_inputs.hpp). Allocates nothing; noexcept.
+StepResult step(const Model& m, const ExternalInputs& in, State& s, StepOutputs& out) noexcept;
+
+// The model's own controllers throughout: no external inputs.
+inline StepResult step(const Model& m, State& s, StepOutputs& out) noexcept {
+  static const ExternalInputs none;
+  return step(m, none, s, out);
+}
 
 }  // namespace labrador
