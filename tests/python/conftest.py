@@ -39,3 +39,14 @@ def read_summary(directory):
     with open(directory / "summary.json", encoding="utf-8") as f:
         summary = json.load(f)
     return summary, summary.pop("scenario"), summary.pop("source")
+
+
+def import_example(name):
+    """A module of python/examples/, imported as the tests' process and Dask's workers find it."""
+    import importlib
+    import sys
+
+    examples = str(SOURCE_DIR / "python" / "examples")
+    if examples not in sys.path:
+        sys.path.insert(0, examples)
+    return importlib.import_module(name)
