@@ -26,7 +26,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace labrador {
 namespace {
 
-long steps_allocating(const io::LoadedScenario& s, StepStatus& status) {
+long steps_allocating(const io::LoadedScenario& s, StepStatus& status, const ExternalInputs& inputs = {}) {
   State state = initial_state(s.model);
   StepOutputs out = make_step_outputs(s.model);
   allocations = 0;
@@ -34,7 +34,7 @@ long steps_allocating(const io::LoadedScenario& s, StepStatus& status) {
   StepResult result;
   long steps = 0;
   do {
-    result = step(s.model, state, out);
+    result = step(s.model, inputs, state, out);
     ++steps;
   } while (result.status == StepStatus::running && steps < 1'000'000);
   counting = false;
@@ -43,20 +43,37 @@ long steps_allocating(const io::LoadedScenario& s, StepStatus& status) {
   return allocations.load();
 }
 
+// WSP (estimated reference, bogie channels), sanders, load transfer,
+// dynamic brake with train blending, compensating allocation, cleaning.
+constexpr const char* every_system =
+    "name = \"no alloc\"\n[train]\npreset = \"emu4\"\n"
+    "allocation = { strategy = \"compensate_wsp\" }\n"
+    "all_vehicles.wsp = { enabled = true, reference = \"estimated\", channel = \"bogie\" }\n"
+    "all_vehicles.sander = { wheelsets = [1], mode = \"variable\" }\n"
+    "all_vehicles.load_transfer = { enabled = true }\n"
+    "[environment]\ninitial_speed = \"100 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
+    "conditioning = { law = \"cleaning\" }\n"
+    "[[environment.adhesion]]\ncondition = \"wet\"\nmu0 = 0.05\n";
+
 TEST(NoAllocation, StepAllocatesNothingWithEveryLowAdhesionSystemAtWork) {
-  // WSP (estimated reference, bogie channels), sanders, load transfer,
-  // dynamic brake with train blending, compensating allocation, cleaning.
-  const auto s = testing::load(
-      "name = \"no alloc\"\n[train]\npreset = \"emu4\"\n"
-      "allocation = { strategy = \"compensate_wsp\" }\n"
-      "all_vehicles.wsp = { enabled = true, reference = \"estimated\", channel = \"bogie\" }\n"
-      "all_vehicles.sander = { wheelsets = [1], mode = \"variable\" }\n"
-      "all_vehicles.load_transfer = { enabled = true }\n"
-      "[environment]\ninitial_speed = \"100 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
-      "conditioning = { law = \"cleaning\" }\n"
-      "[[environment.adhesion]]\ncondition = \"wet\"\nmu0 = 0.05\n");
+  const auto s = testing::load(every_system);
   StepStatus status = StepStatus::running;
   EXPECT_EQ(steps_allocating(s, status), 0);
+  EXPECT_EQ(status, StepStatus::standstill);
+}
+
+TEST(NoAllocation, StepAllocatesNothingWithEveryExternalInputSet) {
+  const auto s = testing::load(every_system);
+  // simulation/external_inputs.hpp: every override in use, as a Python controller sets them.
+  ExternalInputs inputs = make_external_inputs(s.model);
+  inputs.brake_demand = 1.0;
+  for (std::size_t j = 0; j < inputs.wsp_release.size(); ++j) {
+    inputs.wsp_release[j] = j % 2 == 0;
+    inputs.friction_force_demand[j] = 5000.0;
+  }
+  for (auto& request : inputs.sanding_request) request = true;
+  StepStatus status = StepStatus::running;
+  EXPECT_EQ(steps_allocating(s, status, inputs), 0);
   EXPECT_EQ(status, StepStatus::standstill);
 }
 
