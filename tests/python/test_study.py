@@ -1,5 +1,7 @@
 """labrador.study: the studies layer from Python, as `labrador study` runs it."""
 
+import json
+
 import pandas
 
 import labrador
@@ -18,10 +20,8 @@ def test_grid_runs_equal_single_runs():
     result = labrador.study(GRID, threads=2)
     assert list(result.runs["run"]) == [1, 2]
     assert list(result.runs["environment.adhesion[1].mu0"]) == [0.03, 0.08]
+    base = labrador.load("library/class158-leaf-patch")
     for row, mu0 in zip(result.runs.itertuples(), [0.03, 0.08]):
-        base = labrador.load("library/class158-leaf-patch")
-        import json
-
         scenario = json.loads(base.resolved_json())
         scenario["environment"]["adhesion"][1]["mu0"] = mu0
         # runs.csv writes the shortest decimal that reads back exactly.
