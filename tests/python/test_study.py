@@ -39,3 +39,11 @@ def test_monte_carlo_statistics_and_threads():
     assert stats.loc["stopping_distance_m", "count"] == 6
     assert abs(stats.loc["stopping_distance_m", "mean"] - one.runs["stopping_distance_m"].mean()) < 1e-6
     assert one.overrun is not None  # the file sets overrun_limit
+
+
+def test_file_and_text_give_the_same_study(tmp_path):
+    path = tmp_path / "grid.toml"
+    path.write_text(GRID, encoding="utf-8")
+    from_text = labrador.study(GRID, threads=1)
+    for study in (path, str(path)):
+        pandas.testing.assert_frame_equal(labrador.study(study, threads=1).runs, from_text.runs)
