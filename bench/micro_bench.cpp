@@ -45,7 +45,9 @@ std::array<double, 256> creepage_sweep() {
   return s;
 }
 
+// Arg 1: the fast kernel the wheel solver uses; 0: the reference (C library exp, atan).
 void BM_PolachCreepForce(benchmark::State& state) {
+  const PolachKernel kernel = state.range(0) != 0 ? PolachKernel::fast : PolachKernel::reference;
   const io::LoadedScenario loaded = load_stop_scenario(2);
   const WheelsetModel& wm = loaded.model.wheelsets.front();
   const AdhesionCondition& wet = loaded.model.adhesion.value(0);
@@ -53,13 +55,13 @@ void BM_PolachCreepForce(benchmark::State& state) {
   const double speed = 30.0;  // [m/s]
   std::size_t i = 0;
   for (auto _ : state) {
-    CreepForce f = polach_creep_force(wet, wm.polach, creepage[i], speed);  // as the wheel solver calls it
+    CreepForce f = polach_creep_force(wet, wm.polach, creepage[i], speed, kernel);  // as the wheel solver calls it
     benchmark::DoNotOptimize(f);
     i = (i + 1) % creepage.size();
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_PolachCreepForce);
+BENCHMARK(BM_PolachCreepForce)->ArgName("fast")->Arg(0)->Arg(1);
 
 void BM_WheelsetStep(benchmark::State& state) {
   const io::LoadedScenario loaded = load_stop_scenario(2);

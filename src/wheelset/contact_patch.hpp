@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "environment/adhesion_condition.hpp"
+#include "wheelset/bounded_math.hpp"
 
 namespace labrador {
 
@@ -49,12 +50,19 @@ struct PolachScale {
 // G is the shear modulus [Pa].
 PolachScale polach_scale(const ContactGeometry& g, double shear_modulus, double normal_load) noexcept;
 
+// How the kernel evaluates the e^(−Bw) of eq. (8) and the atan of eq. (9):
+// `reference` calls the C library; `fast` (what runs use) inlines the bounded
+// forms of wheelset/bounded_math.hpp, relative error < 2.3e-16 each, which
+// moves a stop no more than rounding does (docs/model.md §Numerics, "Fast
+// kernel"; tests/simulation/kernel_guard_test.cpp).
+enum class PolachKernel : unsigned char { reference, fast };
+
 // eqs. (8)–(10): F_x and ∂F_x/∂s for creepage s at reference speed V ≥ 0.
 // Q > 0; Q ≤ 0 (an unloaded wheel) gives F = 0 rather than NaN; a NaN input
 // gives a NaN force, for the caller to report. Well defined at s = 0 and
 // V = 0; F(−s) = −F(s) bit for bit. Inline (below): the wheel solver's inner loop.
 CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, double creepage,
-                              double reference_speed) noexcept;
+                              double reference_speed, PolachKernel kernel = PolachKernel::reference) noexcept;
 
 // The same for a contact given by its geometry and load.
 CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g,
@@ -99,13 +107,14 @@ double contact_temperature(const ContactThermalParams& p, double max_pressure,
 // At u = 0, h = ε·h' = 0, so the μ' term vanishes and the slope is the
 // linear-theory value (kA+kS)·G·a·b·c11/2 of docs/sources.md §2.1 — no special case.
 inline CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, double creepage,
-                                     double reference_speed) noexcept {
+                                     double reference_speed, PolachKernel kernel) noexcept {
+  const bool fast = kernel == PolachKernel::fast;
   const double u = std::fabs(creepage);
   const double V = std::max(reference_speed, 0.0);
   const double Q = k.normal_load;
 
   // eq. (8) with w = |s|·V; one exp serves μ and μ'.
-  const double decay = std::exp(-c.B * u * V);
+  const double decay = fast ? bounded::exp_negative(c.B * u * V) : std::exp(-c.B * u * V);
   const double mu = c.mu0 * ((1.0 - c.A) * decay + c.A);
   const double dmu_du = -c.B * V * c.mu0 * (1.0 - c.A) * decay;
 
@@ -124,7 +133,7 @@ inline CreepForce polach_creep_force(const AdhesionCondition& c, const PolachSca
   const double x = c.kA * eps;
   const double y = c.kS * eps;
   const double inv_d = 1.0 / (1.0 + x * x);
-  const double h = x * inv_d + std::atan(y);
+  const double h = x * inv_d + (fast ? bounded::atan_nonnegative(y) : std::atan(y));
   const double dh = c.kA * (2.0 * inv_d - 1.0) * inv_d + c.kS / (1.0 + y * y);
 
   const double scale = k.force;

@@ -51,6 +51,7 @@ struct WheelContact {
   PolachScale scale;              // of its geometry and the wheel load Q of one wheel
   int contacts = 2;               // wheel–rail contacts per wheelset
   double min_reference_speed = 0.01;  // V_min of the creepage regularisation [m/s]
+  PolachKernel kernel = PolachKernel::fast;  // exp and atan of eqs. (8)–(9): bounded or the C library's
 };
 
 struct WheelStep {
@@ -89,7 +90,7 @@ inline WheelStep wheel_update(const WheelParams& p, const WheelContact& c, doubl
   const auto residual = [&](double omega) {
     WheelResidual r;
     r.creepage = (train_speed - omega * R) / v_ref;
-    r.creep = polach_creep_force(*c.condition, c.scale, r.creepage, v_ref);
+    r.creep = polach_creep_force(*c.condition, c.scale, r.creepage, v_ref, c.kernel);
     r.g = inertia_rate * (omega - angular_speed) + brake_torque - n * r.creep.force * R;
     // ∂s/∂ω = −R/V_ref, so −n·R·∂F/∂ω = n·R²/V_ref·∂F/∂s.
     r.dg = inertia_rate + n * R * R / v_ref * r.creep.dforce_dcreepage;

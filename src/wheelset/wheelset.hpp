@@ -106,6 +106,9 @@ struct WheelsetModel {
   int sander = -1;              // index of its sander in Model::sanders, or −1
   std::size_t delay_begin = 0;  // its slots in the run's dead-time delay line
   std::size_t delay_length = 0;
+  // The C library's exp and atan in the wheel solver, for the accuracy guard's
+  // reference runs (tests/simulation/kernel_guard_test.cpp); runs use `fast`.
+  PolachKernel polach_kernel = PolachKernel::fast;
 };
 
 // Continuous and discrete state of one wheelset.
@@ -156,7 +159,7 @@ inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInput
   ContactGeometry geometry = m.geometry;
   double max_pressure = m.max_pressure;
   const double wheel_load = m.wheel_load * in.load_ratio;
-  WheelContact contact{in.adhesion, m.polach, 2, m.min_reference_speed};
+  WheelContact contact{in.adhesion, m.polach, 2, m.min_reference_speed, m.polach_kernel};
   if (in.load_ratio != 1.0) {
     const double scale = std::cbrt(in.load_ratio);
     geometry.a *= scale;

@@ -1,0 +1,86 @@
+// The accuracy guard of the fast Polach kernel (docs/model.md §Numerics,
+// "Fast kernel"): every runnable scenario of scenarios/ is run with the
+// reference kernel (the C library's exp and atan), with an ensemble of
+// reference runs whose initial speed is moved by k·1e-12 (what rounding alone
+// does to the stop), and with the fast kernel that runs use. A stop without
+// WSP releases must agree to 1e-9; a stop with them is discontinuous in its
+// inputs, so the fast kernel must stay within the ensemble's own spread.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "io/scenario_library.hpp"
+#include "io/scenario_loader.hpp"
+#include "simulation/run.hpp"
+
+namespace labrador {
+namespace {
+
+struct Stop {
+  double distance = 0.0;  // [m]
+  int cycles = 0;         // WSP releases over all channels
+};
+
+Stop stop_with(Model m, PolachKernel kernel, double speed_factor) {
+  for (WheelsetModel& w : m.wheelsets) w.polach_kernel = kernel;
+  m.initial_speed *= speed_factor;
+  const RunResult r = run(m, {false});
+  Stop s{stopping_distance(m, r), 0};
+  for (const WspState& w : r.final_state.wsp) s.cycles += w.releases;
+  return s;
+}
+
+// Rounding-level moves of the initial speed: (1 + k·1e-12), k = ±1 … ±3.
+constexpr int ensemble_half = 3;
+// A stop with WSP may differ from the reference by this multiple of the largest
+// move the ensemble shows (the fast kernel is one more member of it).
+constexpr double spread_factor = 3.0;
+// Without WSP releases the stop is a smooth function of the kernel: 1e-9.
+constexpr double smooth_tolerance = 1e-9;
+
+TEST(KernelGuard, EveryScenarioStopsWithinWhatRoundingAloneMoves) {
+  int scenarios = 0;
+  int with_wsp = 0;
+  std::printf("%-44s %14s %6s %10s %9s %10s %6s\n", "scenario", "distance [m]", "cycles", "spread", "cycles",
+              "fast", "cycles");
+  for (const io::LibraryEntry& e : io::library_entries()) {
+    if (e.kind == io::LibraryKind::preset || e.kind == io::LibraryKind::study) continue;
+    SCOPED_TRACE(e.name);
+    const io::LoadedScenario s =
+        io::load_scenario_file(std::filesystem::path(LABRADOR_SOURCE_DIR) / "scenarios" / std::string(e.path));
+    const Stop reference = stop_with(s.model, PolachKernel::reference, 1.0);
+    double spread = 0.0;  // largest relative move of the distance in the ensemble
+    int fewest = reference.cycles;
+    int most = reference.cycles;
+    for (int k = -ensemble_half; k <= ensemble_half; ++k) {
+      if (k == 0) continue;
+      const Stop moved = stop_with(s.model, PolachKernel::reference, 1.0 + k * 1e-12);
+      spread = std::max(spread, std::fabs(moved.distance - reference.distance) / reference.distance);
+      fewest = std::min(fewest, moved.cycles);
+      most = std::max(most, moved.cycles);
+    }
+    const Stop fast = stop_with(s.model, PolachKernel::fast, 1.0);
+    const double error = std::fabs(fast.distance - reference.distance) / reference.distance;
+    std::printf("%-44s %14.6f %6d %10.2e %4d-%-4d %10.2e %6d\n", e.name.c_str(), reference.distance,
+                reference.cycles, spread, fewest, most, error, fast.cycles);
+    ++scenarios;
+    if (reference.cycles == 0 && most == 0) {
+      EXPECT_EQ(fast.cycles, 0);
+      EXPECT_LE(error, smooth_tolerance);
+      continue;
+    }
+    ++with_wsp;
+    EXPECT_LE(error, std::max(spread_factor * spread, smooth_tolerance));
+    const int width = most - fewest;
+    EXPECT_GE(fast.cycles, fewest - width);
+    EXPECT_LE(fast.cycles, most + width);
+  }
+  EXPECT_GE(scenarios, 20);
+  EXPECT_GE(with_wsp, 5);
+}
+
+}  // namespace
+}  // namespace labrador
