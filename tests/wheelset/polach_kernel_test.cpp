@@ -81,7 +81,7 @@ TEST(PolachKernel, MatchesEquationsEightToTenOverADenseGrid) {
 // Relative error of the bounded forms against the C library's exp and atan
 // (themselves within 1 ulp), on a logarithmic grid over the whole domain and a
 // fine linear grid where the kernel's arguments lie (B·|s|·V ≤ ~50, kS·ε ≤ ~1e6).
-TEST(PolachKernel, BoundedExpAndAtanAreWithinTwoUlpOverTheirDomain) {
+TEST(PolachKernel, BoundedExpAndAtanAgreeWithTheCLibraryOverTheirDomain) {
   constexpr double bound = 2.3e-16;  // docs/model.md §Numerics: about 1 ulp of the result
   double worst_exp = 0.0;
   double worst_atan = 0.0;
