@@ -39,18 +39,39 @@ PeakCreepForce polach_peak_force(const AdhesionCondition& c, const ContactGeomet
   const auto force = [&](double s) {
     return polach_creep_force(c, g, shear_modulus, normal_load, s, reference_speed).force;
   };
-  // Bracket the peak on a logarithmic grid, then refine by golden section.
+  // Bracket the peak on a logarithmic grid (the curve can rise again towards
+  // s = 1 where μ has fallen to Aμ0, so the grid, not unimodality, picks the
+  // bracket), then refine by golden section. Each force is evaluated once:
+  // the summary's adhesion utilisation calls this per sample and wheelset.
   double best = 1e-6;
-  for (double s = 1e-6; s <= 1.0; s *= 1.25) {
-    if (force(s) > force(best)) best = s;
+  double best_force = force(best);
+  for (double s = 1e-6 * 1.25; s <= 1.0; s *= 1.25) {
+    if (const double f = force(s); f > best_force) {
+      best = s;
+      best_force = f;
+    }
   }
+  constexpr double golden = 0.6180339887498949;
   double lo = best / 1.25;
   double hi = std::min(best * 1.25, 1.0);
-  constexpr double golden = 0.6180339887498949;
+  double a = hi - golden * (hi - lo);
+  double b = lo + golden * (hi - lo);
+  double fa = force(a);
+  double fb = force(b);
   while (hi - lo > 1e-9) {
-    const double a = hi - golden * (hi - lo);
-    const double b = lo + golden * (hi - lo);
-    (force(a) < force(b) ? lo : hi) = force(a) < force(b) ? a : b;
+    if (fa < fb) {
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + golden * (hi - lo);
+      fb = force(b);
+    } else {
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - golden * (hi - lo);
+      fa = force(a);
+    }
   }
   const double s = 0.5 * (lo + hi);
   return {force(s), s};
