@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "io/scenario_loader.hpp"
 #include "io/summary_json.hpp"
 #include "json_to_python.hpp"
 
@@ -69,6 +70,7 @@ Result make_result(const io::LoadedScenario& s, const RunResult& run_result) {
   r.name = s.scenario.name;
   r.source = s.source;
   r.summary = summarise(s.model, run_result);
+  r.summary.warnings = io::warning_summaries(s);  // as the CLI's summary.json
   r.events = run_result.events;
   const Recorder& rec = *run_result.recording;
   r.columns = rec.columns();

@@ -1,6 +1,7 @@
 """Every spelling of a scenario compiles to the same run; bad input raises
 ScenarioError with the CLI's message and the key path."""
 
+import json
 import pathlib
 import subprocess
 import tomllib
@@ -79,3 +80,14 @@ def test_wrong_type_is_a_type_error():
 def test_unknown_library_name_is_a_scenario_error():
     with pytest.raises(labrador.ScenarioError):
         labrador._labrador.load_library("library/no-such-scenario")
+
+
+def test_warnings_reach_the_summary_as_in_the_cli(cli, tmp_path):
+    # A bare number above the train's top speed is warned about, not refused.
+    text = '[train]\npreset = "class158-tare"\n[environment]\ninitial_speed = 75\n'
+    path = tmp_path / "bare-speed.toml"
+    path.write_text(text, encoding="utf-8")
+    warnings = labrador.run(path).summary_dict["warnings"]
+    assert len(warnings) == 1 and warnings[0]["key"] == "environment.initial_speed"
+    subprocess.run([cli, "run", str(path), "-q", "-o", str(tmp_path / "out")], check=True)
+    assert json.loads((tmp_path / "out" / "summary.json").read_text())["warnings"] == warnings
