@@ -78,6 +78,9 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# The optimisation and calibration studies (src/studies/optimisation*).
+find_package(NLopt REQUIRED)
+find_package(Pagmo REQUIRED)
 # FindHDF5 probes the C library with a C compiler.
 enable_language(C)
 find_package(HDF5 REQUIRED COMPONENTS C)

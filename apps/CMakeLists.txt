@@ -2,13 +2,11 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/labrador/*.c
 add_executable(labrador_cli ${app_sources})
 set_target_properties(labrador_cli PROPERTIES OUTPUT_NAME labrador RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(labrador_cli PRIVATE labrador CLI11::CLI11 labrador_warnings)
-# Start-up (README "Performance"): a static executable needs no dynamic loader
-# — relocating libstdc++ was most of `labrador check`'s time.
-# The sanitizers' runtimes cannot be linked statically, so a sanitizer build
-# (CI's build-asan/) links the CLI dynamically.
-if(NOT LABRADOR_SANITIZE)
-  target_link_options(labrador_cli PRIVATE -static)
-endif()
+# Start-up (README "Performance"): a static executable would need no dynamic
+# loader — relocating libstdc++ was most of `labrador check`'s time — but
+# Debian ships NLopt and TBB (pagmo's, for the optimisation studies) as
+# shared libraries only, so the CLI is linked dynamically (README
+# "Performance" has the start-up cost).
 
 # `labrador --version`: the project version and, where the sources are a git
 # checkout, `git describe` of it when CMake was configured.

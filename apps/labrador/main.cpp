@@ -32,6 +32,8 @@
 #include "simulation/run.hpp"
 #include "simulation/summary.hpp"
 #include "studies/batch.hpp"
+#include "studies/calibration.hpp"
+#include "studies/optimisation.hpp"
 #include "studies/study_run.hpp"
 #include "studies/validation.hpp"
 
@@ -294,6 +296,20 @@ int study_command(const std::string& file, std::string output, bool force, bool 
   const studies::BaseScenario base = studies::find_base_scenario(spec.base, entry ? "" : fs::path(file).parent_path());
   if (output.empty()) output = "results/" + fs::path(file).stem().string();
   io::check_output_directory(output, force);
+  if (spec.kind == studies::StudyKind::optimisation) {
+    const studies::OptimisationResult r = studies::optimise(spec, base, threads);
+    studies::write_optimisation(output, force, spec, base, r);
+    if (!quiet) std::cout << studies::optimisation_summary(spec, r) << "\nresults in " << output << "\n";
+    return ok;
+  }
+  if (spec.kind == studies::StudyKind::calibration) {
+    const fs::path measured = (entry ? fs::path() : fs::path(file).parent_path()) / spec.calibration.measured;
+    const studies::CalibrationResult r =
+        studies::calibrate(spec, base, studies::read_measured_run(measured, spec.calibration), threads);
+    studies::write_calibration(output, force, spec, base, r);
+    if (!quiet) std::cout << studies::calibration_summary(spec, r) << "\nresults in " << output << "\n";
+    return ok;
+  }
 
   const bool progress = !quiet && ::isatty(STDERR_FILENO) == 1;
   const std::size_t total = studies::study_values(spec).size();
@@ -422,7 +438,7 @@ int main(int argc, char** argv) {
   bool study_force = false;
   bool study_quiet = false;
   unsigned study_threads = studies::default_threads();
-  CLI::App* study = app.add_subcommand("study", "Run a study (a grid or Monte Carlo over a base scenario, "
+  CLI::App* study = app.add_subcommand("study", "Run a study (grid, Monte Carlo, optimisation or calibration over a base scenario, "
                                                 "docs/studies.md) and write runs.csv, statistics.csv and overrun.csv");
   study->add_option("study", study_file, "Study file (TOML), or a built-in study by name (labrador list)")->required();
   study->add_option("-o,--output", study_output, "Output directory (default results/<study name>)");

@@ -19,6 +19,7 @@
 #include "io/scenario_loader.hpp"
 #include "io/toml_document.hpp"
 #include "studies/study_spec.hpp"
+#include "studies/summary_measures.hpp"
 
 namespace labrador::studies {
 namespace {
@@ -120,7 +121,18 @@ constexpr Choice<DistributionKind> distributions[] = {
     {"triangular", DistributionKind::triangular, "low, mode, high"},
     {"choice", DistributionKind::choice, "values, weights"}};
 constexpr Choice<StudyKind> kinds[] = {{"grid", StudyKind::grid, "listed or ranged values"},
-                                       {"monte_carlo", StudyKind::monte_carlo, "random samples"}};
+                                       {"monte_carlo", StudyKind::monte_carlo, "random samples"},
+                                       {"optimisation", StudyKind::optimisation, "best values within bounds"},
+                                       {"calibration", StudyKind::calibration, "values fitted to a measured run"}};
+constexpr Choice<Method> methods[] = {{"direct", Method::direct, "NLopt DIRECT-L, global, deterministic"},
+                                      {"crs2", Method::crs2, "NLopt CRS2-LM, global, seeded"},
+                                      {"isres", Method::isres, "NLopt ISRES, global, seeded"},
+                                      {"cobyla", Method::cobyla, "NLopt COBYLA, local"},
+                                      {"bobyqa", Method::bobyqa, "NLopt BOBYQA, local"},
+                                      {"nelder_mead", Method::nelder_mead, "NLopt Nelder-Mead, local"},
+                                      {"nsga2", Method::nsga2, "pagmo NSGA-II, several objectives, seeded"}};
+constexpr Choice<Sense> senses[] = {{"minimise", Sense::minimise, "smallest"},
+                                    {"maximise", Sense::maximise, "largest"}};
 constexpr Choice<Combine> combines[] = {{"product", Combine::product, "every combination"},
                                         {"zip", Combine::zip, "the i-th value of every key together"}};
 
@@ -235,6 +247,120 @@ void read_distribution(TableReader& r, StudyVariable& v, std::vector<io::InputPr
   if (d.min > d.max) r.report(r.take("max"), "max", "max ≥ min, within the key's bounds");
 }
 
+// An optimised or fitted key: min < max (in `unit`), start within them.
+void read_bounds(TableReader& r, StudyVariable& v, std::vector<io::InputProblem>& problems) {
+  const std::size_t before = problems.size();
+  const std::optional<double> lo = r.number("min");
+  const std::optional<double> hi = r.number("max");
+  v.start = r.number("start");
+  if (problems.size() != before) return;
+  if (!lo || !hi || !(*lo < *hi)) return r.report(r.take("max"), "max", "min and max, the bounds, with min < max");
+  v.lower = *lo;
+  v.upper = *hi;
+  if (v.start && !(*v.start >= v.lower && *v.start <= v.upper)) r.report(r.take("start"), "start", "min ≤ start ≤ max");
+}
+
+// A measure of the run, by its runs.csv column name.
+std::string read_measure(TableReader& r) {
+  const std::optional<std::string> m = r.text("measure");
+  const std::vector<std::string> names = measure_names();
+  if (m && std::find(names.begin(), names.end(), *m) != names.end()) return *m;
+  r.report(r.take("measure"), "measure", "a measure of the run as runs.csv names it (docs/studies.md), e.g. \"stopping_distance_m\"");
+  return {};
+}
+
+Objective read_objective(TableReader& r) {
+  Objective o;
+  o.measure = read_measure(r);
+  r.choice("sense", o.sense, senses);
+  if (const auto t = r.number("target")) {
+    if (r.has("sense")) r.report(r.take("target"), "target", "sense or target, not both");
+    o.sense = Sense::target;
+    o.target = *t;
+  }
+  r.finish();
+  return o;
+}
+
+Constraint read_constraint(TableReader& r) {
+  Constraint c;
+  c.measure = read_measure(r);
+  c.at_most = r.number("max");
+  c.at_least = r.number("min");
+  if (!c.at_most && !c.at_least) r.report(nullptr, "max", "max and/or min: the bound on the measure");
+  r.finish();
+  return c;
+}
+
+CalibrationSignal read_signal(TableReader& r) {
+  CalibrationSignal g;
+  const auto column = r.text("column");
+  const auto simulated = r.text("simulated");
+  if (!column || !simulated) r.report(nullptr, "column", "column (of the measured CSV) and simulated (a recorded signal or \"distance\")");
+  g.column = column.value_or("");
+  g.simulated = simulated.value_or("");
+  if (const auto sigma = r.number("sigma")) {
+    g.sigma = *sigma;
+    if (!(g.sigma > 0)) r.report(r.take("sigma"), "sigma", "a standard deviation > 0");
+  }
+  r.finish();
+  return g;
+}
+
+// Each table of the array `key` ([[objective]], …) read by `read`.
+template <class T, class Read>
+std::vector<T> read_tables(TableReader& top, std::string_view key, std::vector<io::InputProblem>& problems, Read read) {
+  std::vector<T> out;
+  const Node* list = top.take(key);
+  if (!list) return out;
+  if (!list->is_array()) {
+    top.report(list, key, "an array of tables ([[" + std::string(key) + "]])");
+    return out;
+  }
+  for (std::size_t i = 0; i < list->items.size(); ++i) {
+    const std::string path = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!list->items[i].is_table()) {
+      problems.push_back(io::problem_at(&list->items[i], top.table(), path, "a table"));
+      continue;
+    }
+    TableReader r(list->items[i], path, problems);
+    out.push_back(read(r));
+  }
+  return out;
+}
+
+// The keys of an optimisation or a calibration study.
+void read_search(TableReader& r, StudySpec& s, std::vector<io::InputProblem>& problems) {
+  OptimisationSettings& o = s.optimisation;
+  o.objectives = read_tables<Objective>(r, "objective", problems, read_objective);
+  o.constraints = read_tables<Constraint>(r, "constraint", problems, read_constraint);
+  o.method = o.objectives.size() > 1 ? Method::nsga2 : Method::direct;
+  const bool chosen = r.choice("method", o.method, methods);
+  if (const auto n = r.integer("max_evaluations", 1)) o.max_evaluations = static_cast<std::size_t>(*n);
+  if (const auto n = r.integer("population", 8)) o.population = static_cast<std::size_t>(*n);
+  if (const auto n = r.integer("generations", 1)) o.generations = static_cast<std::size_t>(*n);
+  if (const auto x = r.number("tolerance")) o.tolerance = *x;
+  if (const auto x = r.number("penalty")) o.penalty = *x;
+  CalibrationSettings& c = s.calibration;
+  c.signals = read_tables<CalibrationSignal>(r, "signal", problems, read_signal);
+  if (const auto m = r.text("measured")) c.measured = *m;
+  if (const auto t = r.text("time_column")) c.time_column = *t;
+  if (const auto n = r.integer("max_iterations", 1)) c.max_iterations = static_cast<std::size_t>(*n);
+  if (!problems.empty()) return;
+  if (s.kind == StudyKind::calibration) {
+    if (c.measured.empty()) r.report(nullptr, "measured", "the measured run: a CSV file beside the study file");
+    if (c.signals.empty()) r.report(nullptr, "signal", "one [[signal]] or more: the measured columns to fit");
+    return;
+  }
+  if (o.objectives.empty()) r.report(nullptr, "objective", "one [[objective]] or more: the measures to optimise");
+  if (chosen && (o.method == Method::nsga2) != (o.objectives.size() > 1)) {
+    r.report(r.take("method"), "method", "nsga2 for several objectives, an NLopt method for one");
+  }
+  if (o.method == Method::nsga2 && o.population % 4 != 0) {
+    r.report(r.take("population"), "population", "a multiple of 4 (NSGA-II)");
+  }
+}
+
 StudyVariable read_variable(const Node& table, const std::string& path, StudyKind kind,
                             std::vector<io::InputProblem>& problems) {
   TableReader r(table, path, problems);
@@ -257,6 +383,8 @@ StudyVariable read_variable(const Node& table, const std::string& path, StudyKin
     } else {
       for (const double x : range_values(r, problems)) v.values.push_back(unit_value(x, v.unit));
     }
+  } else if (kind == StudyKind::optimisation || kind == StudyKind::calibration) {
+    read_bounds(r, v, problems);
   } else if (!r.has("distribution")) {
     r.report(nullptr, "distribution", "a distribution (a Monte Carlo study)");
   } else {
@@ -279,7 +407,7 @@ StudySpec read_study_text(std::string_view toml, const std::string& source) {
   } else if (!r.has("base")) {
     r.report(nullptr, "base", "the base scenario: a file, or a built-in name such as \"class158-leaf-patch\"");
   }
-  if (!r.has("kind")) r.report(nullptr, "kind", "\"grid\" or \"monte_carlo\"");
+  if (!r.has("kind")) r.report(nullptr, "kind", "\"grid\", \"monte_carlo\", \"optimisation\" or \"calibration\"");
   r.choice("kind", s.kind, kinds);
   r.choice("combine", s.combine, combines);
   if (const auto samples = r.integer("samples", 1)) s.samples = static_cast<std::size_t>(*samples);
@@ -317,6 +445,7 @@ StudySpec read_study_text(std::string_view toml, const std::string& source) {
   } else {
     r.report(vary, "vary", "one [[vary]] table or more: the keys that vary");
   }
+  if (s.kind == StudyKind::optimisation || s.kind == StudyKind::calibration) read_search(r, s, problems);
   r.finish();
   if (problems.empty() && s.kind == StudyKind::monte_carlo && s.samples == 0) {
     r.report(nullptr, "samples", "the number of runs of a Monte Carlo study (an integer ≥ 1)");

@@ -56,6 +56,12 @@ Node variable_node(const StudySpec& s, const StudyVariable& v) {
     t.members.emplace_back("values", array_node(v.values));
     return t;
   }
+  if (s.kind == StudyKind::optimisation || s.kind == StudyKind::calibration) {
+    t.members.emplace_back("min", number_node(v.lower));
+    t.members.emplace_back("max", number_node(v.upper));
+    t.members.emplace_back("start", number_node(start_value(v)));
+    return t;
+  }
   const Distribution& d = v.distribution;
   t.members.emplace_back("distribution", text_node(std::string(distribution_name(d.kind))));
   const auto put = [&t](const char* key, double x) { t.members.emplace_back(key, number_node(x)); };
@@ -77,7 +83,88 @@ Node variable_node(const StudySpec& s, const StudyVariable& v) {
   return t;
 }
 
+constexpr std::string_view kind_name(StudyKind k) {
+  switch (k) {
+    case StudyKind::grid: return "grid";
+    case StudyKind::monte_carlo: return "monte_carlo";
+    case StudyKind::optimisation: return "optimisation";
+    case StudyKind::calibration: return "calibration";
+  }
+  return "";
+}
+
+constexpr std::string_view method_name(Method m) {
+  switch (m) {
+    case Method::direct: return "direct";
+    case Method::crs2: return "crs2";
+    case Method::isres: return "isres";
+    case Method::cobyla: return "cobyla";
+    case Method::bobyqa: return "bobyqa";
+    case Method::nelder_mead: return "nelder_mead";
+    case Method::nsga2: return "nsga2";
+  }
+  return "";
+}
+
+Node table_of(std::vector<std::pair<std::string, Node>> members) {
+  Node t = io::table_node({});
+  t.members = std::move(members);
+  return t;
+}
+
+Node integer_node(std::size_t x) {
+  Node n;
+  n.kind = Node::Kind::integer;
+  n.integer = static_cast<std::int64_t>(x);
+  return n;
+}
+
+// The keys of an optimisation or calibration study.
+void put_search(const StudySpec& s, Node& root) {
+  const auto tables = [](auto&& items, auto&& table) {
+    std::vector<Node> out;
+    for (const auto& x : items) out.push_back(table(x));
+    return array_node(std::move(out));
+  };
+  if (s.kind == StudyKind::calibration) {
+    const CalibrationSettings& c = s.calibration;
+    root.members.emplace_back("measured", text_node(c.measured));
+    root.members.emplace_back("time_column", text_node(c.time_column));
+    root.members.emplace_back("max_iterations", integer_node(c.max_iterations));
+    root.members.emplace_back("signal", tables(c.signals, [](const CalibrationSignal& g) {
+      return table_of({{"column", text_node(g.column)}, {"simulated", text_node(g.simulated)},
+                             {"sigma", number_node(g.sigma)}});
+    }));
+    return;
+  }
+  const OptimisationSettings& o = s.optimisation;
+  root.members.emplace_back("method", text_node(std::string(method_name(o.method))));
+  root.members.emplace_back("max_evaluations", integer_node(o.max_evaluations));
+  root.members.emplace_back("tolerance", number_node(o.tolerance));
+  root.members.emplace_back("population", integer_node(o.population));
+  root.members.emplace_back("generations", integer_node(o.generations));
+  root.members.emplace_back("penalty", number_node(o.penalty));
+  root.members.emplace_back("objective", tables(o.objectives, [](const Objective& x) {
+    Node t = table_of({{"measure", text_node(x.measure)}});
+    if (x.sense == Sense::target) {
+      t.members.emplace_back("target", number_node(x.target));
+    } else {
+      t.members.emplace_back("sense", text_node(x.sense == Sense::minimise ? "minimise" : "maximise"));
+    }
+    return t;
+  }));
+  if (o.constraints.empty()) return;
+  root.members.emplace_back("constraint", tables(o.constraints, [](const Constraint& c) {
+    Node t = table_of({{"measure", text_node(c.measure)}});
+    if (c.at_most) t.members.emplace_back("max", number_node(*c.at_most));
+    if (c.at_least) t.members.emplace_back("min", number_node(*c.at_least));
+    return t;
+  }));
+}
+
 }  // namespace
+
+double start_value(const StudyVariable& v) { return v.start.value_or(0.5 * (v.lower + v.upper)); }
 
 Node unit_value(double x, const std::string& unit) {
   if (unit.empty()) return number_node(x);
@@ -125,8 +212,14 @@ std::string resolved_study_toml(const StudySpec& s, const std::string& base_sour
   Node root = io::table_node({});
   if (!s.name.empty()) root.members.emplace_back("name", text_node(s.name));
   root.members.emplace_back("base", text_node(s.base));
-  root.members.emplace_back("kind", text_node(s.kind == StudyKind::grid ? "grid" : "monte_carlo"));
-  if (s.kind == StudyKind::grid) {
+  root.members.emplace_back("kind", text_node(std::string(kind_name(s.kind))));
+  if (s.kind == StudyKind::optimisation || s.kind == StudyKind::calibration) {
+    Node seed;
+    seed.kind = Node::Kind::integer;
+    seed.integer = static_cast<std::int64_t>(s.seed);
+    root.members.emplace_back("seed", seed);
+    put_search(s, root);
+  } else if (s.kind == StudyKind::grid) {
     root.members.emplace_back("combine", text_node(s.combine == Combine::product ? "product" : "zip"));
   } else {
     Node samples;

@@ -8,7 +8,11 @@
 //   grid         listed or ranged values per key; the cartesian product of
 //                the keys, or the keys zipped (the i-th value of each);
 //   monte_carlo  `samples` runs, each key drawn from its distribution
-//                (studies/sampling.hpp) from (seed, run, key) alone.
+//                (studies/sampling.hpp) from (seed, run, key) alone;
+//   optimisation keys within bounds chosen to minimise or maximise measures
+//                of the run under constraints (studies/optimisation.hpp);
+//   calibration  keys fitted to a measured run by least squares
+//                (studies/calibration.hpp).
 #pragma once
 
 #include <cstdint>
@@ -23,7 +27,7 @@
 
 namespace labrador::studies {
 
-enum class StudyKind { grid, monte_carlo };
+enum class StudyKind { grid, monte_carlo, optimisation, calibration };
 enum class Combine { product, zip };
 
 struct StudyVariable {
@@ -31,6 +35,53 @@ struct StudyVariable {
   std::string unit;              // appended to each number drawn or ranged ("m": "250.5 m"); empty: bare number
   std::vector<io::Node> values;  // grid: the values; monte_carlo choice: the choices
   Distribution distribution;     // monte_carlo
+  double lower = 0.0;            // optimisation, calibration: bounds, in `unit`
+  double upper = 0.0;
+  std::optional<double> start;   // where a local method or the fit starts (default: mid-range)
+};
+
+// One objective of an optimisation: a measure (summary_measures.hpp) to
+// minimise, maximise, or bring to a target (minimising |measure − target|).
+enum class Sense { minimise, maximise, target };
+struct Objective {
+  std::string measure;
+  Sense sense = Sense::minimise;
+  double target = 0.0;
+};
+
+// measure ≤ at_most and/or measure ≥ at_least.
+struct Constraint {
+  std::string measure;
+  std::optional<double> at_most;
+  std::optional<double> at_least;
+};
+
+// NLopt's derivative-free methods (one objective) and pagmo's NSGA-II (several).
+enum class Method { direct, crs2, isres, cobyla, bobyqa, nelder_mead, nsga2 };
+
+struct OptimisationSettings {
+  Method method = Method::direct;  // default: direct for one objective, nsga2 for several
+  std::size_t max_evaluations = 100;  // NLopt methods
+  double tolerance = 1e-3;            // NLopt: relative change of x or f that stops a local method
+  std::size_t population = 16;        // nsga2: a multiple of 4, ≥ 8
+  std::size_t generations = 10;       // nsga2
+  double penalty = 1e4;               // objective units per unit of relative constraint violation
+  std::vector<Objective> objectives;
+  std::vector<Constraint> constraints;
+};
+
+// A signal of the measured run against a recorded signal of the simulation.
+struct CalibrationSignal {
+  std::string column;     // in the measured CSV, SI units
+  std::string simulated;  // a recorded column ("speed", "ws1.angular_speed") or "distance" (from the start)
+  double sigma = 1.0;     // measurement standard deviation: residuals are divided by it
+};
+
+struct CalibrationSettings {
+  std::string measured;  // the measured run's CSV, relative to the study file
+  std::string time_column = "time";
+  std::size_t max_iterations = 30;
+  std::vector<CalibrationSignal> signals;
 };
 
 struct StudySpec {
@@ -44,6 +95,8 @@ struct StudySpec {
   std::optional<double> overrun_limit;  // stopping distance [m] whose exceedance probability is estimated
   std::vector<io::Assignment> set;      // fixed changes to the base, applied to every run first
   std::vector<StudyVariable> variables;
+  OptimisationSettings optimisation;  // optimisation
+  CalibrationSettings calibration;    // calibration
 };
 
 // The base scenario's document and where it came from.
@@ -60,6 +113,9 @@ StudySpec read_study_text(std::string_view toml, const std::string& source);
 // `base` as a file beside the study file, else as a built-in scenario by its
 // `labrador list` name ("class158-leaf-patch", "default", "validation/ideal-stop").
 BaseScenario find_base_scenario(const std::string& base, const std::filesystem::path& study_dir);
+
+// An optimised or fitted key's start: `start`, else the middle of its bounds.
+double start_value(const StudyVariable& v);
 
 // x as a value of the scenario: a number, or "<x> <unit>" when `unit` is given.
 io::Node unit_value(double x, const std::string& unit);

@@ -1,0 +1,57 @@
+// studies/calibration.hpp — keys of a scenario fitted to a measured run.
+//
+// The measured run is a CSV (SI units) of time and the signals named by the
+// study's [[signal]] tables. Each evaluation runs the base scenario with the
+// keys at a point, recording its time series, and interpolates each
+// simulated signal linearly onto the measured times (holding its last value
+// after the train has stopped). The residuals r_i = (simulated − measured)/σ
+// of every finite measured value are minimised in the least-squares sense by
+// Levenberg–Marquardt (Marquardt 1963, with his scaling of the damping by
+// diag JᵀJ), the keys scaled to the unit interval by their bounds and kept
+// within them; J by central differences of 10⁻³ of each range, its runs in
+// parallel. At the optimum the covariance of the keys is s² (JᵀJ)⁻¹ with
+// s² = Σ r²/(n − p), the residual variance, J in the keys' units.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "studies/study_spec.hpp"
+
+namespace labrador::studies {
+
+struct MeasuredRun {
+  std::vector<double> time;                  // [s]
+  std::vector<std::vector<double>> signals;  // per [[signal]], per time; NaN where the cell is empty
+};
+
+// Reads the columns the settings name. Throws io::InputError naming file, line and column.
+MeasuredRun read_measured_run(const std::filesystem::path& file, const CalibrationSettings& settings);
+
+struct CalibrationResult {
+  MeasuredRun measured;
+  std::vector<double> start;           // per key, in its unit
+  std::vector<double> fitted;          // per key, in its unit
+  std::vector<double> standard_error;  // per key: √ of the covariance's diagonal
+  std::vector<std::vector<double>> simulated;  // at the fit, per signal, per measured time
+  std::vector<double> rms;             // per signal: RMS of simulated − measured, in the signal's unit
+  double sum_of_squares = 0.0;         // Σ r² (r divided by σ) at the fit
+  double residual_variance = 0.0;      // s² = Σ r²/(n − p)
+  std::size_t points = 0;              // n, the measured values fitted
+  std::size_t iterations = 0;
+  std::size_t evaluations = 0;         // runs
+};
+
+CalibrationResult calibrate(const StudySpec& spec, const BaseScenario& base, const MeasuredRun& measured,
+                            unsigned threads);
+
+// Writes fit.csv, traces.csv, best.toml (the base with the fitted values) and
+// study.resolved.toml into `dir` (io/output_directory.hpp).
+void write_calibration(const std::filesystem::path& dir, bool force, const StudySpec& spec, const BaseScenario& base,
+                       const CalibrationResult& r);
+
+// One line for the terminal: fitted values ± standard errors and the RMS residuals.
+std::string calibration_summary(const StudySpec& spec, const CalibrationResult& r);
+
+}  // namespace labrador::studies
