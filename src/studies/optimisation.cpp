@@ -112,11 +112,14 @@ bool is_local(Method m) { return m == Method::cobyla || m == Method::bobyqa || m
 
 struct NloptData {
   const Evaluate* evaluate;
+  std::size_t budget;  // max_evaluations: CRS2 and ISRES would run their first population past it
+  std::size_t used = 0;
   std::exception_ptr error;
 };
 
 double nlopt_objective(const std::vector<double>& u, std::vector<double>&, void* data) {
   auto* d = static_cast<NloptData*>(data);
+  if (d->used++ == d->budget) throw nlopt::forced_stop();
   try {
     return (*d->evaluate)({u}).front().front();
   } catch (...) {
@@ -138,7 +141,7 @@ void nlopt_search(const StudySpec& spec, const Evaluate& evaluate) {
     opt.set_initial_step(std::vector<double>(n, 0.25));  // a quarter of each range: steps well above the WSP's jumps
   }
   nlopt::srand(o.method == Method::direct ? 0 : spec.seed);  // CRS2, ISRES: the study's seed
-  NloptData data{&evaluate, nullptr};
+  NloptData data{&evaluate, o.max_evaluations, 0, nullptr};
   opt.set_min_objective(nlopt_objective, &data);
   std::vector<double> u;
   for (const StudyVariable& v : spec.variables) u.push_back((start_value(v) - v.lower) / (v.upper - v.lower));

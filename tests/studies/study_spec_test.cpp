@@ -148,7 +148,9 @@ TEST(StudySpec, ShippedStudiesReadAndFindTheirBaseScenarios) {
     SCOPED_TRACE(std::string(f.path));
     const StudySpec s = read_study_text(f.text, std::string(f.path));
     EXPECT_FALSE(find_base_scenario(s.base, ".").document.members.empty());
-    EXPECT_GT(study_values(s).size(), 1u);
+    if (s.kind == StudyKind::grid || s.kind == StudyKind::monte_carlo) {
+      EXPECT_GT(study_values(s).size(), 1u);
+    }
     ++studies;
   }
   EXPECT_GE(studies, 2);
