@@ -79,8 +79,23 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 # The optimisation and calibration studies (src/studies/optimisation*).
+# pagmo is linked from its archive: only NSGA-II's objects are taken, not the
+# shared library's static initialisers for every algorithm and problem (they
+# cost 21 M instructions at each start of labrador; README "Performance").
 find_package(NLopt REQUIRED)
 find_package(Pagmo REQUIRED)
+find_package(TBB REQUIRED)
+find_library(LABRADOR_PAGMO_ARCHIVE NAMES libpagmo.a)
+find_library(LABRADOR_BOOST_SERIALIZATION_ARCHIVE NAMES libboost_serialization.a)
+if(NOT LABRADOR_PAGMO_ARCHIVE OR NOT LABRADOR_BOOST_SERIALIZATION_ARCHIVE)
+  message(FATAL_ERROR "pagmo's and Boost serialization's archives are needed: bash scripts/install-deps.sh")
+endif()
+add_library(labrador_pagmo INTERFACE)
+target_include_directories(labrador_pagmo SYSTEM INTERFACE $<TARGET_PROPERTY:Pagmo::pagmo,INTERFACE_INCLUDE_DIRECTORIES>
+                           $<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_features(labrador_pagmo INTERFACE cxx_std_17)
+target_link_libraries(labrador_pagmo INTERFACE ${LABRADOR_PAGMO_ARCHIVE} ${LABRADOR_BOOST_SERIALIZATION_ARCHIVE} TBB::tbb
+                      Threads::Threads)
 # FindHDF5 probes the C library with a C compiler.
 enable_language(C)
 find_package(HDF5 REQUIRED COMPONENTS C)

@@ -55,7 +55,7 @@ find_package(Threads REQUIRED)
 labrador_layer(labrador_studies studies DEPS labrador_io Threads::Threads)
 # Optimisation and calibration studies (docs/studies.md): NLopt's
 # derivative-free methods, pagmo2's NSGA-II.
-target_link_libraries(labrador_studies PRIVATE NLopt::nlopt Pagmo::pagmo)
+target_link_libraries(labrador_studies PRIVATE NLopt::nlopt labrador_pagmo)
 
 # The library a user links: model, simulation, scenario I/O and studies.
 add_library(labrador INTERFACE)
