@@ -1,6 +1,8 @@
 // `labrador run --set` and `labrador study` through the real executable.
 #include "cli/cli_support.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "io/embedded_files.hpp"
 
 namespace labrador::cli_test {
@@ -134,6 +136,64 @@ TEST_F(Study, ShippedStudiesAreListedAndAreNotScenarios) {
   const CommandResult missing = labrador("study studies/no-such-study -o a");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("nor a built-in study"), std::string::npos) << missing.err;
+}
+
+// The cells of the last line of a CSV.
+std::vector<std::string> last_row(const std::string& csv) {
+  std::string line = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  if (!line.empty() && line.back() == '\n') line.pop_back();
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  for (std::string c; std::getline(in, c, ',');) cells.push_back(c);
+  return cells;
+}
+
+TEST_F(Study, OptimisationWritesItsHistoryAndABestScenarioThatRunsAsIs) {
+  const fs::path file = scenario("opt.toml", R"(
+base = "validation/ideal-stop"
+kind = "optimisation"
+max_evaluations = 20
+[[vary]]
+key = "environment.initial_speed"
+unit = "m/s"
+min = 10
+max = 40
+[[objective]]
+measure = "stopping_distance_m"
+target = 300
+)");
+  const CommandResult r = labrador("study " + quoted(file.string()) + " -o o");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("20 evaluations"), std::string::npos) << r.out;
+  EXPECT_EQ(entries(work() / "o"), (std::set<std::string>{".labrador-manifest", "best.csv", "best.toml", "evaluations.csv",
+                                                           "runs.csv", "study.resolved.toml"}));
+  EXPECT_EQ(lines_with(read_text(work() / "o" / "evaluations.csv"), ",1,0,").size(), 20u);
+  // best.csv: evaluation, speed, feasible, violation, stopping distance.
+  const std::vector<std::string> best = last_row(read_text(work() / "o" / "best.csv"));
+  ASSERT_EQ(best.size(), 5u);
+  const CommandResult run = labrador("run o/best.toml -q -o b");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json summary = nlohmann::json::parse(read_text(work() / "b" / "summary.json"));
+  EXPECT_DOUBLE_EQ(summary["stopping_distance_m"].get<double>(), std::stod(best[4]));
+  EXPECT_NEAR(std::stod(best[4]), 300.0, 5.0);
+}
+
+TEST_F(Study, ShippedCalibrationRecoversTheMu0OfItsMeasuredRun) {
+  const fs::path study = fs::path(LABRADOR_SOURCE_DIR) / "scenarios" / "studies" / "calibration-mu0.toml";
+  const CommandResult r = labrador("study " + quoted(study.string()) + " -o c -j 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // fit.csv: key, unit, start, fitted, standard error, min, max.
+  const std::vector<std::string> fit = last_row(read_text(work() / "c" / "fit.csv"));
+  ASSERT_EQ(fit.size(), 7u);
+  EXPECT_EQ(fit[2], "0.12");
+  EXPECT_NEAR(std::stod(fit[3]), 0.07, 0.005);
+  EXPECT_GT(std::stod(fit[4]), 0.0);
+  const std::string traces = read_text(work() / "c" / "traces.csv");
+  EXPECT_EQ(traces.substr(0, traces.find('\n')),
+            "time,measured.speed_mps,simulated.speed_mps,measured.distance_m,simulated.distance_m");
+  const CommandResult missing = labrador("study studies/calibration-mu0 -o d");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("measured-run.csv"), std::string::npos) << missing.err;
 }
 
 }  // namespace
