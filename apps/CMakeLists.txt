@@ -21,3 +21,14 @@ if(GIT_FOUND)
 endif()
 target_compile_definitions(labrador_cli PRIVATE LABRADOR_VERSION="${PROJECT_VERSION}"
                                                 LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
+
+# `labrador serve` runs labrador-serve, built beside labrador: Debian's
+# cpp-httplib is a shared library (with OpenSSL), which a static executable
+# cannot link and which would slow every other command's start-up.
+add_executable(labrador_serve serve/main.cpp)
+set_target_properties(labrador_serve PROPERTIES OUTPUT_NAME labrador-serve RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(labrador_serve PRIVATE labrador_server labrador_studies CLI11::CLI11 labrador_warnings)
+target_compile_definitions(labrador_serve PRIVATE LABRADOR_VERSION="${PROJECT_VERSION}"
+                                                  LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
+# `labrador serve` needs it: building labrador builds it too.
+add_dependencies(labrador_cli labrador_serve)

@@ -57,3 +57,35 @@ labrador_layer(labrador_studies studies DEPS labrador_io Threads::Threads)
 # The library a user links: model, simulation, scenario I/O and studies.
 add_library(labrador INTERFACE)
 target_link_libraries(labrador INTERFACE labrador_studies)
+
+# `labrador serve` (docs/workbench.md): the HTTP API and the page, whose files
+# (web/, cmake/web_assets.cmake) are compiled in like the scenario library so
+# the server needs no installed files and no network.
+include(${PROJECT_SOURCE_DIR}/cmake/web_assets.cmake)
+set(web_root ${PROJECT_SOURCE_DIR}/web)
+if(EXISTS ${web_root}/package.json AND NOT EXISTS ${web_root}/node_modules/uplot/dist/uPlot.esm.js)
+  message(FATAL_ERROR "web/node_modules/uplot is missing (the workbench page's plots): bash scripts/install-deps.sh")
+endif()
+labrador_web_files(${web_root} web_files)
+list(TRANSFORM web_files PREPEND ${web_root}/)
+# Re-configure when a file is added to web/ (node_modules/ excepted: not globbed).
+file(GLOB web_entries CONFIGURE_DEPENDS LIST_DIRECTORIES true ${web_root}/*)
+foreach(entry IN LISTS web_entries)
+  if(IS_DIRECTORY ${entry} AND NOT entry MATCHES "/(node_modules|tests)$")
+    file(GLOB_RECURSE web_below CONFIGURE_DEPENDS ${entry}/*)
+  endif()
+endforeach()
+set(embedded_web_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_web.cpp)
+add_custom_command(
+  OUTPUT ${embedded_web_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded_web_cpp} -DROOT=${web_root} -DKIND=web
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${web_files} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake ${PROJECT_SOURCE_DIR}/cmake/web_assets.cmake
+  COMMENT "Embedding the workbench page")
+# Debian's libcpp-httplib-dev: /usr/include/httplib.h declares, the shared library implements.
+find_library(LABRADOR_HTTPLIB NAMES cpp-httplib)
+if(NOT LABRADOR_HTTPLIB)
+  message(FATAL_ERROR "cpp-httplib (the workbench server) is missing: bash scripts/install-deps.sh")
+endif()
+labrador_layer(labrador_server server DEPS labrador_io Threads::Threads ${LABRADOR_HTTPLIB})
+target_sources(labrador_server PRIVATE ${embedded_web_cpp})

@@ -7,15 +7,18 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <limits>
 #include <optional>
 #include <stop_token>
+#include <string>
 #include <string_view>
 #include <utility>
 
@@ -356,6 +359,20 @@ int check_command(const std::string& scenario) {
   return ok;
 }
 
+// `labrador serve ARGS`: the server is its own executable, labrador-serve,
+// beside this one (apps/serve/), so that this one stays static: Debian's
+// cpp-httplib is a shared library, and loading it (with OpenSSL) would cost
+// every other command its start-up time (README "Performance").
+int serve_command(int argc, char** argv) {
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  const std::string server = (self.parent_path() / "labrador-serve").string();
+  const int at = static_cast<int>(std::find(argv, argv + argc, std::string_view("serve")) - argv);
+  argv[at] = const_cast<char*>("labrador serve");  // its name in messages
+  ::execv(server.c_str(), argv + at);
+  throw io::OutputError("labrador serve needs the program labrador-serve beside " + self.string() + ": " +
+                        std::strerror(errno));
+}
+
 // The project version, with `git describe` of the checkout it was configured from.
 std::string version_text() {
   std::string text = "labrador " LABRADOR_VERSION;
@@ -440,6 +457,12 @@ int main(int argc, char** argv) {
   CLI::App* params = app.add_subcommand("params", "List every parameter with unit, default, meaning and source");
   params->add_flag("--json", json, "As JSON");
 
+  // Its options are labrador-serve's, which parses them (`labrador serve --help`).
+  CLI::App* serve = app.add_subcommand("serve", "Start the browser workbench (docs/workbench.md): the page and its "
+                                                "JSON API over HTTP, on this machine only unless --host says otherwise");
+  serve->prefix_command();
+  serve->set_help_flag();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -448,6 +471,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*serve) return serve_command(argc, argv);
     if (*run) return run_command(scenarios, output, force, quiet, threads, format_flag(format_name), set_args);
     if (*check) return check_command(check_file);
     if (*study) return study_command(study_file, study_output, study_force, study_quiet, study_threads);

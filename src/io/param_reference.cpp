@@ -5,6 +5,8 @@
 #include <optional>
 #include <span>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -37,6 +39,25 @@ std::string interval(const Bounds& b) {
 
 std::string unit_of(Dimension d) {
   return d == Dimension::dimensionless ? "" : std::string(si_unit(d));
+}
+
+// The panel a key is set in (ParamRow::group), by the first prefix it
+// starts with: the paper's §5 groups, a vehicle's wheelset, WSP and sander
+// parts apart from the rest of the vehicle; the driver's notches and the
+// adhesion conditions with the environment that names them.
+std::string group_of(std::string_view path) {
+  constexpr std::pair<std::string_view, std::string_view> groups[] = {
+      {"train.vehicles[].wheelset.", "wheelset"}, {"train.vehicles[].dynamic_brake.", "wheelset"},
+      {"train.vehicles[].wsp.", "wsp"},           {"train.vehicles[].sander.", "sander"},
+      {"train.vehicles[].", "vehicle"},           {"train.all_vehicles", "vehicle"},
+      {"train.sanded_axles", "sander"},           {"train.", "train"},
+      {"environment.", "environment"},            {"brake_controller.", "environment"},
+      {"adhesion_conditions[].", "environment"},
+  };
+  for (const auto& [prefix, group] : groups) {
+    if (path.starts_with(prefix)) return std::string(group);
+  }
+  return "simulation";  // simulation.*, and the scenario's name
 }
 
 class Lister {
@@ -75,6 +96,7 @@ class Lister {
     }
     add(f, "choice", "\"" + current + "\"");
     rows_.back().meaning += " (" + names + ")";
+    for (const Choice<E>& c : choices) rows_.back().choices.emplace_back(c.name);
   }
   template <class T>
   void table(T& x, const Field& f) {
@@ -102,8 +124,10 @@ class Lister {
     return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
   }
   void add(const Field& f, std::string kind, std::string def, std::optional<Bounds> range = std::nullopt) {
-    rows_.push_back({join(f.key), std::move(kind), unit_of(f.dim), std::move(def), range, std::string(f.meaning),
-                     std::string(f.source)});
+    std::string path = join(f.key);
+    std::string group = group_of(path);
+    rows_.push_back({std::move(path), std::move(kind), unit_of(f.dim), std::move(def), range, std::string(f.meaning),
+                     std::string(f.source), {}, std::move(group)});
   }
 
   std::vector<ParamRow>& rows_;
@@ -159,7 +183,9 @@ std::string parameter_reference_json() {
   nlohmann::json j = nlohmann::json::array();
   for (const ParamRow& r : parameter_reference()) {
     nlohmann::json row = {{"key", r.path},         {"kind", r.kind},      {"unit", r.unit},
-                          {"default", r.default_value}, {"meaning", r.meaning}, {"source", r.source}};
+                          {"default", r.default_value}, {"meaning", r.meaning}, {"source", r.source},
+                          {"group", r.group}};
+    if (r.kind == "choice") row["choices"] = r.choices;
     if (r.range) {
       row["range"] = {{"min", r.range->min},           {"max", r.range->max},
                       {"min_open", r.range->min_open}, {"max_open", r.range->max_open},

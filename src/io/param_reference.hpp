@@ -1,7 +1,8 @@
 // io/param_reference.hpp — `labrador params`: every parameter with its unit,
 // default, admissible range (and why), meaning and source, walked from the
 // same field list that reads scenarios, so the ranges shown are the ones
-// enforced. Array elements are shown once, with "[]" in the path.
+// enforced. Array elements are shown once, with "[]" in the path. Each row
+// also names the workbench panel it belongs to (`labrador serve`, docs/workbench.md).
 #pragma once
 
 #include <optional>
@@ -20,6 +21,10 @@ struct ParamRow {
   std::optional<Bounds> range;  // quantities and whole numbers (SI; whole numbers have no reason)
   std::string meaning;
   std::string source;
+  std::vector<std::string> choices;  // the names a "choice" accepts
+  // The panel of the paper's GUI (§5) it is set in: train, vehicle, wheelset,
+  // wsp, sander, environment or simulation.
+  std::string group;
 };
 
 std::vector<ParamRow> parameter_reference();

@@ -1,0 +1,173 @@
+#include "server/run_json.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <system_error>
+#include <vector>
+
+#include "io/csv_writer.hpp"
+#include "io/events_csv.hpp"
+#include "io/hdf5_writer.hpp"
+#include "io/results.hpp"
+#include "server/scenario_request.hpp"
+#include "simulation/output_selection.hpp"
+
+namespace labrador::server {
+namespace {
+
+nlohmann::json events_json(const std::vector<RunEvent>& events) {
+  nlohmann::json list = nlohmann::json::array();
+  // As events.csv (io/events_csv.hpp): numbers 1-based.
+  for (const RunEvent& e : events) {
+    list.push_back({{"time", e.time},
+                    {"position", e.position},
+                    {"event", event_name(e.kind)},
+                    {"subject", subject_name(event_subject(e.kind))},
+                    {"number", e.index + 1},
+                    {"vehicle", e.vehicle + 1}});
+  }
+  return list;
+}
+
+// "a,b , c" → {"a", "b", "c"}; empty items are refused.
+std::vector<std::string> split_names(std::string_view names) {
+  std::vector<std::string> out;
+  while (true) {
+    const std::size_t comma = names.find(',');
+    std::string_view item = names.substr(0, comma);
+    while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+    while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+    if (item.empty()) throw RequestError(400, "names: expected comma-separated signal patterns, e.g. names=speed,ws1.creepage");
+    out.emplace_back(item);
+    if (comma == std::string_view::npos) return out;
+    names.remove_prefix(comma + 1);
+  }
+}
+
+// A JSON number exactly as recorded (shortest round trip), null for a
+// non-finite one (a failed run's last sample), which JSON cannot hold.
+void append_number(std::string& out, double x) {
+  if (!std::isfinite(x)) {
+    out += "null";
+    return;
+  }
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
+  out.append(buffer, end);
+}
+
+// [v(row 0), v(row 1), …] of one stored column (0 = time).
+void append_series(std::string& out, const Recorder& rec, std::size_t stored) {
+  out += '[';
+  for (std::size_t r = 0; r < rec.rows(); ++r) {
+    if (r != 0) out += ',';
+    append_number(out, rec.row(r)[stored]);
+  }
+  out += ']';
+}
+
+const Recorder& finished_recording(const Run& run) {
+  if (!run.finished()) throw RequestError(409, "run " + run.id + " has not finished yet; GET /api/runs/" + run.id + "?wait=MS waits for it");
+  if (!run.result->recording) throw RequestError(404, "run " + run.id + " recorded no time series");
+  return *run.result->recording;
+}
+
+std::string stream_text(const auto& write) {
+  std::ostringstream out;
+  write(out);
+  return out.str();
+}
+
+std::atomic<unsigned long> scratch_counter{0};
+
+}  // namespace
+
+nlohmann::json run_json(const Run& run) {
+  const Run::Snapshot s = run.snapshot();
+  nlohmann::json j = {{"id", run.id},
+                      {"label", run.label},
+                      {"status", run_status_name(s.status)},
+                      {"progress",
+                       {{"fraction", s.progress.fraction},
+                        {"time", s.progress.time},
+                        {"position", s.progress.position},
+                        {"speed", s.progress.speed}}}};
+  const bool finished = s.status != RunStatus::queued && s.status != RunStatus::running;
+  if (finished && run.result) {
+    j["summary"] = io::summary_document(run.loaded, *run.summary);
+    j["events"] = events_json(run.result->events);
+    if (run.result->reason == EndReason::non_finite) j["error"] = run.result->failure;
+  } else {
+    j["events"] = nlohmann::json::array();
+  }
+  return j;
+}
+
+std::string signals_json(const Run& run, std::string_view names) {
+  const std::vector<std::string> patterns = split_names(names);
+  std::vector<Column> columns;
+  try {
+    columns = select_outputs(run.loaded.model, patterns, "names");
+  } catch (const ScenarioError& e) {
+    throw RequestError(400, e.path() + ": " + e.what());
+  }
+  const Recorder& rec = finished_recording(run);
+  std::vector<std::size_t> stored;  // index into a stored row: time first
+  for (const Column& c : columns) {
+    const std::optional<std::size_t> found = rec.find_column(c.name);
+    if (!found) {
+      throw RequestError(400, "names: " + c.name + " was not recorded by this run (its simulation.outputs leave it out)");
+    }
+    stored.push_back(*found + 1);
+  }
+  std::string out = "{\"time\":";
+  append_series(out, rec, 0);
+  out += ",\"position\":";
+  const std::optional<std::size_t> position = rec.find_column("position");
+  if (position) {
+    append_series(out, rec, *position + 1);
+  } else {
+    out += "null";
+  }
+  out += ",\"signals\":[";
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i != 0) out += ',';
+    out += nlohmann::json{{"name", columns[i].name}, {"unit", columns[i].signal->unit}}.dump();
+    out.pop_back();  // the object's '}': the values follow
+    out += ",\"values\":";
+    append_series(out, rec, stored[i]);
+    out += '}';
+  }
+  out += "]}";
+  return out;
+}
+
+std::optional<std::string> download(const Run& run, std::string_view name, const std::filesystem::path& scratch) {
+  if (std::find(std::begin(download_names), std::end(download_names), name) == std::end(download_names)) return std::nullopt;
+  const io::LoadedScenario& s = run.loaded;
+  if (name == "scenario.toml") return io::resolved_scenario_toml(s.scenario, s.source);
+  if (name == "scenario.json") return io::resolved_scenario_json(s.scenario);
+  if (!run.finished()) throw RequestError(409, "run " + run.id + " has not finished yet; its results are not there");
+  const RunResult& r = *run.result;
+  if (name == "summary.json") return io::summary_document(s, *run.summary).dump(2) + '\n';
+  if (name == "events.csv") return stream_text([&](std::ostream& o) { io::write_events_csv(r.events, o); });
+  const Recorder& rec = finished_recording(run);
+  if (name == "timeseries.csv") return stream_text([&](std::ostream& o) { io::write_timeseries_csv(rec, o); });
+  // timeseries.h5: HDF5 writes to a path, so through a file of the server's own naming.
+  const std::filesystem::path file = scratch / (run.id + "-" + std::to_string(++scratch_counter) + ".h5.partial");
+  const std::string summary_text = io::summary_document(s, *run.summary).dump(2) + '\n';
+  io::write_timeseries_hdf5(rec, summary_text, io::resolved_scenario_toml(s.scenario, s.source), file);
+  std::ifstream in(file, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::error_code ignored;
+  std::filesystem::remove(file, ignored);
+  return bytes;
+}
+
+}  // namespace labrador::server
