@@ -22,6 +22,7 @@ labrador_tests(test_modules DIRS environment train vehicle wheelset driver DEPS 
 labrador_tests(test_simulation DIRS simulation DEPS labrador_studies)
 labrador_tests(test_io DIRS io cli DEPS labrador_io labrador_hdf5)
 labrador_tests(test_studies DIRS studies DEPS labrador_studies)
+labrador_tests(test_server DIRS server DEPS labrador_server)
 
 # `labrador validate` is part of the test command: every validation case must pass.
 # A report left by a labrador older than the output manifest cannot be replaced

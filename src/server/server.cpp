@@ -122,6 +122,12 @@ struct Server::Impl {
   }
 
   void routes() {
+    // SO_REUSEADDR alone: httplib's default, SO_REUSEPORT, would let a second
+    // server bind the same port and share its connections, without an error.
+    http.set_socket_options([](socket_t sock) {
+      const int yes = 1;
+      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
     http.set_payload_max_length(options.max_body_bytes);
     // A status without a body (httplib's own 404, 413, 400): the API's error shape.
     http.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {

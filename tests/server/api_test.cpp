@@ -1,0 +1,189 @@
+// The API of docs/workbench.md against a server in this process: schema,
+// library, check, runs (same result as `labrador run`), signals, downloads.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "io/param_reference.hpp"
+#include "io/scenario_loader.hpp"
+#include "server/server_support.hpp"
+#include "server/web_assets.hpp"
+#include "simulation/run.hpp"
+
+namespace labrador::server_test {
+namespace {
+
+TEST_F(ServerTest, SchemaListsEveryParameterWithChoicesAndGroup) {
+  start();
+  const Reply r = get("/api/schema");
+  ASSERT_EQ(r.status, 200);
+  const json fields = r.body_json().at("fields");
+  const std::vector<io::ParamRow> rows = io::parameter_reference();
+  ASSERT_EQ(fields.size(), rows.size());
+  const std::set<std::string> groups = {"train", "vehicle", "wheelset", "wsp", "sander", "environment", "simulation"};
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const json& f = fields[i];
+    EXPECT_EQ(f.at("key"), rows[i].path);
+    for (const char* member : {"kind", "unit", "default", "meaning", "source", "group"}) {
+      EXPECT_TRUE(f.contains(member)) << rows[i].path << " lacks " << member;
+    }
+    EXPECT_TRUE(groups.contains(f.at("group").get<std::string>())) << rows[i].path << ": " << f.at("group");
+    if (rows[i].kind == "choice") {
+      ASSERT_TRUE(f.contains("choices")) << rows[i].path;
+      EXPECT_FALSE(f.at("choices").empty()) << rows[i].path;
+    }
+  }
+  // Spot checks against the model's own enums and the paper's panels.
+  const auto field = [&](const std::string& key) {
+    return *std::find_if(fields.begin(), fields.end(), [&](const json& f) { return f.at("key") == key; });
+  };
+  EXPECT_EQ(field("simulation.format").at("choices"), json({"csv", "hdf5"}));
+  EXPECT_EQ(field("train.vehicles[].wsp.release_slide").at("group"), "wsp");
+  EXPECT_EQ(field("train.vehicles[].sander.rate").at("group"), "sander");
+  EXPECT_EQ(field("train.vehicles[].wheelset.wheel.radius").at("group"), "wheelset");
+  EXPECT_EQ(field("train.vehicles[].mass").at("group"), "vehicle");
+  EXPECT_EQ(field("environment.initial_speed").at("group"), "environment");
+  const json presets = field("train.preset").at("choices");
+  EXPECT_NE(std::find(presets.begin(), presets.end(), "class158-tare"), presets.end());
+}
+
+TEST_F(ServerTest, LibraryListsAndSendsEntries) {
+  start();
+  const json list = get("/api/library").body_json();
+  ASSERT_FALSE(list.empty());
+  bool found = false;
+  for (const json& e : list) found = found || (e.at("name") == "class158-leaf-patch" && e.at("kind") == "scenario");
+  EXPECT_TRUE(found) << list.dump();
+  const Reply r = get("/api/library/class158-leaf-patch");
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json entry = r.body_json();
+  EXPECT_NE(entry.at("toml").get<std::string>().find("[train]"), std::string::npos);
+  // Its JSON form loads to the same model as its TOML.
+  const io::LoadedScenario from_toml = io::load_scenario_text(entry.at("toml").get<std::string>(), "a");
+  const io::LoadedScenario from_json = io::load_scenario_json(entry.at("scenario").dump(), "b");
+  EXPECT_TRUE(from_toml.model == from_json.model);
+  EXPECT_EQ(get("/api/library/no-such-thing").status, 404);
+}
+
+TEST_F(ServerTest, CheckResolvesAScenarioAndListsItsSignals) {
+  start();
+  const Reply r = post("/api/check", json{{"scenario", class158}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json j = r.body_json();
+  EXPECT_EQ(j.at("ok"), true);
+  EXPECT_DOUBLE_EQ(j.at("resolved").at("environment").at("initial_speed").get<double>(), 75 * 0.44704);
+  EXPECT_EQ(j.at("resolved").at("train").at("vehicles").size(), 2u);
+  const json& signals = j.at("signals");
+  EXPECT_TRUE(std::any_of(signals.begin(), signals.end(), [](const json& s) { return s.at("name") == "ws8.creepage"; }));
+  EXPECT_EQ(post("/api/check", json{{"toml", "[train]\npreset = \"class158-tare\"\n"}}).status, 200);
+}
+
+TEST_F(ServerTest, CheckReportsProblemsWithTheirJsonPaths) {
+  start();
+  const json bad = {{"train", {{"vehicles", json::array({{{"mass", "38 t"}}, {{"mass", "-3 t"}}})}}}};
+  const Reply r = post("/api/check", json{{"scenario", bad}});
+  ASSERT_EQ(r.status, 422) << r.body;
+  const json j = r.body_json();
+  EXPECT_EQ(j.at("ok"), false);
+  ASSERT_EQ(j.at("problems").size(), 1u) << r.body;
+  EXPECT_EQ(j.at("problems")[0].at("path"), "train.vehicles[1].mass");
+  EXPECT_NE(j.at("problems")[0].at("message").get<std::string>().find("-3 t"), std::string::npos) << r.body;
+  EXPECT_EQ(j.at("error"), j.at("problems")[0].at("message"));
+  // A TOML syntax error: 422 with where it is.
+  const Reply t = post("/api/check", json{{"toml", "[train\n"}});
+  EXPECT_EQ(t.status, 422) << t.body;
+}
+
+TEST_F(ServerTest, RunGivesTheStoppingDistanceOfLabradorRun) {
+  start();
+  const json status = run_to_end(class158);
+  const fs::path file = scenario("class158.json", class158.dump());
+  const cli_test::CommandResult cli = labrador("run -q -o out " + cli_test::quoted(file.string()));
+  ASSERT_EQ(cli.exit_code, 0) << cli.err;
+  const json summary = json::parse(cli_test::read_text(work() / "out" / "summary.json"));
+  const double served = status.at("summary").at("stopping_distance_m");
+  const double ran = summary.at("stopping_distance_m");
+  EXPECT_EQ(served, ran);  // to the last bit
+  EXPECT_EQ(status.at("summary").at("wsp").at("cycles"), summary.at("wsp").at("cycles"));
+  EXPECT_EQ(status.at("progress").at("fraction"), 1.0);
+  // The events, as events.csv counts them.
+  const std::string events = cli_test::read_text(work() / "out" / "events.csv");
+  EXPECT_EQ(status.at("events").size(), static_cast<std::size_t>(std::count(events.begin(), events.end(), '\n') - 1));
+}
+
+TEST_F(ServerTest, SignalsAreTheRecordedValues) {
+  start();
+  const std::string id = run_to_end(class158).at("id");
+  const Reply r = get("/api/runs/" + id + "/signals?names=speed,ws1.creepage,ws*.adhesion");
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 500);
+  const json j = r.body_json();
+  // The same scenario run here: every value bit for bit.
+  const io::LoadedScenario loaded = io::load_scenario_json(class158.dump(), "here");
+  const RunResult here = labrador::run(loaded.model);
+  const Recorder& rec = *here.recording;
+  ASSERT_EQ(j.at("time").size(), rec.rows());
+  const json& signals = j.at("signals");
+  ASSERT_EQ(signals.size(), 2u + loaded.model.wheelsets.size());
+  EXPECT_EQ(signals[0].at("name"), "speed");
+  EXPECT_EQ(signals[0].at("unit"), "m/s");
+  // In the order of the signal table, then by place (simulation/output_selection.hpp).
+  EXPECT_EQ(signals[1].at("name"), "ws1.adhesion");
+  EXPECT_EQ(signals.back().at("name"), "ws1.creepage");
+  for (const json& s : signals) {
+    const std::size_t column = *rec.find_column(s.at("name").get<std::string>());
+    ASSERT_EQ(s.at("values").size(), rec.rows());
+    for (std::size_t row = 0; row < rec.rows(); ++row) {
+      ASSERT_EQ(s.at("values")[row].get<double>(), rec.value(row, column)) << s.at("name") << " row " << row;
+    }
+  }
+  const std::size_t position = *rec.find_column("position");
+  for (std::size_t row = 0; row < rec.rows(); ++row) {
+    ASSERT_EQ(j.at("time")[row].get<double>(), rec.time(row));
+    ASSERT_EQ(j.at("position")[row].get<double>(), rec.value(row, position));
+  }
+}
+
+TEST_F(ServerTest, DownloadsAreTheFilesOfLabradorRun) {
+  start();
+  const std::string id = run_to_end(class158).at("id");
+  const Reply toml = get("/api/runs/" + id + "/files/scenario.toml");
+  ASSERT_EQ(toml.status, 200);
+  // The resolved scenario reads back to the model that ran.
+  const io::LoadedScenario loaded = io::load_scenario_json(class158.dump(), "here");
+  EXPECT_TRUE(io::load_scenario_text(toml.body, "back").model == loaded.model);
+  EXPECT_TRUE(io::load_scenario_json(get("/api/runs/" + id + "/files/scenario.json").body, "back").model == loaded.model);
+  const Reply csv = get("/api/runs/" + id + "/files/timeseries.csv");
+  ASSERT_EQ(csv.status, 200);
+  EXPECT_TRUE(csv.body.starts_with("time [s],")) << csv.body.substr(0, 100);
+  EXPECT_EQ(csv.content_type.substr(0, 8), "text/csv");
+  const Reply h5 = get("/api/runs/" + id + "/files/timeseries.h5");
+  ASSERT_EQ(h5.status, 200);
+  EXPECT_TRUE(h5.body.starts_with("\x89HDF\r\n")) << "not an HDF5 file";
+  EXPECT_TRUE(cli_test::entries(root_ / "results").empty()) << "the temporary HDF5 file is left behind";
+  const json summary = json::parse(get("/api/runs/" + id + "/files/summary.json").body);
+  EXPECT_EQ(summary.at("stopping_distance_m").get<double>(), labrador::stopping_distance(loaded.model, labrador::run(loaded.model, {false})));
+  EXPECT_TRUE(get("/api/runs/" + id + "/files/events.csv").body.starts_with("time [s],position [m],event"));
+}
+
+TEST_F(ServerTest, ServesThePageAndItsAssetsWithTheirTypes) {
+  start();
+  const Reply page = get("/");
+  ASSERT_EQ(page.status, 200);
+  EXPECT_EQ(page.content_type, "text/html; charset=utf-8");
+  EXPECT_NE(page.body.find("<html"), std::string::npos);
+  for (const io::EmbeddedFile& f : server::web_files()) {
+    const Reply r = get("/assets/" + std::string(f.path));
+    EXPECT_EQ(r.status, 200) << f.path;
+    EXPECT_EQ(r.body, f.text) << f.path;
+    EXPECT_EQ(r.content_type, server::content_type(f.path)) << f.path;
+  }
+  EXPECT_EQ(server::content_type("app.js"), "text/javascript; charset=utf-8");
+  EXPECT_EQ(server::content_type("style.css"), "text/css; charset=utf-8");
+  EXPECT_EQ(server::content_type("logo.svg"), "image/svg+xml");
+  EXPECT_EQ(get("/assets/no-such-file.js").status, 404);
+  EXPECT_EQ(get("/api/version").body_json().at("version"), "test");
+}
+
+}  // namespace
+}  // namespace labrador::server_test
