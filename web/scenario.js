@@ -59,16 +59,20 @@ export function setPath(object, path, value) {
 
 // Where a vehicle key (e.g. "sander.wheelsets") is written for a target: every
 // vehicle ("all": train.all_vehicles) or vehicle n of the whole train (an entry
-// of train.overrides selecting it, created when missing).
-export function vehicleKeyPath(scenario, target, key) {
+// of train.overrides selecting only it). findVehicleKeyPath: undefined where no
+// such entry exists yet; vehicleKeyPath creates it.
+export function findVehicleKeyPath(scenario, target, key) {
   if (target === 'all') return `train.all_vehicles.${key}`;
   const overrides = getPath(scenario, 'train.overrides') ?? [];
-  let index = overrides.findIndex((o) => o.vehicle === target && Object.keys(o).every(
-    (k) => k === 'vehicle' || !['unit_vehicle', 'vehicle_name'].includes(k)));
-  if (index < 0) {
-    index = overrides.length;
-    setPath(scenario, `train.overrides[${index}]`, { vehicle: target });
-  }
+  const index = overrides.findIndex((o) => o.vehicle === target && !('unit_vehicle' in o) && !('vehicle_name' in o));
+  return index < 0 ? undefined : `train.overrides[${index}].${key}`;
+}
+
+export function vehicleKeyPath(scenario, target, key) {
+  const path = findVehicleKeyPath(scenario, target, key);
+  if (path) return path;
+  const index = (getPath(scenario, 'train.overrides') ?? []).length;
+  setPath(scenario, `train.overrides[${index}]`, { vehicle: target });
   return `train.overrides[${index}].${key}`;
 }
 
@@ -105,4 +109,22 @@ export function fieldText(value) {
   if (Array.isArray(value)) return value.map(fieldText).join(', ');
   if (typeof value === 'object') return JSON.stringify(value);
   return String(value);
+}
+
+// Sweep values: a list ("0.02, 0.05, 60 mph") or a range "from:to:step" of
+// plain numbers, ends included (a step that does not divide stops before `to`).
+export function parseSweepValues(text) {
+  const range = /^\s*([-+.\deE]+)\s*:\s*([-+.\deE]+)\s*:\s*([-+.\deE]+)\s*$/.exec(text);
+  if (!range) {
+    const values = parseFieldText('list', text) ?? [];
+    if (!values.length) throw new Error('give a list of values (0.02, 0.05) or a range from:to:step');
+    return values;
+  }
+  const [from, to, step] = range.slice(1).map(Number);
+  if (![from, to, step].every(Number.isFinite) || step <= 0 || to < from) {
+    throw new Error(`range ${text.trim()}: expected from:to:step with from ≤ to and step > 0`);
+  }
+  const count = Math.floor((to - from) / step + 1e-9) + 1;
+  if (count > 200) throw new Error(`range ${text.trim()} has ${count} values; at most 200`);
+  return Array.from({ length: count }, (_, i) => Number((from + i * step).toPrecision(12)));
 }

@@ -35,7 +35,9 @@ function section(object, prefix, lines) {
   for (const [k, v] of entries) {
     const name = prefix ? `${prefix}.${key(k)}` : key(k);
     if (isTable(v)) {
-      lines.push('', `[${name}]`);
+      // A table holding only tables needs no header of its own.
+      const direct = Object.values(v).some((x) => x !== undefined && !isTable(x) && !isTableArray(x));
+      if (direct || Object.keys(v).length === 0) lines.push('', `[${name}]`);
       section(v, name, lines);
     } else if (isTableArray(v)) {
       for (const item of v) {

@@ -2,7 +2,7 @@
 // the TOML writer, the signal selection, the comparison table and the panels.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { parsePath, formatPath, getPath, setPath, vehicleKeyPath, pruneOverrides, parseFieldText } from '../scenario.js';
+import { parsePath, formatPath, getPath, setPath, vehicleKeyPath, pruneOverrides, parseFieldText, parseSweepValues } from '../scenario.js';
 import { toToml } from '../toml.js';
 import { catalogue, parseNumbers, signalNames } from '../signals.js';
 import { comparisonRows } from '../compare.js';
@@ -55,6 +55,7 @@ test('TOML writer: tables, arrays of tables, inline tables, strings escaped', ()
   assert.match(text, /^name = "a \\"quoted\\" name"$/m);
   assert.match(text, /^\[train\]\npreset = "class158-tare"$/m);
   assert.match(text, /^\[train\.all_vehicles\.wsp\]\nenabled = true$/m);
+  assert.doesNotMatch(text, /^\[train\.all_vehicles\]$/m);
   assert.match(text, /^\[\[train\.overrides\]\]\nvehicle = 1\nsander = \{ wheelsets = \[1, 3\] \}$/m);
   assert.equal(text.match(/^\[\[environment\.adhesion\]\]$/gm).length, 2);
   assert.match(text, /^time_limit = inf$/m);
@@ -118,4 +119,20 @@ test('layout: move plots and read a saved layout back', () => {
   assert.equal(moved[0].id, layout[1].id);
   const back = deserialise(serialise(moved));
   assert.deepEqual(back.map((p) => p.x), ['time', 'position']);
+});
+
+test('sweep values from a list or a range', () => {
+  assert.deepEqual(parseSweepValues('0.02:0.1:0.02'), [0.02, 0.04, 0.06, 0.08, 0.1]);
+  assert.deepEqual(parseSweepValues('50 mph, 75 mph'), ['50 mph', '75 mph']);
+  assert.throws(() => parseSweepValues('1:0:1'), /from ≤ to/);
+  assert.throws(() => parseSweepValues(''), /list of values/);
+});
+
+test('overlay: runs on different x samples share one x axis', async () => {
+  const { overlay, rising } = await import('../align.js');
+  const [x, a, b] = overlay([{ x: [0, 2], ys: [[0, 20]] }, { x: [1, 2, 3], ys: [[5, 6, 7]] }]);
+  assert.deepEqual(x, [0, 1, 2, 3]);
+  assert.deepEqual(a, [0, 10, 20, null]);
+  assert.deepEqual(b, [null, 5, 6, 7]);
+  assert.deepEqual(rising([0, 1, 1, 2], [[9, 8, 7, 6]]), { x: [0, 1, 2], ys: [[9, 8, 6]] });
 });

@@ -1,0 +1,217 @@
+// The flexible figures layout (paper §5): plots the user adds, removes and
+// arranges, each showing any signals of any wheelsets or vehicles against time
+// or distance, every kept run overlaid in its own colour, zoom (drag, wheel)
+// and pan (shift-drag) linked across plots with the same x axis, the cursor
+// linked across all plots at one instant, and the event log marked along x.
+import uPlot from './node_modules/uplot/dist/uPlot.esm.js';
+import { el } from './dom.js';
+import { signalNames } from './signals.js';
+import { makePlot, movePlot, removePlot } from './layout.js';
+import { overlay, rising } from './align.js';
+import { formatNumber } from './units.js';
+
+export const eventColours = {
+  wsp_release: '#d62728', wsp_reapply: '#2ca02c', lock_start: '#000000', lock_end: '#888888',
+  sander_on: '#ff7f0e', sander_off: '#bcbd22', dynamic_brake_isolated: '#9467bd',
+};
+const xLabels = { time: 'time [s]', position: 'distance [m]' };
+
+// Linear interpolation of y(x) on a rising x (the instant of a cursor on the
+// other kind of x axis: a time plot's cursor placed on distance plots).
+function interpolate(x, y, value) {
+  if (!x?.length || value <= x[0]) return y?.[0];
+  let lo = 0;
+  let hi = x.length - 1;
+  if (value >= x[hi]) return y[hi];
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (x[mid] <= value) lo = mid; else hi = mid;
+  }
+  return y[lo] + ((value - x[lo]) / (x[hi] - x[lo])) * (y[hi] - y[lo]);
+}
+
+// model: {layout, catalogue, counts, runs, ensureSignals(run, names), layoutChanged()}
+export function createFigure(container, model) {
+  const charts = new Map();  // plot id → {plot, chart, node}
+  let linking = false;
+
+  const entryLabel = (e) => (e.scope === 'train' ? e.base : `${e.scope === 'wheelset' ? 'ws' : 'veh'}[${e.which || 'all'}].${e.base}`);
+  const namesOf = (plot, run) => plot.series.flatMap((e) => {
+    const c = model.catalogue.find((x) => x.base === e.base && x.scope === e.scope);
+    return signalNames(e, c?.count ?? 0);
+  }).filter((n) => run.available.has(n));
+
+  function setLayout(layout) {
+    model.layout = layout;
+    model.layoutChanged();
+    render();
+  }
+
+  function toolbar(plot) {
+    const quantity = el('select', { class: 'quantity' },
+      model.catalogue.map((c) => el('option', { value: c.id, title: c.meaning }, c.scope === 'train' ? c.base : `${c.base} (per ${c.scope})`)));
+    const which = el('input', { class: 'which', type: 'text', placeholder: '1, 3-4 or all', size: 8 });
+    const add = () => {
+      const c = model.catalogue.find((x) => x.id === quantity.value);
+      if (!c) return;
+      plot.series.push(c.scope === 'train' ? { base: c.base, scope: c.scope } : { base: c.base, scope: c.scope, which: which.value.trim() || 'all' });
+      setLayout(model.layout);
+    };
+    const x = el('select', { class: 'x-axis', onchange: () => { plot.x = x.value; setLayout(model.layout); } },
+      el('option', { value: 'time' }, 'against time'), el('option', { value: 'position' }, 'against distance'));
+    x.value = plot.x;
+    return el('div', { class: 'plot-bar' }, x,
+      plot.series.map((e, i) => el('span', { class: 'chip' }, entryLabel(e),
+        el('button', { title: 'Remove', onclick: () => { plot.series.splice(i, 1); setLayout(model.layout); } }, '✕'))),
+      quantity, which, el('button', { class: 'add-series', onclick: add }, '+ signal'),
+      el('span', { class: 'spacer' }),
+      el('button', { title: 'Half or full width', onclick: () => { plot.half = !plot.half; setLayout(model.layout); } }, plot.half ? '⇔' : '⇹'),
+      el('button', { title: 'Move up', onclick: () => setLayout(movePlot(model.layout, plot.id, -1)) }, '↑'),
+      el('button', { title: 'Move down', onclick: () => setLayout(movePlot(model.layout, plot.id, 1)) }, '↓'),
+      el('button', { class: 'remove-plot', title: 'Remove plot', onclick: () => setLayout(removePlot(model.layout, plot.id)) }, '✕'));
+  }
+
+  // The instant under a cursor, as the other x axis reads it, from the first run.
+  function linkCursor(source, plot) {
+    if (linking) return;
+    const idx = source.cursor.idx;
+    const run = model.runs[0];
+    if (idx === null || idx === undefined || !run?.time) return;
+    const value = source.data[0][idx];
+    linking = true;
+    for (const { plot: other, chart } of charts.values()) {
+      if (other.x === plot.x || !chart) continue;
+      const mapped = plot.x === 'time' ? interpolate(run.time, run.position, value) : interpolate(run.position, run.time, value);
+      chart.setCursor({ left: chart.valToPos(mapped, 'x'), top: chart.cursor.top > 0 ? chart.cursor.top : 10 });
+    }
+    linking = false;
+  }
+
+  function linkScale(source, plot) {
+    if (linking) return;
+    linking = true;
+    const { min, max } = source.scales.x;
+    for (const { plot: other, chart } of charts.values()) {
+      if (chart && chart !== source && other.x === plot.x) chart.setScale('x', { min, max });
+    }
+    linking = false;
+  }
+
+  function drawEvents(u, plot, runs) {
+    const { ctx, bbox } = u;
+    const [x0, x1] = [u.scales.x.min, u.scales.x.max];
+    const tick = 7 * devicePixelRatio;
+    runs.forEach((run, r) => {
+      for (const ev of run.events ?? []) {
+        const colour = eventColours[ev.event];
+        const value = plot.x === 'time' ? ev.time : ev.position;
+        if (!colour || value < x0 || value > x1) continue;
+        const px = u.valToPos(value, 'x', true);
+        ctx.strokeStyle = colour;
+        ctx.lineWidth = devicePixelRatio;
+        ctx.beginPath();
+        ctx.moveTo(px, bbox.top + r * tick);
+        ctx.lineTo(px, bbox.top + (r + 1) * tick - devicePixelRatio);
+        ctx.stroke();
+      }
+    });
+  }
+
+  function chartOptions(plot, runs, series, units, width) {
+    const axes = [{ label: xLabels[plot.x] }];
+    units.slice(0, 2).forEach((unit, i) => axes.push({ scale: unit, label: unit || '–', side: i ? 1 : 3, grid: { show: i === 0 },
+      values: (u, ticks) => ticks.map((v) => formatNumber(v, 3)) }));
+    let panning = null;
+    return {
+      width, height: 240, series, axes,
+      scales: { x: { time: false } },
+      cursor: { sync: { key: `x-${plot.x}`, setSeries: false }, drag: { x: true, y: false, setScale: true } },
+      legend: { live: true },
+      hooks: {
+        setScale: [(u, key) => { if (key === 'x') linkScale(u, plot); }],
+        setCursor: [(u) => linkCursor(u, plot)],
+        draw: [(u) => drawEvents(u, plot, runs)],
+        ready: [(u) => {
+          // Wheel zooms about the cursor; shift-drag pans; both linked via setScale.
+          u.over.addEventListener('wheel', (e) => {
+            e.preventDefault();
+            const { min, max } = u.scales.x;
+            const at = u.posToVal(e.offsetX, 'x');
+            const f = e.deltaY < 0 ? 0.8 : 1.25;
+            u.setScale('x', { min: at - (at - min) * f, max: at + (max - at) * f });
+          }, { passive: false });
+          u.over.addEventListener('mousedown', (e) => {
+            if (!e.shiftKey) return;
+            e.stopPropagation();
+            panning = { x: e.clientX, min: u.scales.x.min, max: u.scales.x.max };
+          }, true);
+          window.addEventListener('mousemove', (e) => {
+            if (!panning) return;
+            const dx = ((e.clientX - panning.x) / u.over.clientWidth) * (panning.max - panning.min);
+            u.setScale('x', { min: panning.min - dx, max: panning.max - dx });
+          });
+          window.addEventListener('mouseup', () => { panning = null; });
+        }],
+      },
+    };
+  }
+
+  function draw(entry) {
+    const { plot, node } = entry;
+    entry.chart?.destroy();
+    entry.chart = null;
+    const host = node.querySelector('.chart');
+    host.replaceChildren();
+    const runs = model.runs.filter((r) => r.time);
+    const tables = [];
+    const series = [{ label: xLabels[plot.x] }];
+    const units = [];
+    let points = 0;
+    for (const run of runs) {
+      const names = namesOf(plot, run);
+      if (!names.length) continue;
+      const { x, ys } = rising(run[plot.x], names.map((n) => run.signals.get(n).values));
+      tables.push({ x, ys });
+      names.forEach((n, i) => {
+        const unit = run.signals.get(n).unit;
+        if (!units.includes(unit)) units.push(unit);
+        const light = names.length > 1 ? 30 + (40 * i) / (names.length - 1) : 42;
+        series.push({ label: `${run.label}: ${n}`, stroke: `hsl(${run.hue} 70% ${light}%)`, width: 1.5,
+          scale: units.indexOf(unit) < 2 ? unit : units[1], spanGaps: true,
+          value: (u, v) => (v === null || v === undefined ? '–' : formatNumber(v, 4)) });
+        points += ys[i].length;
+      });
+    }
+    node.dataset.series = String(series.length - 1);
+    node.dataset.points = String(points);
+    node.dataset.runs = String(tables.length);
+    if (!tables.length) {
+      host.append(el('p', { class: 'empty' }, runs.length ? 'No such signal in these runs.' : 'Run a scenario to fill this plot.'));
+      return;
+    }
+    const width = Math.max(300, host.clientWidth || container.clientWidth - 20);
+    entry.chart = new uPlot(chartOptions(plot, runs, series, units, width), overlay(tables), host);
+  }
+
+  function render() {
+    for (const { chart } of charts.values()) chart?.destroy();
+    charts.clear();
+    container.replaceChildren(...model.layout.map((plot) => {
+      const node = el('div', { class: `plot${plot.half ? ' half' : ''}`, 'data-plot': plot.id, 'data-x': plot.x },
+        toolbar(plot), el('div', { class: 'chart' }));
+      charts.set(plot.id, { plot, node, chart: null });
+      return node;
+    }));
+    container.append(el('button', { class: 'add-plot', onclick: () => setLayout([...model.layout, makePlot('time', [])]) }, '+ plot'));
+    return update();
+  }
+
+  // Fetches, once per run, the signals that some plot shows and the run lacks.
+  async function update() {
+    await Promise.all(model.runs.map((run) => model.ensureSignals(run,
+      [...new Set(model.layout.flatMap((p) => namesOf(p, run)))])));
+    for (const entry of charts.values()) draw(entry);
+  }
+
+  return { render, update };
+}
