@@ -83,3 +83,20 @@ if(TARGET labrador_python)
   set_tests_properties(python PROPERTIES TIMEOUT 600 ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LABRADOR_EXE=$<TARGET_FILE:labrador_cli>;LABRADOR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+
+# The workbench page (web/): its pure logic with node's test runner, and the
+# page in a real browser (tests/e2e/: starts `labrador serve --port 0`, drives
+# Debian's chromium through playwright-core from web/node_modules), where node
+# and chromium are installed (scripts/install-deps.sh installs both).
+find_program(labrador_node node)
+find_program(labrador_chromium NAMES chromium chromium-browser)
+if(labrador_node)
+  add_test(NAME workbench_logic COMMAND ${labrador_node} --test ${PROJECT_SOURCE_DIR}/web/tests/)
+endif()
+if(labrador_node AND labrador_chromium)
+  add_test(NAME workbench_e2e COMMAND ${labrador_node} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/workbench.test.mjs
+           $<TARGET_FILE:labrador_cli> ${CMAKE_BINARY_DIR}/workbench.png)
+  set_tests_properties(workbench_e2e PROPERTIES LABELS e2e TIMEOUT 300 ENVIRONMENT "LABRADOR_CHROMIUM=${labrador_chromium}")
+else()
+  message(STATUS "No node or no chromium: the workbench's browser test (workbench_e2e) is skipped")
+endif()
