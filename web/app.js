@@ -174,7 +174,7 @@ async function open(file) {
 async function main() {
   const [schema, library, version] = await Promise.all([get('/api/schema'), get('/api/library'), get('/api/version')]);
   state.library = library;
-  $('#version').textContent = `labrador ${version.version}`;
+  $('#version').textContent = version.version;
   const kinds = [...new Set(library.map((e) => e.kind))];
   $('#start').replaceChildren(...kinds.map((k) => el('optgroup', { label: k },
     library.filter((e) => e.kind === k).map((e) => el('option', { value: e.name, title: e.title }, `${e.name} — ${e.title}`.slice(0, 90))))));

@@ -82,7 +82,11 @@ export function createPanels(container, panelList, model) {
     if (!Array.isArray(getPath(model.edited, table.path))) {
       setPath(model.edited, table.path, structuredClone(tableRows(table)));
     }
-    change(getPath(model.edited, table.path));
+    const rows = getPath(model.edited, table.path);
+    const count = rows.length;
+    change(rows);
+    // A row added or removed shows at once; a cell edit keeps the focus where it is.
+    if (rows.length !== count) fillTable(tables.find((t) => t.table === table));
     model.changed();
   }
 
@@ -122,9 +126,9 @@ export function createPanels(container, panelList, model) {
     let heading = '';
     for (const field of panel.fields) {
       // Sub-headings by module (wheel, contact, friction_brake, …) within a panel.
-      const key = field.vehicleKey ?? field.key;
+      const key = field.vehicleKey ?? field.key.replace(/^(train|environment|simulation)\./, '');
       const module = key.split('.').slice(0, -1).join('.');
-      if (module !== heading && panel.group !== 'vehicle') body.append(el('h4', {}, module || panel.title));
+      if (module !== heading && module) body.append(el('h4', {}, module));
       heading = module;
       body.append(fieldRow(field));
     }
@@ -150,12 +154,13 @@ export function createPanels(container, panelList, model) {
         const shown = own ?? resolved;
         if (row.field.kind === 'flag') row.input.checked = Boolean(shown);
         else row.input.value = fieldText(row.field.key === 'train.preset' ? own : shown);
+        if (row.field.kind !== 'flag') row.input.placeholder = row.field.default ?? '';
       }
       row.hint.textContent = typeof resolved === 'number' && (own !== undefined || /m\/s|K$/.test(row.field.unit))
         ? `= ${formatQuantity(resolved, row.field.unit)}` : '';
     }
     for (const t of tables) {
-      if (!t.node.contains(document.activeElement)) fillTable(t);
+      if (!t.body.contains(document.activeElement)) fillTable(t);
       if (t.canvas) drawProfile(t.canvas, t.table.path, model.resolved, model.runs);
     }
     markProblems();

@@ -66,3 +66,7 @@ export async function run(page) {
   if (!last || last.id === before) throw new Error(`the run failed: ${await page.textContent('#status')}`);
   return last;
 }
+
+export async function openPanel(page, group) {
+  await page.locator(`[data-panel=${group}]`).evaluate((d) => { d.open = true; });
+}

@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { startServer, openBrowser, setField, setCell, settled, run } from './browser.mjs';
+import { startServer, openBrowser, openPanel, setField, setCell, settled, run } from './browser.mjs';
 
 const [labrador, screenshot] = process.argv.slice(2);
 const work = mkdtempSync(join(tmpdir(), 'labrador-e2e-'));
@@ -54,7 +54,7 @@ test('Class 158 at 75 mph over a wet segment stops where labrador run stops', as
   await setField(page, 'environment.initial_speed', '75 mph');
   assert.match(await page.textContent('[data-field="environment.initial_speed"] .hint'), /33\.53 m\/s/);
   // WSP on every vehicle ("apply to all"), as the default scenario has it.
-  await page.locator('[data-panel=wsp] > summary').click();
+  await openPanel(page, 'wsp');
   await page.locator('[data-field="train.vehicles[].wsp.enabled"] input').check();
   await settled(page);
   // The wet segment: dry to 300 m, wet (μ0 0.06) to 600 m, dry after.
@@ -103,7 +103,7 @@ test('a plot of ws1 creepage against distance has data', async () => {
 test('a second configuration with sanders is overlaid and compared', async () => {
   const firstId = await page.evaluate(() => window.labrador.runs[0].id);
   await page.locator(`th[data-run="${firstId}"] .keep`).check();
-  await page.locator('[data-panel=sander] > summary').click();
+  await openPanel(page, 'sander');
   await setField(page, 'train.vehicles[].sander.wheelsets', '1');
   const second = await run(page);
   const runs = await page.evaluate(() => window.labrador.runs.map((r) => ({ id: r.id, summary: r.summary })));
@@ -120,7 +120,7 @@ test('a second configuration with sanders is overlaid and compared', async () =>
 });
 
 test('mass = -3 t is marked on the field with the server\'s message', async () => {
-  await page.locator('[data-panel=vehicle] > summary').click();
+  await openPanel(page, 'vehicle');
   await setField(page, 'train.vehicles[].mass', '-3 t');
   const field = page.locator('[data-field="train.vehicles[].mass"]');
   assert.match(await field.getAttribute('class'), /invalid/);
@@ -133,7 +133,7 @@ test('mass = -3 t is marked on the field with the server\'s message', async () =
 test('a long run can be cancelled', async () => {
   // Coasting down 1 in 50 until the distance limit: tens of seconds of computing.
   await setField(page, 'environment.brake_demand.demand', 'release');
-  await page.locator('[data-panel=simulation] > summary').click();
+  await openPanel(page, 'simulation');
   await setField(page, 'simulation.time_limit', '86400 s');
   await setField(page, 'simulation.distance_limit', '2000 km');
   await setField(page, 'simulation.output_interval', '10 s');
@@ -155,7 +155,7 @@ test('save the scenario: the TOML holds the edits with their units and reads bac
 });
 
 test('Done when: a 4-car train with and without sanders on a leaf patch', async () => {
-  for (const button of await page.locator('.remove-run').all()) await button.click();
+  while (await page.locator('.remove-run').count()) await page.locator('.remove-run').first().click();
   assert.equal(await page.evaluate(() => window.labrador.runs.length), 0);
   await page.selectOption('#start', 'class158-leaf-patch');
   await settled(page);
@@ -168,6 +168,7 @@ test('Done when: a 4-car train with and without sanders on a leaf patch', async 
   const without = await run(page);
   await page.locator(`th[data-run="${without.id}"] .keep`).check();
   await label(without.id, 'no sanders');
+  await openPanel(page, 'sander');
   await setField(page, 'train.vehicles[].sander.wheelsets', '1');
   const withSanders = await run(page);
   await label(withSanders.id, 'sanders on ws1 of each car');
