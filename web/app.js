@@ -136,6 +136,7 @@ function refreshRuns() {
 }
 
 async function start(name) {
+  setStatus('checking…');  // at once: an edit made before the check answers waits for it
   const entry = state.library.find((e) => e.name === name);
   state.edited = entry.kind === 'preset' ? { train: { preset: name } } : (await get(`/api/library/${encodeURIComponent(name)}`)).scenario;
   state.vehicleTarget = 'all';

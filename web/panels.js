@@ -151,7 +151,8 @@ export function createPanels(container, panelList, model) {
       const resolved = resolvedValue(row.field);
       row.node.classList.toggle('edited', own !== undefined);
       if (document.activeElement !== row.input) {
-        const shown = own ?? resolved;
+        // Resolved SI values to 10 digits (1/30 kg/s reads 0.03333333333).
+        const shown = own ?? (typeof resolved === 'number' ? Number(resolved.toPrecision(10)) : resolved);
         if (row.field.kind === 'flag') row.input.checked = Boolean(shown);
         else row.input.value = fieldText(row.field.key === 'train.preset' ? own : shown);
         if (row.field.kind !== 'flag') row.input.placeholder = row.field.default ?? '';

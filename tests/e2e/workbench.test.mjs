@@ -37,7 +37,7 @@ const plotData = (index) => page.locator('.plot').nth(index).evaluate((e) => ({ 
 test.before(async () => {
   ({ server, url } = await startServer(labrador));
   browser = await openBrowser();
-  page = await browser.newPage({ viewport: { width: 1500, height: 1050 }, acceptDownloads: true });
+  page = await browser.newPage({ viewport: { width: 1500, height: 1100 }, acceptDownloads: true });
   page.on('pageerror', (e) => { throw e; });
   await page.goto(url);
   await page.waitForSelector('body[data-ready=true]');
@@ -182,8 +182,11 @@ test('Done when: a 4-car train with and without sanders on a leaf patch', async 
   assert.match(plots[0].text, /speed/);
   assert.match(plots[2].text, /creepage/);
   for (const p of [plots[0], plots[1], plots[2]]) assert.equal(p.runs, '2');
-  await page.waitForTimeout(200);
-  if (screenshot) await page.screenshot({ path: screenshot, fullPage: false });
+  // Arrange for the screenshot: the two creepage plots side by side.
+  for (const i of [1, 2]) await page.locator('.plot').nth(i).locator('button[title="Half or full width"]').click();
+  await page.waitForFunction(() => document.querySelectorAll('.plot.half').length === 2 && document.querySelectorAll('.plot canvas').length === 3);
+  await page.evaluate(() => window.scrollTo(0, 0));
+  if (screenshot) await page.screenshot({ path: screenshot });
   // The saved scenario is the second configuration.
   const cli = cliSummary(await saveScenario());
   assert.equal(cli.stopping_distance_m, runs[1].stopping_distance_m);
