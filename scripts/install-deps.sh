@@ -2,11 +2,12 @@
 # Installs every build and test dependency of labrador from Debian 12 packages
 # (python3-h5py and python3-pandas: the test that reads timeseries.h5 from Python;
 # pybind11-dev, python3-dev, python3-numpy and python3-pytest: the Python module, python/;
-# chromium, and npm where no npm is installed: the workbench's browser tests, web/).
+# libcpp-httplib-dev: `labrador serve`, docs/workbench.md; chromium, and npm where no npm is
+# installed: the workbench's browser tests, web/).
 set -euo pipefail
 packages=(build-essential cmake g++ libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
           libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev python3-h5py python3-pandas clang
-          pybind11-dev python3-dev python3-numpy python3-pytest chromium)
+          pybind11-dev python3-dev python3-numpy python3-pytest libcpp-httplib-dev chromium)
 [[ -x /usr/bin/npm ]] || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
