@@ -116,8 +116,10 @@ async function run() {
     $('#progress').value = run.status === 'done' ? 1 : 0;
   }
   if (run.status === 'done') {
+    const computed = performance.now() - started;
     await figure.update();
-    state.lastRun = { id: run.id, ms: performance.now() - started, bytes: received.bytes - bytes };
+    // The figure of README's workbench section: Run → plots, of which the server's run.
+    state.lastRun = { id: run.id, ms: performance.now() - started, computedMs: computed, bytes: received.bytes - bytes };
     setStatus(`done: stopped in ${formatNumber(run.summary?.stopping_distance_m, 5)} m, ${formatNumber(run.summary?.stopping_time_s, 4)} s`, 'good');
   } else {
     setStatus(`${run.status}${run.error ? `: ${run.error}` : ''}`, run.status === 'cancelled' ? '' : 'bad');

@@ -119,7 +119,9 @@ export function createFigure(container, model) {
 
   function chartOptions(plot, runs, series, units, width) {
     const axes = [{ label: xLabels[plot.x] }];
-    units.slice(0, 2).forEach((unit, i) => axes.push({ scale: unit, label: unit || '–', side: i ? 1 : 3, grid: { show: i === 0 },
+    // A ratio's axis is named by what it plots (creepage, adhesion), others by their unit.
+    const ratioNames = [...new Set(plot.series.map((e) => e.base))].join(', ');
+    units.slice(0, 2).forEach((unit, i) => axes.push({ scale: unit, label: unit && unit !== '1' ? unit : ratioNames, side: i ? 1 : 3, grid: { show: i === 0 },
       values: (u, ticks) => ticks.map((v) => formatNumber(v, 3)) }));
     let panning = null;
     return {
