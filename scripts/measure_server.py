@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""Server side of the workbench's Run → plots (docs/workbench.md, issue #9 §4).
+
+Starts `labrador serve --port 0`, then for the default 2-car scenario and the
+12-car benchmark stop repeats what the page does on Run with its default
+figures (speed against distance, ws1 creepage against time): POST /api/runs,
+GET /api/runs/ID?wait, GET /api/runs/ID/signals?names=speed,ws1.creepage.
+Prints, per scenario, the median wall time of that sequence, the server's CPU
+time for it (user + system of all its threads, /proc/PID/stat: meaningful on a
+loaded machine, where wall time is not) and the bytes sent, with the load
+average. Usage: scripts/measure_server.py [build/labrador] [REPEATS]
+"""
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+import urllib.request
+
+exe = sys.argv[1] if len(sys.argv) > 1 else "build/labrador"
+repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 9
+ticks = os.sysconf("SC_CLK_TCK")
+
+proc = subprocess.Popen([exe, "serve", "--port", "0", "-j", "1"], stdout=subprocess.PIPE, text=True)
+url = proc.stdout.readline().split(": ", 1)[1].strip()
+
+
+def cpu_seconds():
+    fields = open(f"/proc/{proc.pid}/stat").read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / ticks  # utime, stime
+
+
+def request(path, body=None):
+    data = None if body is None else json.dumps(body).encode()
+    with urllib.request.urlopen(urllib.request.Request(url + path, data=data)) as r:
+        return r.read()
+
+
+try:
+    for name in ["default", "benchmark/stop-12car"]:
+        scenario = json.loads(request("api/library/" + name))["scenario"]
+        walls, cpus, sizes = [], [], []
+        for _ in range(repeats):
+            cpu0, t0 = cpu_seconds(), time.perf_counter()
+            run_id = json.loads(request("api/runs", {"scenario": scenario}))["id"]
+            status = request(f"api/runs/{run_id}?wait=60000")
+            signals = request(f"api/runs/{run_id}/signals?names=speed,ws1.creepage")
+            walls.append(time.perf_counter() - t0)
+            cpus.append(cpu_seconds() - cpu0)
+            sizes.append((len(status), len(signals)))
+            urllib.request.urlopen(urllib.request.Request(url + f"api/runs/{run_id}", method="DELETE")).read()
+        print(f"{name}: run → plot data {1e3 * statistics.median(walls):.0f} ms wall median "
+              f"({1e3 * min(walls):.0f}–{1e3 * max(walls):.0f}), server CPU {1e3 * statistics.median(cpus):.0f} ms "
+              f"median; sent {sizes[0][0] / 1e3:.1f} kB status+summary+events, {sizes[0][1] / 1e3:.1f} kB signals "
+              f"({repeats} runs)")
+    print("load average:", " ".join(f"{x:.2f}" for x in os.getloadavg()), f"on {os.cpu_count()} cores")
+finally:
+    proc.terminate()
+    proc.wait()
