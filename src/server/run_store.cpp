@@ -77,7 +77,7 @@ std::size_t Run::bytes() const {
   return rec.rows() * (rec.columns().size() + 1) * sizeof(double);
 }
 
-RunStore::RunStore(const StoreLimits& limits) : limits_(limits), pool_(limits.threads, limits.max_queued) {}
+RunStore::RunStore(const StoreLimits& limits) : limits_(limits), pool_(limits.threads) {}
 
 RunStore::~RunStore() {
   const std::lock_guard lock(mutex_);
@@ -89,6 +89,10 @@ std::vector<std::shared_ptr<Run>> RunStore::submit(std::vector<io::LoadedScenari
   std::vector<std::function<void()>> jobs;
   {
     const std::lock_guard lock(mutex_);
+    // The runs still waiting for a thread; one cancelled while queued no longer is.
+    const auto waiting = static_cast<std::size_t>(std::count_if(
+        runs_.begin(), runs_.end(), [](const auto& entry) { return entry.second->snapshot().status == RunStatus::queued; }));
+    if (waiting + scenarios.size() > limits_.max_queued) return {};
     std::size_t id = next_id_;
     for (io::LoadedScenario& s : scenarios) {
       runs.push_back(std::make_shared<Run>("r" + std::to_string(id++), label, std::move(s)));

@@ -88,7 +88,7 @@ class RunStore {
   RunStore& operator=(const RunStore&) = delete;
 
   // Queues one run per scenario (a sweep queues several at once), all or
-  // none: empty when the queue cannot take them all.
+  // none: empty when more than max_queued runs would be waiting.
   std::vector<std::shared_ptr<Run>> submit(std::vector<io::LoadedScenario> scenarios, const std::string& label);
   // The run of that id, or null (never submitted, deleted or forgotten).
   [[nodiscard]] std::shared_ptr<Run> find(std::string_view id) const;

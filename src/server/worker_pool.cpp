@@ -4,7 +4,7 @@
 
 namespace labrador::server {
 
-WorkerPool::WorkerPool(unsigned threads, std::size_t max_queued) : max_queued_(max_queued) {
+WorkerPool::WorkerPool(unsigned threads) {
   for (unsigned i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
 }
 
@@ -21,7 +21,7 @@ WorkerPool::~WorkerPool() {
 bool WorkerPool::submit(std::vector<std::function<void()>> jobs) {
   {
     const std::lock_guard lock(mutex_);
-    if (stopping_ || queue_.size() + jobs.size() > max_queued_) return false;
+    if (stopping_) return false;
     for (std::function<void()>& job : jobs) queue_.push_back(std::move(job));
   }
   ready_.notify_all();

@@ -2,12 +2,12 @@
 //
 // Runs of the workbench go here rather than onto the HTTP threads, so that a
 // long run never holds a connection and the number of runs computed at once
-// is bounded. The queue is bounded too: submit() refuses work when full (the
-// server answers 429) instead of letting requests pile up without limit.
+// is bounded. The queue's bound is the RunStore's (server/run_store.hpp),
+// which counts the runs still waiting: a run cancelled while queued frees its
+// place at once, though its job stays here until a thread skips it.
 #pragma once
 
 #include <condition_variable>
-#include <cstddef>
 #include <deque>
 #include <functional>
 #include <mutex>
@@ -18,13 +18,13 @@ namespace labrador::server {
 
 class WorkerPool {
  public:
-  WorkerPool(unsigned threads, std::size_t max_queued);
+  explicit WorkerPool(unsigned threads);
   // Jobs still queued are dropped; running ones are waited for (cancel them first).
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  // Queues all of `jobs`, or none of them when they do not fit: false.
+  // Queues all of `jobs`; false once the pool is being destroyed.
   bool submit(std::vector<std::function<void()>> jobs);
 
  private:
@@ -33,7 +33,6 @@ class WorkerPool {
   std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<std::function<void()>> queue_;
-  std::size_t max_queued_;
   bool stopping_ = false;
   std::vector<std::jthread> workers_;
 };
