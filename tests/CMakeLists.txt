@@ -22,6 +22,7 @@ labrador_tests(test_modules DIRS environment train vehicle wheelset driver DEPS 
 labrador_tests(test_simulation DIRS simulation DEPS labrador_studies)
 labrador_tests(test_io DIRS io cli DEPS labrador_io labrador_hdf5)
 labrador_tests(test_studies DIRS studies DEPS labrador_studies)
+labrador_tests(test_server DIRS server DEPS labrador_server)
 
 # `labrador validate` is part of the test command: every validation case must pass.
 # A report left by a labrador older than the output manifest cannot be replaced
@@ -82,4 +83,21 @@ if(TARGET labrador_python)
   add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python PROPERTIES TIMEOUT 600 ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LABRADOR_EXE=$<TARGET_FILE:labrador_cli>;LABRADOR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+
+# The workbench page (web/): its pure logic with node's test runner, and the
+# page in a real browser (tests/e2e/: starts `labrador serve --port 0`, drives
+# Debian's chromium through playwright-core from web/node_modules), where node
+# and chromium are installed (scripts/install-deps.sh installs both).
+find_program(labrador_node node)
+find_program(labrador_chromium NAMES chromium chromium-browser)
+if(labrador_node)
+  add_test(NAME workbench_logic COMMAND ${labrador_node} --test ${PROJECT_SOURCE_DIR}/web/tests/)
+endif()
+if(labrador_node AND labrador_chromium)
+  add_test(NAME workbench_e2e COMMAND ${labrador_node} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/workbench.test.mjs
+           $<TARGET_FILE:labrador_cli> ${CMAKE_BINARY_DIR}/workbench.png)
+  set_tests_properties(workbench_e2e PROPERTIES LABELS e2e TIMEOUT 300 ENVIRONMENT "LABRADOR_CHROMIUM=${labrador_chromium}")
+else()
+  message(STATUS "No node or no chromium: the workbench's browser test (workbench_e2e) is skipped")
 endif()
