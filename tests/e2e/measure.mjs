@@ -1,6 +1,6 @@
 // Measures, in the browser, the time from clicking Run to the plots redrawn
 // and the bytes the page received for it (issue #9 §4; a script, not a test):
-//   node tests/e2e/measure.mjs build/labrador [REPEATS]
+//   node tests/e2e/measure.mjs build/labrador [REPEATS [SCENARIO…]]
 // for the default 2-car scenario and the 12-car benchmark stop, with the
 // default figure layout (speed against distance, ws1 creepage against time).
 // Prints the median and the range of REPEATS runs (default 7) and the load.
@@ -8,10 +8,9 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { startServer, openBrowser, settled } from './browser.mjs';
 
-const [labrador, repeats = '7'] = process.argv.slice(2);
+const [labrador, repeats = '7', ...only] = process.argv.slice(2);
 const { server, url } = await startServer(labrador);
 const browser = await openBrowser();
-if (!browser.process()) throw new Error('no browser process to measure');
 const page = await browser.newPage({ viewport: { width: 1500, height: 1000 } });
 await page.goto(url);
 await page.waitForSelector('body[data-ready=true]');
@@ -31,16 +30,18 @@ function cpuSeconds(root) {
   const within = (pid) => { for (let p = pid; p > 1; p = parent.get(p)) if (p === root) return true; return false; };
   return [...cpu].filter(([pid]) => within(pid)).reduce((sum, [, c]) => sum + c, 0);
 }
-const cpuNow = () => cpuSeconds(server.pid) + cpuSeconds(browser.process().pid);
+// The server and chromium are this script's children; its own CPU is left out.
+const cpuNow = () => { const own = process.cpuUsage(); return cpuSeconds(process.pid) - (own.user + own.system) / 1e6; };
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-for (const scenario of ['default', 'benchmark/stop-12car']) {
+for (const scenario of only.length ? only : ['default', 'benchmark/stop-12car']) {
   await page.selectOption('#start', scenario);
   await settled(page);
   const times = [];
   const computed = [];
   const bytes = [];
   const cpu0 = cpuNow();
+  const server0 = cpuSeconds(server.pid);
   for (let i = 0; i < Number(repeats); ++i) {
     const before = await page.evaluate(() => window.labrador.lastRun?.id ?? null);
     await page.click('#run');
@@ -51,9 +52,10 @@ for (const scenario of ['default', 'benchmark/stop-12car']) {
     bytes.push(last.bytes);
   }
   const cpu = ((cpuNow() - cpu0) / Number(repeats)) * 1000;
+  const serverCpu = ((cpuSeconds(server.pid) - server0) / Number(repeats)) * 1000;
   const signals = await page.evaluate(() => window.labrador.signals.length);
   console.log(`${scenario}: Run → plots ${median(times).toFixed(0)} ms median (${Math.min(...times).toFixed(0)}–${Math.max(...times).toFixed(0)} ms, ${repeats} runs), ` +
-    `CPU of server and browser ${cpu.toFixed(0)} ms a run, ` +
+    `CPU of server and browser ${cpu.toFixed(0)} ms a run (server ${serverCpu.toFixed(0)} ms), ` +
     `of which until the run is done ${median(computed).toFixed(0)} ms; ${median(bytes)} bytes received, ${signals} signals recorded, 2 plotted`);
 }
 console.log(`load average during the measurement: ${loadavg().map((x) => x.toFixed(1)).join(' ')} on ${(await import('node:os')).cpus().length} cores`);
