@@ -34,7 +34,7 @@ export function createSweep(container, model) {
     const points = done.map((r) => [typeof r.value === 'number' ? r.value : parseFloat(r.value), m.get(r.summary)])
       .filter(([x, y]) => Number.isFinite(x) && typeof y === 'number').sort((a, b) => a[0] - b[0]);
     table.replaceChildren(el('tr', {}, el('th', {}, key.value), el('th', {}, `${m.name}${m.unit ? ` [${m.unit}]` : ''}`), el('th', {}, 'run')),
-      result.runs.map((r) => el('tr', {}, el('td', {}, String(r.value)),
+      ...result.runs.map((r) => el('tr', {}, el('td', {}, String(r.value)),
         el('td', {}, r.summary ? formatNumber(m.get(r.summary), 5) : r.status), el('td', {}, r.run))));
     container.dataset.points = String(points.length);
     if (points.length) {

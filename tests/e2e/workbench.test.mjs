@@ -191,3 +191,16 @@ test('Done when: a 4-car train with and without sanders on a leaf patch', async 
   const cli = cliSummary(await saveScenario());
   assert.equal(cli.stopping_distance_m, runs[1].stopping_distance_m);
 });
+
+test('a sweep of initial speed plots stopping distance against it', async () => {
+  await page.locator('#sweep-panel').evaluate((d) => { d.open = true; });
+  await page.fill('.sweep-key', 'environment.initial_speed');
+  await page.fill('.sweep-values', '40 mph, 60 mph, 80 mph');
+  await page.click('.run-sweep');
+  await page.waitForFunction(() => /^done/.test(document.querySelector('.sweep-status').textContent), null, { timeout: 120000 });
+  assert.equal(await page.getAttribute('#sweep', 'data-points'), '3', await page.textContent('.sweep-table'));
+  const distances = (await page.locator('.sweep-table tr td:nth-child(2)').allTextContents()).map(Number);
+  assert.equal(distances.length, 3);
+  assert.ok(distances[0] < distances[1] && distances[1] < distances[2], distances.join(' < '));
+  assert.equal(await page.locator('.sweep-chart canvas').count(), 1);
+});
