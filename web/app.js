@@ -160,12 +160,13 @@ function save() {
   download(`${name}.toml`, toToml(state.edited, 'Saved by the labrador workbench (labrador run FILE runs it).'));
 }
 
-// Open: a TOML file becomes its resolved JSON form, which the panels then edit.
+// Open: a TOML file becomes its JSON form as written (units and preset
+// reference kept), which the panels then edit.
 async function open(file) {
   const text = await file.text();
   try {
     const answer = await post('/api/check', { toml: text });
-    state.edited = answer.resolved;
+    state.edited = answer.scenario;
     changed();
   } catch (e) {
     state.problems = e.problems?.length ? e.problems : [{ path: file.name, message: e.message }];

@@ -48,6 +48,7 @@ void Run::execute() {
   };
   RunResult r = labrador::run(loaded.model, options);
   summary = summarise(loaded.model, r);
+  summary->warnings = io::warning_summaries(loaded);  // as the CLI's summary.json
   const RunStatus end = r.reason == EndReason::cancelled    ? RunStatus::cancelled
                         : r.reason == EndReason::non_finite ? RunStatus::failed
                                                             : RunStatus::done;

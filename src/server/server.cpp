@@ -173,14 +173,20 @@ struct Server::Impl {
     }));
 
     http.Post("/api/check", api([this](const httplib::Request& req, httplib::Response& res) {
-      const io::LoadedScenario loaded = checked(scenario_document(parse_body(req.body)));
+      const io::Node document = scenario_document(parse_body(req.body));
+      const io::LoadedScenario loaded = checked(document);
+      json warnings = json::array();
+      for (const WarningSummary& w : io::warning_summaries(loaded)) {
+        warnings.push_back({{"key", w.key}, {"message", w.message}});
+      }
       json signals = json::array();
       for (const Column& c : loaded.model.outputs) {
         signals.push_back({{"name", c.name}, {"unit", c.signal->unit}, {"meaning", c.signal->meaning}});
       }
       send_json(res, {{"ok", true},
+                      {"scenario", json::parse(io::json_text(document))},
                       {"resolved", json::parse(io::resolved_scenario_json(loaded.scenario))},
-                      {"warnings", json::array()},
+                      {"warnings", std::move(warnings)},
                       {"signals", std::move(signals)}});
     }));
 

@@ -79,6 +79,20 @@ TEST_F(ServerTest, CheckResolvesAScenarioAndListsItsSignals) {
   EXPECT_EQ(post("/api/check", json{{"toml", "[train]\npreset = \"class158-tare\"\n"}}).status, 200);
 }
 
+TEST_F(ServerTest, CheckGivesTheScenarioAsWrittenAndItsWarnings) {
+  start();
+  // A bare number above the train's top speed: a warning, as `labrador check` prints.
+  const Reply r = post("/api/check", json{{"toml", "[train]\npreset = \"class158-tare\"\n"
+                                                   "[environment]\ninitial_speed = 75\n"}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json j = r.body_json();
+  EXPECT_EQ(j.at("scenario").at("train").at("preset"), "class158-tare");  // not expanded
+  EXPECT_FALSE(j.at("scenario").at("train").contains("vehicles"));
+  ASSERT_EQ(j.at("warnings").size(), 1u) << r.body;
+  EXPECT_EQ(j.at("warnings")[0].at("key"), "environment.initial_speed");
+  EXPECT_EQ(post("/api/check", json{{"scenario", class158}}).body_json().at("warnings").size(), 0u);
+}
+
 TEST_F(ServerTest, CheckReportsProblemsWithTheirJsonPaths) {
   start();
   const json bad = {{"train", {{"vehicles", json::array({{{"mass", "38 t"}}, {{"mass", "-3 t"}}})}}}};
