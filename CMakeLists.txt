@@ -98,6 +98,14 @@ target_include_directories(labrador_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(labrador_hdf5 INTERFACE ${LABRADOR_HDF5_ARCHIVE} ${LABRADOR_SZ_ARCHIVE} ${LABRADOR_AEC_ARCHIVE}
                       ${LABRADOR_Z_ARCHIVE} ${CMAKE_DL_LIBS} m)
 
+# labrador-mpi: the CLI with Open MPI, for `mpirun -n N labrador study …`
+# (docs/studies.md, "MPI"); Debian libopenmpi-dev and openmpi-bin.
+find_package(MPI QUIET COMPONENTS C)
+option(LABRADOR_MPI "Build labrador-mpi, which spreads a study's runs over MPI ranks (Open MPI)" ${MPI_C_FOUND})
+if(LABRADOR_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "LABRADOR_MPI needs MPI (Debian libopenmpi-dev openmpi-bin: bash scripts/install-deps.sh)")
+endif()
+
 add_subdirectory(src)
 add_subdirectory(apps)
 if(LABRADOR_PYTHON)

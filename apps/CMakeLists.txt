@@ -21,3 +21,13 @@ if(GIT_FOUND)
 endif()
 target_compile_definitions(labrador_cli PRIVATE LABRADOR_VERSION="${PROJECT_VERSION}"
                                                 LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
+
+# The same CLI with MPI, linked dynamically (Open MPI loads its transports as
+# plugins); the static labrador hands over to it under mpirun or srun.
+if(LABRADOR_MPI)
+  add_executable(labrador_mpi_cli ${app_sources})
+  set_target_properties(labrador_mpi_cli PROPERTIES OUTPUT_NAME labrador-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  target_link_libraries(labrador_mpi_cli PRIVATE labrador labrador_mpi CLI11::CLI11 labrador_warnings)
+  target_compile_definitions(labrador_mpi_cli PRIVATE LABRADOR_WITH_MPI LABRADOR_VERSION="${PROJECT_VERSION}"
+                                                     LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
+endif()

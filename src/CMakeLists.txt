@@ -53,6 +53,11 @@ target_link_libraries(labrador_io PRIVATE labrador_hdf5)
 
 find_package(Threads REQUIRED)
 labrador_layer(labrador_studies studies DEPS labrador_io Threads::Threads)
+if(LABRADOR_MPI)
+  labrador_layer(labrador_mpi mpi DEPS labrador_studies MPI::MPI_C)
+  # The C API only: Open MPI's deprecated C++ bindings need libmpi_cxx.
+  target_compile_definitions(labrador_mpi PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+endif()
 
 # The library a user links: model, simulation, scenario I/O and studies.
 add_library(labrador INTERFACE)

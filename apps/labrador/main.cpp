@@ -3,7 +3,8 @@
 //
 // Exit codes: 0 success; 1 internal error; 2 bad input (scenario file,
 // command line, output directory); 3 the run failed (non-finite state);
-// 4 a validation case failed; 130 interrupted (Ctrl-C), nothing written.
+// 4 a validation case failed; 130 interrupted (Ctrl-C): a run writes nothing,
+// a study keeps the runs finished so far (--resume continues it).
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <optional>
 #include <stop_token>
 #include <string_view>
+#include <thread>
 #include <utility>
 
 #include <CLI/CLI.hpp>
@@ -34,6 +36,9 @@
 #include "studies/batch.hpp"
 #include "studies/study_run.hpp"
 #include "studies/validation.hpp"
+#ifdef LABRADOR_WITH_MPI
+#include "mpi/study_mpi.hpp"
+#endif
 
 namespace {
 
@@ -282,32 +287,81 @@ int run_command(const std::vector<std::string>& args, const std::string& output,
   return run_many(files, output, force, quiet, threads, format, edits);
 }
 
-// A study: every run on `threads` workers, then runs.csv, statistics.csv, … in one new directory.
-int study_command(const std::string& file, std::string output, bool force, bool quiet, unsigned threads) {
+// A study: every run on `threads` workers (or MPI ranks), then runs.csv, statistics.csv, … in one new directory.
+struct StudyOptions {
+  std::string file;
+  std::string output;
+  bool force = false;
+  bool quiet = false;
+  bool resume = false;
+  unsigned threads = 1;
+};
+
+int study_command(StudyOptions o) {
   // A file, or else a study of the built-in library by name (`labrador list`).
-  const io::LibraryEntry* entry = fs::exists(file) ? nullptr : io::find_library_entry(file);
-  if (!fs::exists(file) && (entry == nullptr || entry->kind != io::LibraryKind::study)) {
-    bad_name(file, "no such file, nor a built-in study of that name", "a study file, or a study of labrador list");
+  const io::LibraryEntry* entry = fs::exists(o.file) ? nullptr : io::find_library_entry(o.file);
+  if (!fs::exists(o.file) && (entry == nullptr || entry->kind != io::LibraryKind::study)) {
+    bad_name(o.file, "no such file, nor a built-in study of that name", "a study file, or a study of labrador list");
   }
   const studies::StudySpec spec = entry ? studies::read_study_text(entry->text, "scenarios/" + std::string(entry->path))
-                                        : studies::read_study_file(file);
-  const studies::BaseScenario base = studies::find_base_scenario(spec.base, entry ? "" : fs::path(file).parent_path());
-  if (output.empty()) output = "results/" + fs::path(file).stem().string();
-  io::check_output_directory(output, force);
+                                        : studies::read_study_file(o.file);
+  const studies::BaseScenario base = studies::find_base_scenario(spec.base, entry ? "" : fs::path(o.file).parent_path());
+  if (o.output.empty()) o.output = "results/" + fs::path(o.file).stem().string();
+#ifdef LABRADOR_WITH_MPI
+  // Ranks other than 0 run what rank 0 hands out and write nothing.
+  if (mpi::rank() != 0) {
+    mpi::serve_study(spec, base);
+    return ok;
+  }
+#endif
+  if (!o.resume) io::check_output_directory(o.output, o.force);
+  studies::StudyResults results = studies::unfinished_results(spec);
+  if (o.resume) studies::read_finished_runs(o.output, spec, base, results);
+  const std::size_t before = results.finished_count();
 
-  const bool progress = !quiet && ::isatty(STDERR_FILENO) == 1;
-  const std::size_t total = studies::study_values(spec).size();
+  const bool progress = !o.quiet && ::isatty(STDERR_FILENO) == 1;
+  const std::size_t total = results.finished.size();
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  const studies::StudyResults results = studies::run_study(spec, base, threads, [&](std::size_t finished) {
-    if (!progress) return;
-    const double eta = elapsed() / static_cast<double>(finished) * static_cast<double>(total - finished);
-    std::cerr << fmt::format("\r[{}/{}] runs, {:.1f} s, ETA {:.0f} s\033[K", finished, total, elapsed(), eta)
-              << std::flush;
-  });
+  const auto done = [&](std::size_t finished) {
+    if (progress) std::cerr << '\r' << io::batch_progress_line(finished, total, before, elapsed()) << "\033[K" << std::flush;
+  };
+  // Ctrl-C stops the runs in flight at their next step and starts no more; a
+  // watcher passes the signal's flag on as a stop request.
+  std::stop_source stop;
+  std::signal(SIGINT, on_interrupt);
+  {
+    const std::jthread watcher([&stop](std::stop_token own) {
+      while (!own.stop_requested() && interrupt_requested == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (interrupt_requested != 0) stop.request_stop();
+    });
+#ifdef LABRADOR_WITH_MPI
+    if (mpi::size() > 1) {
+      mpi::run_study(results, done);
+    } else {
+      studies::run_study(spec, base, o.threads, results, stop.get_token(), done);
+    }
+#else
+    studies::run_study(spec, base, o.threads, results, stop.get_token(), done);
+#endif
+  }
+  std::signal(SIGINT, SIG_DFL);
   if (progress) std::cerr << "\r\033[K" << std::flush;
-  studies::write_study(output, force, spec, base, results);
-  if (!quiet) std::cout << fmt::format("{} runs on {} threads in {:.3f} s; results in {}\n", total, threads, elapsed(), output);
+  const std::string resume = "labrador study " + o.file + " --resume -o " + o.output;
+  studies::write_study(o.output, o.force || o.resume, spec, base, results, resume);
+  if (!results.complete()) {
+    std::cerr << fmt::format("labrador: interrupted; {} of {} runs finished, kept in {}; to run the others:\n  {}\n",
+                             results.finished_count(), total, o.output, resume);
+    return interrupted;
+  }
+  if (!o.quiet) {
+    std::string on = fmt::format("{} threads", o.threads);
+#ifdef LABRADOR_WITH_MPI
+    if (mpi::size() > 1) on = fmt::format("{} MPI ranks", mpi::size());
+#endif
+    const std::string resumed = before > 0 ? fmt::format(" ({} of them now)", total - before) : "";
+    std::cout << fmt::format("{} runs{} on {} in {:.3f} s; results in {}\n", total, resumed, on, elapsed(), o.output);
+  }
   return ok;
 }
 
@@ -363,15 +417,39 @@ std::string version_text() {
   return text;
 }
 
+#ifndef LABRADOR_WITH_MPI
+// The static labrador has no MPI (static Open MPI cannot load its transports):
+// started by mpirun or srun, it hands over to labrador-mpi beside it, built
+// with LABRADOR_MPI, so `mpirun -n N labrador study …` works and start-up of
+// every other use pays one getenv (docs/studies.md, "MPI").
+void exec_mpi_build_under_mpi_launcher(char** argv) {
+  if (std::getenv("OMPI_COMM_WORLD_SIZE") == nullptr && std::getenv("PMI_SIZE") == nullptr &&
+      std::getenv("PMIX_RANK") == nullptr) {
+    return;
+  }
+  std::error_code ec;
+  const fs::path mpi_build = fs::read_symlink("/proc/self/exe", ec).parent_path() / "labrador-mpi";
+  if (!ec && fs::exists(mpi_build)) ::execv(mpi_build.c_str(), argv);
+  std::cerr << "labrador: started by an MPI launcher, but " << mpi_build
+            << " (built with -DLABRADOR_MPI=ON) is not there\n";
+  std::exit(bad_input);  // each rank alone would write the same results
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef LABRADOR_WITH_MPI
+  const mpi::Session session(argc, argv);
+#else
+  exec_mpi_build_under_mpi_launcher(argv);
+#endif
   studies::keep_freed_memory();
   CLI::App app{"labrador — passenger-train braking under low wheel–rail adhesion (LABRADOR model)"};
   app.set_version_flag("--version", version_text());
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 1 internal error, 2 bad input (scenario, command line, output directory), "
-             "3 run failed (non-finite state), 4 a validation case failed, 130 interrupted (Ctrl-C; nothing written).");
+             "3 run failed (non-finite state), 4 a validation case failed, 130 interrupted (Ctrl-C; a run writes nothing, a study keeps the runs finished).");
 
   std::vector<std::string> scenarios;
   std::string output;
@@ -429,6 +507,8 @@ int main(int argc, char** argv) {
   study->add_option("-j,--threads", study_threads, "Runs in parallel (default: all cores)")->check(CLI::Range(1u, 1024u));
   study->add_flag("--force", study_force, "Replace an existing non-empty output directory");
   study->add_flag("-q,--quiet", study_quiet, "Print nothing on success");
+  bool study_resume = false;
+  study->add_flag("--resume", study_resume, "Continue an interrupted study from the runs finished in its output directory");
 
   CLI::App* list = app.add_subcommand("list", "List the built-in train presets and scenarios with their titles");
 
@@ -450,7 +530,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return run_command(scenarios, output, force, quiet, threads, format_flag(format_name), set_args);
     if (*check) return check_command(check_file);
-    if (*study) return study_command(study_file, study_output, study_force, study_quiet, study_threads);
+    if (*study) return study_command({study_file, study_output, study_force, study_quiet, study_resume, study_threads});
     if (*list) return list_command();
     if (*show) return show_command(show_name);
     if (*validate) return validate_command(validation_output, validation_force, validation_quiet, validation_threads);

@@ -122,4 +122,38 @@ void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, s
   check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush the file");
 }
 
+void write_table_hdf5(std::string_view group_name, const std::vector<Hdf5Column>& columns,
+                      const std::vector<std::pair<std::string, std::string>>& texts, const std::filesystem::path& path) {
+  const std::lock_guard lock(hdf5_mutex);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create the file");
+  Handle string_type(H5Tcopy(H5T_C_S1), H5Tclose, "create a string type");
+  check(H5Tset_size(string_type, H5T_VARIABLE), "size a string type");
+  check(H5Tset_cset(string_type, H5T_CSET_UTF8), "set a string type's character set");
+  Handle scalar(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar dataspace");
+  const Handle gcpl = creation_properties(H5P_GROUP_CREATE);
+  check(H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), "track creation order");
+  const std::string gname(group_name);
+  Handle group(H5Gcreate2(file, gname.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose, "create a group");
+  const Handle dcpl = creation_properties(H5P_DATASET_CREATE);
+  for (const Hdf5Column& c : columns) {
+    const bool text = !c.texts.empty();
+    const hsize_t dims[1] = {text ? c.texts.size() : c.numbers.size()};
+    Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, "create a dataspace");
+    Handle d(H5Dcreate2(group, c.name.c_str(), text ? hid_t(string_type) : H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl,
+                        H5P_DEFAULT),
+             H5Dclose, "create a dataset");
+    if (text) {
+      std::vector<const char*> data;
+      for (const std::string& t : c.texts) data.push_back(t.c_str());
+      check(H5Dwrite(d, string_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write a dataset");
+    } else {
+      check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.numbers.data()), "write a dataset");
+    }
+    if (!c.unit.empty()) write_attribute(d, "unit", c.unit, string_type, scalar);
+  }
+  for (const auto& [name, t] : texts) write_text(file, name.c_str(), t, string_type, scalar);
+  check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush the file");
+}
+
 }  // namespace labrador::io

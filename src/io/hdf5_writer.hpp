@@ -19,7 +19,9 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "simulation/recorder.hpp"
 
@@ -29,5 +31,20 @@ namespace labrador::io {
 // std::runtime_error if HDF5 fails.
 void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, std::string_view scenario_toml,
                            const std::filesystem::path& path);
+
+// A column of a table (a study's runs.h5): numbers, or text when `texts` is
+// not empty.
+struct Hdf5Column {
+  std::string name;
+  std::string unit;  // attribute "unit"; "1" for a pure number, empty for text
+  std::vector<double> numbers;
+  std::vector<std::string> texts;
+};
+
+// /<group>/<column> one dataset each, in order, with its unit attribute, and
+// /<name> a text dataset for each of `texts` (name, text). Throws
+// std::runtime_error if HDF5 fails.
+void write_table_hdf5(std::string_view group, const std::vector<Hdf5Column>& columns,
+                      const std::vector<std::pair<std::string, std::string>>& texts, const std::filesystem::path& path);
 
 }  // namespace labrador::io

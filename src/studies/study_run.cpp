@@ -1,14 +1,18 @@
 #include "studies/study_run.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "io/input_error.hpp"
 #include "io/results.hpp"
 #include "io/scenario_loader.hpp"
 #include "simulation/summary.hpp"
 #include "studies/batch.hpp"
+#include "studies/runs_hdf5.hpp"
 #include "studies/study_statistics.hpp"
 #include "studies/summary_measures.hpp"
 
@@ -31,57 +35,171 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-// A varied value as a cell: strings without their TOML quotes ("60 mph").
-std::string input_text(const io::Node& n) { return n.kind == io::Node::Kind::string ? n.string : io::node_text(n); }
-
 std::vector<io::Assignment> run_edits(const StudySpec& spec, const std::vector<io::Node>& values) {
   std::vector<io::Assignment> edits = spec.set;
   for (std::size_t j = 0; j < spec.variables.size(); ++j) edits.push_back({spec.variables[j].key, values[j]});
   return edits;
 }
 
-}  // namespace
-
-StudyResults run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads,
-                       const std::function<void(std::size_t finished)>& done) {
-  StudyResults r;
-  r.measures = measure_names();
-  r.inputs = study_values(spec);
-  const std::size_t n = r.inputs.size();
-  r.ends.resize(n);
-  r.values.resize(n);
-  parallel_for(
-      n, threads,
-      [&](std::size_t i) {
-        io::Node doc = base.document;
-        io::LoadedScenario loaded;
-        try {
-          io::assign_all(doc, run_edits(spec, r.inputs[i]));
-          loaded = io::load_scenario_document(doc, base.source);
-        } catch (const io::InputError& e) {
-          std::vector<io::InputProblem> problems = e.problems();
-          for (io::InputProblem& p : problems) p.problem = "run " + std::to_string(i + 1) + ": " + p.problem;
-          throw io::InputError(std::move(problems));
-        }
-        const RunResult result = labrador::run(loaded.model);
-        const RunSummary summary = summarise(loaded.model, result);
-        r.ends[i] = result.reason;
-        r.values[i] = measure_values(summary);
-      },
-      done);
-  return r;
-}
-
-std::string runs_csv(const StudySpec& spec, const StudyResults& r) {
+std::string runs_header(const StudySpec& spec, const StudyResults& r) {
   std::string out = "run";
   for (const StudyVariable& v : spec.variables) out += "," + csv_field(v.key);
   out += ",end";
   for (const std::string& m : r.measures) out += "," + m;
-  out += "\n";
+  return out;
+}
+
+// A row of runs.csv up to and including the comma before the end reason.
+std::string row_start(const StudyResults& r, std::size_t i) {
+  std::string out = std::to_string(i + 1);
+  for (const io::Node& x : r.inputs[i]) out += "," + csv_field(input_text(x));
+  return out + ",";
+}
+
+[[noreturn]] void bad_row(const std::filesystem::path& file, int line, std::string problem, std::string expected) {
+  io::InputProblem p;
+  p.file = file.string();
+  p.line = line;
+  p.problem = std::move(problem);
+  p.expected = std::move(expected);
+  throw io::InputError({p});
+}
+
+std::string file_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) bad_row(file, 0, "cannot be read", "the output directory of an interrupted study (--resume)");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+constexpr std::array all_end_reasons = {EndReason::standstill, EndReason::time_limit, EndReason::distance_limit,
+                                        EndReason::non_finite, EndReason::cancelled};
+
+// One row's end reason and values, after its row_start.
+StudyRow parse_row(std::string_view rest, std::size_t measures, const std::filesystem::path& file, int line) {
+  StudyRow row;
+  std::vector<std::string_view> cells;
+  for (std::size_t at = 0;;) {
+    const std::size_t comma = rest.find(',', at);
+    cells.push_back(rest.substr(at, comma == std::string_view::npos ? std::string_view::npos : comma - at));
+    if (comma == std::string_view::npos) break;
+    at = comma + 1;
+  }
+  if (cells.size() != measures + 1) bad_row(file, line, "has " + std::to_string(cells.size()) + " cells after the inputs",
+                                             std::to_string(measures + 1) + ": the end reason and every measure");
+  const auto reason = std::find_if(all_end_reasons.begin(), all_end_reasons.end(),
+                                   [&](EndReason e) { return cells[0] == end_reason_name(e); });
+  if (reason == all_end_reasons.end() || *reason == EndReason::cancelled) {
+    bad_row(file, line, "end reason '" + std::string(cells[0]) + "'", "standstill, time_limit, distance_limit or non_finite");
+  }
+  row.end = *reason;
+  for (std::size_t k = 1; k < cells.size(); ++k) {
+    double x = std::nan("");
+    if (!cells[k].empty()) {
+      const auto [end, ec] = std::from_chars(cells[k].data(), cells[k].data() + cells[k].size(), x);
+      if (ec != std::errc{} || end != cells[k].data() + cells[k].size()) {
+        bad_row(file, line, "cell '" + std::string(cells[k]) + "'", "a number or an empty cell");
+      }
+    }
+    row.values.push_back(x);
+  }
+  return row;
+}
+
+}  // namespace
+
+std::string input_text(const io::Node& n) { return n.kind == io::Node::Kind::string ? n.string : io::node_text(n); }
+
+std::size_t StudyResults::finished_count() const noexcept {
+  return static_cast<std::size_t>(std::count(finished.begin(), finished.end(), 1));
+}
+
+StudyResults unfinished_results(const StudySpec& spec) {
+  StudyResults r;
+  r.measures = measure_names();
+  r.inputs = study_values(spec);
+  r.ends.resize(r.inputs.size());
+  r.values.resize(r.inputs.size());
+  r.finished.resize(r.inputs.size());
+  return r;
+}
+
+StudyRow run_of_study(const StudySpec& spec, const BaseScenario& base, const std::vector<io::Node>& inputs,
+                      std::size_t index, std::stop_token stop) {
+  io::Node doc = base.document;
+  io::LoadedScenario loaded;
+  try {
+    io::assign_all(doc, run_edits(spec, inputs));
+    loaded = io::load_scenario_document(doc, base.source);
+  } catch (const io::InputError& e) {
+    std::vector<io::InputProblem> problems = e.problems();
+    for (io::InputProblem& p : problems) p.problem = "run " + std::to_string(index + 1) + ": " + p.problem;
+    throw io::InputError(std::move(problems));
+  }
+  RunOptions options;
+  options.stop = std::move(stop);
+  const RunResult result = labrador::run(loaded.model, options);
+  if (result.reason == EndReason::cancelled) return {EndReason::cancelled, {}};
+  return {result.reason, measure_values(summarise(loaded.model, result))};
+}
+
+void run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads, StudyResults& r,
+               std::stop_token stop, const std::function<void(std::size_t finished)>& done) {
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < r.finished.size(); ++i) {
+    if (!r.finished[i]) todo.push_back(i);
+  }
+  const std::size_t before = r.finished.size() - todo.size();
+  parallel_for(
+      todo.size(), threads,
+      [&](std::size_t t) {
+        const std::size_t i = todo[t];
+        if (stop.stop_requested()) return;
+        StudyRow row = run_of_study(spec, base, r.inputs[i], i, stop);
+        if (row.end == EndReason::cancelled) return;
+        r.ends[i] = row.end;
+        r.values[i] = std::move(row.values);
+        r.finished[i] = 1;
+      },
+      [&](std::size_t finished) {
+        if (done && !stop.stop_requested()) done(before + finished);
+      });
+}
+
+void read_finished_runs(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base,
+                        StudyResults& r) {
+  const std::filesystem::path resolved = dir / "study.resolved.toml";
+  if (file_text(resolved) != resolved_study_toml(spec, base.source)) {
+    bad_row(resolved, 0, "differs from the study being resumed",
+            "the directory of an interrupted run of this same study (its study.resolved.toml)");
+  }
+  const std::filesystem::path file = dir / "runs.csv";
+  std::istringstream in(file_text(file));
+  std::string line;
+  std::getline(in, line);
+  if (line != runs_header(spec, r)) bad_row(file, 1, "header '" + line + "'", "'" + runs_header(spec, r) + "'");
+  for (int number = 2; std::getline(in, line); ++number) {
+    std::size_t run = 0;
+    const auto [end, ec] = std::from_chars(line.data(), line.data() + line.size(), run);
+    if (ec != std::errc{} || run < 1 || run > r.finished.size()) {
+      bad_row(file, number, "run number '" + line.substr(0, static_cast<std::size_t>(end - line.data())) + "'",
+              "1 to " + std::to_string(r.finished.size()));
+    }
+    const std::string start = row_start(r, run - 1);
+    if (!line.starts_with(start)) bad_row(file, number, "inputs differ from the study's run " + std::to_string(run), start);
+    StudyRow row = parse_row(std::string_view(line).substr(start.size()), r.measures.size(), file, number);
+    r.ends[run - 1] = row.end;
+    r.values[run - 1] = std::move(row.values);
+    r.finished[run - 1] = 1;
+  }
+}
+
+std::string runs_csv(const StudySpec& spec, const StudyResults& r) {
+  std::string out = runs_header(spec, r) + "\n";
   for (std::size_t i = 0; i < r.values.size(); ++i) {
-    out += std::to_string(i + 1);
-    for (const io::Node& x : r.inputs[i]) out += "," + csv_field(input_text(x));
-    out += ",";
+    if (!r.finished[i]) continue;
+    out += row_start(r, i);
     out += end_reason_name(r.ends[i]);
     for (const double x : r.values[i]) out += "," + number_text(x);
     out += "\n";
@@ -116,12 +234,19 @@ std::string overrun_csv(const StudySpec& spec, const StudyResults& r) {
 }
 
 void write_study(const std::filesystem::path& dir, bool force, const StudySpec& spec, const BaseScenario& base,
-                 const StudyResults& r) {
+                 const StudyResults& r, const std::string& resume) {
   const auto text = [](std::string s) { return [s = std::move(s)](std::ostream& o) { o << s; }; };
   std::vector<io::OutputFile> files = {{"runs.csv", text(runs_csv(spec, r))},
-                                       {"statistics.csv", text(statistics_csv(r))},
                                        {"study.resolved.toml", text(resolved_study_toml(spec, base.source))}};
-  if (spec.overrun_limit) files.push_back({"overrun.csv", text(overrun_csv(spec, r))});
+  if (!r.complete()) {
+    files.push_back({"INCOMPLETE", text(std::to_string(r.finished_count()) + " of " + std::to_string(r.finished.size()) +
+                                        " runs finished; to run the others:\n" + resume + "\n")});
+  } else {
+    files.push_back({"statistics.csv", text(statistics_csv(r))});
+    const std::string resolved = resolved_study_toml(spec, base.source);
+    files.push_back({"runs.h5", {}, [&](const std::filesystem::path& p) { write_runs_hdf5(spec, r, resolved, p); }});
+    if (spec.overrun_limit) files.push_back({"overrun.csv", text(overrun_csv(spec, r))});
+  }
   io::write_directory(dir, force, files);
 }
 

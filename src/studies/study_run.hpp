@@ -3,22 +3,34 @@
 // Each run is the base document edited by the study's fixed `set` keys and
 // then by its own varied values (io/document_edit.hpp), read and compiled
 // like any scenario, run and summarised. Runs go over the thread pool
-// (studies/batch.hpp); each is a function of its index alone, so the table
-// is bit-identical with any number of threads.
+// (studies/batch.hpp) or MPI ranks (mpi/study_mpi.hpp); each is a function of
+// its index alone, so the table is bit-identical with any number of either.
+//
+// A stop request (Ctrl-C) ends the runs in flight and starts no more; the
+// runs finished so far are kept, and `--resume` runs only the others, reading
+// the finished ones back from runs.csv (numbers there read back to the same
+// double), so a resumed study writes the table an uninterrupted one writes.
 //
 // A study writes into a new directory, atomically (io/results.hpp):
-//   runs.csv            a row per run: run number, varied keys, end reason,
-//                       every measure of the summary (studies/summary_measures.hpp)
+//   runs.csv            a row per finished run: run number, varied keys, end
+//                       reason, every measure of the summary
+//                       (studies/summary_measures.hpp)
+//   INCOMPLETE          only when stopped early: how many runs are finished
+//                       and the command that resumes the study
+// and, once every run is finished:
+//   runs.h5             the table as HDF5 (studies/runs_hdf5.hpp)
 //   statistics.csv      per measure: count, mean, standard deviation,
 //                       percentiles 5, 50, 95, 99
 //   overrun.csv         with overrun_limit: P(stopping distance > limit) with
 //                       its Wilson 95 % interval after 10, 20, 50, 100, … runs
 //                       and all of them (the last row)
-//   study.resolved.toml the study with every default written out
+//   study.resolved.toml the study with every default written out (also when
+//                       incomplete: --resume checks the study is unchanged)
 #pragma once
 
 #include <filesystem>
 #include <functional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -28,23 +40,54 @@
 namespace labrador::studies {
 
 struct StudyResults {
-  std::vector<std::string> measures;        // column names (summary_measures.hpp)
+  std::vector<std::string> measures;          // column names (summary_measures.hpp)
   std::vector<std::vector<io::Node>> inputs;  // per run, the varied values
-  std::vector<EndReason> ends;              // per run
-  std::vector<std::vector<double>> values;  // per run, in the order of `measures`
+  std::vector<EndReason> ends;                // per run
+  std::vector<std::vector<double>> values;    // per run, in the order of `measures`
+  // Per run: 1 once run to its end (or read back for --resume). Bytes, not
+  // vector<bool>'s shared bits: workers set their own runs' at once.
+  std::vector<unsigned char> finished;
+
+  [[nodiscard]] std::size_t finished_count() const noexcept;
+  [[nodiscard]] bool complete() const noexcept { return finished_count() == finished.size(); }
 };
 
-// Runs every run of the study. `done(finished)` is called (serialised) after each.
-// Throws io::InputError naming the run when a run's scenario is invalid.
-StudyResults run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads,
-                       const std::function<void(std::size_t finished)>& done = {});
+// Every run of the study, none finished yet.
+StudyResults unfinished_results(const StudySpec& spec);
+
+// What one run ends with and measures.
+struct StudyRow {
+  EndReason end = EndReason::standstill;  // cancelled: stopped, not finished
+  std::vector<double> values;
+};
+
+// Run `index` (from 0) of the study, whose varied values are `inputs`.
+// Throws io::InputError naming the run when its scenario is invalid.
+StudyRow run_of_study(const StudySpec& spec, const BaseScenario& base, const std::vector<io::Node>& inputs,
+                      std::size_t index, std::stop_token stop = {});
+
+// Runs every run of `r` not yet finished, on `threads` workers, until done or
+// `stop` is requested. `done(finished)` is called (serialised) after each run
+// with the number of runs finished in all.
+void run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads, StudyResults& r,
+               std::stop_token stop = {}, const std::function<void(std::size_t finished)>& done = {});
+
+// Marks the runs that `dir`/runs.csv holds finished, with their values.
+// Throws io::InputError when the directory is not this study's (its
+// study.resolved.toml differs) or a row is not one this study makes.
+void read_finished_runs(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base,
+                        StudyResults& r);
+
+// A varied value as a cell: strings without their TOML quotes ("60 mph").
+std::string input_text(const io::Node& n);
 
 std::string runs_csv(const StudySpec& spec, const StudyResults& r);
 std::string statistics_csv(const StudyResults& r);
 // Needs spec.overrun_limit.
 std::string overrun_csv(const StudySpec& spec, const StudyResults& r);
 
+// Writes the files above; `resume` is the command that resumes an incomplete study.
 void write_study(const std::filesystem::path& dir, bool force, const StudySpec& spec, const BaseScenario& base,
-                 const StudyResults& r);
+                 const StudyResults& r, const std::string& resume = {});
 
 }  // namespace labrador::studies

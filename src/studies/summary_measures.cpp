@@ -12,10 +12,12 @@ struct Flatten {
   std::string prefix;
   std::vector<std::string> names;
   std::vector<double> values;
+  std::vector<std::string> units;
 
   void put(const OutputField& f, double x) {
     names.push_back(prefix + std::string(f.key));
     values.push_back(x);
+    units.emplace_back(f.unit);
   }
 
   void number(const double& x, const OutputField& f) { put(f, x); }
@@ -31,10 +33,11 @@ struct Flatten {
 
   template <class T>
   void table(const T& x, const OutputField& f) {
-    Flatten sub{prefix + std::string(f.key) + ".", {}, {}};
+    Flatten sub{prefix + std::string(f.key) + ".", {}, {}, {}};
     visit(sub, x);
     names.insert(names.end(), sub.names.begin(), sub.names.end());
     values.insert(values.end(), sub.values.begin(), sub.values.end());
+    units.insert(units.end(), sub.units.begin(), sub.units.end());
   }
 
   // Max and sum over the items of each numeric field; the field names come
@@ -58,8 +61,10 @@ struct Flatten {
     for (std::size_t k = 0; k < fields.names.size(); ++k) {
       names.push_back(list + ".max." + fields.names[k]);
       values.push_back(max[k]);
+      units.push_back(fields.units[k]);
       names.push_back(list + ".sum." + fields.names[k]);
       values.push_back(sum[k]);
+      units.push_back(fields.units[k]);
     }
   }
 };
@@ -70,6 +75,12 @@ std::vector<std::string> measure_names() {
   Flatten f;
   visit(f, RunSummary{});
   return f.names;
+}
+
+std::vector<std::string> measure_units() {
+  Flatten f;
+  visit(f, RunSummary{});
+  return f.units;
 }
 
 std::vector<double> measure_values(const RunSummary& s) {

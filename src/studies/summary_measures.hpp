@@ -22,6 +22,9 @@ namespace labrador::studies {
 // The column names, the same for every summary.
 std::vector<std::string> measure_names();
 
+// Their SI units as the summary's field list gives them ("m", "1"; "" for counts and flags).
+std::vector<std::string> measure_units();
+
 // The values, in the order of measure_names().
 std::vector<double> measure_values(const RunSummary& s);
 
