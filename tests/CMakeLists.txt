@@ -48,8 +48,18 @@ endforeach()
 if(labrador_h5py_python)
   add_test(NAME hdf5_python COMMAND ${labrador_h5py_python} ${CMAKE_CURRENT_SOURCE_DIR}/cli/read_hdf5.py
            $<TARGET_FILE:labrador_cli>)
+  add_test(NAME study_hdf5_python COMMAND ${labrador_h5py_python} ${CMAKE_CURRENT_SOURCE_DIR}/cli/read_runs_hdf5.py
+           $<TARGET_FILE:labrador_cli>)
 else()
-  message(STATUS "No Python with h5py and pandas: the test reading timeseries.h5 from Python (hdf5_python) is skipped")
+  message(STATUS "No Python with h5py and pandas: the tests reading timeseries.h5 and runs.h5 from Python are skipped")
+endif()
+
+# A study's runs.csv is bit-identical with 1 thread, 2 threads and 2 MPI ranks.
+if(LABRADOR_MPI)
+  add_test(NAME study_reproducible
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:labrador_cli> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_reproducible -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_reproducible.cmake)
+  set_tests_properties(study_reproducible PROPERTIES LABELS mpi TIMEOUT 300)
 endif()
 
 # Layering: a file of a module that includes a header of a layer above it must

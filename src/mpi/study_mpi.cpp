@@ -38,7 +38,8 @@ void run_study(studies::StudyResults& r, const std::function<void(std::size_t)>&
   }
   std::size_t next = 0;
   std::size_t finished = r.finished_count();
-  std::string failed;  // the first worker's error, if any
+  std::string failed;  // the first worker's error, if any, and its rank
+  int failed_rank = 0;
   for (int active = size() - 1; active > 0;) {
     MPI_Status status;
     MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
@@ -57,7 +58,10 @@ void run_study(studies::StudyResults& r, const std::function<void(std::size_t)>&
       MPI_Get_count(&status, MPI_CHAR, &count);
       std::string text(static_cast<std::size_t>(count), '\0');
       MPI_Recv(text.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (status.MPI_TAG == failure && failed.empty()) failed = text;
+      if (status.MPI_TAG == failure && failed.empty()) {
+        failed = text;
+        failed_rank = status.MPI_SOURCE;
+      }
     }
     if (failed.empty() && next < todo.size()) {
       MPI_Send(&todo[next++], 1, MPI_UNSIGNED_LONG_LONG, status.MPI_SOURCE, work, MPI_COMM_WORLD);
@@ -68,7 +72,9 @@ void run_study(studies::StudyResults& r, const std::function<void(std::size_t)>&
   }
   if (!failed.empty()) {
     io::InputProblem p;
+    p.file = "MPI rank " + std::to_string(failed_rank);
     p.problem = failed;
+    p.expected = "a valid scenario in every run";
     throw io::InputError({p});
   }
 }

@@ -120,7 +120,11 @@ constexpr Choice<DistributionKind> distributions[] = {
     {"triangular", DistributionKind::triangular, "low, mode, high"},
     {"choice", DistributionKind::choice, "values, weights"}};
 constexpr Choice<StudyKind> kinds[] = {{"grid", StudyKind::grid, "listed or ranged values"},
-                                       {"monte_carlo", StudyKind::monte_carlo, "random samples"}};
+                                       {"monte_carlo", StudyKind::monte_carlo, "random samples"},
+                                       {"sensitivity", StudyKind::sensitivity, "one at a time or Morris"}};
+constexpr Choice<SensitivityMethod> methods[] = {
+    {"morris", SensitivityMethod::morris, "Morris elementary effects"},
+    {"one_at_a_time", SensitivityMethod::one_at_a_time, "each key alone at low and high (tornado)"}};
 constexpr Choice<Combine> combines[] = {{"product", Combine::product, "every combination"},
                                         {"zip", Combine::zip, "the i-th value of every key together"}};
 
@@ -235,6 +239,28 @@ void read_distribution(TableReader& r, StudyVariable& v, std::vector<io::InputPr
   if (d.min > d.max) r.report(r.take("max"), "max", "max ≥ min, within the key's bounds");
 }
 
+// A sensitivity key: `values` in order, or `low` and `high` with an optional `base`.
+void read_sensitivity_range(TableReader& r, StudyVariable& v, std::vector<io::InputProblem>& problems) {
+  if (const Node* values = r.take("values")) {
+    if (!values->is_array() || values->items.size() < 2) {
+      r.report(values, "values", "an array of two values or more");
+    } else {
+      v.values = values->items;
+    }
+    if (r.has("low")) r.report(r.take("low"), "low", "values or low and high, not both");
+    return;
+  }
+  const std::size_t before = problems.size();
+  const std::optional<double> low = r.number("low");
+  const std::optional<double> high = r.number("high");
+  v.base = r.number("base");
+  if (problems.size() != before) return;
+  if (!low || !high || !(*low < *high)) return r.report(r.take("high"), "high", "low and high, high > low (or values)");
+  v.distribution.a = *low;
+  v.distribution.b = *high;
+  if (v.base && !(*v.base >= *low && *v.base <= *high)) r.report(r.take("base"), "base", "low ≤ base ≤ high");
+}
+
 StudyVariable read_variable(const Node& table, const std::string& path, StudyKind kind,
                             std::vector<io::InputProblem>& problems) {
   TableReader r(table, path, problems);
@@ -257,6 +283,8 @@ StudyVariable read_variable(const Node& table, const std::string& path, StudyKin
     } else {
       for (const double x : range_values(r, problems)) v.values.push_back(unit_value(x, v.unit));
     }
+  } else if (kind == StudyKind::sensitivity) {
+    read_sensitivity_range(r, v, problems);
   } else if (!r.has("distribution")) {
     r.report(nullptr, "distribution", "a distribution (a Monte Carlo study)");
   } else {
@@ -279,8 +307,17 @@ StudySpec read_study_text(std::string_view toml, const std::string& source) {
   } else if (!r.has("base")) {
     r.report(nullptr, "base", "the base scenario: a file, or a built-in name such as \"class158-leaf-patch\"");
   }
-  if (!r.has("kind")) r.report(nullptr, "kind", "\"grid\" or \"monte_carlo\"");
+  if (!r.has("kind")) r.report(nullptr, "kind", "\"grid\", \"monte_carlo\" or \"sensitivity\"");
   r.choice("kind", s.kind, kinds);
+  r.choice("method", s.method, methods);
+  if (const auto n = r.integer("trajectories", 2)) s.trajectories = static_cast<std::size_t>(*n);
+  if (const Node* p = r.take("levels")) {
+    if (p->kind == Node::Kind::integer && p->integer >= 2 && p->integer % 2 == 0) {
+      s.levels = static_cast<std::size_t>(p->integer);
+    } else {
+      r.report(p, "levels", "an even integer ≥ 2 (Morris grid levels)");
+    }
+  }
   r.choice("combine", s.combine, combines);
   if (const auto samples = r.integer("samples", 1)) s.samples = static_cast<std::size_t>(*samples);
   if (const auto seed = r.integer("seed", 0)) s.seed = static_cast<std::uint64_t>(*seed);

@@ -13,6 +13,7 @@
 #include "simulation/summary.hpp"
 #include "studies/batch.hpp"
 #include "studies/runs_hdf5.hpp"
+#include "studies/study_report.hpp"
 #include "studies/study_statistics.hpp"
 #include "studies/summary_measures.hpp"
 
@@ -60,6 +61,7 @@ std::string row_start(const StudyResults& r, std::size_t i) {
   io::InputProblem p;
   p.file = file.string();
   p.line = line;
+  p.column = line > 0 ? 1 : 0;
   p.problem = std::move(problem);
   p.expected = std::move(expected);
   throw io::InputError({p});
@@ -233,6 +235,31 @@ std::string overrun_csv(const StudySpec& spec, const StudyResults& r) {
   return out;
 }
 
+std::string sensitivity_csv(const StudySpec& spec, const StudyResults& r) {
+  const SensitivityDesign design = sensitivity_design(spec);
+  const bool morris = spec.method == SensitivityMethod::morris;
+  std::string out = morris ? "measure,key,mu,mu_star,sigma,effects\n" : "measure,key,low,high,base,swing\n";
+  std::vector<double> y(r.values.size());
+  for (std::size_t k = 0; k < r.measures.size(); ++k) {
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] = r.values[i][k];
+    const std::vector<ElementaryEffects> effects = morris ? morris_effects(design, y) : std::vector<ElementaryEffects>{};
+    const std::vector<TornadoBar> bars = morris ? std::vector<TornadoBar>{} : tornado(design, y);
+    for (std::size_t j = 0; j < spec.variables.size(); ++j) {
+      out += r.measures[k] + "," + csv_field(spec.variables[j].key);
+      if (morris) {
+        const ElementaryEffects& e = effects[j];
+        out += "," + number_text(e.mu) + "," + number_text(e.mu_star) + "," + number_text(e.sigma) + "," +
+               std::to_string(e.count) + "\n";
+      } else {
+        const TornadoBar& b = bars[j];
+        out += "," + number_text(b.low) + "," + number_text(b.high) + "," + number_text(y[0]) + "," +
+               number_text(b.swing()) + "\n";
+      }
+    }
+  }
+  return out;
+}
+
 void write_study(const std::filesystem::path& dir, bool force, const StudySpec& spec, const BaseScenario& base,
                  const StudyResults& r, const std::string& resume) {
   const auto text = [](std::string s) { return [s = std::move(s)](std::ostream& o) { o << s; }; };
@@ -243,9 +270,13 @@ void write_study(const std::filesystem::path& dir, bool force, const StudySpec& 
                                         " runs finished; to run the others:\n" + resume + "\n")});
   } else {
     files.push_back({"statistics.csv", text(statistics_csv(r))});
-    const std::string resolved = resolved_study_toml(spec, base.source);
-    files.push_back({"runs.h5", {}, [&](const std::filesystem::path& p) { write_runs_hdf5(spec, r, resolved, p); }});
+    files.push_back({"runs.h5", {}, [&spec, &r, resolved = resolved_study_toml(spec, base.source)](
+                                        const std::filesystem::path& p) { write_runs_hdf5(spec, r, resolved, p); }});
     if (spec.overrun_limit) files.push_back({"overrun.csv", text(overrun_csv(spec, r))});
+    if (spec.kind == StudyKind::sensitivity) files.push_back({"sensitivity.csv", text(sensitivity_csv(spec, r))});
+    const std::vector<ReportFigure> figures = report_figures(spec, r);
+    files.push_back({"report.html", text(report_html(spec, r, figures))});
+    for (const ReportFigure& f : figures) files.push_back({"figure-" + f.name + ".svg", text(f.svg)});
   }
   io::write_directory(dir, force, files);
 }

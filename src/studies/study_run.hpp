@@ -24,6 +24,8 @@
 //   overrun.csv         with overrun_limit: P(stopping distance > limit) with
 //                       its Wilson 95 % interval after 10, 20, 50, 100, … runs
 //                       and all of them (the last row)
+//   report.html         the report; figure-*.svg its figures (studies/study_report.hpp)
+//   sensitivity.csv     for kind = "sensitivity" (sensitivity_csv below)
 //   study.resolved.toml the study with every default written out (also when
 //                       incomplete: --resume checks the study is unchanged)
 #pragma once
@@ -85,6 +87,11 @@ std::string runs_csv(const StudySpec& spec, const StudyResults& r);
 std::string statistics_csv(const StudyResults& r);
 // Needs spec.overrun_limit.
 std::string overrun_csv(const StudySpec& spec, const StudyResults& r);
+
+// Sensitivity studies, per measure and key: Morris μ, μ*, σ and the number
+// of effects (in the measure's unit per low-to-high range of the key), or the
+// tornado's value at low, at high, at the base and the swing.
+std::string sensitivity_csv(const StudySpec& spec, const StudyResults& r);
 
 // Writes the files above; `resume` is the command that resumes an incomplete study.
 void write_study(const std::filesystem::path& dir, bool force, const StudySpec& spec, const BaseScenario& base,

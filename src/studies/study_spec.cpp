@@ -1,6 +1,8 @@
 #include "studies/study_spec.hpp"
 
+#include <cmath>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -48,12 +50,30 @@ constexpr std::string_view distribution_name(DistributionKind k) {
   return "";
 }
 
+// x ∈ [0, 1] of a sensitivity variable as its value: low to high, or the listed values in order.
+Node scaled_value(const StudyVariable& v, double x) {
+  if (!v.values.empty()) {
+    return v.values[static_cast<std::size_t>(std::lround(x * static_cast<double>(v.values.size() - 1)))];
+  }
+  return unit_value(v.distribution.a + x * (v.distribution.b - v.distribution.a), v.unit);
+}
+
 Node variable_node(const StudySpec& s, const StudyVariable& v) {
   Node t = io::table_node({});
   t.members.emplace_back("key", text_node(v.key));
   if (!v.unit.empty()) t.members.emplace_back("unit", text_node(v.unit));
   if (s.kind == StudyKind::grid) {
     t.members.emplace_back("values", array_node(v.values));
+    return t;
+  }
+  if (s.kind == StudyKind::sensitivity) {
+    if (!v.values.empty()) {
+      t.members.emplace_back("values", array_node(v.values));
+    } else {
+      t.members.emplace_back("low", number_node(v.distribution.a));
+      t.members.emplace_back("high", number_node(v.distribution.b));
+    }
+    if (v.base) t.members.emplace_back("base", number_node(*v.base));
     return t;
   }
   const Distribution& d = v.distribution;
@@ -84,9 +104,31 @@ Node unit_value(double x, const std::string& unit) {
   return text_node(fmt::format("{} {}", x, unit));  // shortest round trip: "40 mph", "0.25 m"
 }
 
+SensitivityDesign sensitivity_design(const StudySpec& spec) {
+  if (spec.method == SensitivityMethod::morris) {
+    return morris_design(spec.variables.size(), spec.trajectories, spec.levels, spec.seed);
+  }
+  std::vector<double> base;
+  for (const StudyVariable& v : spec.variables) {
+    const double a = v.distribution.a;
+    const double b = v.distribution.b;
+    // Listed values: the first; a range: `base`, or midway.
+    base.push_back(!v.values.empty() ? 0.0 : v.base ? (*v.base - a) / (b - a) : 0.5);
+  }
+  return one_at_a_time_design(base);
+}
+
 std::vector<std::vector<Node>> study_values(const StudySpec& spec) {
   std::vector<std::vector<Node>> runs;
   const std::size_t nv = spec.variables.size();
+  if (spec.kind == StudyKind::sensitivity) {
+    for (const std::vector<double>& x : sensitivity_design(spec).points) {
+      std::vector<Node> row;
+      for (std::size_t j = 0; j < nv; ++j) row.push_back(scaled_value(spec.variables[j], x[j]));
+      runs.push_back(std::move(row));
+    }
+    return runs;
+  }
   if (spec.kind == StudyKind::monte_carlo) {
     runs.assign(spec.samples, std::vector<Node>(nv));
     for (std::size_t j = 0; j < nv; ++j) {
@@ -125,8 +167,20 @@ std::string resolved_study_toml(const StudySpec& s, const std::string& base_sour
   Node root = io::table_node({});
   if (!s.name.empty()) root.members.emplace_back("name", text_node(s.name));
   root.members.emplace_back("base", text_node(s.base));
-  root.members.emplace_back("kind", text_node(s.kind == StudyKind::grid ? "grid" : "monte_carlo"));
-  if (s.kind == StudyKind::grid) {
+  constexpr std::string_view kind_names[] = {"grid", "monte_carlo", "sensitivity"};
+  root.members.emplace_back("kind", text_node(std::string(kind_names[static_cast<std::size_t>(s.kind)])));
+  if (s.kind == StudyKind::sensitivity) {
+    const bool morris = s.method == SensitivityMethod::morris;
+    root.members.emplace_back("method", text_node(morris ? "morris" : "one_at_a_time"));
+    if (morris) {
+      Node n;
+      n.kind = Node::Kind::integer;
+      for (const auto& [key, x] : {std::pair{"trajectories", s.trajectories}, {"levels", s.levels}, {"seed", std::size_t(s.seed)}}) {
+        n.integer = static_cast<std::int64_t>(x);
+        root.members.emplace_back(key, n);
+      }
+    }
+  } else if (s.kind == StudyKind::grid) {
     root.members.emplace_back("combine", text_node(s.combine == Combine::product ? "product" : "zip"));
   } else {
     Node samples;

@@ -8,7 +8,10 @@
 //   grid         listed or ranged values per key; the cartesian product of
 //                the keys, or the keys zipped (the i-th value of each);
 //   monte_carlo  `samples` runs, each key drawn from its distribution
-//                (studies/sampling.hpp) from (seed, run, key) alone.
+//                (studies/sampling.hpp) from (seed, run, key) alone;
+//   sensitivity  each key between `low` and `high` (or over listed values),
+//                one at a time or on Morris trajectories
+//                (studies/sensitivity.hpp).
 #pragma once
 
 #include <cstdint>
@@ -20,17 +23,20 @@
 #include "io/document.hpp"
 #include "io/document_edit.hpp"
 #include "studies/sampling.hpp"
+#include "studies/sensitivity.hpp"
 
 namespace labrador::studies {
 
-enum class StudyKind { grid, monte_carlo };
+enum class StudyKind { grid, monte_carlo, sensitivity };
+enum class SensitivityMethod { morris, one_at_a_time };
 enum class Combine { product, zip };
 
 struct StudyVariable {
   std::string key;               // dotted key path of the scenario
   std::string unit;              // appended to each number drawn or ranged ("m": "250.5 m"); empty: bare number
   std::vector<io::Node> values;  // grid: the values; monte_carlo choice: the choices
-  Distribution distribution;     // monte_carlo
+  Distribution distribution;     // monte_carlo; sensitivity: low (a) and high (b) unless `values`
+  std::optional<double> base;    // sensitivity one_at_a_time: the others' value (default midway)
 };
 
 struct StudySpec {
@@ -41,6 +47,9 @@ struct StudySpec {
   std::size_t samples = 0;  // monte_carlo
   std::uint64_t seed = 1;
   bool latin_hypercube = false;
+  SensitivityMethod method = SensitivityMethod::morris;  // sensitivity
+  std::size_t trajectories = 10;                         // Morris r
+  std::size_t levels = 4;                                // Morris p (even)
   std::optional<double> overrun_limit;  // stopping distance [m] whose exceedance probability is estimated
   std::vector<io::Assignment> set;      // fixed changes to the base, applied to every run first
   std::vector<StudyVariable> variables;
@@ -63,6 +72,9 @@ BaseScenario find_base_scenario(const std::string& base, const std::filesystem::
 
 // x as a value of the scenario: a number, or "<x> <unit>" when `unit` is given.
 io::Node unit_value(double x, const std::string& unit);
+
+// A sensitivity study's points in [0, 1]^k (studies/sensitivity.hpp).
+SensitivityDesign sensitivity_design(const StudySpec& spec);
 
 // The varied values of every run: runs[i][j] is variable j's value in run i.
 std::vector<std::vector<io::Node>> study_values(const StudySpec& spec);

@@ -10,9 +10,12 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -127,8 +130,64 @@ class CliTest : public ::testing::Test {
     return r;
   }
 
+  // Starts `labrador <args>` in work/ with stdout and stderr on `fd`.
+  pid_t spawn(std::vector<std::string> args, int fd) const {
+    args.insert(args.begin(), exe_.string());
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      if (::chdir(work().c_str()) != 0 || ::dup2(fd, 1) < 0 || ::dup2(fd, 2) < 0) ::_exit(127);
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+    return pid;
+  }
+
+  // Sends Ctrl-C's signal and returns the exit code (-1: did not exit normally).
+  static int interrupt(pid_t pid) {
+    ::kill(pid, SIGINT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
   fs::path exe_;
   fs::path root_;
 };
+
+// A pseudo-terminal: the child writes to `terminal`, the test reads `reader`.
+struct Pty {
+  int reader = -1;
+  int terminal = -1;
+  Pty() {
+    reader = ::posix_openpt(O_RDWR | O_NOCTTY);
+    if (reader < 0 || ::grantpt(reader) != 0 || ::unlockpt(reader) != 0) return;
+    terminal = ::open(::ptsname(reader), O_RDWR | O_NOCTTY);
+  }
+  ~Pty() {
+    if (terminal >= 0) ::close(terminal);
+    if (reader >= 0) ::close(reader);
+  }
+  Pty(const Pty&) = delete;
+  Pty& operator=(const Pty&) = delete;
+
+  // What the child wrote, read for up to `wait`, or until `until` appears.
+  std::string read_for(std::chrono::milliseconds wait, const std::string& until = "") {
+    std::string text;
+    const auto end = std::chrono::steady_clock::now() + wait;
+    while (std::chrono::steady_clock::now() < end && (until.empty() || text.find(until) == std::string::npos)) {
+      pollfd p{reader, POLLIN, 0};
+      if (::poll(&p, 1, 50) <= 0) continue;
+      char buffer[4096];
+      const ssize_t n = ::read(reader, buffer, sizeof buffer);
+      if (n <= 0) break;
+      text.append(buffer, static_cast<std::size_t>(n));
+    }
+    return text;
+  }
+};
+
 
 }  // namespace labrador::cli_test

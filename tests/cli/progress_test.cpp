@@ -19,8 +19,6 @@
 namespace labrador::cli_test {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 // A dry stop at a 10 µs time step: some 5 million steps, far longer than
 // the 2 s after which the progress line appears; every test interrupts it.
 const std::string long_run =
@@ -33,58 +31,9 @@ class CliProgress : public CliTest {
   // Starts `labrador run <file> -o out <extra>` in work/ with stdout and
   // stderr on `fd`.
   pid_t start(const std::vector<std::string>& extra, int fd) {
-    std::vector<std::string> args{exe_.string(), "run", scenario("long.toml", long_run).string(), "-o", "out"};
+    std::vector<std::string> args{"run", scenario("long.toml", long_run).string(), "-o", "out"};
     args.insert(args.end(), extra.begin(), extra.end());
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      std::vector<char*> argv;
-      for (std::string& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      if (::chdir(work().c_str()) != 0 || ::dup2(fd, 1) < 0 || ::dup2(fd, 2) < 0) ::_exit(127);
-      ::execv(argv[0], argv.data());
-      ::_exit(127);
-    }
-    return pid;
-  }
-
-  // Sends Ctrl-C's signal and returns the exit code (-1: did not exit normally).
-  static int interrupt(pid_t pid) {
-    ::kill(pid, SIGINT);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-};
-
-// A pseudo-terminal: the child writes to `terminal`, the test reads `reader`.
-struct Pty {
-  int reader = -1;
-  int terminal = -1;
-  Pty() {
-    reader = ::posix_openpt(O_RDWR | O_NOCTTY);
-    if (reader < 0 || ::grantpt(reader) != 0 || ::unlockpt(reader) != 0) return;
-    terminal = ::open(::ptsname(reader), O_RDWR | O_NOCTTY);
-  }
-  ~Pty() {
-    if (terminal >= 0) ::close(terminal);
-    if (reader >= 0) ::close(reader);
-  }
-  Pty(const Pty&) = delete;
-  Pty& operator=(const Pty&) = delete;
-
-  // What the child wrote, read for up to `wait`, or until `until` appears.
-  std::string read_for(std::chrono::milliseconds wait, const std::string& until = "") {
-    std::string text;
-    const Clock::time_point end = Clock::now() + wait;
-    while (Clock::now() < end && (until.empty() || text.find(until) == std::string::npos)) {
-      pollfd p{reader, POLLIN, 0};
-      if (::poll(&p, 1, 50) <= 0) continue;
-      char buffer[4096];
-      const ssize_t n = ::read(reader, buffer, sizeof buffer);
-      if (n <= 0) break;
-      text.append(buffer, static_cast<std::size_t>(n));
-    }
-    return text;
+    return spawn(args, fd);
   }
 };
 

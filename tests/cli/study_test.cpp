@@ -13,11 +13,11 @@ class Study : public CliTest {
   }
 
   // A small Monte Carlo on the leaf patch, from 40 mph to keep it quick.
-  fs::path monte_carlo(int seed) const {
-    return scenario("mc" + std::to_string(seed) + ".toml", R"(
+  fs::path monte_carlo(int seed, int samples = 8) const {
+    return scenario("mc" + std::to_string(seed) + "-" + std::to_string(samples) + ".toml", R"(
 base = "leaf.toml"
 kind = "monte_carlo"
-samples = 8
+samples = )" + std::to_string(samples) + R"(
 seed = )" + std::to_string(seed) + R"(
 overrun_limit = "200 m"
 [set]
@@ -74,8 +74,8 @@ TEST_F(Study, MonteCarloIsBitIdenticalOnOneAndTwoThreadsAndSeedsDiffer) {
   ASSERT_EQ(labrador("study " + quoted(study.string()) + " -q -j 2 -o two").exit_code, 0);
   ASSERT_EQ(labrador("study " + quoted(monte_carlo(2).string()) + " -q -j 2 -o seed2").exit_code, 0);
 
-  EXPECT_EQ(entries(work() / "one"),
-            (std::set<std::string>{".labrador-manifest", "runs.csv", "statistics.csv", "overrun.csv", "study.resolved.toml"}));
+  EXPECT_EQ(entries(work() / "one"), (std::set<std::string>{".labrador-manifest", "runs.csv", "runs.h5", "statistics.csv",
+                                                           "overrun.csv", "study.resolved.toml"}));
   const std::string runs = read_text(work() / "one" / "runs.csv");
   EXPECT_EQ(runs, read_text(work() / "two" / "runs.csv"));
   EXPECT_EQ(read_text(work() / "one" / "statistics.csv"), read_text(work() / "two" / "statistics.csv"));
@@ -88,6 +88,52 @@ TEST_F(Study, MonteCarloIsBitIdenticalOnOneAndTwoThreadsAndSeedsDiffer) {
   fs::copy_file(work() / "one" / "study.resolved.toml", in() / "resolved.toml");
   ASSERT_EQ(labrador("study " + quoted((in() / "resolved.toml").string()) + " -q -o again").exit_code, 0);
   EXPECT_EQ(runs, read_text(work() / "again" / "runs.csv"));
+}
+
+// Ctrl-C after a few runs keeps them (marked INCOMPLETE, exit 130); --resume
+// runs the others and gives the table an uninterrupted study gives.
+TEST_F(Study, CtrlCKeepsFinishedRunsAndResumeGivesTheUninterruptedTable) {
+  leaf_patch();
+  const fs::path study = monte_carlo(3, 40);
+  Pty pty;
+  ASSERT_GE(pty.terminal, 0) << "no pseudo-terminal";
+  const pid_t pid = spawn({"study", study.string(), "-j", "2", "-o", "part"}, pty.terminal);
+  const std::string shown = pty.read_for(std::chrono::seconds(60), "[3/40] runs");
+  ASSERT_NE(shown.find("[3/40] runs"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("s left"), std::string::npos) << shown;  // io::batch_progress_line
+  ASSERT_EQ(interrupt(pid), 130);
+  EXPECT_NE(pty.read_for(std::chrono::seconds(1), "--resume").find("--resume -o part"), std::string::npos);
+
+  EXPECT_EQ(entries(work() / "part"),
+            (std::set<std::string>{".labrador-manifest", "INCOMPLETE", "runs.csv", "study.resolved.toml"}));
+  const std::size_t kept = lines_with(read_text(work() / "part" / "runs.csv"), ",standstill,").size();
+  EXPECT_GE(kept, 3u);
+  EXPECT_LT(kept, 40u);
+  EXPECT_NE(read_text(work() / "part" / "INCOMPLETE").find(std::to_string(kept) + " of 40 runs"), std::string::npos);
+
+  const CommandResult resumed = labrador("study " + quoted(study.string()) + " --resume -j 1 -o part");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("(" + std::to_string(40 - kept) + " of them now)"), std::string::npos) << resumed.out;
+  ASSERT_EQ(labrador("study " + quoted(study.string()) + " -q -j 2 -o fresh").exit_code, 0);
+  EXPECT_EQ(read_text(work() / "part" / "runs.csv"), read_text(work() / "fresh" / "runs.csv"));
+  EXPECT_EQ(read_text(work() / "part" / "statistics.csv"), read_text(work() / "fresh" / "statistics.csv"));
+  EXPECT_FALSE(fs::exists(work() / "part" / "INCOMPLETE"));
+}
+
+TEST_F(Study, ResumeRefusesAnotherStudysDirectoryAndAlteredRows) {
+  leaf_patch();
+  ASSERT_EQ(labrador("study " + quoted(monte_carlo(1).string()) + " -q -o one").exit_code, 0);
+  const CommandResult other = labrador("study " + quoted(monte_carlo(2).string()) + " --resume -o one");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("study.resolved.toml"), std::string::npos) << other.err;
+
+  std::string runs = read_text(work() / "one" / "runs.csv");
+  runs.replace(runs.find(",standstill,"), 12, ",stood_still,");
+  write_text(work() / "one" / "runs.csv", runs);
+  const CommandResult altered = labrador("study " + quoted(monte_carlo(1).string()) + " --resume -o one");
+  EXPECT_EQ(altered.exit_code, 2);
+  EXPECT_NE(altered.err.find("runs.csv:2"), std::string::npos) << altered.err;
+  EXPECT_NE(altered.err.find("stood_still"), std::string::npos) << altered.err;
 }
 
 TEST_F(Study, GridRunsTheProductAndWritesAStatisticsRowPerMeasure) {

@@ -1,0 +1,245 @@
+#include "studies/report_svg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+namespace labrador::studies {
+namespace {
+
+constexpr double width = 640, height = 400;
+constexpr double left = 78, right = 20, top = 40, bottom = 58;
+constexpr const char* ink = "#1f4e79";
+
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// A tick step of 1, 2 or 5 × 10^n giving about `target` intervals over span.
+double nice_step(double span, int target) {
+  const double raw = span / target;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0}) {
+    if (raw <= m * p) return m * p;
+  }
+  return 10.0 * p;
+}
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double x) {
+    if (!std::isfinite(x)) return;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  // Widened to whole ticks; a single value gets a span around it.
+  Range nice(int target = 6) const {
+    Range r = *this;
+    if (!std::isfinite(r.lo)) r = {0.0, 1.0};
+    if (r.hi - r.lo <= 0) {
+      const double pad = r.lo == 0 ? 1.0 : std::abs(r.lo) * 0.1;
+      r = {r.lo - pad, r.hi + pad};
+    }
+    const double step = nice_step(r.hi - r.lo, target);
+    return {std::floor(r.lo / step + 1e-9) * step, std::ceil(r.hi / step - 1e-9) * step};
+  }
+};
+
+std::string number_label(double x, double step) {
+  const int digits = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
+  return fmt::format("{:.{}f}", std::abs(x) < step * 1e-6 ? 0.0 : x, digits);
+}
+
+// A plot frame: data ranges to pixels, axes with ticks and labels.
+class Frame {
+ public:
+  Frame(Range x, Range y, const Axes& axes, bool y_ticks = true) : x_(x.nice()), y_(y_ticks ? y.nice(5) : y) {
+    svg_ = fmt::format(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
+        "font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n"
+        "<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n"
+        "<text x=\"{2}\" y=\"24\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">{3}</text>\n",
+        width, height, width / 2, escaped(axes.title));
+    const double ys = nice_step(y_.hi - y_.lo, 5);
+    for (double v = y_.lo; y_ticks && v <= y_.hi + ys * 1e-6; v += ys) {
+      svg_ += fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#e0e0e0\"/>"
+                          "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\">{5}</text>\n",
+                          left, width - right, py(v), left - 6, py(v) + 4, number_label(v, ys));
+    }
+    const double xs = nice_step(x_.hi - x_.lo, 6);
+    for (double v = x_.lo; v <= x_.hi + xs * 1e-6; v += xs) {
+      svg_ += fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#e0e0e0\"/>"
+                          "<text x=\"{0:.1f}\" y=\"{3}\" text-anchor=\"middle\">{4}</text>\n",
+                          px(v), top, height - bottom, height - bottom + 16, number_label(v, xs));
+    }
+    svg_ += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", left,
+                        top, width - left - right, height - top - bottom);
+    svg_ += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", (left + width - right) / 2,
+                        height - 14, escaped(axes.x_label));
+    svg_ += fmt::format("<text transform=\"translate(18 {}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n",
+                        (top + height - bottom) / 2, escaped(axes.y_label));
+  }
+
+  [[nodiscard]] double px(double x) const { return left + (x - x_.lo) / (x_.hi - x_.lo) * (width - left - right); }
+  [[nodiscard]] double py(double y) const { return height - bottom - (y - y_.lo) / (y_.hi - y_.lo) * (height - top - bottom); }
+
+  void add(const std::string& s) { svg_ += s; }
+  void marker(std::optional<double> x) {
+    if (!x) return;
+    svg_ += fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#c0392b\" "
+                        "stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n",
+                        px(*x), top, height - bottom);
+  }
+  std::string done() { return svg_ + "</svg>\n"; }
+
+ private:
+  Range x_, y_;
+  std::string svg_;
+};
+
+std::vector<double> finite(const std::vector<double>& v) {
+  std::vector<double> out;
+  for (const double x : v) {
+    if (std::isfinite(x)) out.push_back(x);
+  }
+  return out;
+}
+
+std::string polyline(const Frame& f, const std::vector<double>& x, const std::vector<double>& y) {
+  std::string pts;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (std::isfinite(x[i]) && std::isfinite(y[i])) pts += fmt::format("{:.1f},{:.1f} ", f.px(x[i]), f.py(y[i]));
+  }
+  return pts;
+}
+
+}  // namespace
+
+std::string svg_histogram(const std::vector<double>& values, std::size_t bins, const Axes& axes,
+                          std::optional<double> marker) {
+  const std::vector<double> v = finite(values);
+  Range x;
+  for (const double e : v) x.add(e);
+  if (marker) x.add(*marker);
+  const Range nx = x.nice();
+  std::vector<std::size_t> counts(std::max<std::size_t>(1, bins));
+  const double w = (nx.hi - nx.lo) / static_cast<double>(counts.size());
+  for (const double e : v) {
+    counts[std::min(counts.size() - 1, static_cast<std::size_t>((e - nx.lo) / w))]++;
+  }
+  Range y;
+  y.add(0);
+  y.add(static_cast<double>(*std::max_element(counts.begin(), counts.end())));
+  Frame f(nx, y, axes);
+  for (std::size_t b = 0; b < counts.size(); ++b) {
+    const double x0 = f.px(nx.lo + w * static_cast<double>(b));
+    const double x1 = f.px(nx.lo + w * static_cast<double>(b + 1));
+    const double y1 = f.py(static_cast<double>(counts[b]));
+    f.add(fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\" "
+                      "fill-opacity=\"0.8\" stroke=\"white\"/>\n",
+                      x0, y1, x1 - x0, f.py(0) - y1, ink));
+  }
+  f.marker(marker);
+  return f.done();
+}
+
+std::string svg_cdf(const std::vector<double>& values, const Axes& axes, std::optional<double> marker) {
+  std::vector<double> v = finite(values);
+  std::sort(v.begin(), v.end());
+  Range x;
+  for (const double e : v) x.add(e);
+  if (marker) x.add(*marker);
+  Frame f(x, {0.0, 1.0}, axes);
+  std::vector<double> sx, sy;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    sx.insert(sx.end(), {v[i], v[i]});
+    sy.insert(sy.end(), {static_cast<double>(i) / static_cast<double>(v.size()),
+                         static_cast<double>(i + 1) / static_cast<double>(v.size())});
+  }
+  f.add(fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>\n", polyline(f, sx, sy), ink));
+  f.marker(marker);
+  return f.done();
+}
+
+std::string svg_tornado(const std::vector<Bar>& bars, double base, const Axes& axes) {
+  Range x;
+  x.add(base);
+  for (const Bar& b : bars) {
+    x.add(b.low);
+    x.add(b.high);
+  }
+  const auto n = static_cast<double>(std::max<std::size_t>(1, bars.size()));
+  Frame f(x, {0.0, n}, axes, false);
+  for (std::size_t i = 0; i < bars.size(); ++i) {
+    const Bar& b = bars[i];
+    const double y0 = f.py(n - static_cast<double>(i) - 0.15);
+    const double y1 = f.py(n - static_cast<double>(i) - 0.85);
+    for (const auto& [end, colour] : {std::pair{b.low, "#2e86c1"}, std::pair{b.high, "#e67e22"}}) {
+      if (!std::isfinite(end)) continue;
+      const double a = f.px(std::min(end, base));
+      const double z = f.px(std::max(end, base));
+      f.add(fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\"/>\n", a, y0,
+                        std::max(1.0, z - a), y1 - y0, colour));
+    }
+    f.add(fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\">{}</text>\n", f.px(base) + 4, y0 - 3,
+                      escaped(b.label)));
+  }
+  f.add(fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#222\"/>\n", f.px(base), top,
+                    height - bottom));
+  f.add(fmt::format("<rect x=\"{0}\" y=\"{1}\" width=\"10\" height=\"10\" fill=\"#2e86c1\"/>"
+                    "<text x=\"{2}\" y=\"{3}\">low</text><rect x=\"{4}\" y=\"{1}\" width=\"10\" height=\"10\" "
+                    "fill=\"#e67e22\"/><text x=\"{5}\" y=\"{3}\">high</text>\n",
+                    width - 130, top - 16, width - 116, top - 7, width - 80, width - 66));
+  return f.done();
+}
+
+std::string svg_band(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& lower,
+                     const std::vector<double>& upper, const Axes& axes) {
+  Range rx, ry;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    rx.add(x[i]);
+    ry.add(lower[i]);
+    ry.add(upper[i]);
+  }
+  Frame f(rx, ry, axes);
+  std::vector<double> bx(x.rbegin(), x.rend());
+  std::vector<double> by(lower.rbegin(), lower.rend());
+  f.add(fmt::format("<polygon points=\"{}{}\" fill=\"{}\" fill-opacity=\"0.2\"/>\n", polyline(f, x, upper),
+                    polyline(f, bx, by), ink));
+  f.add(fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>\n", polyline(f, x, y), ink));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    f.add(fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"{}\"/>\n", f.px(x[i]), f.py(y[i]), ink));
+  }
+  return f.done();
+}
+
+std::string svg_scatter(const std::vector<double>& x, const std::vector<double>& y, const Axes& axes) {
+  Range rx, ry;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
+    rx.add(x[i]);
+    ry.add(y[i]);
+  }
+  Frame f(rx, ry, axes);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
+    f.add(fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\" fill-opacity=\"0.7\"/>\n", f.px(x[i]),
+                      f.py(y[i]), ink));
+  }
+  return f.done();
+}
+
+}  // namespace labrador::studies

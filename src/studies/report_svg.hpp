@@ -1,0 +1,44 @@
+// studies/report_svg.hpp — the figures of a study's report as SVG.
+//
+// Small, dependency-free, deterministic SVG 1.1 (the same data give the same
+// bytes): each figure is a self-contained <svg> with its own axes, usable in
+// a paper as it is and inlined in report.html (studies/study_report.hpp).
+// Axes get 4–8 "nice" ticks (1, 2 or 5 × 10^n); text is escaped.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace labrador::studies {
+
+struct Axes {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+};
+
+// Counts of `values` (NaN left out) in `bins` equal bins; a dashed line at `marker`.
+std::string svg_histogram(const std::vector<double>& values, std::size_t bins, const Axes& axes,
+                          std::optional<double> marker = std::nullopt);
+
+// The empirical cumulative distribution of `values`; a dashed line at `marker`.
+std::string svg_cdf(const std::vector<double>& values, const Axes& axes, std::optional<double> marker = std::nullopt);
+
+// One horizontal bar per label from `low` to `high` across a line at `base`,
+// largest swing on top, as given (sort them first).
+struct Bar {
+  std::string label;
+  double low = 0.0;
+  double high = 0.0;
+};
+std::string svg_tornado(const std::vector<Bar>& bars, double base, const Axes& axes);
+
+// A line y(x) in a shaded band [lower, upper] (a convergence with its interval).
+std::string svg_band(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& lower,
+                     const std::vector<double>& upper, const Axes& axes);
+
+// Points (x, y), NaN left out.
+std::string svg_scatter(const std::vector<double>& x, const std::vector<double>& y, const Axes& axes);
+
+}  // namespace labrador::studies
