@@ -174,7 +174,7 @@ std::string svg_cdf(const std::vector<double>& values, const Axes& axes, std::op
   return f.done();
 }
 
-std::string svg_tornado(const std::vector<Bar>& bars, double base, const Axes& axes) {
+std::string svg_tornado(const std::vector<Bar>& bars, double base, const Axes& axes, bool legend) {
   Range x;
   x.add(base);
   for (const Bar& b : bars) {
@@ -185,8 +185,8 @@ std::string svg_tornado(const std::vector<Bar>& bars, double base, const Axes& a
   Frame f(x, {0.0, n}, axes, false);
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const Bar& b = bars[i];
-    const double y0 = f.py(n - static_cast<double>(i) - 0.15);
-    const double y1 = f.py(n - static_cast<double>(i) - 0.85);
+    const double y0 = f.py(n - static_cast<double>(i) - 0.3);
+    const double y1 = f.py(n - static_cast<double>(i) - 0.9);
     for (const auto& [end, colour] : {std::pair{b.low, "#2e86c1"}, std::pair{b.high, "#e67e22"}}) {
       if (!std::isfinite(end)) continue;
       const double a = f.px(std::min(end, base));
@@ -199,6 +199,7 @@ std::string svg_tornado(const std::vector<Bar>& bars, double base, const Axes& a
   }
   f.add(fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#222\"/>\n", f.px(base), top,
                     height - bottom));
+  if (!legend) return f.done();
   f.add(fmt::format("<rect x=\"{0}\" y=\"{1}\" width=\"10\" height=\"10\" fill=\"#2e86c1\"/>"
                     "<text x=\"{2}\" y=\"{3}\">low</text><rect x=\"{4}\" y=\"{1}\" width=\"10\" height=\"10\" "
                     "fill=\"#e67e22\"/><text x=\"{5}\" y=\"{3}\">high</text>\n",

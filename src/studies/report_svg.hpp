@@ -26,13 +26,13 @@ std::string svg_histogram(const std::vector<double>& values, std::size_t bins, c
 std::string svg_cdf(const std::vector<double>& values, const Axes& axes, std::optional<double> marker = std::nullopt);
 
 // One horizontal bar per label from `low` to `high` across a line at `base`,
-// largest swing on top, as given (sort them first).
+// in the order given (sort them first); with `legend`, low and high named.
 struct Bar {
   std::string label;
   double low = 0.0;
   double high = 0.0;
 };
-std::string svg_tornado(const std::vector<Bar>& bars, double base, const Axes& axes);
+std::string svg_tornado(const std::vector<Bar>& bars, double base, const Axes& axes, bool legend);
 
 // A line y(x) in a shaded band [lower, upper] (a convergence with its interval).
 std::string svg_band(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& lower,

@@ -161,9 +161,6 @@ std::vector<double> range_values(TableReader& r, std::vector<io::InputProblem>& 
   const double whole = std::round(intervals);
   const bool even = std::abs(intervals - whole) < 1e-9 * std::max(1.0, whole);
   const auto n = static_cast<std::size_t>(even ? whole : std::floor(intervals)) + 1;
-  // Rounded to 15 significant digits, so that 0.02 + 2 × 0.02 is 0.06 as
-  // written by hand, not 0.06000000000000001.
-  const auto round15 = [](double x) { return std::stod(fmt::format("{:.15g}", x)); };
   std::vector<double> v(n);
   for (std::size_t i = 0; i < n; ++i) {
     v[i] = round15(even ? (n == 1 ? *from : *from + (*to - *from) * static_cast<double>(i) / static_cast<double>(n - 1))
@@ -269,6 +266,16 @@ StudyVariable read_variable(const Node& table, const std::string& path, StudyKin
     v.key = *key;
   } else if (!r.has("key")) {
     r.report(nullptr, "key", "the scenario key that varies (e.g. \"environment.adhesion[1].mu0\")");
+  }
+  if (const Node* also = r.take("also")) {
+    const bool strings = also->is_array() && std::all_of(also->items.begin(), also->items.end(), [](const Node& n) {
+      return n.kind == Node::Kind::string;
+    });
+    if (strings) {
+      for (const Node& n : also->items) v.also.push_back(n.string);
+    } else {
+      r.report(also, "also", "an array of scenario keys that take the same value");
+    }
   }
   v.unit = r.text("unit").value_or("");
   if (kind == StudyKind::grid) {

@@ -127,13 +127,13 @@ std::vector<ReportFigure> report_figures(const StudySpec& spec, const StudyResul
       std::stable_sort(bars.begin(), bars.end(),
                        [](const Bar& a, const Bar& b) { return std::abs(a.high - a.low) > std::abs(b.high - b.low); });
       out.push_back({"tornado", "Stopping distance with each key alone at its low and its high, the others at the base.",
-                     svg_tornado(bars, d.empty() ? 0.0 : d[0], {"Tornado: stopping distance", "stopping distance [m]", ""})});
+                     svg_tornado(bars, d.empty() ? 0.0 : d[0], {"Tornado: stopping distance", "stopping distance [m]", ""}, true)});
     } else {
       const std::vector<ElementaryEffects> e = morris_effects(design, d);
       for (std::size_t j = 0; j < e.size(); ++j) bars.push_back({spec.variables[j].key, 0.0, e[j].mu_star});
       std::stable_sort(bars.begin(), bars.end(), [](const Bar& a, const Bar& b) { return a.high > b.high; });
       out.push_back({"morris_mu_star", "Morris μ* of the stopping distance: the mean absolute change over each key's range.",
-                     svg_tornado(bars, 0.0, {"Morris μ*: stopping distance", "μ* [m per low-to-high range]", ""})});
+                     svg_tornado(bars, 0.0, {"Morris μ*: stopping distance", "μ* [m per low-to-high range]", ""}, false)});
     }
   }
   if (!pareto_csv.empty()) {

@@ -38,7 +38,10 @@ std::string csv_field(const std::string& s) {
 
 std::vector<io::Assignment> run_edits(const StudySpec& spec, const std::vector<io::Node>& values) {
   std::vector<io::Assignment> edits = spec.set;
-  for (std::size_t j = 0; j < spec.variables.size(); ++j) edits.push_back({spec.variables[j].key, values[j]});
+  for (std::size_t j = 0; j < spec.variables.size(); ++j) {
+    edits.push_back({spec.variables[j].key, values[j]});
+    for (const std::string& key : spec.variables[j].also) edits.push_back({key, values[j]});
+  }
   return edits;
 }
 
@@ -167,6 +170,13 @@ void run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads
       [&](std::size_t finished) {
         if (done && !stop.stop_requested()) done(before + finished);
       });
+}
+
+StudyResults run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads,
+                       const std::function<void(std::size_t finished)>& done) {
+  StudyResults r = unfinished_results(spec);
+  run_study(spec, base, threads, r, {}, done);
+  return r;
 }
 
 void read_finished_runs(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base,

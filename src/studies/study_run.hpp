@@ -74,6 +74,10 @@ StudyRow run_of_study(const StudySpec& spec, const BaseScenario& base, const std
 void run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads, StudyResults& r,
                std::stop_token stop = {}, const std::function<void(std::size_t finished)>& done = {});
 
+// Every run of the study, as above from none finished.
+StudyResults run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads,
+                       const std::function<void(std::size_t finished)>& done = {});
+
 // Marks the runs that `dir`/runs.csv holds finished, with their values.
 // Throws io::InputError when the directory is not this study's (its
 // study.resolved.toml differs) or a row is not one this study makes.

@@ -55,12 +55,17 @@ Node scaled_value(const StudyVariable& v, double x) {
   if (!v.values.empty()) {
     return v.values[static_cast<std::size_t>(std::lround(x * static_cast<double>(v.values.size() - 1)))];
   }
-  return unit_value(v.distribution.a + x * (v.distribution.b - v.distribution.a), v.unit);
+  return unit_value(round15(v.distribution.a + x * (v.distribution.b - v.distribution.a)), v.unit);
 }
 
 Node variable_node(const StudySpec& s, const StudyVariable& v) {
   Node t = io::table_node({});
   t.members.emplace_back("key", text_node(v.key));
+  if (!v.also.empty()) {
+    std::vector<Node> keys;
+    for (const std::string& k : v.also) keys.push_back(text_node(k));
+    t.members.emplace_back("also", array_node(std::move(keys)));
+  }
   if (!v.unit.empty()) t.members.emplace_back("unit", text_node(v.unit));
   if (s.kind == StudyKind::grid) {
     t.members.emplace_back("values", array_node(v.values));
@@ -98,6 +103,8 @@ Node variable_node(const StudySpec& s, const StudyVariable& v) {
 }
 
 }  // namespace
+
+double round15(double x) { return std::stod(fmt::format("{:.15g}", x)); }
 
 Node unit_value(double x, const std::string& unit) {
   if (unit.empty()) return number_node(x);

@@ -33,6 +33,7 @@ enum class Combine { product, zip };
 
 struct StudyVariable {
   std::string key;               // dotted key path of the scenario
+  std::vector<std::string> also;  // more keys given the same value (a patch's `to` and the next one's `from`)
   std::string unit;              // appended to each number drawn or ranged ("m": "250.5 m"); empty: bare number
   std::vector<io::Node> values;  // grid: the values; monte_carlo choice: the choices
   Distribution distribution;     // monte_carlo; sensitivity: low (a) and high (b) unless `values`
@@ -69,6 +70,10 @@ StudySpec read_study_text(std::string_view toml, const std::string& source);
 // `base` as a file beside the study file, else as a built-in scenario by its
 // `labrador list` name ("class158-leaf-patch", "default", "validation/ideal-stop").
 BaseScenario find_base_scenario(const std::string& base, const std::filesystem::path& study_dir);
+
+// x rounded to 15 significant digits, so that a computed grid value is the
+// one written by hand (0.02 + 2 × 0.02 is 0.06, not 0.06000000000000001).
+double round15(double x);
 
 // x as a value of the scenario: a number, or "<x> <unit>" when `unit` is given.
 io::Node unit_value(double x, const std::string& unit);
