@@ -131,7 +131,7 @@ class CliTest : public ::testing::Test {
   }
 
   // Starts `labrador <args>` in work/ with stdout and stderr on `fd`.
-  pid_t spawn(std::vector<std::string> args, int fd) const {
+  pid_t start_labrador(std::vector<std::string> args, int fd) const {
     args.insert(args.begin(), exe_.string());
     const pid_t pid = ::fork();
     if (pid == 0) {

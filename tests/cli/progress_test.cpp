@@ -33,7 +33,7 @@ class CliProgress : public CliTest {
   pid_t start(const std::vector<std::string>& extra, int fd) {
     std::vector<std::string> args{"run", scenario("long.toml", long_run).string(), "-o", "out"};
     args.insert(args.end(), extra.begin(), extra.end());
-    return spawn(args, fd);
+    return start_labrador(args, fd);
   }
 };
 

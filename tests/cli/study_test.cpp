@@ -97,7 +97,7 @@ TEST_F(Study, CtrlCKeepsFinishedRunsAndResumeGivesTheUninterruptedTable) {
   const fs::path study = monte_carlo(3, 40);
   Pty pty;
   ASSERT_GE(pty.terminal, 0) << "no pseudo-terminal";
-  const pid_t pid = spawn({"study", study.string(), "-j", "2", "-o", "part"}, pty.terminal);
+  const pid_t pid = start_labrador({"study", study.string(), "-j", "2", "-o", "part"}, pty.terminal);
   const std::string shown = pty.read_for(std::chrono::seconds(60), "[3/40] runs");
   ASSERT_NE(shown.find("[3/40] runs"), std::string::npos) << shown;
   EXPECT_NE(shown.find("s left"), std::string::npos) << shown;  // io::batch_progress_line

@@ -1,4 +1,4 @@
-// Study files: the runs a grid or Monte Carlo study makes, and its errors.
+// Study files: the runs a grid, Monte Carlo or sensitivity study makes, and its errors.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -141,6 +141,56 @@ TEST(StudySpec, ABadValueInARunIsTheReadersErrorNamingKeyAndRun) {
   }
 }
 
+TEST(StudySpec, SensitivityRunsMorrisTrajectoriesOrEachKeyAloneOverItsRange) {
+  const std::string keys = R"(
+[[vary]]
+key = "environment.initial_speed"
+unit = "mph"
+low = 40
+high = 70
+base = 60
+[[vary]]
+key = "environment.brake_demand.demand"
+values = ["notch 3", "emergency"]
+)";
+  const StudySpec morris =
+      read_study_text("base = \"default\"\nkind = \"sensitivity\"\ntrajectories = 3\nlevels = 4\nseed = 5\n" + keys, "s.toml");
+  const auto runs = study_values(morris);
+  ASSERT_EQ(runs.size(), 3u * (2 + 1));
+  for (const std::string& v : column(runs, 0)) {
+    EXPECT_TRUE(v == "\"40 mph\"" || v == "\"50 mph\"" || v == "\"60 mph\"" || v == "\"70 mph\"") << v;  // 4 levels
+  }
+  const StudySpec oat = read_study_text("base = \"default\"\nkind = \"sensitivity\"\nmethod = \"one_at_a_time\"\n" + keys, "s.toml");
+  EXPECT_EQ(column(study_values(oat), 0),
+            (std::vector<std::string>{"\"60 mph\"", "\"40 mph\"", "\"70 mph\"", "\"60 mph\"", "\"60 mph\""}));
+  EXPECT_EQ(column(study_values(oat), 1), (std::vector<std::string>{"\"notch 3\"", "\"notch 3\"", "\"notch 3\"",
+                                                                     "\"notch 3\"", "\"emergency\""}));
+  const std::string odd = error_of("base = \"default\"\nkind = \"sensitivity\"\nlevels = 3\n" + keys);
+  EXPECT_NE(odd.find("'levels'"), std::string::npos) << odd;
+  const std::string base = error_of("base = \"default\"\nkind = \"sensitivity\"\n[[vary]]\nkey = \"a\"\nlow = 1\nhigh = 2\nbase = 3\n");
+  EXPECT_NE(base.find("'vary[0].base'"), std::string::npos) << base;
+}
+
+TEST(StudySpec, AlsoKeysTakeTheVariedValueTooSoSegmentsStayContiguous) {
+  const std::string study = R"(
+base = "class158-leaf-patch"
+kind = "grid"
+[[vary]]
+key = "environment.adhesion[1].to"
+values = ["400 m"]
+)";
+  const StudySpec alone = read_study_text(study, "a.toml");
+  const BaseScenario base = find_base_scenario(alone.base, ".");
+  EXPECT_THROW(run_study(alone, base, 1), io::InputError) << "a gap between the patch and the next segment";
+  const StudySpec both = read_study_text(study + "also = [\"environment.adhesion[2].from\"]\n", "b.toml");
+  const StudyResults r = run_study(both, base, 1);
+  ASSERT_TRUE(r.complete());
+  EXPECT_NE(resolved_study_toml(both, base.source).find("also = [ \"environment.adhesion[2].from\" ]"), std::string::npos)
+      << resolved_study_toml(both, base.source);
+  const std::string bad = error_of("base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"a\"\nvalues = [1]\nalso = \"b\"\n");
+  EXPECT_NE(bad.find("'vary[0].also'"), std::string::npos) << bad;
+}
+
 TEST(StudySpec, ShippedStudiesReadAndFindTheirBaseScenarios) {
   int studies = 0;
   for (const io::EmbeddedFile& f : io::embedded_files()) {
@@ -151,7 +201,7 @@ TEST(StudySpec, ShippedStudiesReadAndFindTheirBaseScenarios) {
     EXPECT_GT(study_values(s).size(), 1u);
     ++studies;
   }
-  EXPECT_GE(studies, 2);
+  EXPECT_GE(studies, 3);
 }
 
 TEST(StudyRun, MonteCarloTableIsBitIdenticalOnOneAndTwoThreads) {
