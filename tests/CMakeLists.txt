@@ -60,6 +60,10 @@ if(LABRADOR_MPI)
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:labrador_cli> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_reproducible -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_reproducible.cmake)
   set_tests_properties(study_reproducible PROPERTIES LABELS mpi TIMEOUT 300)
+  # Open MPI keeps allocations past MPI_Finalize, which LeakSanitizer would report as the test's.
+  if(LABRADOR_SANITIZE)
+    set_tests_properties(study_reproducible PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endif()
 
 # Layering: a file of a module that includes a header of a layer above it must
