@@ -74,8 +74,15 @@ TEST_F(Study, MonteCarloIsBitIdenticalOnOneAndTwoThreadsAndSeedsDiffer) {
   ASSERT_EQ(labrador("study " + quoted(study.string()) + " -q -j 2 -o two").exit_code, 0);
   ASSERT_EQ(labrador("study " + quoted(monte_carlo(2).string()) + " -q -j 2 -o seed2").exit_code, 0);
 
-  EXPECT_EQ(entries(work() / "one"), (std::set<std::string>{".labrador-manifest", "runs.csv", "runs.h5", "statistics.csv",
-                                                           "overrun.csv", "study.resolved.toml"}));
+  // The report's figures: the demand is not a number, so no figure against it.
+  EXPECT_EQ(entries(work() / "one"),
+            (std::set<std::string>{".labrador-manifest", "runs.csv", "runs.h5", "statistics.csv", "overrun.csv",
+                                   "study.resolved.toml", "report.html", "figure-stopping_distance_histogram.svg",
+                                   "figure-stopping_distance_cdf.svg", "figure-stopping_distance_against_1.svg",
+                                   "figure-overrun_convergence.svg"}));
+  const std::string report = read_text(work() / "one" / "report.html");
+  EXPECT_EQ(report.find("http"), report.find("http://www.w3.org/2000/svg")) << "no link out but SVG's namespace";
+  EXPECT_NE(report.find(read_text(work() / "one" / "figure-stopping_distance_cdf.svg")), std::string::npos);
   const std::string runs = read_text(work() / "one" / "runs.csv");
   EXPECT_EQ(runs, read_text(work() / "two" / "runs.csv"));
   EXPECT_EQ(read_text(work() / "one" / "statistics.csv"), read_text(work() / "two" / "statistics.csv"));

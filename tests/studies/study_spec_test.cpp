@@ -185,7 +185,7 @@ values = ["400 m"]
   const StudySpec both = read_study_text(study + "also = [\"environment.adhesion[2].from\"]\n", "b.toml");
   const StudyResults r = run_study(both, base, 1);
   ASSERT_TRUE(r.complete());
-  EXPECT_NE(resolved_study_toml(both, base.source).find("also = [ \"environment.adhesion[2].from\" ]"), std::string::npos)
+  EXPECT_NE(resolved_study_toml(both, base.source).find("also = [ 'environment.adhesion[2].from' ]"), std::string::npos)
       << resolved_study_toml(both, base.source);
   const std::string bad = error_of("base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"a\"\nvalues = [1]\nalso = \"b\"\n");
   EXPECT_NE(bad.find("'vary[0].also'"), std::string::npos) << bad;
