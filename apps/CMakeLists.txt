@@ -21,8 +21,8 @@ target_compile_definitions(labrador_cli PRIVATE LABRADOR_VERSION="${PROJECT_VERS
                                                 LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
 
 # `labrador serve` runs labrador-serve, built beside labrador: Debian's
-# cpp-httplib is a shared library (with OpenSSL), which a static executable
-# cannot link and which would slow every other command's start-up.
+# cpp-httplib is a shared library (with OpenSSL), which would slow every
+# other command's start-up.
 add_executable(labrador_serve serve/main.cpp)
 set_target_properties(labrador_serve PROPERTIES OUTPUT_NAME labrador-serve RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(labrador_serve PRIVATE labrador_server labrador_studies CLI11::CLI11 labrador_warnings)
@@ -30,3 +30,12 @@ target_compile_definitions(labrador_serve PRIVATE LABRADOR_VERSION="${PROJECT_VE
                                                   LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
 # `labrador serve` needs it: building labrador builds it too.
 add_dependencies(labrador_cli labrador_serve)
+# The same CLI with MPI (Open MPI loads its transports as plugins, at a cost
+# every start-up would pay); labrador hands over to it under mpirun or srun.
+if(LABRADOR_MPI)
+  add_executable(labrador_mpi_cli ${app_sources})
+  set_target_properties(labrador_mpi_cli PROPERTIES OUTPUT_NAME labrador-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  target_link_libraries(labrador_mpi_cli PRIVATE labrador labrador_mpi CLI11::CLI11 labrador_warnings)
+  target_compile_definitions(labrador_mpi_cli PRIVATE LABRADOR_WITH_MPI LABRADOR_VERSION="${PROJECT_VERSION}"
+                                                     LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
+endif()

@@ -138,7 +138,8 @@ constexpr Choice<DistributionKind> distributions[] = {
 constexpr Choice<StudyKind> kinds[] = {{"grid", StudyKind::grid, "listed or ranged values"},
                                        {"monte_carlo", StudyKind::monte_carlo, "random samples"},
                                        {"optimisation", StudyKind::optimisation, "best values within bounds"},
-                                       {"calibration", StudyKind::calibration, "values fitted to a measured run"}};
+                                       {"calibration", StudyKind::calibration, "values fitted to a measured run"},
+                                       {"sensitivity", StudyKind::sensitivity, "one at a time or Morris"}};
 constexpr Choice<Method> methods[] = {{"direct", Method::direct, "NLopt DIRECT-L, global, deterministic"},
                                       {"crs2", Method::crs2, "NLopt CRS2-LM, global, seeded"},
                                       {"isres", Method::isres, "NLopt ISRES, global, seeded"},
@@ -148,6 +149,9 @@ constexpr Choice<Method> methods[] = {{"direct", Method::direct, "NLopt DIRECT-L
                                       {"nsga2", Method::nsga2, "pagmo NSGA-II, several objectives, seeded"}};
 constexpr Choice<Sense> senses[] = {{"minimise", Sense::minimise, "smallest"},
                                     {"maximise", Sense::maximise, "largest"}};
+constexpr Choice<SensitivityMethod> sensitivity_methods[] = {
+    {"morris", SensitivityMethod::morris, "Morris elementary effects"},
+    {"one_at_a_time", SensitivityMethod::one_at_a_time, "each key alone at low and high (tornado)"}};
 constexpr Choice<Combine> combines[] = {{"product", Combine::product, "every combination"},
                                         {"zip", Combine::zip, "the i-th value of every key together"}};
 
@@ -184,9 +188,6 @@ std::vector<double> range_values(TableReader& r, std::vector<io::InputProblem>& 
   const double whole = std::round(intervals);
   const bool even = std::abs(intervals - whole) < 1e-9 * std::max(1.0, whole);
   const auto n = static_cast<std::size_t>(even ? whole : std::floor(intervals)) + 1;
-  // Rounded to 15 significant digits, so that 0.02 + 2 × 0.02 is 0.06 as
-  // written by hand, not 0.06000000000000001.
-  const auto round15 = [](double x) { return std::stod(fmt::format("{:.15g}", x)); };
   std::vector<double> v(n);
   for (std::size_t i = 0; i < n; ++i) {
     v[i] = round15(even ? (n == 1 ? *from : *from + (*to - *from) * static_cast<double>(i) / static_cast<double>(n - 1))
@@ -376,6 +377,28 @@ void read_search(TableReader& r, StudySpec& s, std::vector<io::InputProblem>& pr
   }
 }
 
+// A sensitivity key: `values` in order, or `low` and `high` with an optional `base`.
+void read_sensitivity_range(TableReader& r, StudyVariable& v, std::vector<io::InputProblem>& problems) {
+  if (const Node* values = r.take("values")) {
+    if (!values->is_array() || values->items.size() < 2) {
+      r.report(values, "values", "an array of two values or more");
+    } else {
+      v.values = values->items;
+    }
+    if (r.has("low")) r.report(r.take("low"), "low", "values or low and high, not both");
+    return;
+  }
+  const std::size_t before = problems.size();
+  const std::optional<double> low = r.number("low");
+  const std::optional<double> high = r.number("high");
+  v.base = r.number("base");
+  if (problems.size() != before) return;
+  if (!low || !high || !(*low < *high)) return r.report(r.take("high"), "high", "low and high, high > low (or values)");
+  v.distribution.a = *low;
+  v.distribution.b = *high;
+  if (v.base && !(*v.base >= *low && *v.base <= *high)) r.report(r.take("base"), "base", "low ≤ base ≤ high");
+}
+
 StudyVariable read_variable(const Node& table, const std::string& path, StudyKind kind,
                             std::vector<io::InputProblem>& problems) {
   TableReader r(table, path, problems);
@@ -384,6 +407,16 @@ StudyVariable read_variable(const Node& table, const std::string& path, StudyKin
     v.key = *key;
   } else if (!r.has("key")) {
     r.report(nullptr, "key", "the scenario key that varies (e.g. \"environment.adhesion[1].mu0\")");
+  }
+  if (const Node* also = r.take("also")) {
+    const bool strings = also->is_array() && std::all_of(also->items.begin(), also->items.end(), [](const Node& n) {
+      return n.kind == Node::Kind::string;
+    });
+    if (strings) {
+      for (const Node& n : also->items) v.also.push_back(n.string);
+    } else {
+      r.report(also, "also", "an array of scenario keys that take the same value");
+    }
   }
   v.unit = r.text("unit").value_or("");
   if (kind == StudyKind::grid) {
@@ -400,6 +433,8 @@ StudyVariable read_variable(const Node& table, const std::string& path, StudyKin
     }
   } else if (kind == StudyKind::optimisation || kind == StudyKind::calibration) {
     read_bounds(r, v, problems);
+  } else if (kind == StudyKind::sensitivity) {
+    read_sensitivity_range(r, v, problems);
   } else if (!r.has("distribution")) {
     r.report(nullptr, "distribution", "a distribution (a Monte Carlo study)");
   } else {
@@ -422,8 +457,20 @@ StudySpec read_study_text(std::string_view toml, const std::string& source) {
   } else if (!r.has("base")) {
     r.report(nullptr, "base", "the base scenario: a file, or a built-in name such as \"class158-leaf-patch\"");
   }
-  if (!r.has("kind")) r.report(nullptr, "kind", "\"grid\", \"monte_carlo\", \"optimisation\" or \"calibration\"");
+  if (!r.has("kind")) {
+    r.report(nullptr, "kind", "\"grid\", \"monte_carlo\", \"optimisation\", \"calibration\" or \"sensitivity\"");
+  }
   r.choice("kind", s.kind, kinds);
+  // `method` is the optimiser's for an optimisation (read_search).
+  if (s.kind == StudyKind::sensitivity) r.choice("method", s.method, sensitivity_methods);
+  if (const auto n = r.integer("trajectories", 2)) s.trajectories = static_cast<std::size_t>(*n);
+  if (const Node* p = r.take("levels")) {
+    if (p->kind == Node::Kind::integer && p->integer >= 2 && p->integer % 2 == 0) {
+      s.levels = static_cast<std::size_t>(p->integer);
+    } else {
+      r.report(p, "levels", "an even integer ≥ 2 (Morris grid levels)");
+    }
+  }
   r.choice("combine", s.combine, combines);
   if (const auto samples = r.integer("samples", 1)) s.samples = static_cast<std::size_t>(*samples);
   if (const auto seed = r.integer("seed", 0)) s.seed = static_cast<std::uint64_t>(*seed);

@@ -1,6 +1,8 @@
 #include "studies/study_spec.hpp"
 
+#include <cmath>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -48,9 +50,22 @@ constexpr std::string_view distribution_name(DistributionKind k) {
   return "";
 }
 
+// x ∈ [0, 1] of a sensitivity variable as its value: low to high, or the listed values in order.
+Node scaled_value(const StudyVariable& v, double x) {
+  if (!v.values.empty()) {
+    return v.values[static_cast<std::size_t>(std::lround(x * static_cast<double>(v.values.size() - 1)))];
+  }
+  return unit_value(round15(v.distribution.a + x * (v.distribution.b - v.distribution.a)), v.unit);
+}
+
 Node variable_node(const StudySpec& s, const StudyVariable& v) {
   Node t = io::table_node({});
   t.members.emplace_back("key", text_node(v.key));
+  if (!v.also.empty()) {
+    std::vector<Node> keys;
+    for (const std::string& k : v.also) keys.push_back(text_node(k));
+    t.members.emplace_back("also", array_node(std::move(keys)));
+  }
   if (!v.unit.empty()) t.members.emplace_back("unit", text_node(v.unit));
   if (s.kind == StudyKind::grid) {
     t.members.emplace_back("values", array_node(v.values));
@@ -60,6 +75,16 @@ Node variable_node(const StudySpec& s, const StudyVariable& v) {
     t.members.emplace_back("min", number_node(v.lower));
     t.members.emplace_back("max", number_node(v.upper));
     t.members.emplace_back("start", number_node(start_value(v)));
+    return t;
+  }
+  if (s.kind == StudyKind::sensitivity) {
+    if (!v.values.empty()) {
+      t.members.emplace_back("values", array_node(v.values));
+    } else {
+      t.members.emplace_back("low", number_node(v.distribution.a));
+      t.members.emplace_back("high", number_node(v.distribution.b));
+    }
+    if (v.base) t.members.emplace_back("base", number_node(*v.base));
     return t;
   }
   const Distribution& d = v.distribution;
@@ -89,6 +114,7 @@ constexpr std::string_view kind_name(StudyKind k) {
     case StudyKind::monte_carlo: return "monte_carlo";
     case StudyKind::optimisation: return "optimisation";
     case StudyKind::calibration: return "calibration";
+    case StudyKind::sensitivity: return "sensitivity";
   }
   return "";
 }
@@ -166,14 +192,38 @@ void put_search(const StudySpec& s, Node& root) {
 
 double start_value(const StudyVariable& v) { return v.start.value_or(0.5 * (v.lower + v.upper)); }
 
+double round15(double x) { return std::stod(fmt::format("{:.15g}", x)); }
+
 Node unit_value(double x, const std::string& unit) {
   if (unit.empty()) return number_node(x);
   return text_node(fmt::format("{} {}", x, unit));  // shortest round trip: "40 mph", "0.25 m"
 }
 
+SensitivityDesign sensitivity_design(const StudySpec& spec) {
+  if (spec.method == SensitivityMethod::morris) {
+    return morris_design(spec.variables.size(), spec.trajectories, spec.levels, spec.seed);
+  }
+  std::vector<double> base;
+  for (const StudyVariable& v : spec.variables) {
+    const double a = v.distribution.a;
+    const double b = v.distribution.b;
+    // Listed values: the first; a range: `base`, or midway.
+    base.push_back(!v.values.empty() ? 0.0 : v.base ? (*v.base - a) / (b - a) : 0.5);
+  }
+  return one_at_a_time_design(base);
+}
+
 std::vector<std::vector<Node>> study_values(const StudySpec& spec) {
   std::vector<std::vector<Node>> runs;
   const std::size_t nv = spec.variables.size();
+  if (spec.kind == StudyKind::sensitivity) {
+    for (const std::vector<double>& x : sensitivity_design(spec).points) {
+      std::vector<Node> row;
+      for (std::size_t j = 0; j < nv; ++j) row.push_back(scaled_value(spec.variables[j], x[j]));
+      runs.push_back(std::move(row));
+    }
+    return runs;
+  }
   if (spec.kind == StudyKind::monte_carlo) {
     runs.assign(spec.samples, std::vector<Node>(nv));
     for (std::size_t j = 0; j < nv; ++j) {
@@ -219,6 +269,17 @@ std::string resolved_study_toml(const StudySpec& s, const std::string& base_sour
     seed.integer = static_cast<std::int64_t>(s.seed);
     root.members.emplace_back("seed", seed);
     put_search(s, root);
+  } else if (s.kind == StudyKind::sensitivity) {
+    const bool morris = s.method == SensitivityMethod::morris;
+    root.members.emplace_back("method", text_node(morris ? "morris" : "one_at_a_time"));
+    if (morris) {
+      Node n;
+      n.kind = Node::Kind::integer;
+      for (const auto& [key, x] : {std::pair{"trajectories", s.trajectories}, {"levels", s.levels}, {"seed", std::size_t(s.seed)}}) {
+        n.integer = static_cast<std::int64_t>(x);
+        root.members.emplace_back(key, n);
+      }
+    }
   } else if (s.kind == StudyKind::grid) {
     root.members.emplace_back("combine", text_node(s.combine == Combine::product ? "product" : "zip"));
   } else {

@@ -12,7 +12,10 @@
 //   optimisation keys within bounds chosen to minimise or maximise measures
 //                of the run under constraints (studies/optimisation.hpp);
 //   calibration  keys fitted to a measured run by least squares
-//                (studies/calibration.hpp).
+//                (studies/calibration.hpp);
+//   sensitivity  each key between `low` and `high` (or over listed values),
+//                one at a time or on Morris trajectories
+//                (studies/sensitivity.hpp).
 #pragma once
 
 #include <cstdint>
@@ -24,17 +27,21 @@
 #include "io/document.hpp"
 #include "io/document_edit.hpp"
 #include "studies/sampling.hpp"
+#include "studies/sensitivity.hpp"
 
 namespace labrador::studies {
 
-enum class StudyKind { grid, monte_carlo, optimisation, calibration };
+enum class StudyKind { grid, monte_carlo, optimisation, calibration, sensitivity };
+enum class SensitivityMethod { morris, one_at_a_time };
 enum class Combine { product, zip };
 
 struct StudyVariable {
   std::string key;               // dotted key path of the scenario
+  std::vector<std::string> also;  // more keys given the same value (a patch's `to` and the next one's `from`)
   std::string unit;              // appended to each number drawn or ranged ("m": "250.5 m"); empty: bare number
   std::vector<io::Node> values;  // grid: the values; monte_carlo choice: the choices
-  Distribution distribution;     // monte_carlo
+  Distribution distribution;     // monte_carlo; sensitivity: low (a) and high (b) unless `values`
+  std::optional<double> base;    // sensitivity one_at_a_time: the others' value (default midway)
   double lower = 0.0;            // optimisation, calibration: bounds, in `unit`
   double upper = 0.0;
   std::optional<double> start;   // where a local method or the fit starts (default: mid-range)
@@ -92,6 +99,9 @@ struct StudySpec {
   std::size_t samples = 0;  // monte_carlo
   std::uint64_t seed = 1;
   bool latin_hypercube = false;
+  SensitivityMethod method = SensitivityMethod::morris;  // sensitivity
+  std::size_t trajectories = 10;                         // Morris r
+  std::size_t levels = 4;                                // Morris p (even)
   std::optional<double> overrun_limit;  // stopping distance [m] whose exceedance probability is estimated
   std::vector<io::Assignment> set;      // fixed changes to the base, applied to every run first
   std::vector<StudyVariable> variables;
@@ -117,8 +127,15 @@ BaseScenario find_base_scenario(const std::string& base, const std::filesystem::
 // An optimised or fitted key's start: `start`, else the middle of its bounds.
 double start_value(const StudyVariable& v);
 
+// x rounded to 15 significant digits, so that a computed grid value is the
+// one written by hand (0.02 + 2 × 0.02 is 0.06, not 0.06000000000000001).
+double round15(double x);
+
 // x as a value of the scenario: a number, or "<x> <unit>" when `unit` is given.
 io::Node unit_value(double x, const std::string& unit);
+
+// A sensitivity study's points in [0, 1]^k (studies/sensitivity.hpp).
+SensitivityDesign sensitivity_design(const StudySpec& spec);
 
 // The varied values of every run: runs[i][j] is variable j's value in run i.
 std::vector<std::vector<io::Node>> study_values(const StudySpec& spec);
