@@ -24,8 +24,7 @@ inline bool parse_number(std::string_view text, int& value) {
 // another built-in benchmark scenario ("emu4-4car"), or a scenario file path.
 inline io::LoadedScenario load_case(const std::string& c) {
   int cars = 0;
-  const std::string builtin =
-      parse_number(c, cars) ? "benchmark/stop-" + c + "car.toml" : "benchmark/" + c + ".toml";
+  const std::string builtin = parse_number(c, cars) ? "benchmark/stop-" + c + "car.toml" : "benchmark/" + c + ".toml";
   if (const auto text = io::find_embedded_file(builtin)) return io::load_scenario_text(*text, builtin);
   if (std::filesystem::exists(c)) return io::load_scenario_file(c);
   throw std::invalid_argument("'" + c + "' is neither a built-in " + builtin + " nor a file");

@@ -72,8 +72,7 @@ void BM_WheelsetStep(benchmark::State& state) {
   // Emergency brake (12 %g) on the vehicle's mass, shared by its four wheelsets,
   // as a torque at the wheel: about twice what μ0 = 0.05 can transmit.
   const VehicleModel& vm = m.vehicles.front();
-  const double apply_torque =
-      0.12 * 9.80665 * vm.mass / static_cast<double>(vm.wheelset_count) * wm.wheel.radius;
+  const double apply_torque = 0.12 * 9.80665 * vm.mass / static_cast<double>(vm.wheelset_count) * wm.wheel.radius;
   // Applied for 1 s, released for 0.5 s — the cycle of a WSP on low adhesion,
   // so the solver sees creep, slide, lock-up and recovery rather than one
   // converged steady state.

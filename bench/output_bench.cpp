@@ -95,7 +95,8 @@ double thread_cpu_s() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-Timing median_time(double min_time, const std::function<void()>& f, const std::function<void()>& untimed = [] {}) {
+Timing median_time(
+    double min_time, const std::function<void()>& f, const std::function<void()>& untimed = [] {}) {
   std::vector<double> wall;
   std::vector<double> cpu;
   double total = 0.0;
@@ -172,7 +173,8 @@ int main(int argc, char** argv) {
   try {
     return bench(parse_options(argc, argv));
   } catch (const std::invalid_argument& e) {
-    std::cerr << "labrador_bench_outputs: " << e.what() << "\nusage: labrador_bench_outputs [CASE] [--min-time SECONDS] [--only csv|hdf5]\n";
+    std::cerr << "labrador_bench_outputs: " << e.what()
+              << "\nusage: labrador_bench_outputs [CASE] [--min-time SECONDS] [--only csv|hdf5]\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "labrador_bench_outputs: " << e.what() << "\n";

@@ -53,9 +53,9 @@ constexpr const char* usage =
 
 struct Options {
   std::string scenario_case;
-  int repeats = 0;         // 0: as many as fit in min_time
-  double min_time = 2.0;   // [s]
-  bool record = true;      // keep the time series in memory, as `labrador run` does
+  int repeats = 0;        // 0: as many as fit in min_time
+  double min_time = 2.0;  // [s]
+  bool record = true;     // keep the time series in memory, as `labrador run` does
 };
 
 Options parse_options(int argc, char** argv) {
@@ -64,7 +64,8 @@ Options parse_options(int argc, char** argv) {
     const std::string_view arg = argv[i];
     const bool has_value = i + 1 < argc;
     if (arg == "--repeats" && has_value) {
-      if (!parse_number(argv[++i], o.repeats) || o.repeats < 1) throw std::invalid_argument("--repeats: a positive integer");
+      if (!parse_number(argv[++i], o.repeats) || o.repeats < 1)
+        throw std::invalid_argument("--repeats: a positive integer");
     } else if (arg == "--min-time" && has_value) {
       o.min_time = std::strtod(argv[++i], nullptr);
       if (!(o.min_time >= 0.0)) throw std::invalid_argument("--min-time: seconds ≥ 0");
@@ -125,8 +126,8 @@ int bench(const Options& o) {
   for (int i = 0; i < repeats; ++i) {
     const TimedRun t = timed_run(m, o.record);
     if (t.result.final_state.step_count != steps) {
-      std::cerr << "labrador_bench_stop: run " << i + 1 << " differs from the first (" << t.result.final_state.step_count
-                << " steps, not " << steps << ")\n";
+      std::cerr << "labrador_bench_stop: run " << i + 1 << " differs from the first ("
+                << t.result.final_state.step_count << " steps, not " << steps << ")\n";
       return 1;
     }
     wall.push_back(t.wall_s);

@@ -140,12 +140,13 @@ io::LoadedScenario load_named(const std::string& name, const std::vector<io::Ass
     return io::load_scenario_text(entry->text, "scenarios/" + std::string(entry->path) + std::string(builtin), edits);
   }
   if (entry != nullptr) {
-    bad_name(name, "this is a train preset, not a scenario", "a scenario that uses it: [train] preset = \"" + name + "\"");
+    bad_name(name, "this is a train preset, not a scenario",
+             "a scenario that uses it: [train] preset = \"" + name + "\"");
   }
   bad_name(name, "no such file, nor a built-in scenario of that name",
            "a scenario file or one of (labrador list): " + io::runnable_names(),
-           io::closest_library_name(name, {io::LibraryKind::scenario, io::LibraryKind::validation,
-                                           io::LibraryKind::benchmark}));
+           io::closest_library_name(
+               name, {io::LibraryKind::scenario, io::LibraryKind::validation, io::LibraryKind::benchmark}));
 }
 
 io::LoadedScenario load(const std::string& path, const std::vector<io::Assignment>& edits = {}) {
@@ -210,7 +211,8 @@ int run_one(const std::string& scenario, std::string output, bool force, bool qu
   if (!quiet && loaded.source.ends_with(builtin)) std::cout << "running " << loaded.source << "\n";
   if (!quiet) print_warnings(loaded);
   if (format) loaded.scenario.simulation.format = *format;
-  if (output.empty()) output = "results/" + (scenario.empty() ? std::string("default") : fs::path(scenario).stem().string());
+  if (output.empty())
+    output = "results/" + (scenario.empty() ? std::string("default") : fs::path(scenario).stem().string());
   io::check_output_directory(output, force);
 
   const auto start = std::chrono::steady_clock::now();
@@ -233,7 +235,8 @@ int run_one(const std::string& scenario, std::string output, bool force, bool qu
   if (!failed) io::write_results(output, force, loaded, result, summary);
   if (!quiet) {
     std::cout << io::summary_text(loaded, summary);
-    std::cout << fmt::format("  wall time {:.3f} s; {} {}\n", wall, failed ? "nothing written to" : "results in", output);
+    std::cout << fmt::format("  wall time {:.3f} s; {} {}\n", wall, failed ? "nothing written to" : "results in",
+                             output);
   }
   if (failed) {
     std::cerr << "labrador: " << result.failure << "\n";
@@ -330,7 +333,8 @@ int study_command(StudyOptions o) {
   }
   const studies::StudySpec spec = entry ? studies::read_study_text(entry->text, "scenarios/" + std::string(entry->path))
                                         : studies::read_study_file(o.file);
-  const studies::BaseScenario base = studies::find_base_scenario(spec.base, entry ? "" : fs::path(o.file).parent_path());
+  const studies::BaseScenario base =
+      studies::find_base_scenario(spec.base, entry ? "" : fs::path(o.file).parent_path());
   if (o.output.empty()) o.output = "results/" + fs::path(o.file).stem().string();
   if (spec.kind == studies::StudyKind::optimisation || spec.kind == studies::StudyKind::calibration) {
 #ifdef LABRADOR_WITH_MPI
@@ -366,9 +370,12 @@ int study_command(StudyOptions o) {
   const bool progress = !o.quiet && ::isatty(STDERR_FILENO) == 1;
   const std::size_t total = results.finished.size();
   const auto start = std::chrono::steady_clock::now();
-  const auto elapsed = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const auto elapsed = [&start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   const auto done = [&](std::size_t finished) {
-    if (progress) std::cerr << '\r' << io::batch_progress_line(finished, total, before, elapsed()) << "\033[K" << std::flush;
+    if (progress)
+      std::cerr << '\r' << io::batch_progress_line(finished, total, before, elapsed()) << "\033[K" << std::flush;
   };
   // Ctrl-C stops the runs in flight at their next step and starts no more; a
   // watcher passes the signal's flag on as a stop request.
@@ -376,7 +383,8 @@ int study_command(StudyOptions o) {
   std::signal(SIGINT, on_interrupt);
   {
     const std::jthread watcher([&stop](std::stop_token own) {
-      while (!own.stop_requested() && interrupt_requested == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      while (!own.stop_requested() && interrupt_requested == 0)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (interrupt_requested != 0) stop.request_stop();
     });
 #ifdef LABRADOR_WITH_MPI
@@ -440,11 +448,11 @@ int list_command() {
 int show_command(const std::string& name) {
   const io::LibraryEntry* entry = io::find_library_entry(name);
   if (entry == nullptr) {
-    bad_name(name, "no built-in scenario or preset of that name",
-             "one of (labrador list): " + io::runnable_names() + ", or a preset",
-             io::closest_library_name(name, {io::LibraryKind::preset, io::LibraryKind::scenario,
-                                             io::LibraryKind::validation, io::LibraryKind::benchmark,
-                                             io::LibraryKind::study}));
+    bad_name(
+        name, "no built-in scenario or preset of that name",
+        "one of (labrador list): " + io::runnable_names() + ", or a preset",
+        io::closest_library_name(name, {io::LibraryKind::preset, io::LibraryKind::scenario, io::LibraryKind::validation,
+                                        io::LibraryKind::benchmark, io::LibraryKind::study}));
   }
   std::cout << entry->text;
   return ok;
@@ -510,16 +518,20 @@ int main(int argc, char** argv) {
   CLI::App app{"labrador — passenger-train braking under low wheel–rail adhesion (LABRADOR model)"};
   app.set_version_flag("--version", version_text());
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 success, 1 internal error, 2 bad input (scenario, command line, output directory), "
-             "3 run failed (non-finite state), 4 a validation case failed, 130 interrupted (Ctrl-C; a run writes nothing, a study keeps the runs finished).");
+  app.footer(
+      "Exit codes: 0 success, 1 internal error, 2 bad input (scenario, command line, output directory), "
+      "3 run failed (non-finite state), 4 a validation case failed, 130 interrupted (Ctrl-C; a run writes nothing, a "
+      "study keeps the runs finished).");
 
   std::vector<std::string> scenarios;
   std::string output;
   bool force = false;
   bool quiet = false;
   unsigned threads = studies::default_threads();
-  CLI::App* run = app.add_subcommand("run", "Run scenarios (the built-in default when none is given) and write "
-                                            "timeseries.csv (or .h5), events.csv, summary.json and scenario.resolved.toml for each");
+  CLI::App* run =
+      app.add_subcommand("run",
+                         "Run scenarios (the built-in default when none is given) and write "
+                         "timeseries.csv (or .h5), events.csv, summary.json and scenario.resolved.toml for each");
   run->add_option("scenarios", scenarios,
                   "Scenario files (TOML or JSON), directories of them, or names of built-in scenarios (labrador list)");
   run->add_option("-o,--output", output,
@@ -532,14 +544,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> format_names;
   for (const Choice<OutputFormat>& c : output_format_choices) format_names.emplace_back(c.name);
   std::string format_name;
-  run->add_option("--format", format_name, "Time-series file: csv (timeseries.csv) or hdf5 (timeseries.h5); replaces "
-                                           "simulation.format")
+  run->add_option("--format", format_name,
+                  "Time-series file: csv (timeseries.csv) or hdf5 (timeseries.h5); replaces "
+                  "simulation.format")
       ->check(CLI::IsMember(format_names));
 
   std::string check_file;
   std::vector<std::string> set_args;
-  run->add_option("--set", set_args, "KEY=VALUE: change one key of the scenario, as if written in the file "
-                                     "(e.g. --set 'environment.initial_speed=\"60 mph\"'); may be repeated")
+  run->add_option("--set", set_args,
+                  "KEY=VALUE: change one key of the scenario, as if written in the file "
+                  "(e.g. --set 'environment.initial_speed=\"60 mph\"'); may be repeated")
       ->allow_extra_args(false);
 
   CLI::App* check = app.add_subcommand("check", "Validate a scenario file without running it");
@@ -549,8 +563,9 @@ int main(int argc, char** argv) {
   bool validation_force = false;
   bool validation_quiet = false;
   unsigned validation_threads = studies::default_threads();
-  CLI::App* validate = app.add_subcommand("validate", "Re-compute every validation case and write a report "
-                                                      "(report.md and the data as CSV)");
+  CLI::App* validate = app.add_subcommand("validate",
+                                          "Re-compute every validation case and write a report "
+                                          "(report.md and the data as CSV)");
   validate->add_option("-o,--output", validation_output, "Report directory (default: validation)");
   validate->add_flag("--force", validation_force, "Replace an existing non-empty report directory");
   validate->add_flag("-q,--quiet", validation_quiet, "Print only failures");
@@ -562,15 +577,19 @@ int main(int argc, char** argv) {
   bool study_force = false;
   bool study_quiet = false;
   unsigned study_threads = studies::default_threads();
-  CLI::App* study = app.add_subcommand("study", "Run a study (grid, Monte Carlo, optimisation or calibration over a base scenario, "
-                                                "docs/studies.md) and write runs.csv, statistics.csv and overrun.csv");
+  CLI::App* study =
+      app.add_subcommand("study",
+                         "Run a study (grid, Monte Carlo, optimisation or calibration over a base scenario, "
+                         "docs/studies.md) and write runs.csv, statistics.csv and overrun.csv");
   study->add_option("study", study_file, "Study file (TOML), or a built-in study by name (labrador list)")->required();
   study->add_option("-o,--output", study_output, "Output directory (default results/<study name>)");
-  study->add_option("-j,--threads", study_threads, "Runs in parallel (default: all cores)")->check(CLI::Range(1u, 1024u));
+  study->add_option("-j,--threads", study_threads, "Runs in parallel (default: all cores)")
+      ->check(CLI::Range(1u, 1024u));
   study->add_flag("--force", study_force, "Replace an existing non-empty output directory");
   study->add_flag("-q,--quiet", study_quiet, "Print nothing on success");
   bool study_resume = false;
-  study->add_flag("--resume", study_resume, "Continue an interrupted study from the runs finished in its output directory");
+  study->add_flag("--resume", study_resume,
+                  "Continue an interrupted study from the runs finished in its output directory");
 
   CLI::App* list = app.add_subcommand("list", "List the built-in train presets and scenarios with their titles");
 
@@ -583,8 +602,9 @@ int main(int argc, char** argv) {
   params->add_flag("--json", json, "As JSON");
 
   // Its options are labrador-serve's, which parses them (`labrador serve --help`).
-  CLI::App* serve = app.add_subcommand("serve", "Start the browser workbench (docs/workbench.md): the page and its "
-                                                "JSON API over HTTP, on this machine only unless --host says otherwise");
+  CLI::App* serve = app.add_subcommand("serve",
+                                       "Start the browser workbench (docs/workbench.md): the page and its "
+                                       "JSON API over HTTP, on this machine only unless --host says otherwise");
   serve->prefix_command();
   serve->set_help_flag();
 

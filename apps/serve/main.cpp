@@ -40,7 +40,8 @@ int serve(server::ServerOptions options, bool open_browser) {
     std::cerr << "labrador serve: warning: listening on " << options.host
               << ", not on this machine alone: anyone who can reach it can run scenarios here\n";
   }
-  if (options.results.empty()) options.results = fs::temp_directory_path() / ("labrador-serve-" + std::to_string(::getpid()));
+  if (options.results.empty())
+    options.results = fs::temp_directory_path() / ("labrador-serve-" + std::to_string(::getpid()));
   server::Server srv(options);
   int port = 0;
   try {
@@ -50,7 +51,8 @@ int serve(server::ServerOptions options, bool open_browser) {
     return bad_input;
   }
   const std::string host = server::is_loopback(options.host) || options.host == "0.0.0.0" ? "127.0.0.1" : options.host;
-  const std::string url = fmt::format("http://{}:{}/", host.find(':') == std::string::npos ? host : "[" + host + "]", port);
+  const std::string url =
+      fmt::format("http://{}:{}/", host.find(':') == std::string::npos ? host : "[" + host + "]", port);
   std::cout << "labrador serve: " << url << std::endl;  // flushed: tests read the port from it
   if (open_browser && std::system(("xdg-open " + url + " >/dev/null 2>&1 &").c_str()) != 0) {
     std::cerr << "labrador serve: could not start a browser; open " << url << "\n";
@@ -76,13 +78,15 @@ int main(int argc, char** argv) {
   options.limits.threads = studies::default_threads();
   std::string results;
   bool open_browser = false;
-  app.add_option("--host", options.host, "Address to listen on (default 127.0.0.1: this machine only; another "
-                                         "address is warned about on start-up)");
+  app.add_option("--host", options.host,
+                 "Address to listen on (default 127.0.0.1: this machine only; another "
+                 "address is warned about on start-up)");
   app.add_option("--port", options.port, "Port (default 8080; 0: any free port, printed on start-up)")
       ->check(CLI::Range(0, 65535));
   app.add_flag("--open", open_browser, "Open the page in a browser (xdg-open)");
-  app.add_option("--results", results, "Directory for the server's temporary files (default: a new one under the "
-                                       "system's temporary directory); a request never names a file");
+  app.add_option("--results", results,
+                 "Directory for the server's temporary files (default: a new one under the "
+                 "system's temporary directory); a request never names a file");
   app.add_option("-j,--threads", options.limits.threads, "Runs computed at once (default: all cores)")
       ->check(CLI::Range(1u, 1024u));
   try {

@@ -17,15 +17,16 @@ namespace {
 std::vector<double> contiguous_rows(const Recorder& rec) {
   const std::size_t width = 1 + rec.columns().size();
   std::vector<double> out(rec.rows() * width);
-  for (std::size_t r = 0; r < rec.rows(); ++r) std::ranges::copy(rec.row(r), out.begin() + static_cast<std::ptrdiff_t>(r * width));
+  for (std::size_t r = 0; r < rec.rows(); ++r)
+    std::ranges::copy(rec.row(r), out.begin() + static_cast<std::ptrdiff_t>(r * width));
   return out;
 }
 
 std::size_t width(const Result& r) { return 1 + r.columns.size(); }
 
 // A read-only view of `r`'s samples with the Result `self` as its base.
-py::array view(const py::object& self, const Result& r, std::vector<py::ssize_t> shape, std::vector<py::ssize_t> strides,
-               std::size_t first_column) {
+py::array view(const py::object& self, const Result& r, std::vector<py::ssize_t> shape,
+               std::vector<py::ssize_t> strides, std::size_t first_column) {
   py::array a(py::dtype::of<double>(), std::move(shape), std::move(strides), r.samples.data() + first_column, self);
   a.attr("flags").attr("writeable") = false;
   return a;
@@ -103,7 +104,8 @@ void bind_result(py::module_& m) {
           [](const py::object& self) {
             const Result& r = self.cast<const Result&>();
             const auto w = static_cast<py::ssize_t>(width(r));
-            return view(self, r, {static_cast<py::ssize_t>(r.rows), w}, {w * py::ssize_t{sizeof(double)}, sizeof(double)}, 0);
+            return view(self, r, {static_cast<py::ssize_t>(r.rows), w},
+                        {w * py::ssize_t{sizeof(double)}, sizeof(double)}, 0);
           },
           "The whole time series, rows × signals (time first), read-only, without a copy")
       .def_property_readonly(

@@ -21,7 +21,7 @@
 namespace labrador::python {
 
 struct Result {
-  std::string name;    // scenario.name
+  std::string name;  // scenario.name
   std::string source;
   RunSummary summary;
   std::vector<RunEvent> events;

@@ -83,27 +83,36 @@ io::LoadedScenario load_library(const std::string& name) {
 void bind_scenario(py::module_& m) {
   register_scenario_error(m);
 
-  py::class_<io::LoadedScenario>(m, "Scenario",
-                                 "A scenario read, checked and compiled; made by labrador.load(), run by labrador.run().")
+  py::class_<io::LoadedScenario>(
+      m, "Scenario", "A scenario read, checked and compiled; made by labrador.load(), run by labrador.run().")
       .def_readonly("source", &io::LoadedScenario::source, "Where it was read from")
-      .def("resolved_toml", [](const io::LoadedScenario& s) { return io::resolved_scenario_toml(s.scenario, s.source); },
-           "Every parameter, presets expanded, in SI units: the scenario.resolved.toml `labrador run` writes")
-      .def("resolved_json", [](const io::LoadedScenario& s) { return io::resolved_scenario_json(s.scenario); },
-           "The resolved scenario as JSON text (json.loads gives the dict form)")
+      .def(
+          "resolved_toml", [](const io::LoadedScenario& s) { return io::resolved_scenario_toml(s.scenario, s.source); },
+          "Every parameter, presets expanded, in SI units: the scenario.resolved.toml `labrador run` writes")
+      .def(
+          "resolved_json", [](const io::LoadedScenario& s) { return io::resolved_scenario_json(s.scenario); },
+          "The resolved scenario as JSON text (json.loads gives the dict form)")
       .def("__repr__", [](const io::LoadedScenario& s) { return "<labrador.Scenario from " + s.source + ">"; })
       // Pickled as its resolved JSON, which compiles to the same Model (tests/python/test_pickle.py):
       // what a Dask worker or multiprocessing pool receives.
-      .def(py::pickle([](const io::LoadedScenario& s) { return py::make_tuple(io::resolved_scenario_json(s.scenario), s.source); },
-                      [](const py::tuple& t) {
-                        return io::load_scenario_json(t[0].cast<std::string>(), t[1].cast<std::string>());
-                      }));
+      .def(py::pickle(
+          [](const io::LoadedScenario& s) { return py::make_tuple(io::resolved_scenario_json(s.scenario), s.source); },
+          [](const py::tuple& t) {
+            return io::load_scenario_json(t[0].cast<std::string>(), t[1].cast<std::string>());
+          }));
 
-  m.def("load_file", [](const std::filesystem::path& path) { return io::load_scenario_file(path); }, py::arg("path"), "A TOML file, or JSON for a name ending in .json");
-  m.def("load_text", [](std::string_view toml, const std::string& source) { return io::load_scenario_text(toml, source); },
-        py::arg("toml"), py::arg("source"), "TOML text");
+  m.def(
+      "load_file", [](const std::filesystem::path& path) { return io::load_scenario_file(path); }, py::arg("path"),
+      "A TOML file, or JSON for a name ending in .json");
+  m.def(
+      "load_text",
+      [](std::string_view toml, const std::string& source) { return io::load_scenario_text(toml, source); },
+      py::arg("toml"), py::arg("source"), "TOML text");
   m.def("load_json", &io::load_scenario_json, py::arg("json"), py::arg("source"), "JSON text");
-  m.def("load_default", [] { return io::load_default_scenario(); }, "The built-in default scenario");
-  m.def("load_library", &load_library, py::arg("name"), "A scenario of the built-in library, e.g. 'library/t1107-none'");
+  m.def(
+      "load_default", [] { return io::load_default_scenario(); }, "The built-in default scenario");
+  m.def("load_library", &load_library, py::arg("name"),
+        "A scenario of the built-in library, e.g. 'library/t1107-none'");
   m.def("with_outputs", &with_outputs, py::arg("scenario"), py::arg("outputs"),
         "The scenario recording the signals `outputs` select instead");
 }

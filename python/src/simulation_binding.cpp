@@ -59,7 +59,8 @@ py::array state_view(const py::object& self, const std::string& name) {
   if (name == "dynamic_brake_demand") return live_view(self, o.dynamic_force_demand.data(), n, sizeof(double));
   if (name == "wsp_releasing") return live_view(self, &s.wsp[0].releasing, s.wsp.size(), sizeof(WspState));
   if (name == "sanding_request") return live_view(self, &s.wsp[0].sanding_request, s.wsp.size(), sizeof(WspState));
-  if (name == "sander_laying") return live_view(self, s.sanders.empty() ? nullptr : &s.sanders[0].laying, s.sanders.size(), sizeof(SanderState));
+  if (name == "sander_laying")
+    return live_view(self, s.sanders.empty() ? nullptr : &s.sanders[0].laying, s.sanders.size(), sizeof(SanderState));
   throw py::key_error("no state view named '" + name + "'");
 }
 
@@ -106,8 +107,9 @@ void set_overrides(std::vector<std::optional<T>>& slots, const py::object& value
 void bind_simulation(py::module_& m) {
   py::class_<SteppedRun>(m, "Simulation", "A run stepped from Python: see labrador.Simulation")
       .def(py::init<const io::LoadedScenario&>(), py::arg("scenario"))
-      .def("step", [](SteppedRun& r) { return r.sim.step(); },
-           "Advances one time step; False once the run has ended (standstill, a limit, non-finite)")
+      .def(
+          "step", [](SteppedRun& r) { return r.sim.step(); },
+          "Advances one time step; False once the run has ended (standstill, a limit, non-finite)")
       .def(
           "run_until",
           [](SteppedRun& r, double t, double x) {
@@ -115,22 +117,29 @@ void bind_simulation(py::module_& m) {
             r.sim.run_until(t, x);
             return !r.sim.finished();
           },
-          py::arg("t") = std::numeric_limits<double>::infinity(), py::arg("x") = std::numeric_limits<double>::infinity(),
+          py::arg("t") = std::numeric_limits<double>::infinity(),
+          py::arg("x") = std::numeric_limits<double>::infinity(),
           "Steps in C++, without the GIL, until time ≥ t [s] or position ≥ x [m] or the end; False once ended")
-      .def("cancel", [](SteppedRun& r) { r.sim.cancel(); }, "Ends the run here (end reason 'cancelled')")
+      .def(
+          "cancel", [](SteppedRun& r) { r.sim.cancel(); }, "Ends the run here (end reason 'cancelled')")
       .def_property_readonly("finished", [](const SteppedRun& r) { return r.sim.finished(); })
-      .def_property_readonly("end", [](const SteppedRun& r) { return std::string(end_reason_name(r.sim.progress().reason)); },
-                             "The end reason; 'cancelled' while the run goes on")
-      .def_property_readonly("time", [](const SteppedRun& r) { return r.sim.state().time; }, "t [s]")
-      .def_property_readonly("position", [](const SteppedRun& r) { return r.sim.state().position; },
-                             "x of the leading wheelset [m]")
-      .def_property_readonly("speed", [](const SteppedRun& r) { return r.sim.state().speed; }, "Train speed ẋ [m/s]")
-      .def_property_readonly("acceleration", [](const SteppedRun& r) { return r.sim.state().acceleration; },
-                             "ẍ of the last step [m/s²]")
+      .def_property_readonly(
+          "end", [](const SteppedRun& r) { return std::string(end_reason_name(r.sim.progress().reason)); },
+          "The end reason; 'cancelled' while the run goes on")
+      .def_property_readonly(
+          "time", [](const SteppedRun& r) { return r.sim.state().time; }, "t [s]")
+      .def_property_readonly(
+          "position", [](const SteppedRun& r) { return r.sim.state().position; }, "x of the leading wheelset [m]")
+      .def_property_readonly(
+          "speed", [](const SteppedRun& r) { return r.sim.state().speed; }, "Train speed ẋ [m/s]")
+      .def_property_readonly(
+          "acceleration", [](const SteppedRun& r) { return r.sim.state().acceleration; }, "ẍ of the last step [m/s²]")
       .def_property_readonly("step_count", [](const SteppedRun& r) { return r.sim.state().step_count; })
-      .def_property_readonly("brake_demand", [](const SteppedRun& r) { return r.sim.outputs().brake_demand; },
-                             "The brake demand the last step used, the override included [m/s²]")
-      .def_property_readonly("time_step", [](const SteppedRun& r) { return r.sim.model().time_step; }, "Δt [s]")
+      .def_property_readonly(
+          "brake_demand", [](const SteppedRun& r) { return r.sim.outputs().brake_demand; },
+          "The brake demand the last step used, the override included [m/s²]")
+      .def_property_readonly(
+          "time_step", [](const SteppedRun& r) { return r.sim.model().time_step; }, "Δt [s]")
       .def_property_readonly(
           "wheel_radius",
           [](const SteppedRun& r) {
@@ -159,14 +168,17 @@ void bind_simulation(py::module_& m) {
       .def("signal", &signal_now, py::arg("name"),
            "A recorded signal's value now, e.g. 'speed' (float) or 'creepage' (array per wheelset)")
       .def(
-          "set_brake_demand",
-          [](SteppedRun& r, std::optional<double> demand) { r.sim.inputs().brake_demand = demand; },
-          py::arg("demand"), "Replaces the driver's brake demand [m/s²] from the next step; None: the scenario's (§3.5)")
+          "set_brake_demand", [](SteppedRun& r, std::optional<double> demand) { r.sim.inputs().brake_demand = demand; },
+          py::arg("demand"),
+          "Replaces the driver's brake demand [m/s²] from the next step; None: the scenario's (§3.5)")
       .def(
           "set_friction_brake_demand",
-          [](SteppedRun& r, const py::object& v) { set_overrides(r.sim.inputs().friction_force_demand, v, "friction_brake_demand"); },
+          [](SteppedRun& r, const py::object& v) {
+            set_overrides(r.sim.inputs().friction_force_demand, v, "friction_brake_demand");
+          },
           py::arg("force"),
-          "Per wheelset friction brake force at the rail [N] in place of the blended demand (§3.8); it still passes the "
+          "Per wheelset friction brake force at the rail [N] in place of the blended demand (§3.8); it still passes "
+          "the "
           "dead time and lags (§2.7). A number for all, a sequence per wheelset, None for the built-in")
       .def(
           "set_wsp_release",
@@ -176,12 +188,15 @@ void bind_simulation(py::module_& m) {
           "channel in charge (§2.7). A bool for all or a sequence per wheelset")
       .def(
           "set_sanding_request",
-          [](SteppedRun& r, const py::object& v) { set_overrides(r.sim.inputs().sanding_request, v, "sanding_request"); },
+          [](SteppedRun& r, const py::object& v) {
+            set_overrides(r.sim.inputs().sanding_request, v, "sanding_request");
+          },
           py::arg("request"),
           "Per fitted sander (sander_wheelset order): request sand (True) or not (False) in place of the WSP's "
           "request (§2.8); None for the built-in")
-      .def("result", [](const SteppedRun& r) { return make_result(r.scenario, r.sim.progress()); },
-           "The run so far as a Result (a copy: the run may go on)");
+      .def(
+          "result", [](const SteppedRun& r) { return make_result(r.scenario, r.sim.progress()); },
+          "The run so far as a Result (a copy: the run may go on)");
 }
 
 }  // namespace labrador::python

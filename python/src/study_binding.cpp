@@ -17,8 +17,8 @@ namespace {
 
 struct StudyTables {
   std::string name;
-  std::string runs;        // runs.csv
-  std::string statistics;  // statistics.csv
+  std::string runs;                    // runs.csv
+  std::string statistics;              // statistics.csv
   std::optional<std::string> overrun;  // overrun.csv, with overrun_limit
 };
 
@@ -35,7 +35,8 @@ StudyTables run(const std::string& study, bool is_file, unsigned threads, std::o
                                        : studies::read_study_text(study, "<string>");
   if (samples) spec.samples = *samples;
   if (seed) spec.seed = *seed;
-  const studies::BaseScenario base = studies::find_base_scenario(spec.base, is_file ? fs::path(study).parent_path() : fs::path());
+  const studies::BaseScenario base =
+      studies::find_base_scenario(spec.base, is_file ? fs::path(study).parent_path() : fs::path());
   const py::gil_scoped_release no_gil;
   const studies::StudyResults r = studies::run_study(spec, base, threads == 0 ? studies::default_threads() : threads);
   StudyTables t{spec.name, studies::runs_csv(spec, r), studies::statistics_csv(r), std::nullopt};

@@ -56,7 +56,9 @@ struct Bounds {
 };
 
 // [lo, hi]
-constexpr Bounds between(double lo, double hi, std::string_view reason) noexcept { return {lo, hi, false, false, reason}; }
+constexpr Bounds between(double lo, double hi, std::string_view reason) noexcept {
+  return {lo, hi, false, false, reason};
+}
 // (lo, hi]: a quantity that must exceed lo (usually a strictly positive one).
 constexpr Bounds above(double lo, double hi, std::string_view reason) noexcept { return {lo, hi, true, false, reason}; }
 

@@ -34,20 +34,20 @@ constexpr double mph = 0.44704;  // m/s, exact by definition (1609.344 m / 3600 
 
 // The first entry of every table is the SI unit, as si_unit() spells it.
 constexpr Unit length_units[] = {
-    {"m", 1.0, 1.0},          {"km", 1000.0, 1.0},    {"mm", 1.0, 1000.0},
-    {"cm", 1.0, 100.0},       {"ft", 0.3048, 1.0},    {"yd", 0.9144, 1.0},
-    {"mi", 1609.344, 1.0},    {"ch", 20.1168, 1.0},
+    {"m", 1.0, 1.0},     {"km", 1000.0, 1.0}, {"mm", 1.0, 1000.0},   {"cm", 1.0, 100.0},
+    {"ft", 0.3048, 1.0}, {"yd", 0.9144, 1.0}, {"mi", 1609.344, 1.0}, {"ch", 20.1168, 1.0},
 };
 constexpr Unit mass_units[] = {
-    {"kg", 1.0, 1.0},       {"t", 1000.0, 1.0}, {"tonne", 1000.0, 1.0},
-    {"tonnes", 1000.0, 1.0}, {"g", 1.0, 1000.0},
+    {"kg", 1.0, 1.0}, {"t", 1000.0, 1.0}, {"tonne", 1000.0, 1.0}, {"tonnes", 1000.0, 1.0}, {"g", 1.0, 1000.0},
 };
 constexpr Unit time_units[] = {
-    {"s", 1.0, 1.0}, {"ms", 1.0, 1000.0}, {"min", 60.0, 1.0}, {"h", 3600.0, 1.0},
+    {"s", 1.0, 1.0},
+    {"ms", 1.0, 1000.0},
+    {"min", 60.0, 1.0},
+    {"h", 3600.0, 1.0},
 };
 constexpr Unit speed_units[] = {
-    {"m/s", 1.0, 1.0},  {"km/h", 1000.0, 3600.0}, {"kph", 1000.0, 3600.0},
-    {"mph", mph, 1.0}, {"kn", 1852.0, 3600.0},
+    {"m/s", 1.0, 1.0}, {"km/h", 1000.0, 3600.0}, {"kph", 1000.0, 3600.0}, {"mph", mph, 1.0}, {"kn", 1852.0, 3600.0},
 };
 // "%g" is the paper's brake demand in percent of standard gravity (§3.5).
 constexpr Unit acceleration_units[] = {
@@ -57,60 +57,77 @@ constexpr Unit acceleration_units[] = {
     {"g", standard_gravity, 1.0},
 };
 constexpr Unit force_units[] = {
-    {"N", 1.0, 1.0}, {"kN", 1000.0, 1.0}, {"MN", 1.0e6, 1.0},
+    {"N", 1.0, 1.0},
+    {"kN", 1000.0, 1.0},
+    {"MN", 1.0e6, 1.0},
 };
 // Davis B (eq. 12). 1 kN/(km/h) = 1000 N / (1/3.6 m/s) = 3600 N/(m/s).
 constexpr Unit force_per_speed_units[] = {
-    {"N/(m/s)", 1.0, 1.0},      {"N s/m", 1.0, 1.0},     {"kN/(km/h)", 3600.0, 1.0},
-    {"N/(km/h)", 36.0, 10.0},   {"kN/(m/s)", 1000.0, 1.0}, {"kN/mph", 1000.0, mph},
+    {"N/(m/s)", 1.0, 1.0},    {"N s/m", 1.0, 1.0},       {"kN/(km/h)", 3600.0, 1.0},
+    {"N/(km/h)", 36.0, 10.0}, {"kN/(m/s)", 1000.0, 1.0}, {"kN/mph", 1000.0, mph},
 };
 // Davis C (eq. 12). 1 kN/(km/h)² = 1000 N · 3.6² s²/m² = 12960 N/(m/s)².
 constexpr Unit force_per_speed_squared_units[] = {
-    {"N/(m/s)²", 1.0, 1.0},       {"N/(m/s)2", 1.0, 1.0},        {"N s²/m²", 1.0, 1.0},
-    {"N s2/m2", 1.0, 1.0},        {"kN/(km/h)²", 12960.0, 1.0},  {"kN/(km/h)2", 12960.0, 1.0},
-    {"N/(km/h)²", 1296.0, 100.0}, {"N/(km/h)2", 1296.0, 100.0},  {"kN/mph²", 1000.0, mph * mph},
-    {"kN/mph2", 1000.0, mph * mph},
+    {"N/(m/s)²", 1.0, 1.0},        {"N/(m/s)2", 1.0, 1.0},       {"N s²/m²", 1.0, 1.0},
+    {"N s2/m2", 1.0, 1.0},         {"kN/(km/h)²", 12960.0, 1.0}, {"kN/(km/h)2", 12960.0, 1.0},
+    {"N/(km/h)²", 1296.0, 100.0},  {"N/(km/h)2", 1296.0, 100.0}, {"kN/mph²", 1000.0, mph* mph},
+    {"kN/mph2", 1000.0, mph* mph},
 };
 constexpr Unit moment_of_inertia_units[] = {
     {"kg·m²", 1.0, 1.0}, {"kg·m2", 1.0, 1.0}, {"kg m²", 1.0, 1.0},
     {"kg m2", 1.0, 1.0}, {"kg*m2", 1.0, 1.0}, {"kgm2", 1.0, 1.0},
 };
 constexpr Unit pressure_units[] = {
-    {"Pa", 1.0, 1.0},     {"kPa", 1.0e3, 1.0},   {"MPa", 1.0e6, 1.0},    {"GPa", 1.0e9, 1.0},
-    {"bar", 1.0e5, 1.0},  {"N/mm²", 1.0e6, 1.0}, {"N/mm2", 1.0e6, 1.0},
+    {"Pa", 1.0, 1.0},    {"kPa", 1.0e3, 1.0},   {"MPa", 1.0e6, 1.0},   {"GPa", 1.0e9, 1.0},
+    {"bar", 1.0e5, 1.0}, {"N/mm²", 1.0e6, 1.0}, {"N/mm2", 1.0e6, 1.0},
 };
 // A temperature difference: one degree Celsius is one kelvin, no offset.
 constexpr Unit temperature_difference_units[] = {
-    {"K", 1.0, 1.0}, {"°C", 1.0, 1.0}, {"degC", 1.0, 1.0},
+    {"K", 1.0, 1.0},
+    {"°C", 1.0, 1.0},
+    {"degC", 1.0, 1.0},
 };
 // An absolute temperature: 0 °C is 273.15 K (the definition of the kelvin scale).
 constexpr Unit temperature_units[] = {
-    {"K", 1.0, 1.0, 0.0}, {"°C", 1.0, 1.0, 273.15}, {"degC", 1.0, 1.0, 273.15},
+    {"K", 1.0, 1.0, 0.0},
+    {"°C", 1.0, 1.0, 273.15},
+    {"degC", 1.0, 1.0, 273.15},
 };
 // Gradient suffixes; "1 in N", the bare number and "rising"/"falling" are
 // grammar, handled in parse_gradient.
 constexpr Unit gradient_units[] = {
-    {"%", 1.0, 100.0}, {"‰", 1.0, 1000.0}, {"permille", 1.0, 1000.0},
+    {"%", 1.0, 100.0},
+    {"‰", 1.0, 1000.0},
+    {"permille", 1.0, 1000.0},
 };
 // Polach B (eq. 8).
 constexpr Unit inverse_speed_units[] = {
-    {"s/m", 1.0, 1.0}, {"h/km", 3600.0, 1000.0},
+    {"s/m", 1.0, 1.0},
+    {"h/km", 3600.0, 1000.0},
 };
 constexpr Unit mass_rate_units[] = {
-    {"kg/s", 1.0, 1.0}, {"kg/min", 1.0, 60.0}, {"kg/h", 1.0, 3600.0}, {"g/s", 1.0, 1000.0},
+    {"kg/s", 1.0, 1.0},
+    {"kg/min", 1.0, 60.0},
+    {"kg/h", 1.0, 3600.0},
+    {"g/s", 1.0, 1000.0},
 };
 constexpr Unit thermal_conductivity_units[] = {
-    {"W/(m·K)", 1.0, 1.0}, {"W/(m K)", 1.0, 1.0},  {"W/m/K", 1.0, 1.0},
-    {"W/(m·°C)", 1.0, 1.0}, {"W/(m °C)", 1.0, 1.0},
+    {"W/(m·K)", 1.0, 1.0}, {"W/(m K)", 1.0, 1.0}, {"W/m/K", 1.0, 1.0}, {"W/(m·°C)", 1.0, 1.0}, {"W/(m °C)", 1.0, 1.0},
 };
 constexpr Unit thermal_diffusivity_units[] = {
-    {"m²/s", 1.0, 1.0}, {"m2/s", 1.0, 1.0}, {"mm²/s", 1.0, 1.0e6}, {"mm2/s", 1.0, 1.0e6},
+    {"m²/s", 1.0, 1.0},
+    {"m2/s", 1.0, 1.0},
+    {"mm²/s", 1.0, 1.0e6},
+    {"mm2/s", 1.0, 1.0e6},
 };
 constexpr Unit frequency_units[] = {
-    {"Hz", 1.0, 1.0}, {"kHz", 1000.0, 1.0}, {"1/s", 1.0, 1.0},
+    {"Hz", 1.0, 1.0},
+    {"kHz", 1000.0, 1.0},
+    {"1/s", 1.0, 1.0},
 };
 constexpr Unit linear_density_units[] = {
-    {"kg/m", 1.0, 1.0}, {"g/m", 1.0, 1000.0},
+    {"kg/m", 1.0, 1.0},
+    {"g/m", 1.0, 1000.0},
 };
 constexpr Unit dimensionless_units[] = {
     {"%", 1.0, 100.0},
@@ -179,26 +196,46 @@ constexpr std::size_t max_quantity_text = 100;
 
 std::span<const Unit> units_of(Dimension dim) noexcept {
   switch (dim) {
-    case Dimension::dimensionless: return dimensionless_units;
-    case Dimension::length: return length_units;
-    case Dimension::mass: return mass_units;
-    case Dimension::time: return time_units;
-    case Dimension::speed: return speed_units;
-    case Dimension::acceleration: return acceleration_units;
-    case Dimension::force: return force_units;
-    case Dimension::force_per_speed: return force_per_speed_units;
-    case Dimension::force_per_speed_squared: return force_per_speed_squared_units;
-    case Dimension::moment_of_inertia: return moment_of_inertia_units;
-    case Dimension::pressure: return pressure_units;
-    case Dimension::temperature_difference: return temperature_difference_units;
-    case Dimension::temperature: return temperature_units;
-    case Dimension::gradient: return gradient_units;
-    case Dimension::inverse_speed: return inverse_speed_units;
-    case Dimension::mass_rate: return mass_rate_units;
-    case Dimension::thermal_conductivity: return thermal_conductivity_units;
-    case Dimension::thermal_diffusivity: return thermal_diffusivity_units;
-    case Dimension::frequency: return frequency_units;
-    case Dimension::linear_density: return linear_density_units;
+    case Dimension::dimensionless:
+      return dimensionless_units;
+    case Dimension::length:
+      return length_units;
+    case Dimension::mass:
+      return mass_units;
+    case Dimension::time:
+      return time_units;
+    case Dimension::speed:
+      return speed_units;
+    case Dimension::acceleration:
+      return acceleration_units;
+    case Dimension::force:
+      return force_units;
+    case Dimension::force_per_speed:
+      return force_per_speed_units;
+    case Dimension::force_per_speed_squared:
+      return force_per_speed_squared_units;
+    case Dimension::moment_of_inertia:
+      return moment_of_inertia_units;
+    case Dimension::pressure:
+      return pressure_units;
+    case Dimension::temperature_difference:
+      return temperature_difference_units;
+    case Dimension::temperature:
+      return temperature_units;
+    case Dimension::gradient:
+      return gradient_units;
+    case Dimension::inverse_speed:
+      return inverse_speed_units;
+    case Dimension::mass_rate:
+      return mass_rate_units;
+    case Dimension::thermal_conductivity:
+      return thermal_conductivity_units;
+    case Dimension::thermal_diffusivity:
+      return thermal_diffusivity_units;
+    case Dimension::frequency:
+      return frequency_units;
+    case Dimension::linear_density:
+      return linear_density_units;
   }
   return {};
 }
@@ -210,9 +247,7 @@ const Unit* find_unit(std::span<const Unit> units, std::string_view symbol) noex
   return nullptr;
 }
 
-bool is_space(char c) noexcept {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
-}
+bool is_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
 std::string_view trim(std::string_view s) noexcept {
   while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
@@ -260,9 +295,12 @@ std::string with_article(Dimension dim) {
 // A valid quantity of `dim`, for "e.g." in messages.
 std::string example_of(Dimension dim) {
   switch (dim) {
-    case Dimension::dimensionless: return "\"0.5\"";
-    case Dimension::gradient: return "\"1 in 70 falling\"";
-    default: break;
+    case Dimension::dimensionless:
+      return "\"0.5\"";
+    case Dimension::gradient:
+      return "\"1 in 70 falling\"";
+    default:
+      break;
   }
   std::string out = "\"1 ";
   out += si_unit(dim);
@@ -289,9 +327,9 @@ std::string expected_units(Dimension dim) {
 
 [[noreturn]] void throw_unreadable_number(std::string_view text, Dimension dim) {
   const bool unit_optional = dim == Dimension::dimensionless || dim == Dimension::gradient;
-  throw UnitError(message({"cannot read a number in \"", text, "\"; expected a number",
-                           unit_optional ? "" : " and a unit", " for ", with_article(dim), ", e.g. ",
-                           example_of(dim)}));
+  throw UnitError(
+      message({"cannot read a number in \"", text, "\"; expected a number", unit_optional ? "" : " and a unit", " for ",
+               with_article(dim), ", e.g. ", example_of(dim)}));
 }
 
 // The leading number of `s` (optional sign, digits, point, exponent).
@@ -326,8 +364,8 @@ Number read_leading_number(std::string_view text, Dimension dim) {
     throw_unreadable_number(text, dim);
   }
   if (!std::isfinite(number.value)) {
-    throw UnitError(message({"the number in \"", text, "\" is not finite; expected a finite number, e.g. ",
-                             example_of(dim)}));
+    throw UnitError(
+        message({"the number in \"", text, "\" is not finite; expected a finite number, e.g. ", example_of(dim)}));
   }
   return number;
 }
@@ -346,11 +384,11 @@ Number read_leading_number(std::string_view text, Dimension dim) {
     others += with_article(other);
   }
   if (!others.empty()) {
-    throw UnitError(message({"unit \"", unit, "\" in \"", text, "\" is ", others, ", expected ",
-                             with_article(dim), " (", expected_units(dim), ")"}));
+    throw UnitError(message({"unit \"", unit, "\" in \"", text, "\" is ", others, ", expected ", with_article(dim),
+                             " (", expected_units(dim), ")"}));
   }
-  throw UnitError(message({"unknown unit \"", unit, "\" in \"", text, "\" for ", with_article(dim),
-                           "; expected ", expected_units(dim)}));
+  throw UnitError(message(
+      {"unknown unit \"", unit, "\" in \"", text, "\" for ", with_article(dim), "; expected ", expected_units(dim)}));
 }
 
 bool strip_word_suffix(std::string& unit, std::string_view word) {
@@ -375,8 +413,7 @@ double parse_gradient(double value, std::string unit, std::string_view text, boo
   const bool rising = !falling && strip_word_suffix(unit, "rising");
   if (falling) direction = -1.0;
   if ((falling || rising) && std::signbit(value)) {
-    throw UnitError(message({"gradient \"", text, "\" has both a minus sign and \"",
-                             falling ? "falling" : "rising",
+    throw UnitError(message({"gradient \"", text, "\" has both a minus sign and \"", falling ? "falling" : "rising",
                              "\"; give one, e.g. \"1 in 70 falling\" or \"-1 in 70\""}));
   }
 
@@ -420,8 +457,8 @@ double parse_quantity(std::string_view input, Dimension dim) {
     si = parse_gradient(number.value, unit, text, glued);
   } else if (unit.empty()) {
     if (dim != Dimension::dimensionless) {
-      throw UnitError(message({"missing unit in \"", text, "\": expected a unit for ", with_article(dim),
-                               ", e.g. \"", text, " ", si_unit(dim), "\"; ", expected_units(dim)}));
+      throw UnitError(message({"missing unit in \"", text, "\": expected a unit for ", with_article(dim), ", e.g. \"",
+                               text, " ", si_unit(dim), "\"; ", expected_units(dim)}));
     }
     si = number.value;
   } else if (const Unit* u = find_unit(units_of(dim), unit)) {
@@ -437,52 +474,92 @@ double parse_quantity(std::string_view input, Dimension dim) {
 
 std::string_view si_unit(Dimension dim) noexcept {
   switch (dim) {
-    case Dimension::dimensionless: return "1";
-    case Dimension::length: return "m";
-    case Dimension::mass: return "kg";
-    case Dimension::time: return "s";
-    case Dimension::speed: return "m/s";
-    case Dimension::acceleration: return "m/s²";
-    case Dimension::force: return "N";
-    case Dimension::force_per_speed: return "N/(m/s)";
-    case Dimension::force_per_speed_squared: return "N/(m/s)²";
-    case Dimension::moment_of_inertia: return "kg·m²";
-    case Dimension::pressure: return "Pa";
-    case Dimension::temperature_difference: return "K";
-    case Dimension::temperature: return "K";
-    case Dimension::gradient: return "1";
-    case Dimension::inverse_speed: return "s/m";
-    case Dimension::mass_rate: return "kg/s";
-    case Dimension::thermal_conductivity: return "W/(m·K)";
-    case Dimension::thermal_diffusivity: return "m²/s";
-    case Dimension::frequency: return "Hz";
-    case Dimension::linear_density: return "kg/m";
+    case Dimension::dimensionless:
+      return "1";
+    case Dimension::length:
+      return "m";
+    case Dimension::mass:
+      return "kg";
+    case Dimension::time:
+      return "s";
+    case Dimension::speed:
+      return "m/s";
+    case Dimension::acceleration:
+      return "m/s²";
+    case Dimension::force:
+      return "N";
+    case Dimension::force_per_speed:
+      return "N/(m/s)";
+    case Dimension::force_per_speed_squared:
+      return "N/(m/s)²";
+    case Dimension::moment_of_inertia:
+      return "kg·m²";
+    case Dimension::pressure:
+      return "Pa";
+    case Dimension::temperature_difference:
+      return "K";
+    case Dimension::temperature:
+      return "K";
+    case Dimension::gradient:
+      return "1";
+    case Dimension::inverse_speed:
+      return "s/m";
+    case Dimension::mass_rate:
+      return "kg/s";
+    case Dimension::thermal_conductivity:
+      return "W/(m·K)";
+    case Dimension::thermal_diffusivity:
+      return "m²/s";
+    case Dimension::frequency:
+      return "Hz";
+    case Dimension::linear_density:
+      return "kg/m";
   }
   return "?";
 }
 
 std::string_view dimension_name(Dimension dim) noexcept {
   switch (dim) {
-    case Dimension::dimensionless: return "dimensionless number";
-    case Dimension::length: return "length";
-    case Dimension::mass: return "mass";
-    case Dimension::time: return "time";
-    case Dimension::speed: return "speed";
-    case Dimension::acceleration: return "acceleration";
-    case Dimension::force: return "force";
-    case Dimension::force_per_speed: return "force per speed";
-    case Dimension::force_per_speed_squared: return "force per speed squared";
-    case Dimension::moment_of_inertia: return "moment of inertia";
-    case Dimension::pressure: return "pressure";
-    case Dimension::temperature_difference: return "temperature difference";
-    case Dimension::temperature: return "temperature";
-    case Dimension::gradient: return "gradient";
-    case Dimension::inverse_speed: return "inverse speed";
-    case Dimension::mass_rate: return "mass rate";
-    case Dimension::thermal_conductivity: return "thermal conductivity";
-    case Dimension::thermal_diffusivity: return "thermal diffusivity";
-    case Dimension::frequency: return "frequency";
-    case Dimension::linear_density: return "mass per length";
+    case Dimension::dimensionless:
+      return "dimensionless number";
+    case Dimension::length:
+      return "length";
+    case Dimension::mass:
+      return "mass";
+    case Dimension::time:
+      return "time";
+    case Dimension::speed:
+      return "speed";
+    case Dimension::acceleration:
+      return "acceleration";
+    case Dimension::force:
+      return "force";
+    case Dimension::force_per_speed:
+      return "force per speed";
+    case Dimension::force_per_speed_squared:
+      return "force per speed squared";
+    case Dimension::moment_of_inertia:
+      return "moment of inertia";
+    case Dimension::pressure:
+      return "pressure";
+    case Dimension::temperature_difference:
+      return "temperature difference";
+    case Dimension::temperature:
+      return "temperature";
+    case Dimension::gradient:
+      return "gradient";
+    case Dimension::inverse_speed:
+      return "inverse speed";
+    case Dimension::mass_rate:
+      return "mass rate";
+    case Dimension::thermal_conductivity:
+      return "thermal conductivity";
+    case Dimension::thermal_diffusivity:
+      return "thermal diffusivity";
+    case Dimension::frequency:
+      return "frequency";
+    case Dimension::linear_density:
+      return "mass per length";
   }
   return "unknown dimension";
 }
@@ -491,26 +568,46 @@ std::span<const Dimension> all_dimensions() noexcept { return dimension_list; }
 
 std::span<const std::string_view> accepted_units(Dimension dim) noexcept {
   switch (dim) {
-    case Dimension::dimensionless: return dimensionless_symbols;
-    case Dimension::length: return length_symbols;
-    case Dimension::mass: return mass_symbols;
-    case Dimension::time: return time_symbols;
-    case Dimension::speed: return speed_symbols;
-    case Dimension::acceleration: return acceleration_symbols;
-    case Dimension::force: return force_symbols;
-    case Dimension::force_per_speed: return force_per_speed_symbols;
-    case Dimension::force_per_speed_squared: return force_per_speed_squared_symbols;
-    case Dimension::moment_of_inertia: return moment_of_inertia_symbols;
-    case Dimension::pressure: return pressure_symbols;
-    case Dimension::temperature_difference: return temperature_difference_symbols;
-    case Dimension::temperature: return temperature_symbols;
-    case Dimension::gradient: return gradient_symbols;
-    case Dimension::inverse_speed: return inverse_speed_symbols;
-    case Dimension::mass_rate: return mass_rate_symbols;
-    case Dimension::thermal_conductivity: return thermal_conductivity_symbols;
-    case Dimension::thermal_diffusivity: return thermal_diffusivity_symbols;
-    case Dimension::frequency: return frequency_symbols;
-    case Dimension::linear_density: return linear_density_symbols;
+    case Dimension::dimensionless:
+      return dimensionless_symbols;
+    case Dimension::length:
+      return length_symbols;
+    case Dimension::mass:
+      return mass_symbols;
+    case Dimension::time:
+      return time_symbols;
+    case Dimension::speed:
+      return speed_symbols;
+    case Dimension::acceleration:
+      return acceleration_symbols;
+    case Dimension::force:
+      return force_symbols;
+    case Dimension::force_per_speed:
+      return force_per_speed_symbols;
+    case Dimension::force_per_speed_squared:
+      return force_per_speed_squared_symbols;
+    case Dimension::moment_of_inertia:
+      return moment_of_inertia_symbols;
+    case Dimension::pressure:
+      return pressure_symbols;
+    case Dimension::temperature_difference:
+      return temperature_difference_symbols;
+    case Dimension::temperature:
+      return temperature_symbols;
+    case Dimension::gradient:
+      return gradient_symbols;
+    case Dimension::inverse_speed:
+      return inverse_speed_symbols;
+    case Dimension::mass_rate:
+      return mass_rate_symbols;
+    case Dimension::thermal_conductivity:
+      return thermal_conductivity_symbols;
+    case Dimension::thermal_diffusivity:
+      return thermal_diffusivity_symbols;
+    case Dimension::frequency:
+      return frequency_symbols;
+    case Dimension::linear_density:
+      return linear_density_symbols;
   }
   return {};
 }

@@ -16,26 +16,26 @@ namespace labrador {
 // Every physical dimension a parameter may have. The SI unit of each is what
 // the model uses internally and what the resolved scenario echo writes.
 enum class Dimension {
-  dimensionless,           // 1
-  length,                  // m
-  mass,                    // kg
-  time,                    // s
-  speed,                   // m/s
-  acceleration,            // m/s²  ("%g" accepted: brake demand, §3.5)
-  force,                   // N
-  force_per_speed,         // N/(m/s)   (Davis B, eq. 12)
-  force_per_speed_squared, // N/(m/s)²  (Davis C, eq. 12)
-  moment_of_inertia,       // kg·m²
-  pressure,                // Pa (also elastic and shear moduli)
-  temperature_difference,  // K (a difference, so °C is the same size)
-  temperature,             // K absolute ("°C" accepted: 0 °C = 273.15 K)
-  gradient,                // 1 (rise per unit length; positive = rising in the direction of travel)
-  inverse_speed,           // s/m   (Polach B, eq. 8)
-  mass_rate,               // kg/s  (sand rate, §3.7)
-  thermal_conductivity,    // W/(m·K)
-  thermal_diffusivity,     // m²/s
-  frequency,               // Hz
-  linear_density,          // kg/m  (sand per metre of track, §2.1 item 4)
+  dimensionless,            // 1
+  length,                   // m
+  mass,                     // kg
+  time,                     // s
+  speed,                    // m/s
+  acceleration,             // m/s²  ("%g" accepted: brake demand, §3.5)
+  force,                    // N
+  force_per_speed,          // N/(m/s)   (Davis B, eq. 12)
+  force_per_speed_squared,  // N/(m/s)²  (Davis C, eq. 12)
+  moment_of_inertia,        // kg·m²
+  pressure,                 // Pa (also elastic and shear moduli)
+  temperature_difference,   // K (a difference, so °C is the same size)
+  temperature,              // K absolute ("°C" accepted: 0 °C = 273.15 K)
+  gradient,                 // 1 (rise per unit length; positive = rising in the direction of travel)
+  inverse_speed,            // s/m   (Polach B, eq. 8)
+  mass_rate,                // kg/s  (sand rate, §3.7)
+  thermal_conductivity,     // W/(m·K)
+  thermal_diffusivity,      // m²/s
+  frequency,                // Hz
+  linear_density,           // kg/m  (sand per metre of track, §2.1 item 4)
 };
 
 // A unit string that is not understood, or a number that cannot be read.

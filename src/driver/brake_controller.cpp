@@ -7,7 +7,8 @@ namespace labrador {
 double brake_demand_from_text(const BrakeControllerParams& p, std::string_view text) {
   const auto first = text.find_first_not_of(" \t");
   const auto last = text.find_last_not_of(" \t");
-  const std::string_view t = first == std::string_view::npos ? std::string_view{} : text.substr(first, last - first + 1);
+  const std::string_view t =
+      first == std::string_view::npos ? std::string_view{} : text.substr(first, last - first + 1);
   if (t == "release" || t == "off") return 0.0;
   if (t == "notch 1") return p.notch_1;
   if (t == "notch 2") return p.notch_2;
@@ -18,7 +19,8 @@ double brake_demand_from_text(const BrakeControllerParams& p, std::string_view t
   } catch (const UnitError& e) {
     throw UnitError("brake demand \"" + std::string(text) +
                     "\" is not understood; expected \"release\", \"notch 1\", \"notch 2\", \"notch 3\", "
-                    "\"emergency\" or a deceleration such as \"9 %g\" (" + e.what() + ")");
+                    "\"emergency\" or a deceleration such as \"9 %g\" (" +
+                    e.what() + ")");
   }
 }
 

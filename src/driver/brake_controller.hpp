@@ -27,8 +27,10 @@ void visit(V& v, BrakeControllerParams& p) {
   constexpr std::string_view src = "paper §3.5";
   v.quantity(p.notch_1, {"notch_1", Dimension::acceleration, "Train brake demand of notch 1", src}, brake_demand_range);
   v.quantity(p.notch_2, {"notch_2", Dimension::acceleration, "Train brake demand of notch 2", src}, brake_demand_range);
-  v.quantity(p.notch_3, {"notch_3", Dimension::acceleration, "Train brake demand of notch 3 (full service)", src}, brake_demand_range);
-  v.quantity(p.emergency, {"emergency", Dimension::acceleration, "Train brake demand of the emergency position", src}, brake_demand_range);
+  v.quantity(p.notch_3, {"notch_3", Dimension::acceleration, "Train brake demand of notch 3 (full service)", src},
+             brake_demand_range);
+  v.quantity(p.emergency, {"emergency", Dimension::acceleration, "Train brake demand of the emergency position", src},
+             brake_demand_range);
 }
 
 // "release" (0), "notch 1" … "notch 3", "emergency", or a deceleration with a

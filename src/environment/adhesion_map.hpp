@@ -56,40 +56,46 @@ struct ConditioningParams {
 
 template <class V>
 void visit(V& v, ConditioningParams& p) {
-  v.choice(p.law, {"law", Dimension::dimensionless, "What a wheelset leaves behind on the rail head", "paper §2.1 items 4–5"},
+  v.choice(p.law,
+           {"law", Dimension::dimensionless, "What a wheelset leaves behind on the rail head", "paper §2.1 items 4–5"},
            std::span<const Choice<ConditioningLaw>>(conditioning_law_choices));
-  v.quantity(p.resolution, {"resolution", Dimension::length, "Length of an adhesion map cell",
-                            "choice: converged, docs/model.md §2.1"},
-             between(0.01, 10.0, "finer than 1 cm resolves nothing a wheel leaves; 10 m is a bogie"));
-  v.quantity(p.sand_residual, {"sand_residual", Dimension::dimensionless,
-                               "Fraction of the sand increment passed to each following wheelset", "paper §3.7 (Lawton)"},
+  v.quantity(
+      p.resolution,
+      {"resolution", Dimension::length, "Length of an adhesion map cell", "choice: converged, docs/model.md §2.1"},
+      between(0.01, 10.0, "finer than 1 cm resolves nothing a wheel leaves; 10 m is a bogie"));
+  v.quantity(p.sand_residual,
+             {"sand_residual", Dimension::dimensionless,
+              "Fraction of the sand increment passed to each following wheelset", "paper §3.7 (Lawton)"},
              between(0.0, 1.0, "a fraction of the sand found"));
-  v.quantity(p.cleaning_max, {"cleaning_max", Dimension::dimensionless, "Largest rise of μ0 by rail-head cleaning",
-                              "placeholder for calibration"},
+  v.quantity(p.cleaning_max,
+             {"cleaning_max", Dimension::dimensionless, "Largest rise of μ0 by rail-head cleaning",
+              "placeholder for calibration"},
              between(0.0, 0.5, "a rise of μ0, which is at most 1; dry rail is ~0.5"));
-  v.quantity(p.cleaning_energy, {"cleaning_energy", Dimension::force,
-                                 "Slip energy per metre of rail (J/m = N) giving 63 % of cleaning_max",
-                                 "placeholder for calibration"},
+  v.quantity(p.cleaning_energy,
+             {"cleaning_energy", Dimension::force,
+              "Slip energy per metre of rail (J/m = N) giving 63 % of cleaning_max", "placeholder for calibration"},
              between(1.0, 1e8, "a sliding wheelset dissipates 1e3-1e5 J per metre of rail"));
-  v.quantity(p.layer_max_boost, {"layer_max_boost", Dimension::dimensionless,
-                                 "sand_layer: largest rise of μ0 on sanded rail (Δμ_max)",
-                                 "estimate: sanded leaf-film μ ≈ 0.1–0.2 (twin-disc, tribometer), docs/model.md"},
+  v.quantity(p.layer_max_boost,
+             {"layer_max_boost", Dimension::dimensionless, "sand_layer: largest rise of μ0 on sanded rail (Δμ_max)",
+              "estimate: sanded leaf-film μ ≈ 0.1–0.2 (twin-disc, tribometer), docs/model.md"},
              between(0.0, 0.5, "a rise of μ0, which is at most 1; dry rail is ~0.5"));
-  v.quantity(p.layer_scale, {"layer_scale", Dimension::linear_density,
-                             "sand_layer: sand per metre of track giving 63 % of layer_max_boost (ρ_s)",
-                             "estimate, fixed before the T1107 fit, docs/model.md §Sand layer"},
+  v.quantity(p.layer_scale,
+             {"layer_scale", Dimension::linear_density,
+              "sand_layer: sand per metre of track giving 63 % of layer_max_boost (ρ_s)",
+              "estimate, fixed before the T1107 fit, docs/model.md §Sand layer"},
              above(0.0, 1.0, "sanders lay a few grams per metre of rail; 1 kg/m is a heap"));
-  v.quantity(p.layer_retention, {"layer_retention", Dimension::dimensionless,
-                                 "sand_layer: part of the sand on the rail left by each passing wheelset (r)",
-                                 "fitted to RSSB T1107 (axle-3 sander, 800 m): scripts/calibrate-t1107.sh"},
+  v.quantity(p.layer_retention,
+             {"layer_retention", Dimension::dimensionless,
+              "sand_layer: part of the sand on the rail left by each passing wheelset (r)",
+              "fitted to RSSB T1107 (axle-3 sander, 800 m): scripts/calibrate-t1107.sh"},
              between(0.0, 1.0, "a fraction of the sand on the rail"));
 }
 
 // What a wheelset finds at, or leaves behind on, the rail head.
 struct RailConditioning {
-  double sand = 0.0;        // increment of μ0 by sand (sand_only, cleaning) [1]
-  double cleaning = 0.0;    // increment of μ0 by cleaning [1]
-  double sand_mass = 0.0;   // sand on the rail head, per metre of track (sand_layer) [kg/m]
+  double sand = 0.0;       // increment of μ0 by sand (sand_only, cleaning) [1]
+  double cleaning = 0.0;   // increment of μ0 by cleaning [1]
+  double sand_mass = 0.0;  // sand on the rail head, per metre of track (sand_layer) [kg/m]
 };
 
 // sand_layer: the rise of μ0 on rail carrying ρ kg/m of sand, Δμ_max(1 − e^(−ρ/ρ_s));
@@ -115,8 +121,9 @@ struct RailConditioning {
 // or what the sand it lays adds to the layer it found (sand_layer).
 [[nodiscard]] inline double own_sand_boost(const ConditioningParams& p, RailConditioning found, RailConditioning under,
                                            double boost) noexcept {
-  return p.law == ConditioningLaw::sand_layer ? sand_layer_boost(p, under.sand_mass) - sand_layer_boost(p, found.sand_mass)
-                                              : boost;
+  return p.law == ConditioningLaw::sand_layer
+             ? sand_layer_boost(p, under.sand_mass) - sand_layer_boost(p, found.sand_mass)
+             : boost;
 }
 
 // The conditioning law: what a wheelset leaves, given what it found (with its
@@ -146,7 +153,8 @@ struct AdhesionMapState {
   }
   [[nodiscard]] RailConditioning read(double x) const noexcept {
     const std::ptrdiff_t i = index(x);
-    return i >= 0 && i < static_cast<std::ptrdiff_t>(cells.size()) ? cells[static_cast<std::size_t>(i)] : RailConditioning{};
+    return i >= 0 && i < static_cast<std::ptrdiff_t>(cells.size()) ? cells[static_cast<std::size_t>(i)]
+                                                                   : RailConditioning{};
   }
   // Writes `left` into the cells a wheelset left while moving from `from` to
   // `to` (those wholly behind it now), never the cell it is in.

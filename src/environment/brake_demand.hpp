@@ -35,8 +35,8 @@ void visit(V& v, BrakeDemandStep& p) {
   constexpr std::string_view src = "paper §3.5 (variable demand)";
   v.optional_quantity(p.time, {"time", Dimension::time, "Time since the start at which this demand begins", src},
                       run_time);
-  v.optional_quantity(p.position, {"position", Dimension::length,
-                                   "Leading-wheelset position at which this demand begins", src},
+  v.optional_quantity(p.position,
+                      {"position", Dimension::length, "Leading-wheelset position at which this demand begins", src},
                       track_position);
   v.text(p.demand, {"demand", Dimension::dimensionless, "Demand from then on (\"notch 2\", \"9 %g\")", src});
   v.check(p.time.has_value() != p.position.has_value(), "time", "exactly one of `time` or `position`");
@@ -44,9 +44,10 @@ void visit(V& v, BrakeDemandStep& p) {
 
 template <class V>
 void visit(V& v, BrakeDemandParams& p) {
-  v.text(p.demand, {"demand", Dimension::dimensionless,
-                    "Demand at the start: \"release\", \"notch 1\"…\"notch 3\", \"emergency\" or a deceleration (\"9 %g\")",
-                    "paper §3.5"});
+  v.text(p.demand,
+         {"demand", Dimension::dimensionless,
+          "Demand at the start: \"release\", \"notch 1\"…\"notch 3\", \"emergency\" or a deceleration (\"9 %g\")",
+          "paper §3.5"});
   v.table_list(p.schedule, {"schedule", Dimension::dimensionless,
                             "Steps of a variable demand, all by time or all by position, increasing",
                             "paper §3.5 (variable demand)"});

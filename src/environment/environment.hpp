@@ -49,8 +49,8 @@ struct NamedConditionParams {
 };
 
 struct EnvironmentParams {
-  double initial_speed = 40.2336;  // 90 mph
-  double initial_position = 0.0;   // position of the leading wheelset, x(0)
+  double initial_speed = 40.2336;    // 90 mph
+  double initial_position = 0.0;     // position of the leading wheelset, x(0)
   double rail_temperature = 283.15;  // [K] (10 °C); eq. (14) gives the rise above it
   BrakeDemandParams brake_demand;
   std::vector<AdhesionSegmentParams> adhesion{AdhesionSegmentParams{}};
@@ -101,29 +101,34 @@ void visit(V& v, GradientSegmentParams& p) {
   constexpr std::string_view src = "paper §3.4, eq. (13)";
   v.quantity(p.from, {"from", Dimension::length, "Start of the segment (omit on the first: −∞)", src}, track_position);
   v.quantity(p.to, {"to", Dimension::length, "End of the segment (omit on the last: +∞)", src}, track_position);
-  v.quantity(p.gradient, {"gradient", Dimension::gradient,
-                          "Gradient i, positive rising in the direction of travel (\"1 in 70 falling\", \"5 ‰\")", src},
+  v.quantity(p.gradient,
+             {"gradient", Dimension::gradient,
+              "Gradient i, positive rising in the direction of travel (\"1 in 70 falling\", \"5 ‰\")", src},
              between(-0.2, 0.2, "the steepest adhesion railways climb 1 in 11 (9 %)"));
   v.check(p.to > p.from, "to", "to > from");
 }
 
 template <class V>
 void visit(V& v, EnvironmentParams& p) {
-  v.quantity(p.initial_speed, {"initial_speed", Dimension::speed, "Train speed when braking begins", "paper §2.1 item 2"},
+  v.quantity(p.initial_speed,
+             {"initial_speed", Dimension::speed, "Train speed when braking begins", "paper §2.1 item 2"},
              train_speed_range);
-  v.quantity(p.initial_position, {"initial_position", Dimension::length,
-                                  "Position of the leading wheelset when braking begins", "paper §2.1 item 2, §3 eq. (1)"},
+  v.quantity(p.initial_position,
+             {"initial_position", Dimension::length, "Position of the leading wheelset when braking begins",
+              "paper §2.1 item 2, §3 eq. (1)"},
              track_position);
-  v.quantity(p.rail_temperature, {"rail_temperature", Dimension::temperature,
-                                  "Rail (and ambient) temperature: the contact temperature is this plus the rise "
-                                  "of eq. (14) (\"10 °C\", \"283.15 K\")",
-                                  "choice: a mild 10 °C, docs/model.md §3.9"},
+  v.quantity(p.rail_temperature,
+             {"rail_temperature", Dimension::temperature,
+              "Rail (and ambient) temperature: the contact temperature is this plus the rise "
+              "of eq. (14) (\"10 °C\", \"283.15 K\")",
+              "choice: a mild 10 °C, docs/model.md §3.9"},
              between(223.15, 343.15, "rails in service range from −50 °C in arctic cold to +70 °C in desert sun"));
   v.table(p.brake_demand, {"brake_demand", Dimension::dimensionless, "Driver's brake demand", "paper §3.5"});
   v.table_list(p.adhesion, {"adhesion", Dimension::dimensionless,
                             "Adhesion segments along the track, contiguous, covering the whole line", "paper §2.1"});
-  v.table_list(p.gradient, {"gradient", Dimension::dimensionless,
-                            "Gradient segments along the track, contiguous, covering the whole line", "paper §2.1 item 6"});
+  v.table_list(p.gradient,
+               {"gradient", Dimension::dimensionless,
+                "Gradient segments along the track, contiguous, covering the whole line", "paper §2.1 item 6"});
   v.table(p.conditioning, {"conditioning", Dimension::dimensionless,
                            "Adhesion map fed back by the wheelsets (sand, cleaning)", "paper §2.1 items 4–5"});
 }

@@ -91,8 +91,8 @@ char* write_shortest(char* p, double x) {
   char digits[2 * copy_chars] = {};
   const int n = write_digits(d.significand, digits + copy_chars);
   const char* const first = digits + copy_chars - n;
-  const int e = d.exponent;    // x = digits × 10^e
-  const int point = n + e;     // digits before the decimal point
+  const int e = d.exponent;     // x = digits × 10^e
+  const int point = n + e;      // digits before the decimal point
   const int exp10 = point - 1;  // scientific exponent
   const int exp_digits = std::abs(exp10) >= 100 ? 3 : 2;
   const int scientific = n + (n > 1 ? 1 : 0) + 2 + exp_digits;
@@ -165,7 +165,8 @@ char* write_csv_value(char* p, double x) noexcept {
 
 void write_timeseries_csv(const Recorder& rec, std::ostream& out) {
   std::string header = "time [s]";
-  for (const Column& c : rec.columns()) header.append(",").append(c.name).append(" [").append(c.signal->unit).append("]");
+  for (const Column& c : rec.columns())
+    header.append(",").append(c.name).append(" [").append(c.signal->unit).append("]");
   header.push_back('\n');
   out.write(header.data(), static_cast<std::streamsize>(header.size()));
 

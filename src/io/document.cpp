@@ -28,9 +28,12 @@ Node table_node(Origin origin) {
 
 std::string node_text(const Node& n) {
   switch (n.kind) {
-    case Node::Kind::null: return "null";
-    case Node::Kind::boolean: return n.boolean ? "true" : "false";
-    case Node::Kind::integer: return std::to_string(n.integer);
+    case Node::Kind::null:
+      return "null";
+    case Node::Kind::boolean:
+      return n.boolean ? "true" : "false";
+    case Node::Kind::integer:
+      return std::to_string(n.integer);
     case Node::Kind::floating: {
       if (std::isnan(n.floating)) return "nan";
       if (std::isinf(n.floating)) return n.floating < 0 ? "-inf" : "inf";
@@ -40,14 +43,17 @@ std::string node_text(const Node& n) {
       if (text.find_first_of(".e") == std::string::npos) text += ".0";
       return text;
     }
-    case Node::Kind::string: return "\"" + n.string + "\"";
-    case Node::Kind::other: return n.string;
+    case Node::Kind::string:
+      return "\"" + n.string + "\"";
+    case Node::Kind::other:
+      return n.string;
     case Node::Kind::array: {
       std::string s = "[";
       for (const Node& e : n.items) s += (s.size() > 1 ? ", " : "") + node_text(e);
       return s + "]";
     }
-    case Node::Kind::table: return "{…}";
+    case Node::Kind::table:
+      return "{…}";
   }
   return {};
 }

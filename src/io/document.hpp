@@ -30,8 +30,8 @@ struct Node {
   bool boolean = false;
   std::int64_t integer = 0;
   double floating = 0.0;
-  std::string string;                              // string, other
-  std::vector<Node> items;                         // array
+  std::string string;                                 // string, other
+  std::vector<Node> items;                            // array
   std::vector<std::pair<std::string, Node>> members;  // table, in document order
   Origin origin;
 

@@ -83,8 +83,7 @@ void assign(Node& root, const Assignment& a) {
       if (!node->is_array() || index >= node->items.size()) {
         const std::string array = path.substr(0, pos);
         const std::string have = node->is_array() ? std::to_string(node->items.size()) + " item(s)" : "no array";
-        throw InputError({edit_problem(a, "'" + array + "' has " + have,
-                                       "an index of an item the file has (from 0)")});
+        throw InputError({edit_problem(a, "'" + array + "' has " + have, "an index of an item the file has (from 0)")});
       }
       node = &node->items[index];
       pos = close + 1;

@@ -15,7 +15,8 @@ std::string describe_quantity(Dimension dim) {
 
 std::string describe_bounds(const Bounds& b, Dimension dim) {
   std::ostringstream s;
-  const std::string unit = dim == Dimension::dimensionless || dim == Dimension::gradient ? "" : " " + std::string(si_unit(dim));
+  const std::string unit =
+      dim == Dimension::dimensionless || dim == Dimension::gradient ? "" : " " + std::string(si_unit(dim));
   const bool has_min = std::isfinite(b.min);
   const bool has_max = std::isfinite(b.max);
   s << "a value";

@@ -56,11 +56,17 @@ class KeyNames {
   void integer_list(std::vector<int>&, const Field& f, int, int) { add(f); }
   void check(bool, std::string_view, std::string_view) {}
   template <class E>
-  void choice(E&, const Field& f, std::span<const Choice<E>>) { add(f); }
+  void choice(E&, const Field& f, std::span<const Choice<E>>) {
+    add(f);
+  }
   template <class T>
-  void table(T&, const Field& f) { add(f); }
+  void table(T&, const Field& f) {
+    add(f);
+  }
   template <class T>
-  void table_list(std::vector<T>&, const Field& f) { add(f); }
+  void table_list(std::vector<T>&, const Field& f) {
+    add(f);
+  }
 
  private:
   void add(const Field& f) { keys.emplace(f.key); }

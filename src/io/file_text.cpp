@@ -46,9 +46,10 @@ std::string read_scenario_file_text(const std::filesystem::path& path) {
   // is the opened file itself (fstat), so it cannot be swapped in between.
   const Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
   if (file.fd < 0) refuse(path, std::string("cannot read the file: ") + std::strerror(errno), expected);
-  struct stat st{};
+  struct stat st {};
   if (::fstat(file.fd, &st) != 0) refuse(path, std::string("cannot read the file: ") + std::strerror(errno), expected);
-  if (!S_ISREG(st.st_mode)) refuse(path, std::string("this is ") + kind_of(st.st_mode), expected + std::string(", a regular file"));
+  if (!S_ISREG(st.st_mode))
+    refuse(path, std::string("this is ") + kind_of(st.st_mode), expected + std::string(", a regular file"));
   const std::size_t limit = max_scenario_file_bytes;
   const std::string at_most = "a scenario file of at most " + std::to_string(limit >> 20) + " MiB";
   if (static_cast<std::uintmax_t>(st.st_size) > limit) {

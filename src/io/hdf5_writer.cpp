@@ -162,11 +162,11 @@ void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, s
   std::vector<Handle> file_spaces;
   for (const Series& s : series) {
     const hsize_t dims[2] = {rows, s.width};
-    Handle& space = file_spaces.emplace_back(H5Screate_simple(s.per_place ? 2 : 1, dims, nullptr), H5Sclose,
-                                             "create a dataspace");
-    const Handle& d = datasets.emplace_back(
-        H5Dcreate2(group, s.name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
-        "create a dataset");
+    Handle& space =
+        file_spaces.emplace_back(H5Screate_simple(s.per_place ? 2 : 1, dims, nullptr), H5Sclose, "create a dataspace");
+    const Handle& d =
+        datasets.emplace_back(H5Dcreate2(group, s.name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+                              H5Dclose, "create a dataset");
     write_attribute(d, "unit", s.unit, string_type, scalar);
     write_attribute(d, "meaning", s.meaning, string_type, scalar);
     if (s.per_place) write_names(d, "columns", s.column_names, string_type);
@@ -201,7 +201,8 @@ void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, s
 }
 
 void write_table_hdf5(std::string_view group_name, const std::vector<Hdf5Column>& columns,
-                      const std::vector<std::pair<std::string, std::string>>& texts, const std::filesystem::path& path) {
+                      const std::vector<std::pair<std::string, std::string>>& texts,
+                      const std::filesystem::path& path) {
   const std::lock_guard lock(hdf5_mutex);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create the file");

@@ -45,6 +45,7 @@ std::string InputProblem::message() const {
   return s;
 }
 
-InputError::InputError(std::vector<InputProblem> problems) : std::runtime_error(join(problems)), problems_(std::move(problems)) {}
+InputError::InputError(std::vector<InputProblem> problems)
+    : std::runtime_error(join(problems)), problems_(std::move(problems)) {}
 
 }  // namespace labrador::io

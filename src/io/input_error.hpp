@@ -12,11 +12,11 @@ namespace labrador::io {
 
 struct InputProblem {
   std::string file;
-  int line = 0;      // 0: unknown
+  int line = 0;  // 0: unknown
   int column = 0;
-  std::string key;   // dotted path, e.g. "train.vehicles[0].mass"
-  std::string value; // as written, or empty
-  std::string problem;  // what is wrong, when "expected …" alone does not say it
+  std::string key;         // dotted path, e.g. "train.vehicles[0].mass"
+  std::string value;       // as written, or empty
+  std::string problem;     // what is wrong, when "expected …" alone does not say it
   std::string suggestion;  // the known name closest to a misspelt one, quoted as written; or empty
   std::string expected;    // empty only for a warning
   bool warning = false;    // unusual, not wrong: the value is used as given

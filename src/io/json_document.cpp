@@ -58,13 +58,16 @@ Node from_json(const J& j, const std::string& source) {
 
 J to_json(const Node& n) {
   switch (n.kind) {
-    case Node::Kind::boolean: return n.boolean;
-    case Node::Kind::integer: return n.integer;
+    case Node::Kind::boolean:
+      return n.boolean;
+    case Node::Kind::integer:
+      return n.integer;
     case Node::Kind::floating:
       if (std::isinf(n.floating)) return n.floating < 0 ? "-inf" : "inf";
       return n.floating;
     case Node::Kind::string:
-    case Node::Kind::other: return n.string;
+    case Node::Kind::other:
+      return n.string;
     case Node::Kind::array: {
       J a = J::array();
       for (const Node& e : n.items) a.push_back(to_json(e));
@@ -75,7 +78,8 @@ J to_json(const Node& n) {
       for (const auto& [key, value] : n.members) t[key] = to_json(value);
       return t;
     }
-    case Node::Kind::null: break;
+    case Node::Kind::null:
+      break;
   }
   return nullptr;
 }
@@ -104,8 +108,9 @@ Node parse_json_document(std::string_view text, const std::string& source) {
   try {
     return from_json(J::parse(text, limit_nesting), source);
   } catch (const TooDeep&) {
-    throw InputError({problem_in(source, "arrays or objects nested more than " + std::to_string(max_nesting) +
-                                             " levels deep", "a valid scenario document")});
+    throw InputError(
+        {problem_in(source, "arrays or objects nested more than " + std::to_string(max_nesting) + " levels deep",
+                    "a valid scenario document")});
   } catch (const J::out_of_range& e) {
     // A number beyond the range of a double ("1e400").
     throw InputError({problem_in(source, std::string("JSON number out of range: ") + e.what(),

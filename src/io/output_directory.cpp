@@ -279,7 +279,8 @@ void check_output_directory(const fs::path& dir, bool force) {
   const fs::path cwd = fs::current_path(ec);
   const fs::path real = fs::weakly_canonical(target, ec);
   if (!ec && std::mismatch(real.begin(), real.end(), cwd.begin(), cwd.end()).first == real.end()) {
-    throw OutputError("output directory " + dir.string() + " is or contains the current directory; choose another with -o");
+    throw OutputError("output directory " + dir.string() +
+                      " is or contains the current directory; choose another with -o");
   }
   const fs::file_status status = fs::symlink_status(target, ec);
   if (fs::is_symlink(status)) {

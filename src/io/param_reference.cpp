@@ -37,9 +37,7 @@ std::string interval(const Bounds& b) {
   return (b.min_open ? "(" : "[") + number(b.min) + ", " + number(b.max) + (b.max_open ? ")" : "]");
 }
 
-std::string unit_of(Dimension d) {
-  return d == Dimension::dimensionless ? "" : std::string(si_unit(d));
-}
+std::string unit_of(Dimension d) { return d == Dimension::dimensionless ? "" : std::string(si_unit(d)); }
 
 // The panel a key is set in (ParamRow::group), by the first prefix it
 // starts with: the paper's §5 groups, a vehicle's wheelset, WSP and sander
@@ -47,11 +45,16 @@ std::string unit_of(Dimension d) {
 // adhesion conditions with the environment that names them.
 std::string group_of(std::string_view path) {
   constexpr std::pair<std::string_view, std::string_view> groups[] = {
-      {"train.vehicles[].wheelset.", "wheelset"}, {"train.vehicles[].dynamic_brake.", "wheelset"},
-      {"train.vehicles[].wsp.", "wsp"},           {"train.vehicles[].sander.", "sander"},
-      {"train.vehicles[].", "vehicle"},           {"train.all_vehicles", "vehicle"},
-      {"train.sanded_axles", "sander"},           {"train.", "train"},
-      {"environment.", "environment"},            {"brake_controller.", "environment"},
+      {"train.vehicles[].wheelset.", "wheelset"},
+      {"train.vehicles[].dynamic_brake.", "wheelset"},
+      {"train.vehicles[].wsp.", "wsp"},
+      {"train.vehicles[].sander.", "sander"},
+      {"train.vehicles[].", "vehicle"},
+      {"train.all_vehicles", "vehicle"},
+      {"train.sanded_axles", "sander"},
+      {"train.", "train"},
+      {"environment.", "environment"},
+      {"brake_controller.", "environment"},
       {"adhesion_conditions[].", "environment"},
   };
   for (const auto& [prefix, group] : groups) {
@@ -66,7 +69,9 @@ class Lister {
 
   void quantity(double& x, const Field& f, Bounds b) { add(f, "quantity", number(x), b); }
   void optional_quantity(std::optional<double>&, const Field& f, Bounds b) { add(f, "quantity", "(not set)", b); }
-  void integer(int& x, const Field& f, int min, int max) { add(f, "integer", std::to_string(x), between(min, max, "")); }
+  void integer(int& x, const Field& f, int min, int max) {
+    add(f, "integer", std::to_string(x), between(min, max, ""));
+  }
   void flag(bool& x, const Field& f) { add(f, "flag", x ? "true" : "false"); }
   void text(std::string& x, const Field& f) { add(f, "text", "\"" + x + "\""); }
   void text_list(std::vector<std::string>& x, const Field& f) {
@@ -110,7 +115,9 @@ class Lister {
     visit(sub, item);
   }
   template <class T>
-  void overlay(Node&, const Field& f) { add(f, "table", "{}"); }
+  void overlay(Node&, const Field& f) {
+    add(f, "table", "{}");
+  }
   // Keys of T in this table: T's fields listed here, or (named) one row for them.
   template <class T>
   void overlay_here(Node&, const Field& f) {
@@ -126,8 +133,15 @@ class Lister {
   void add(const Field& f, std::string kind, std::string def, std::optional<Bounds> range = std::nullopt) {
     std::string path = join(f.key);
     std::string group = group_of(path);
-    rows_.push_back({std::move(path), std::move(kind), unit_of(f.dim), std::move(def), range, std::string(f.meaning),
-                     std::string(f.source), {}, std::move(group)});
+    rows_.push_back({std::move(path),
+                     std::move(kind),
+                     unit_of(f.dim),
+                     std::move(def),
+                     range,
+                     std::string(f.meaning),
+                     std::string(f.source),
+                     {},
+                     std::move(group)});
   }
 
   std::vector<ParamRow>& rows_;
@@ -157,7 +171,9 @@ std::string parameter_reference_text() {
     def_w = std::max(def_w, width(r.default_value));
     range_w = std::max(range_w, width(range_text(r)));
   }
-  const auto pad = [](const std::string& s, std::size_t w) { return s + std::string(w > width(s) ? w - width(s) : 0, ' '); };
+  const auto pad = [](const std::string& s, std::size_t w) {
+    return s + std::string(w > width(s) ? w - width(s) : 0, ' ');
+  };
   std::ostringstream out;
   out << "Scenario parameters: TOML keys, or the same paths in a JSON scenario (a file ending in .json).\n"
       << "Quantities are SI; a string with a unit is also accepted (\"90 mph\").\n"
@@ -173,7 +189,9 @@ std::string parameter_reference_text() {
   }
   out << "\nTime-series signals (simulation.outputs):\n" << output_pattern_help;
   for (const Signal& s : signals()) {
-    const char* scope = s.scope == SignalScope::train ? "train" : s.scope == SignalScope::vehicle ? "vehicle" : "wheelset";
+    const char* scope = s.scope == SignalScope::train     ? "train"
+                        : s.scope == SignalScope::vehicle ? "vehicle"
+                                                          : "wheelset";
     out << "  " << pad(std::string(s.name), 22) << pad(std::string(s.unit), 7) << pad(scope, 9) << s.meaning << "\n";
   }
   return out.str();
@@ -182,14 +200,12 @@ std::string parameter_reference_text() {
 std::string parameter_reference_json() {
   nlohmann::json j = nlohmann::json::array();
   for (const ParamRow& r : parameter_reference()) {
-    nlohmann::json row = {{"key", r.path},         {"kind", r.kind},      {"unit", r.unit},
-                          {"default", r.default_value}, {"meaning", r.meaning}, {"source", r.source},
-                          {"group", r.group}};
+    nlohmann::json row = {{"key", r.path},        {"kind", r.kind},     {"unit", r.unit},  {"default", r.default_value},
+                          {"meaning", r.meaning}, {"source", r.source}, {"group", r.group}};
     if (r.kind == "choice") row["choices"] = r.choices;
     if (r.range) {
-      row["range"] = {{"min", r.range->min},           {"max", r.range->max},
-                      {"min_open", r.range->min_open}, {"max_open", r.range->max_open},
-                      {"text", interval(*r.range)},    {"reason", r.range->reason}};
+      row["range"] = {{"min", r.range->min},           {"max", r.range->max},        {"min_open", r.range->min_open},
+                      {"max_open", r.range->max_open}, {"text", interval(*r.range)}, {"reason", r.range->reason}};
     }
     j.push_back(std::move(row));
   }

@@ -14,9 +14,9 @@
 namespace labrador::io {
 
 struct ParamRow {
-  std::string path;     // "train.vehicles[].mass"
-  std::string kind;     // "quantity", "integer", "flag", "text", "choice", "list"
-  std::string unit;     // SI unit ("" when dimensionless)
+  std::string path;  // "train.vehicles[].mass"
+  std::string kind;  // "quantity", "integer", "flag", "text", "choice", "list"
+  std::string unit;  // SI unit ("" when dimensionless)
   std::string default_value;
   std::optional<Bounds> range;  // quantities and whole numbers (SI; whole numbers have no reason)
   std::string meaning;
@@ -28,7 +28,7 @@ struct ParamRow {
 };
 
 std::vector<ParamRow> parameter_reference();
-std::string parameter_reference_text();   // aligned plain-text table
-std::string parameter_reference_json();   // for the GUI and other tools
+std::string parameter_reference_text();  // aligned plain-text table
+std::string parameter_reference_json();  // for the GUI and other tools
 
 }  // namespace labrador::io

@@ -25,7 +25,9 @@ void write_results(const fs::path& dir, bool force, const LoadedScenario& s, con
   const std::string resolved = resolved_scenario_toml(s.scenario, s.source);
   std::vector<OutputFile> files;
   if (r.recording && s.scenario.simulation.format == OutputFormat::hdf5) {
-    files.push_back({"timeseries.h5", {}, [&](const fs::path& p) { write_timeseries_hdf5(*r.recording, summary_text, resolved, p); }});
+    files.push_back({"timeseries.h5", {}, [&](const fs::path& p) {
+                       write_timeseries_hdf5(*r.recording, summary_text, resolved, p);
+                     }});
   } else if (r.recording) {
     files.push_back({"timeseries.csv", [&](std::ostream& o) { write_timeseries_csv(*r.recording, o); }});
   }
@@ -40,8 +42,9 @@ std::string summary_text(const LoadedScenario& s, const RunSummary& summary) {
   const EnergySummary& e = summary.energy;
   std::string out;
   out += fmt::format("{}\n", s.scenario.name);
-  out += fmt::format("  train: {} vehicle(s), {} wheelsets, {:.1f} t; from {:.1f} mph ({:.2f} m/s)\n", m.vehicles.size(),
-                     m.wheelsets.size(), m.mass / 1000.0, m.initial_speed / 0.44704, m.initial_speed);
+  out +=
+      fmt::format("  train: {} vehicle(s), {} wheelsets, {:.1f} t; from {:.1f} mph ({:.2f} m/s)\n", m.vehicles.size(),
+                  m.wheelsets.size(), m.mass / 1000.0, m.initial_speed / 0.44704, m.initial_speed);
   out += fmt::format("  end: {}\n", end_reason_name(summary.end));
   if (summary.failure) out += fmt::format("  failure: {}\n", *summary.failure);
   out += fmt::format("  stopping distance  {:10.2f} m\n", summary.stopping_distance);
@@ -49,12 +52,14 @@ std::string summary_text(const LoadedScenario& s, const RunSummary& summary) {
   out += fmt::format("  mean deceleration  {:10.3f} m/s² ({:.2f} %g) by time; {:.3f} m/s² by distance\n",
                      summary.mean_deceleration, 100.0 * summary.mean_deceleration / 9.80665,
                      summary.mean_deceleration_distance);
-  out += fmt::format("  energy [MJ]: initial {:.3f}; friction brake {:.3f}, dynamic brake {:.3f}, drag {:.3f}, "
-                     "gradient {:.3f}, slip {:.4f}; residual {:.2e}\n",
-                     e.initial_kinetic / 1e6, e.friction_brake / 1e6, e.dynamic_brake / 1e6, e.drag / 1e6,
-                     e.gradient / 1e6, e.wheel_rail_slip / 1e6, e.balance_residual / 1e6);
+  out += fmt::format(
+      "  energy [MJ]: initial {:.3f}; friction brake {:.3f}, dynamic brake {:.3f}, drag {:.3f}, "
+      "gradient {:.3f}, slip {:.4f}; residual {:.2e}\n",
+      e.initial_kinetic / 1e6, e.friction_brake / 1e6, e.dynamic_brake / 1e6, e.drag / 1e6, e.gradient / 1e6,
+      e.wheel_rail_slip / 1e6, e.balance_residual / 1e6);
   out += fmt::format("  WSP cycles {}; sand used {:.2f} kg", summary.wsp.cycles, summary.sanding.sand_used);
-  if (summary.adhesion_utilisation) out += fmt::format("; adhesion utilisation {:.1f} %", 100.0 * *summary.adhesion_utilisation);
+  if (summary.adhesion_utilisation)
+    out += fmt::format("; adhesion utilisation {:.1f} %", 100.0 * *summary.adhesion_utilisation);
   out += fmt::format("\n  contact temperature: rail {:.2f} K, at most {:.1f} K (a rise of {:.1f} K)\n",
                      summary.rail_temperature, summary.max_contact_temperature, summary.max_temperature_rise);
   out += "  wheelset  max creepage  slide time [s]  locked [s]  max contact temp [K]  max rise [K]\n";

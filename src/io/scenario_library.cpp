@@ -14,7 +14,7 @@ namespace {
 struct Folder {
   std::string_view prefix;  // under scenarios/
   LibraryKind kind;
-  bool keep_prefix;         // in the name
+  bool keep_prefix;  // in the name
 };
 
 constexpr Folder folders[] = {
@@ -53,7 +53,7 @@ LibraryEntry entry_of(const EmbeddedFile& f) {
   e.text = f.text;
   e.title = title_of(f.text);
   std::string_view name = f.path.substr(0, f.path.size() - 5);  // without ".toml"
-  e.kind = LibraryKind::scenario;  // default.toml, at the top
+  e.kind = LibraryKind::scenario;                               // default.toml, at the top
   for (const Folder& folder : folders) {
     if (!name.starts_with(folder.prefix)) continue;
     e.kind = folder.kind;

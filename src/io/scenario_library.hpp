@@ -21,9 +21,9 @@ enum class LibraryKind { preset, scenario, validation, benchmark, study };
 struct LibraryEntry {
   std::string name;
   LibraryKind kind = LibraryKind::scenario;
-  std::string_view path;   // under scenarios/
-  std::string_view text;   // the TOML, as shipped
-  std::string title;       // its `name`, or else the first sentence of its leading comment
+  std::string_view path;  // under scenarios/
+  std::string_view text;  // the TOML, as shipped
+  std::string title;      // its `name`, or else the first sentence of its leading comment
 };
 
 // Every file of the library, presets first, each group sorted by name.

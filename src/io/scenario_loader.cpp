@@ -22,11 +22,14 @@ const std::string default_scenario_source = "scenarios/default.toml (built in)";
 // A scenario says what train it is: an empty file, a bare [train] or a JSON
 // {} would otherwise run a default car nobody asked for (issue 8).
 void require_train(const Node& root, std::vector<InputProblem>& problems) {
-  constexpr std::string_view what = "train.preset = \"class158-tare\" (or another preset of labrador list), or the "
-                                    "train car by car as [[train.vehicles]] tables";
+  constexpr std::string_view what =
+      "train.preset = \"class158-tare\" (or another preset of labrador list), or the "
+      "train car by car as [[train.vehicles]] tables";
   if (!root.is_table()) {
-    InputProblem p = problem_at(&root, root, "", "a table of scenario keys (in JSON an object, {\"train\": {\"preset\": "
-                                                 "\"class158-tare\"}, …}) with " + std::string(what));
+    InputProblem p = problem_at(&root, root, "",
+                                "a table of scenario keys (in JSON an object, {\"train\": {\"preset\": "
+                                "\"class158-tare\"}, …}) with " +
+                                    std::string(what));
     p.value.clear();
     p.problem = "the document is not a table";
     problems.push_back(std::move(p));

@@ -82,7 +82,8 @@ std::vector<std::size_t> selected(const VehicleOverride& o, const std::string& p
       if (vehicles[i].name == o.vehicle_name) picked.push_back(i);
       if (std::find(names.begin(), names.end(), vehicles[i].name) == names.end()) names.push_back(vehicles[i].name);
     }
-    if (picked.empty()) fail("vehicle_name", "\"" + o.vehicle_name + "\"", "the name of a vehicle: " + quoted_list(names));
+    if (picked.empty())
+      fail("vehicle_name", "\"" + o.vehicle_name + "\"", "the name of a vehicle: " + quoted_list(names));
   }
   return picked;
 }
@@ -112,8 +113,9 @@ Scenario expand(const ScenarioSpec& spec, std::vector<InputProblem>& problems) {
   if (const Node* vehicles = t.keys.find("vehicles"); vehicles && !t.preset.empty()) {
     InputProblem p = problem_at(vehicles, t.keys, "train.vehicles", "");
     p.problem = "train.vehicles and train.preset together (the preset's vehicles would be replaced)";
-    p.expected = "either train.preset, with its vehicles changed by [[train.overrides]] (vehicle = N, unit_vehicle = N "
-                 "or vehicle_name = \"…\", then the keys to change), or [[train.vehicles]] without a preset";
+    p.expected =
+        "either train.preset, with its vehicles changed by [[train.overrides]] (vehicle = N, unit_vehicle = N "
+        "or vehicle_name = \"…\", then the keys to change), or [[train.vehicles]] without a preset";
     problems.push_back(std::move(p));
   }
   read_table(t.keys, "train", sc.train, problems);

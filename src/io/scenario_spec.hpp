@@ -35,18 +35,18 @@ namespace labrador::io {
 
 // Vehicle keys for the vehicles one selector picks.
 struct VehicleOverride {
-  int vehicle = 0;       // 1-based position in the whole train (0: not used)
-  int unit_vehicle = 0;  // 1-based position in every unit (0: not used)
+  int vehicle = 0;           // 1-based position in the whole train (0: not used)
+  int unit_vehicle = 0;      // 1-based position in every unit (0: not used)
   std::string vehicle_name;  // every vehicle of this name (empty: not used)
-  Node keys;             // the vehicle keys to apply (a partial vehicle table)
+  Node keys;                 // the vehicle keys to apply (a partial vehicle table)
 };
 
 struct TrainSpec {
   std::string preset;  // empty: no preset
   int units = 1;
-  Node all_vehicles;   // a partial vehicle table; null: none
+  Node all_vehicles;  // a partial vehicle table; null: none
   std::vector<VehicleOverride> overrides;
-  Node keys;           // the file's own train keys (vehicles, davis, …), read over the preset's
+  Node keys;  // the file's own train keys (vehicles, davis, …), read over the preset's
 };
 
 struct ScenarioSpec {
@@ -63,11 +63,13 @@ inline constexpr int max_vehicle_index = 10000;
 template <class V>
 void visit(V& v, VehicleOverride& o) {
   constexpr std::string_view src = "labrador";
-  v.integer(o.vehicle, {"vehicle", Dimension::dimensionless,
-                        "Selector: the vehicle at this position of the whole train, from 1 at the front (0: unused)", src},
+  v.integer(o.vehicle,
+            {"vehicle", Dimension::dimensionless,
+             "Selector: the vehicle at this position of the whole train, from 1 at the front (0: unused)", src},
             1, max_vehicle_index);
-  v.integer(o.unit_vehicle, {"unit_vehicle", Dimension::dimensionless,
-                             "Selector: the vehicle at this position of every unit, from 1 (0: unused)", src},
+  v.integer(o.unit_vehicle,
+            {"unit_vehicle", Dimension::dimensionless,
+             "Selector: the vehicle at this position of every unit, from 1 (0: unused)", src},
             1, max_vehicle_index);
   v.text(o.vehicle_name, {"vehicle_name", Dimension::dimensionless, "Selector: every vehicle of this name", src});
   v.template overlay_here<VehicleParams>(
@@ -85,8 +87,9 @@ void visit(V& v, TrainSpec& t) {
   constexpr std::string_view src = "labrador";
   v.choice(t.preset, {"preset", Dimension::dimensionless, "Built-in train read first (scenarios/presets/)", src},
            preset_choices());
-  v.integer(t.units, {"units", Dimension::dimensionless,
-                      "Coupled units: the vehicles and the Davis coefficients given are per unit", src},
+  v.integer(t.units,
+            {"units", Dimension::dimensionless,
+             "Coupled units: the vehicles and the Davis coefficients given are per unit", src},
             1, max_units);
   v.template overlay<VehicleParams>(t.all_vehicles, {"all_vehicles", Dimension::dimensionless,
                                                      "Vehicle keys applied to every vehicle, after units", src});

@@ -81,7 +81,8 @@ void mu0_above_dry(const Scenario& sc, Warnings& w) {
     check("adhesion_conditions[" + std::to_string(i) + "].mu0", sc.adhesion_conditions[i].condition.mu0);
   }
   for (std::size_t i = 0; i < sc.environment.adhesion.size(); ++i) {
-    if (const auto mu0 = sc.environment.adhesion[i].mu0) check("environment.adhesion[" + std::to_string(i) + "].mu0", *mu0);
+    if (const auto mu0 = sc.environment.adhesion[i].mu0)
+      check("environment.adhesion[" + std::to_string(i) + "].mu0", *mu0);
   }
 }
 
@@ -93,8 +94,9 @@ void step_coarser_than_wsp(const Scenario& sc, Warnings& w) {
   for (std::size_t i = 0; i < sc.train.vehicles.size(); ++i) {
     const WspParams& p = sc.train.vehicles[i].wsp;
     if (!p.enabled) continue;
-    for (const auto& [name, t] : {std::pair{"sample_period", p.sample_period}, std::pair{"release_time", p.release_time},
-                                  std::pair{"reapply_time", p.reapply_time}}) {
+    for (const auto& [name, t] :
+         {std::pair{"sample_period", p.sample_period}, std::pair{"release_time", p.release_time},
+          std::pair{"reapply_time", p.reapply_time}}) {
       if (t > 0.0 && t < shortest) {
         shortest = t;
         timer = "train.vehicles[" + std::to_string(i) + "].wsp." + name;

@@ -53,14 +53,27 @@ toml::table to_toml_table(const Node& n);
 template <class Put>
 void put_toml(const Node& n, Put&& put) {
   switch (n.kind) {
-    case Node::Kind::boolean: put(n.boolean); break;
-    case Node::Kind::integer: put(n.integer); break;
-    case Node::Kind::floating: put(n.floating); break;
+    case Node::Kind::boolean:
+      put(n.boolean);
+      break;
+    case Node::Kind::integer:
+      put(n.integer);
+      break;
+    case Node::Kind::floating:
+      put(n.floating);
+      break;
     case Node::Kind::string:
-    case Node::Kind::other: put(n.string); break;
-    case Node::Kind::array: put(to_toml_array(n)); break;
-    case Node::Kind::table: put(to_toml_table(n)); break;
-    case Node::Kind::null: break;
+    case Node::Kind::other:
+      put(n.string);
+      break;
+    case Node::Kind::array:
+      put(to_toml_array(n));
+      break;
+    case Node::Kind::table:
+      put(to_toml_table(n));
+      break;
+    case Node::Kind::null:
+      break;
   }
 }
 

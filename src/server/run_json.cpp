@@ -42,7 +42,8 @@ std::vector<std::string> split_names(std::string_view names) {
     std::string_view item = names.substr(0, comma);
     while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
     while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
-    if (item.empty()) throw RequestError(400, "names: expected comma-separated signal patterns, e.g. names=speed,ws1.creepage");
+    if (item.empty())
+      throw RequestError(400, "names: expected comma-separated signal patterns, e.g. names=speed,ws1.creepage");
     out.emplace_back(item);
     if (comma == std::string_view::npos) return out;
     names.remove_prefix(comma + 1);
@@ -72,7 +73,9 @@ void append_series(std::string& out, const Recorder& rec, std::size_t stored) {
 }
 
 const Recorder& finished_recording(const Run& run) {
-  if (!run.finished()) throw RequestError(409, "run " + run.id + " has not finished yet; GET /api/runs/" + run.id + "?wait=MS waits for it");
+  if (!run.finished())
+    throw RequestError(409,
+                       "run " + run.id + " has not finished yet; GET /api/runs/" + run.id + "?wait=MS waits for it");
   if (!run.result->recording) throw RequestError(404, "run " + run.id + " recorded no time series");
   return *run.result->recording;
 }
@@ -121,7 +124,8 @@ std::string signals_json(const Run& run, std::string_view names) {
   for (const Column& c : columns) {
     const std::optional<std::size_t> found = rec.find_column(c.name);
     if (!found) {
-      throw RequestError(400, "names: " + c.name + " was not recorded by this run (its simulation.outputs leave it out)");
+      throw RequestError(400,
+                         "names: " + c.name + " was not recorded by this run (its simulation.outputs leave it out)");
     }
     stored.push_back(*found + 1);
   }
@@ -148,7 +152,8 @@ std::string signals_json(const Run& run, std::string_view names) {
 }
 
 std::optional<std::string> download(const Run& run, std::string_view name, const std::filesystem::path& scratch) {
-  if (std::find(std::begin(download_names), std::end(download_names), name) == std::end(download_names)) return std::nullopt;
+  if (std::find(std::begin(download_names), std::end(download_names), name) == std::end(download_names))
+    return std::nullopt;
   const io::LoadedScenario& s = run.loaded;
   if (name == "scenario.toml") return io::resolved_scenario_toml(s.scenario, s.source);
   if (name == "scenario.json") return io::resolved_scenario_json(s.scenario);

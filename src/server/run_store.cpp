@@ -8,11 +8,16 @@ namespace labrador::server {
 
 std::string_view run_status_name(RunStatus s) noexcept {
   switch (s) {
-    case RunStatus::queued: return "queued";
-    case RunStatus::running: return "running";
-    case RunStatus::done: return "done";
-    case RunStatus::failed: return "failed";
-    case RunStatus::cancelled: return "cancelled";
+    case RunStatus::queued:
+      return "queued";
+    case RunStatus::running:
+      return "running";
+    case RunStatus::done:
+      return "done";
+    case RunStatus::failed:
+      return "failed";
+    case RunStatus::cancelled:
+      return "cancelled";
   }
   return "unknown";
 }
@@ -85,14 +90,16 @@ RunStore::~RunStore() {
   for (const auto& [id, run] : runs_) run->cancel();
 }
 
-std::vector<std::shared_ptr<Run>> RunStore::submit(std::vector<io::LoadedScenario> scenarios, const std::string& label) {
+std::vector<std::shared_ptr<Run>> RunStore::submit(std::vector<io::LoadedScenario> scenarios,
+                                                   const std::string& label) {
   std::vector<std::shared_ptr<Run>> runs;
   std::vector<std::function<void()>> jobs;
   {
     const std::lock_guard lock(mutex_);
     // The runs still waiting for a thread; one cancelled while queued no longer is.
-    const auto waiting = static_cast<std::size_t>(std::count_if(
-        runs_.begin(), runs_.end(), [](const auto& entry) { return entry.second->snapshot().status == RunStatus::queued; }));
+    const auto waiting = static_cast<std::size_t>(std::count_if(runs_.begin(), runs_.end(), [](const auto& entry) {
+      return entry.second->snapshot().status == RunStatus::queued;
+    }));
     if (waiting + scenarios.size() > limits_.max_queued) return {};
     std::size_t id = next_id_;
     for (io::LoadedScenario& s : scenarios) {
@@ -138,7 +145,8 @@ void RunStore::evict() {
   std::size_t bytes = 0;
   for (const auto& [id, run] : runs_) bytes += run->bytes();
   // Oldest first; a queued or running run is never forgotten.
-  for (auto it = order_.begin(); it != order_.end() && (runs_.size() > limits_.max_kept || bytes > limits_.max_kept_bytes);) {
+  for (auto it = order_.begin();
+       it != order_.end() && (runs_.size() > limits_.max_kept || bytes > limits_.max_kept_bytes);) {
     const auto found = runs_.find(*it);
     if (!found->second->finished()) {
       ++it;

@@ -73,9 +73,9 @@ struct Run {
 };
 
 struct StoreLimits {
-  unsigned threads = 1;              // runs computed at once
-  std::size_t max_queued = 64;       // runs waiting for a thread (429 past it)
-  std::size_t max_kept = 200;        // runs kept, finished or not
+  unsigned threads = 1;                               // runs computed at once
+  std::size_t max_queued = 64;                        // runs waiting for a thread (429 past it)
+  std::size_t max_kept = 200;                         // runs kept, finished or not
   std::size_t max_kept_bytes = std::size_t{1} << 30;  // time series kept in memory
 };
 

@@ -25,13 +25,16 @@ io::Node scenario_document(const nlohmann::json& body) {
   const bool has_scenario = body.contains("scenario");
   const bool has_toml = body.contains("toml");
   if (has_scenario == has_toml) {
-    throw RequestError(400, R"(the request body must hold one of "scenario" (a scenario's JSON form) or "toml" (its TOML text))");
+    throw RequestError(
+        400, R"(the request body must hold one of "scenario" (a scenario's JSON form) or "toml" (its TOML text))");
   }
   if (has_toml) {
-    if (!body["toml"].is_string()) throw RequestError(400, R"("toml" must be a string holding the scenario's TOML text)");
+    if (!body["toml"].is_string())
+      throw RequestError(400, R"("toml" must be a string holding the scenario's TOML text)");
     return io::parse_toml_document(body["toml"].get<std::string>(), std::string(toml_source));
   }
-  if (!body["scenario"].is_object()) throw RequestError(400, R"("scenario" must be a JSON object: the scenario's JSON form)");
+  if (!body["scenario"].is_object())
+    throw RequestError(400, R"("scenario" must be a JSON object: the scenario's JSON form)");
   return io::parse_json_document(body["scenario"].dump(), std::string(json_source));
 }
 

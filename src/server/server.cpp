@@ -44,11 +44,16 @@ void send_error(httplib::Response& res, int status, const std::string& message) 
 
 std::string_view library_kind_name(io::LibraryKind k) {
   switch (k) {
-    case io::LibraryKind::preset: return "preset";
-    case io::LibraryKind::scenario: return "scenario";
-    case io::LibraryKind::validation: return "validation";
-    case io::LibraryKind::benchmark: return "benchmark";
-    case io::LibraryKind::study: return "study";
+    case io::LibraryKind::preset:
+      return "preset";
+    case io::LibraryKind::scenario:
+      return "scenario";
+    case io::LibraryKind::validation:
+      return "validation";
+    case io::LibraryKind::benchmark:
+      return "benchmark";
+    case io::LibraryKind::study:
+      return "study";
   }
   return "scenario";
 }
@@ -104,7 +109,9 @@ struct Server::Impl {
 
   std::shared_ptr<Run> run_of(const httplib::Request& req) const {
     std::shared_ptr<Run> run = store.find(req.matches[1].str());
-    if (!run) throw RequestError(404, "no run " + req.matches[1].str() + " (never started, deleted, or forgotten as the oldest)");
+    if (!run)
+      throw RequestError(404,
+                         "no run " + req.matches[1].str() + " (never started, deleted, or forgotten as the oldest)");
     return run;
   }
 
@@ -133,7 +140,8 @@ struct Server::Impl {
     http.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
       if (!res.body.empty()) return;
       if (res.status == 413) {
-        send_error(res, 413, "the request body is larger than the limit of " + std::to_string(options.max_body_bytes) + " bytes");
+        send_error(res, 413,
+                   "the request body is larger than the limit of " + std::to_string(options.max_body_bytes) + " bytes");
       } else if (res.status == 404) {
         send_error(res, 404, "no such resource: " + req.path);
       } else {
@@ -146,93 +154,98 @@ struct Server::Impl {
       res.set_content(std::string(page.value_or(placeholder_page)), "text/html; charset=utf-8");
     });
     http.Get("/assets/(.+)", api([](const httplib::Request& req, httplib::Response& res) {
-      const std::string path = req.matches[1].str();
-      const std::optional<std::string_view> file = find_web_file(path);
-      if (!file) throw RequestError(404, "no asset " + path);
-      res.set_content(std::string(*file), std::string(content_type(path)));
-    }));
+               const std::string path = req.matches[1].str();
+               const std::optional<std::string_view> file = find_web_file(path);
+               if (!file) throw RequestError(404, "no asset " + path);
+               res.set_content(std::string(*file), std::string(content_type(path)));
+             }));
 
     http.Get("/api/version", api([this](const httplib::Request&, httplib::Response& res) {
-      send_json(res, {{"version", options.version}});
-    }));
-    http.Get("/api/schema", [this](const httplib::Request&, httplib::Response& res) {
-      res.set_content(schema, "application/json");
-    });
+               send_json(res, {{"version", options.version}});
+             }));
+    http.Get("/api/schema",
+             [this](const httplib::Request&, httplib::Response& res) { res.set_content(schema, "application/json"); });
     http.Get("/api/library", api([](const httplib::Request&, httplib::Response& res) {
-      json list = json::array();
-      for (const io::LibraryEntry& e : io::library_entries()) {
-        list.push_back({{"name", e.name}, {"kind", library_kind_name(e.kind)}, {"title", e.title}});
-      }
-      send_json(res, list);
-    }));
-    http.Get("/api/library/(.+)", api([](const httplib::Request& req, httplib::Response& res) {
-      const io::LibraryEntry* e = io::find_library_entry(req.matches[1].str());
-      if (e == nullptr) throw RequestError(404, "no library entry " + req.matches[1].str() + " (GET /api/library lists them)");
-      const io::Node document = io::parse_toml_document(e->text, "scenarios/" + std::string(e->path));
-      send_json(res, {{"name", e->name}, {"toml", e->text}, {"scenario", json::parse(io::json_text(document))}});
-    }));
+               json list = json::array();
+               for (const io::LibraryEntry& e : io::library_entries()) {
+                 list.push_back({{"name", e.name}, {"kind", library_kind_name(e.kind)}, {"title", e.title}});
+               }
+               send_json(res, list);
+             }));
+    http.Get(
+        "/api/library/(.+)", api([](const httplib::Request& req, httplib::Response& res) {
+          const io::LibraryEntry* e = io::find_library_entry(req.matches[1].str());
+          if (e == nullptr)
+            throw RequestError(404, "no library entry " + req.matches[1].str() + " (GET /api/library lists them)");
+          const io::Node document = io::parse_toml_document(e->text, "scenarios/" + std::string(e->path));
+          send_json(res, {{"name", e->name}, {"toml", e->text}, {"scenario", json::parse(io::json_text(document))}});
+        }));
 
     http.Post("/api/check", api([this](const httplib::Request& req, httplib::Response& res) {
-      const io::Node document = scenario_document(parse_body(req.body));
-      const io::LoadedScenario loaded = checked(document);
-      json warnings = json::array();
-      for (const WarningSummary& w : io::warning_summaries(loaded)) {
-        warnings.push_back({{"key", w.key}, {"message", w.message}});
-      }
-      json signals = json::array();
-      for (const Column& c : loaded.model.outputs) {
-        signals.push_back({{"name", c.name}, {"unit", c.signal->unit}, {"meaning", c.signal->meaning}});
-      }
-      send_json(res, {{"ok", true},
-                      {"scenario", json::parse(io::json_text(document))},
-                      {"resolved", json::parse(io::resolved_scenario_json(loaded.scenario))},
-                      {"warnings", std::move(warnings)},
-                      {"signals", std::move(signals)}});
-    }));
+                const io::Node document = scenario_document(parse_body(req.body));
+                const io::LoadedScenario loaded = checked(document);
+                json warnings = json::array();
+                for (const WarningSummary& w : io::warning_summaries(loaded)) {
+                  warnings.push_back({{"key", w.key}, {"message", w.message}});
+                }
+                json signals = json::array();
+                for (const Column& c : loaded.model.outputs) {
+                  signals.push_back({{"name", c.name}, {"unit", c.signal->unit}, {"meaning", c.signal->meaning}});
+                }
+                send_json(res, {{"ok", true},
+                                {"scenario", json::parse(io::json_text(document))},
+                                {"resolved", json::parse(io::resolved_scenario_json(loaded.scenario))},
+                                {"warnings", std::move(warnings)},
+                                {"signals", std::move(signals)}});
+              }));
 
     http.Post("/api/runs", api([this](const httplib::Request& req, httplib::Response& res) {
-      const json body = parse_body(req.body);
-      std::vector<io::LoadedScenario> one;
-      one.push_back(checked(scenario_document(body)));
-      const std::vector<std::shared_ptr<Run>> runs = store.submit(std::move(one), label_of(body));
-      if (runs.empty()) throw RequestError(429, "the run queue is full; try again when a run has finished");
-      send_json(res, {{"id", runs.front()->id}}, 202);
-    }));
+                const json body = parse_body(req.body);
+                std::vector<io::LoadedScenario> one;
+                one.push_back(checked(scenario_document(body)));
+                const std::vector<std::shared_ptr<Run>> runs = store.submit(std::move(one), label_of(body));
+                if (runs.empty()) throw RequestError(429, "the run queue is full; try again when a run has finished");
+                send_json(res, {{"id", runs.front()->id}}, 202);
+              }));
     http.Get("/api/runs/([^/]+)", api([this](const httplib::Request& req, httplib::Response& res) {
-      const std::shared_ptr<Run> run = run_of(req);
-      run->wait(wait_of(req, options.max_wait));
-      send_json(res, run_json(*run));
-    }));
+               const std::shared_ptr<Run> run = run_of(req);
+               run->wait(wait_of(req, options.max_wait));
+               send_json(res, run_json(*run));
+             }));
     http.Get("/api/runs/([^/]+)/signals", api([this](const httplib::Request& req, httplib::Response& res) {
-      const std::shared_ptr<Run> run = run_of(req);
-      if (!req.has_param("names")) throw RequestError(400, "names: give the signals to send, e.g. ?names=speed,ws*.creepage");
-      res.set_content(signals_json(*run, req.get_param_value("names")), "application/json");
-    }));
+               const std::shared_ptr<Run> run = run_of(req);
+               if (!req.has_param("names"))
+                 throw RequestError(400, "names: give the signals to send, e.g. ?names=speed,ws*.creepage");
+               res.set_content(signals_json(*run, req.get_param_value("names")), "application/json");
+             }));
     http.Post("/api/runs/([^/]+)/cancel", api([this](const httplib::Request& req, httplib::Response& res) {
-      const std::shared_ptr<Run> run = run_of(req);
-      run->cancel();
-      // A running run stops at its next step: wait a little so the answer says so.
-      run->wait(std::chrono::milliseconds{2000});
-      send_json(res, {{"id", run->id}, {"status", run_status_name(run->snapshot().status)}});
-    }));
+                const std::shared_ptr<Run> run = run_of(req);
+                run->cancel();
+                // A running run stops at its next step: wait a little so the answer says so.
+                run->wait(std::chrono::milliseconds{2000});
+                send_json(res, {{"id", run->id}, {"status", run_status_name(run->snapshot().status)}});
+              }));
     http.Delete("/api/runs/([^/]+)", api([this](const httplib::Request& req, httplib::Response& res) {
-      if (!store.remove(req.matches[1].str())) throw RequestError(404, "no run " + req.matches[1].str());
-      send_json(res, {{"id", req.matches[1].str()}, {"deleted", true}});
-    }));
+                  if (!store.remove(req.matches[1].str())) throw RequestError(404, "no run " + req.matches[1].str());
+                  send_json(res, {{"id", req.matches[1].str()}, {"deleted", true}});
+                }));
     http.Get("/api/runs/([^/]+)/files/(.+)", api([this](const httplib::Request& req, httplib::Response& res) {
-      const std::shared_ptr<Run> run = run_of(req);
-      const std::string name = req.matches[2].str();
-      const std::optional<std::string> file = download(*run, name, options.results);
-      if (!file) {
-        throw RequestError(404, "no file " + name + "; a run's files are scenario.toml, scenario.json, timeseries.csv, "
-                                "timeseries.h5, summary.json and events.csv");
-      }
-      res.set_header("Content-Disposition", "attachment; filename=\"" + run->id + "-" + name + "\"");
-      res.set_content(*file, std::string(content_type(name)));
-    }));
+               const std::shared_ptr<Run> run = run_of(req);
+               const std::string name = req.matches[2].str();
+               const std::optional<std::string> file = download(*run, name, options.results);
+               if (!file) {
+                 throw RequestError(404, "no file " + name +
+                                             "; a run's files are scenario.toml, scenario.json, timeseries.csv, "
+                                             "timeseries.h5, summary.json and events.csv");
+               }
+               res.set_header("Content-Disposition", "attachment; filename=\"" + run->id + "-" + name + "\"");
+               res.set_content(*file, std::string(content_type(name)));
+             }));
 
-    http.Post("/api/sweeps", api([this](const httplib::Request& req, httplib::Response& res) { post_sweep(req, res); }));
-    http.Get("/api/sweeps/([^/]+)", api([this](const httplib::Request& req, httplib::Response& res) { get_sweep(req, res); }));
+    http.Post("/api/sweeps",
+              api([this](const httplib::Request& req, httplib::Response& res) { post_sweep(req, res); }));
+    http.Get("/api/sweeps/([^/]+)",
+             api([this](const httplib::Request& req, httplib::Response& res) { get_sweep(req, res); }));
   }
 
   void post_sweep(const httplib::Request& req, httplib::Response& res) {
@@ -267,7 +280,8 @@ struct Server::Impl {
     }
     if (!problems.empty()) throw io::InputError(problems);
     const std::vector<std::shared_ptr<Run>> runs = store.submit(std::move(scenarios), label_of(body));
-    if (runs.empty()) throw RequestError(429, "the run queue cannot take " + std::to_string(sweep.values.size()) + " more runs now");
+    if (runs.empty())
+      throw RequestError(429, "the run queue cannot take " + std::to_string(sweep.values.size()) + " more runs now");
     for (const std::shared_ptr<Run>& r : runs) sweep.runs.push_back(r->id);
     {
       const std::lock_guard lock(sweeps_mutex);
@@ -282,7 +296,8 @@ struct Server::Impl {
     Sweep sweep;
     {
       const std::lock_guard lock(sweeps_mutex);
-      const auto it = std::find_if(sweeps.begin(), sweeps.end(), [&](const Sweep& s) { return s.id == req.matches[1].str(); });
+      const auto it =
+          std::find_if(sweeps.begin(), sweeps.end(), [&](const Sweep& s) { return s.id == req.matches[1].str(); });
       if (it == sweeps.end()) throw RequestError(404, "no sweep " + req.matches[1].str());
       sweep = *it;
     }
@@ -298,7 +313,8 @@ struct Server::Impl {
         runs.push_back(std::move(entry));
         continue;
       }
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       run->wait(std::max(left, std::chrono::milliseconds{0}));
       const Run::Snapshot s = run->snapshot();
       entry["status"] = run_status_name(s.status);
@@ -323,8 +339,11 @@ int Server::bind() {
   const ServerOptions& o = impl_->options;
   // Enough HTTP threads for a page's parallel requests and its long polls.
   impl_->http.new_task_queue = [] { return new httplib::ThreadPool(16); };
-  const int port = o.port == 0 ? impl_->http.bind_to_any_port(o.host) : (impl_->http.bind_to_port(o.host, o.port) ? o.port : -1);
-  if (port < 0) throw std::runtime_error("cannot listen on " + o.host + ":" + std::to_string(o.port) + " (in use, or not an address of this machine)");
+  const int port =
+      o.port == 0 ? impl_->http.bind_to_any_port(o.host) : (impl_->http.bind_to_port(o.host, o.port) ? o.port : -1);
+  if (port < 0)
+    throw std::runtime_error("cannot listen on " + o.host + ":" + std::to_string(o.port) +
+                             " (in use, or not an address of this machine)");
   return port;
 }
 

@@ -22,15 +22,15 @@ namespace labrador::server {
 
 struct ServerOptions {
   std::string host = "127.0.0.1";
-  int port = 8080;                   // 0: any free port (bind() says which)
-  std::filesystem::path results;     // scratch directory; created if missing
-  std::string version;               // GET /api/version
+  int port = 8080;                // 0: any free port (bind() says which)
+  std::filesystem::path results;  // scratch directory; created if missing
+  std::string version;            // GET /api/version
   StoreLimits limits;
   RunBudget budget;
   std::size_t max_body_bytes = std::size_t{1} << 20;  // larger bodies: 413
   std::size_t max_sweep_values = 256;
-  std::size_t max_sweeps = 64;                         // kept; the oldest is forgotten
-  std::chrono::milliseconds max_wait{60000};           // cap of ?wait=MS
+  std::size_t max_sweeps = 64;                // kept; the oldest is forgotten
+  std::chrono::milliseconds max_wait{60000};  // cap of ?wait=MS
 };
 
 // 127.0.0.0/8, ::1 and "localhost": reachable from this machine only.

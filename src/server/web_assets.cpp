@@ -13,12 +13,18 @@ std::optional<std::string_view> find_web_file(std::string_view path) {
 
 std::string_view content_type(std::string_view path) {
   constexpr std::pair<std::string_view, std::string_view> types[] = {
-      {".html", "text/html; charset=utf-8"},  {".js", "text/javascript; charset=utf-8"},
-      {".mjs", "text/javascript; charset=utf-8"}, {".css", "text/css; charset=utf-8"},
-      {".svg", "image/svg+xml"},              {".json", "application/json"},
-      {".png", "image/png"},                  {".ico", "image/x-icon"},
-      {".toml", "text/plain; charset=utf-8"}, {".csv", "text/csv; charset=utf-8"},
-      {".h5", "application/x-hdf5"},          {".txt", "text/plain; charset=utf-8"},
+      {".html", "text/html; charset=utf-8"},
+      {".js", "text/javascript; charset=utf-8"},
+      {".mjs", "text/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".svg", "image/svg+xml"},
+      {".json", "application/json"},
+      {".png", "image/png"},
+      {".ico", "image/x-icon"},
+      {".toml", "text/plain; charset=utf-8"},
+      {".csv", "text/csv; charset=utf-8"},
+      {".h5", "application/x-hdf5"},
+      {".txt", "text/plain; charset=utf-8"},
   };
   for (const auto& [extension, type] : types) {
     if (path.ends_with(extension)) return type;

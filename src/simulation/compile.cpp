@@ -44,10 +44,9 @@ std::vector<double> segment_starts(const std::vector<Segment>& segments, const s
     }
     if (i > 0 && seg.from != segments[i - 1].to) {
       const char* what = seg.from > segments[i - 1].to ? "a gap" : "an overlap";
-      throw ScenarioError(indexed(path, i) + ".from",
-                          std::string("segments to be contiguous: there is ") + what + " between " +
-                              metres(segments[i - 1].to) + " (end of " + indexed(path, i - 1) + ") and " +
-                              metres(seg.from));
+      throw ScenarioError(indexed(path, i) + ".from", std::string("segments to be contiguous: there is ") + what +
+                                                          " between " + metres(segments[i - 1].to) + " (end of " +
+                                                          indexed(path, i - 1) + ") and " + metres(seg.from));
     }
     if (i + 1 == segments.size() && !std::isinf(seg.to)) {
       throw ScenarioError(indexed(path, i) + ".to", "the last segment to end at +∞ (omit `to`), got " + metres(seg.to));
@@ -82,7 +81,8 @@ AdhesionCondition resolve_condition(const Scenario& sc, const AdhesionSegmentPar
       closest.consider(user.name);
     }
     const auto near = closest.best();
-    throw ScenarioError(path + ".condition", "a known adhesion condition (" + names + "), got \"" + excerpt(seg.condition) + "\"",
+    throw ScenarioError(path + ".condition",
+                        "a known adhesion condition (" + names + "), got \"" + excerpt(seg.condition) + "\"",
                         near ? "\"" + *near + "\"" : "");
   }
   if (seg.mu0) c.mu0 = *seg.mu0;
@@ -104,8 +104,9 @@ BrakeDemandSchedule compile_brake_demand(const Scenario& sc) {
     try {
       value = brake_demand_from_text(sc.brake_controller, text);
     } catch (const UnitError&) {
-      throw ScenarioError(field, "a brake demand: \"release\", \"notch 1\", \"notch 2\", \"notch 3\", \"emergency\" "
-                                 "or a deceleration such as \"9 %g\" or \"0.8 m/s2\"");
+      throw ScenarioError(field,
+                          "a brake demand: \"release\", \"notch 1\", \"notch 2\", \"notch 3\", \"emergency\" "
+                          "or a deceleration such as \"9 %g\" or \"0.8 m/s2\"");
     }
     if (!brake_demand_range.contains(value)) {
       std::ostringstream msg;
@@ -184,7 +185,8 @@ void compile_vehicles(const Scenario& sc, Model& m) {
     VehicleModel vm;
     vm.name = vp.name;
     vm.mass = vp.mass;
-    vm.brake_mass = vp.mass + (sc.train.rotating_mass_in_demand ? n * wheel.inertia / (wheel.radius * wheel.radius) : 0.0);
+    vm.brake_mass =
+        vp.mass + (sc.train.rotating_mass_in_demand ? n * wheel.inertia / (wheel.radius * wheel.radius) : 0.0);
     vm.centre_offset = vehicle_offsets_m[vi] + centre_offset(vp);
     vm.first_wheelset = m.wheelsets.size();
     vm.wheelset_count = offsets.size();
@@ -293,8 +295,8 @@ Model compile(const Scenario& sc) {
     if (name.empty()) throw ScenarioError(path, "a non-empty name");
     const auto builtin = find_builtin_adhesion_condition(name);
     if (builtin && !(*builtin == sc.adhesion_conditions[i].condition)) {
-      throw ScenarioError(path, "a name other than the built-in \"" + name +
-                                    "\" (a built-in may be listed only with its own values)");
+      throw ScenarioError(
+          path, "a name other than the built-in \"" + name + "\" (a built-in may be listed only with its own values)");
     }
     if (!names.insert(name).second) throw ScenarioError(path, "a unique name, got \"" + excerpt(name) + "\" twice");
   }

@@ -4,15 +4,24 @@ namespace labrador {
 
 std::string_view event_name(EventKind k) noexcept {
   switch (k) {
-    case EventKind::wsp_release: return "wsp_release";
-    case EventKind::wsp_reapply: return "wsp_reapply";
-    case EventKind::lock_start: return "lock_start";
-    case EventKind::lock_end: return "lock_end";
-    case EventKind::sander_on: return "sander_on";
-    case EventKind::sander_off: return "sander_off";
-    case EventKind::dynamic_brake_isolated: return "dynamic_brake_isolated";
-    case EventKind::adhesion_segment: return "adhesion_segment";
-    case EventKind::gradient_segment: return "gradient_segment";
+    case EventKind::wsp_release:
+      return "wsp_release";
+    case EventKind::wsp_reapply:
+      return "wsp_reapply";
+    case EventKind::lock_start:
+      return "lock_start";
+    case EventKind::lock_end:
+      return "lock_end";
+    case EventKind::sander_on:
+      return "sander_on";
+    case EventKind::sander_off:
+      return "sander_off";
+    case EventKind::dynamic_brake_isolated:
+      return "dynamic_brake_isolated";
+    case EventKind::adhesion_segment:
+      return "adhesion_segment";
+    case EventKind::gradient_segment:
+      return "gradient_segment";
   }
   return "unknown";
 }
@@ -21,22 +30,28 @@ EventSubject event_subject(EventKind k) noexcept {
   switch (k) {
     case EventKind::wsp_release:
     case EventKind::wsp_reapply:
-    case EventKind::dynamic_brake_isolated: return EventSubject::channel;
+    case EventKind::dynamic_brake_isolated:
+      return EventSubject::channel;
     case EventKind::lock_start:
     case EventKind::lock_end:
     case EventKind::sander_on:
-    case EventKind::sander_off: return EventSubject::wheelset;
+    case EventKind::sander_off:
+      return EventSubject::wheelset;
     case EventKind::adhesion_segment:
-    case EventKind::gradient_segment: return EventSubject::segment;
+    case EventKind::gradient_segment:
+      return EventSubject::segment;
   }
   return EventSubject::segment;
 }
 
 std::string_view subject_name(EventSubject s) noexcept {
   switch (s) {
-    case EventSubject::channel: return "channel";
-    case EventSubject::wheelset: return "wheelset";
-    case EventSubject::segment: return "segment";
+    case EventSubject::channel:
+      return "channel";
+    case EventSubject::wheelset:
+      return "wheelset";
+    case EventSubject::segment:
+      return "segment";
   }
   return "unknown";
 }
@@ -106,7 +121,8 @@ void EventDetector::channel_changed(const Model& m, const State& s, std::size_t 
   for (; releases_[c] < w.releases; ++releases_[c]) add(EventKind::wsp_release);
   for (; reapplications_[c] < w.reapplications; ++reapplications_[c]) add(EventKind::wsp_reapply);
   // §2.6: isolation is latched; it matters only where a dynamic brake is fitted.
-  if (w.dynamic_brake_isolated && !isolated_[c] && channel_has_dynamic_brake(m, c)) add(EventKind::dynamic_brake_isolated);
+  if (w.dynamic_brake_isolated && !isolated_[c] && channel_has_dynamic_brake(m, c))
+    add(EventKind::dynamic_brake_isolated);
   isolated_[c] = w.dynamic_brake_isolated;
 }
 

@@ -60,11 +60,11 @@ class EventDetector {
   void channel_changed(const Model& m, const State& s, std::size_t c, std::vector<RunEvent>& events);
 
   std::vector<std::size_t> channel_vehicle_;  // per channel
-  std::vector<int> releases_;        // per channel
-  std::vector<int> reapplications_;  // per channel
-  std::vector<char> isolated_;       // per channel
-  std::vector<char> locked_;         // per wheelset
-  std::vector<char> laying_;         // per sander
+  std::vector<int> releases_;                 // per channel
+  std::vector<int> reapplications_;           // per channel
+  std::vector<char> isolated_;                // per channel
+  std::vector<char> locked_;                  // per wheelset
+  std::vector<char> laying_;                  // per sander
   std::size_t adhesion_segment_ = 0;
   std::size_t gradient_segment_ = 0;
 };

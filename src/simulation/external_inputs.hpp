@@ -29,7 +29,7 @@
 namespace labrador {
 
 struct ExternalInputs {
-  std::optional<double> brake_demand;                       // [m/s²]
+  std::optional<double> brake_demand;                        // [m/s²]
   std::vector<std::optional<double>> friction_force_demand;  // per wheelset, at the rail [N]
   std::vector<std::optional<bool>> wsp_release;              // per wheelset
   std::vector<std::optional<bool>> sanding_request;          // per sander

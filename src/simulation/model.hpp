@@ -27,9 +27,9 @@ namespace labrador {
 struct VehicleModel {
   bool operator==(const VehicleModel&) const = default;
   std::string name;
-  double mass = 0.0;            // M [kg]
-  double brake_mass = 0.0;      // mass the %g demand is multiplied by [kg]
-  double centre_offset = 0.0;   // geometric centre behind the train's leading wheelset [m], eq. (4)
+  double mass = 0.0;           // M [kg]
+  double brake_mass = 0.0;     // mass the %g demand is multiplied by [kg]
+  double centre_offset = 0.0;  // geometric centre behind the train's leading wheelset [m], eq. (4)
   std::size_t first_wheelset = 0;
   std::size_t wheelset_count = 0;
   std::size_t first_channel = 0;  // its WSP channels in State::wsp
@@ -38,8 +38,8 @@ struct VehicleModel {
   WspParams wsp;
   std::uint64_t wsp_sample_steps = 1;  // controller sample period in steps
   LoadTransferParams load_transfer;
-  double bogie_spacing = 0.0;     // L of the pitch balance [m]
-  double wheelbase = 0.0;         // w of the pitch balance [m]
+  double bogie_spacing = 0.0;  // L of the pitch balance [m]
+  double wheelbase = 0.0;      // w of the pitch balance [m]
 };
 
 struct Signal;  // simulation/signals.hpp
@@ -68,9 +68,9 @@ struct Model {
   AllocationParams allocation;
   BlendingParams blending;
   ConditioningParams conditioning;
-  double map_origin = 0.0;       // adhesion map: first cell starts here [m]
+  double map_origin = 0.0;  // adhesion map: first cell starts here [m]
   std::size_t map_cells = 0;
-  double mass = 0.0;            // Σ M [kg]
+  double mass = 0.0;  // Σ M [kg]
   DavisParams davis;
   SegmentMap<AdhesionCondition> adhesion;
   SegmentMap<double> gradient;
@@ -83,7 +83,7 @@ struct Model {
   double time_limit = 0.0;
   double distance_limit = 0.0;
   double slide_creepage = 0.0;
-  std::vector<Column> outputs;  // simulation.outputs resolved (simulation/output_selection.hpp)
+  std::vector<Column> outputs;      // simulation.outputs resolved (simulation/output_selection.hpp)
   std::size_t delay_line_size = 0;  // total dead-time slots over all wheelsets
 };
 

@@ -15,9 +15,12 @@ constexpr std::string_view syntax =
 
 const char* scope_name(SignalScope s) {
   switch (s) {
-    case SignalScope::train: return "train";
-    case SignalScope::vehicle: return "vehicle";
-    case SignalScope::wheelset: return "wheelset";
+    case SignalScope::train:
+      return "train";
+    case SignalScope::vehicle:
+      return "vehicle";
+    case SignalScope::wheelset:
+      return "wheelset";
   }
   return "unknown";
 }
@@ -26,9 +29,12 @@ std::string_view prefix(SignalScope s) { return s == SignalScope::vehicle ? "veh
 
 std::size_t place_count(const Model& m, SignalScope s) {
   switch (s) {
-    case SignalScope::train: return 1;
-    case SignalScope::vehicle: return m.vehicles.size();
-    case SignalScope::wheelset: return m.wheelsets.size();
+    case SignalScope::train:
+      return 1;
+    case SignalScope::vehicle:
+      return m.vehicles.size();
+    case SignalScope::wheelset:
+      return m.wheelsets.size();
   }
   return 0;
 }
@@ -93,8 +99,8 @@ class Selector {
       fail("a vehicle or wheelset signal after the place (" + n + " is a train signal: write \"" + n + "\")");
     }
     if (s.scope == SignalScope::vehicle && p.scope == SignalScope::wheelset) {
-      fail("a wheelset signal after a wheelset (" + n + " is a vehicle signal: address it by vehicle, e.g. \"veh1." + n +
-           "\")");
+      fail("a wheelset signal after a wheelset (" + n + " is a vehicle signal: address it by vehicle, e.g. \"veh1." +
+           n + "\")");
     }
     mark_at(s, p);
   }

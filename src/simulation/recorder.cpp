@@ -18,7 +18,8 @@ std::optional<std::size_t> Recorder::find_column(std::string_view name) const no
 }
 
 void Recorder::sample(const Model& m, const State& s, const StepOutputs& o) {
-  if (rows_ % rows_per_block_ == 0) blocks_.push_back(std::make_unique_for_overwrite<double[]>(rows_per_block_ * row_length_));
+  if (rows_ % rows_per_block_ == 0)
+    blocks_.push_back(std::make_unique_for_overwrite<double[]>(rows_per_block_ * row_length_));
   double* row = blocks_.back().get() + (rows_ % rows_per_block_) * row_length_;
   *row++ = s.time;
   for (const Column& c : columns_) *row++ = c.signal->value(m, s, o, c.index);

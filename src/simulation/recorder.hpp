@@ -43,7 +43,7 @@ class Recorder {
   }
 
   std::vector<Column> columns_;
-  std::size_t row_length_ = 1;      // time, then each column
+  std::size_t row_length_ = 1;  // time, then each column
   std::size_t rows_per_block_ = 1;
   std::size_t rows_ = 0;
   std::vector<std::unique_ptr<double[]>> blocks_;

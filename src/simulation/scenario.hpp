@@ -27,35 +27,37 @@ inline constexpr Choice<OutputFormat> output_format_choices[] = {
 };
 
 struct SimulationParams {
-  double time_step = 5e-3;        // [s]; justified by the convergence study (docs/model.md §numerics)
-  double output_interval = 0.05;  // time-series sample interval [s] (20 Hz)
-  double time_limit = 600.0;      // a run ends here if not stopped [s]
-  double distance_limit = 20000.0;  // a run ends after this distance if not stopped [m]
-  double slide_creepage = 0.10;   // creepage above which a wheelset counts as sliding in the summary [1]
+  double time_step = 5e-3;           // [s]; justified by the convergence study (docs/model.md §numerics)
+  double output_interval = 0.05;     // time-series sample interval [s] (20 Hz)
+  double time_limit = 600.0;         // a run ends here if not stopped [s]
+  double distance_limit = 20000.0;   // a run ends after this distance if not stopped [m]
+  double slide_creepage = 0.10;      // creepage above which a wheelset counts as sliding in the summary [1]
   std::vector<std::string> outputs;  // time-series signals to record, as patterns (empty: all)
   OutputFormat format = OutputFormat::csv;
 };
 
 template <class V>
 void visit(V& v, SimulationParams& p) {
-  v.quantity(p.time_step, {"time_step", Dimension::time, "Integration time step",
-                           "convergence study, docs/model.md §numerics"},
+  v.quantity(p.time_step,
+             {"time_step", Dimension::time, "Integration time step", "convergence study, docs/model.md §numerics"},
              between(1e-6, 0.1, "converged at 5 ms; 1 µs resolves anything, 0.1 s misses the brake dynamics"));
   v.quantity(p.output_interval, {"output_interval", Dimension::time, "Interval between time-series samples", "user"},
              between(1e-6, 60.0, "at least the smallest time step; a minute samples a stop"));
   v.quantity(p.time_limit, {"time_limit", Dimension::time, "End the run after this time if not at standstill", "user"},
              above(0.0, max_run_time, run_time_reason));
-  v.quantity(p.distance_limit, {"distance_limit", Dimension::length,
-                                "End the run after this distance if not at standstill", "user"},
+  v.quantity(p.distance_limit,
+             {"distance_limit", Dimension::length, "End the run after this distance if not at standstill", "user"},
              above(0.0, 2e6, "2000 km; even a stop from 150 m/s at 0.01 m/s² is over in 1125 km"));
-  v.quantity(p.slide_creepage, {"slide_creepage", Dimension::dimensionless,
-                                "Creepage above which a wheelset counts as sliding (summary)", "choice, docs/model.md"},
+  v.quantity(p.slide_creepage,
+             {"slide_creepage", Dimension::dimensionless, "Creepage above which a wheelset counts as sliding (summary)",
+              "choice, docs/model.md"},
              slide_ratio);
   v.text_list(p.outputs, {"outputs", Dimension::dimensionless,
                           "Time-series signals to record: speed, creepage (every wheelset), ws1.creepage, "
                           "ws3-6.adhesion, ws*.creepage, veh2.*, * (empty: all; see below)",
                           "paper §5"});
-  v.choice(p.format, {"format", Dimension::dimensionless, "File format of the time series (`labrador run --format`)", "user"},
+  v.choice(p.format,
+           {"format", Dimension::dimensionless, "File format of the time series (`labrador run --format`)", "user"},
            std::span<const Choice<OutputFormat>>(output_format_choices));
   v.check(p.output_interval >= p.time_step, "output_interval", "output_interval ≥ time_step");
 }
@@ -76,7 +78,8 @@ void visit_scenario(V& v, Scenario& s, Train& train) {
   v.text(s.name, {"name", Dimension::dimensionless, "Title of the scenario", "user"});
   v.table(train, {"train", Dimension::dimensionless, "Train module", "paper §2.2"});
   v.table(s.environment, {"environment", Dimension::dimensionless, "Environment layer", "paper §2.1"});
-  v.table(s.brake_controller, {"brake_controller", Dimension::dimensionless, "Driver's brake controller", "paper §3.5"});
+  v.table(s.brake_controller,
+          {"brake_controller", Dimension::dimensionless, "Driver's brake controller", "paper §3.5"});
   v.table_list(s.adhesion_conditions, {"adhesion_conditions", Dimension::dimensionless,
                                        "User-defined adhesion conditions (Polach parameter sets)", "paper §3.3"});
   v.table(s.simulation, {"simulation", Dimension::dimensionless, "Time step, outputs and stop conditions", "labrador"});

@@ -76,8 +76,7 @@ bool Simulation::step() {
 
 void Simulation::run_until(double time, double position) {
   const double half_step = 0.5 * m_.time_step;
-  while (r_.final_state.time < time - half_step && r_.final_state.position < position && step()) {
-  }
+  while (r_.final_state.time < time - half_step && r_.final_state.position < position && step()) {}
 }
 
 void Simulation::cancel() noexcept {

@@ -19,37 +19,37 @@
 namespace labrador {
 
 struct State {
-  double time = 0.0;       // t [s]
-  double position = 0.0;   // x, leading wheelset [m]
-  double speed = 0.0;      // ẋ [m/s]
+  double time = 0.0;          // t [s]
+  double position = 0.0;      // x, leading wheelset [m]
+  double speed = 0.0;         // ẋ [m/s]
   double acceleration = 0.0;  // ẍ of the last step, for the load transfer [m/s²]
   std::uint64_t step_count = 0;
   std::vector<WheelsetState> wheelsets;
-  std::vector<double> delay_line;        // friction torque demands awaiting their dead time [N·m]
-  std::vector<WspState> wsp;             // per WSP channel
-  std::vector<double> reference_speed;   // per vehicle: the WSP's train speed [m/s]
+  std::vector<double> delay_line;           // friction torque demands awaiting their dead time [N·m]
+  std::vector<WspState> wsp;                // per WSP channel
+  std::vector<double> reference_speed;      // per vehicle: the WSP's train speed [m/s]
   std::vector<double> sampled_wheel_speed;  // per wheelset: ωR at the last WSP sample [m/s]
-  std::vector<SanderState> sanders;      // per fitted sander
-  AdhesionMapState adhesion_map;         // what the wheelsets have left on the rail head
+  std::vector<SanderState> sanders;         // per fitted sander
+  AdhesionMapState adhesion_map;            // what the wheelsets have left on the rail head
 };
 
 struct StepOutputs {
-  double brake_demand = 0.0;    // driver's demand [m/s²]
-  double acceleration = 0.0;    // ẍ, eq. (5) [m/s²]
-  double drag = 0.0;            // F_w, eq. (12) [N]
-  double gradient_force = 0.0;  // Σ F_grad, eq. (13) [N]
-  std::vector<double> vehicle_gradient;           // i at each vehicle centre [1]
-  std::vector<double> friction_force_demand;      // per wheelset, at the rail [N]
-  std::vector<double> dynamic_force_demand;       // per wheelset, at the rail [N]
-  std::vector<std::size_t> adhesion_segment;      // incoming adhesion: segment of m.adhesion per wheelset
-  std::vector<RailConditioning> rail_found;        // map increments found at each wheelset
-  std::vector<RailConditioning> rail_under;        // … with its own sander's sand (§2.8)
-  std::vector<double> adhesion_in;                // μ0 of the incoming adhesion, sand and cleaning included [1]
-  std::vector<double> adhesion_out;               // μ0 left behind [1]
-  std::vector<double> wheel_load;                 // normal load, both wheels [N]
-  std::vector<double> wsp_slide;                  // slide measured by its WSP channel [1]
-  std::vector<double> sand_boost;                 // its own sander's boost this step [1]
-  std::vector<double> vehicle_demand;             // brake force asked of each vehicle [N]
+  double brake_demand = 0.0;                  // driver's demand [m/s²]
+  double acceleration = 0.0;                  // ẍ, eq. (5) [m/s²]
+  double drag = 0.0;                          // F_w, eq. (12) [N]
+  double gradient_force = 0.0;                // Σ F_grad, eq. (13) [N]
+  std::vector<double> vehicle_gradient;       // i at each vehicle centre [1]
+  std::vector<double> friction_force_demand;  // per wheelset, at the rail [N]
+  std::vector<double> dynamic_force_demand;   // per wheelset, at the rail [N]
+  std::vector<std::size_t> adhesion_segment;  // incoming adhesion: segment of m.adhesion per wheelset
+  std::vector<RailConditioning> rail_found;   // map increments found at each wheelset
+  std::vector<RailConditioning> rail_under;   // … with its own sander's sand (§2.8)
+  std::vector<double> adhesion_in;            // μ0 of the incoming adhesion, sand and cleaning included [1]
+  std::vector<double> adhesion_out;           // μ0 left behind [1]
+  std::vector<double> wheel_load;             // normal load, both wheels [N]
+  std::vector<double> wsp_slide;              // slide measured by its WSP channel [1]
+  std::vector<double> sand_boost;             // its own sander's boost this step [1]
+  std::vector<double> vehicle_demand;         // brake force asked of each vehicle [N]
   std::vector<WheelsetOutputs> wheelsets;
 };
 

@@ -29,12 +29,12 @@ struct EnergyLedger {
 };
 
 struct WheelsetStatistics {
-  double max_creepage = 0.0;     // max |s|
-  double slide_time = 0.0;       // time with |s| > slide_creepage [s]
-  double slide_distance = 0.0;   // train distance run while sliding [m]
-  double locked_time = 0.0;      // time held at θ̇ = 0 [s]
-  double longest_lock = 0.0;     // longest continuous time held at θ̇ = 0 [s]
-  double current_lock = 0.0;     // the lock in progress [s]
+  double max_creepage = 0.0;          // max |s|
+  double slide_time = 0.0;            // time with |s| > slide_creepage [s]
+  double slide_distance = 0.0;        // train distance run while sliding [m]
+  double locked_time = 0.0;           // time held at θ̇ = 0 [s]
+  double longest_lock = 0.0;          // longest continuous time held at θ̇ = 0 [s]
+  double current_lock = 0.0;          // the lock in progress [s]
   double max_temperature_rise = 0.0;  // max θ_w above the rail [K]
 };
 

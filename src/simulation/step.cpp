@@ -73,7 +73,8 @@ void load_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
     const VehicleModel& vm = m.vehicles[vi];
     const std::size_t first = vm.first_wheelset;
     if (!vm.load_transfer.enabled) {
-      for (std::size_t j = first; j < first + vm.wheelset_count; ++j) out.wheel_load[j] = 2.0 * m.wheelsets[j].wheel_load;
+      for (std::size_t j = first; j < first + vm.wheelset_count; ++j)
+        out.wheel_load[j] = 2.0 * m.wheelsets[j].wheel_load;
       continue;
     }
     const double i = out.vehicle_gradient[vi];
@@ -183,8 +184,8 @@ void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcep
     const double x = s.position - m.wheelsets[j].offset;
     out.adhesion_segment[j] = m.adhesion.index_at(x);
     out.rail_found[j] = s.adhesion_map.read(x);
-    out.adhesion_in[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + out.rail_found[j].sand + out.rail_found[j].cleaning +
-                         sand_layer_boost(m.conditioning, out.rail_found[j].sand_mass);
+    out.adhesion_in[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + out.rail_found[j].sand +
+                         out.rail_found[j].cleaning + sand_layer_boost(m.conditioning, out.rail_found[j].sand_mass);
   }
 }
 

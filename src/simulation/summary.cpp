@@ -29,14 +29,15 @@ RunSummary summarise(const Model& m, const RunResult& r) {
   s.stopping_time = f.time;
   // Mean deceleration by time (Δv/t) and by distance (v0²/2s, EN 14531-1's mean-value convention).
   s.mean_deceleration = f.time > 0 ? (m.initial_speed - f.speed) / f.time : 0.0;
-  s.mean_deceleration_distance = s.stopping_distance > 0
-                                     ? (m.initial_speed * m.initial_speed - f.speed * f.speed) / (2.0 * s.stopping_distance)
-                                     : 0.0;
+  s.mean_deceleration_distance =
+      s.stopping_distance > 0 ? (m.initial_speed * m.initial_speed - f.speed * f.speed) / (2.0 * s.stopping_distance)
+                              : 0.0;
   if (r.recording) s.adhesion_utilisation = adhesion_utilisation(m, *r.recording);
 
   const EnergyLedger& e = r.statistics.energy;
-  s.energy = {e.initial_kinetic, kinetic_energy(m, f),  e.work.friction_brake, e.work.dynamic_brake,
-              e.work.drag,       e.work.gradient,       e.work.slip,           energy_balance_residual(m, f, r.statistics)};
+  s.energy = {
+      e.initial_kinetic, kinetic_energy(m, f), e.work.friction_brake, e.work.dynamic_brake,
+      e.work.drag,       e.work.gradient,      e.work.slip,           energy_balance_residual(m, f, r.statistics)};
 
   s.rail_temperature = m.rail_temperature;
   for (std::size_t j = 0; j < r.statistics.wheelsets.size(); ++j) {

@@ -46,7 +46,7 @@ std::span<const Choice<EndReason>> end_reasons() noexcept;
 struct EnergySummary {
   double initial_kinetic = 0.0;  // ½Mẋ0² + ½ΣJθ̇0² [J]
   double final_kinetic = 0.0;
-  double friction_brake = 0.0;   // work done on each sink [J]
+  double friction_brake = 0.0;  // work done on each sink [J]
   double dynamic_brake = 0.0;
   double drag = 0.0;
   double gradient = 0.0;
@@ -109,9 +109,9 @@ void visit(V& v, const ChannelSummary& c) {
   v.index_list(c.wheelsets, {"wheelsets", "", "Wheelsets it acts on"});
   v.count(c.releases, {"releases", "", "Brake releases (WSP cycles), paper §3.6"});
   v.count(c.reapplications, {"reapplications", "", "Brake re-applications"});
-  v.optional_flag(c.dynamic_brake_isolated,
-                  {"dynamic_brake_isolated", "", "It isolated the dynamic brake for the rest of the stop (§2.6); "
-                                                 "only for a channel on a vehicle with a dynamic brake"});
+  v.optional_flag(c.dynamic_brake_isolated, {"dynamic_brake_isolated", "",
+                                             "It isolated the dynamic brake for the rest of the stop (§2.6); "
+                                             "only for a channel on a vehicle with a dynamic brake"});
 }
 
 struct WspSummary {
@@ -171,8 +171,8 @@ struct RunSummary {
   double final_speed = 0.0;
   double stopping_distance = 0.0;
   double stopping_time = 0.0;
-  double mean_deceleration = 0.0;           // Δv/t
-  double mean_deceleration_distance = 0.0;  // (v0² − v²)/2s
+  double mean_deceleration = 0.0;              // Δv/t
+  double mean_deceleration_distance = 0.0;     // (v0² − v²)/2s
   std::optional<double> adhesion_utilisation;  // simulation/utilisation.hpp; needs the recorded signals
   double rail_temperature = 0.0;
   double max_contact_temperature = 0.0;  // the rail temperature is constant: rail + the largest rise
@@ -215,7 +215,8 @@ void visit(V& v, const RunSummary& s) {
   v.number(s.slide_creepage_threshold,
            {"slide_creepage_threshold", "1", "Creepage above which a wheelset counts as sliding"});
   v.number(s.time_step, {"time_step_s", "s", "Integration time step"});
-  v.table_list(s.warnings, {"warnings", "", "Unusual values of the scenario, used as given (docs/bounds.md, Warnings)"});
+  v.table_list(s.warnings,
+               {"warnings", "", "Unusual values of the scenario, used as given (docs/bounds.md, Warnings)"});
 }
 
 // What the run `r` of `m` amounts to.

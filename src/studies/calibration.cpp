@@ -42,7 +42,8 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 // A simulated signal linearly interpolated onto the measured times, held after its last sample.
-std::vector<double> interpolate(const Recorder& rec, std::size_t column, double offset, const std::vector<double>& times) {
+std::vector<double> interpolate(const Recorder& rec, std::size_t column, double offset,
+                                const std::vector<double>& times) {
   std::vector<double> out;
   std::size_t row = 0;
   for (const double t : times) {
@@ -63,7 +64,8 @@ std::vector<double> solve(std::vector<std::vector<double>> a, std::vector<double
   const std::size_t p = b.size();
   for (std::size_t c = 0; c < p; ++c) {
     std::size_t pivot = c;
-    for (std::size_t r = c + 1; r < p; ++r) if (std::abs(a[r][c]) > std::abs(a[pivot][c])) pivot = r;
+    for (std::size_t r = c + 1; r < p; ++r)
+      if (std::abs(a[r][c]) > std::abs(a[pivot][c])) pivot = r;
     std::swap(a[c], a[pivot]);
     std::swap(b[c], b[pivot]);
     for (std::size_t r = c + 1; r < p; ++r) {
@@ -209,7 +211,8 @@ MeasuredRun read_measured_run(const std::filesystem::path& file, const Calibrati
     double x = nan;
     const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
     if (ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(x)) {
-      measured_error(file, n, header[c], "\"" + cell + "\"", required ? "a finite number" : "a finite number or nothing");
+      measured_error(file, n, header[c], "\"" + cell + "\"",
+                     required ? "a finite number" : "a finite number or nothing");
     }
     return x;
   };
@@ -220,7 +223,8 @@ MeasuredRun read_measured_run(const std::filesystem::path& file, const Calibrati
     if (line.empty()) continue;
     const std::vector<std::string> cells = split(line);
     const double t = number(cells, time_at, n, true);
-    if (!m.time.empty() && !(t > m.time.back())) measured_error(file, n, header[time_at], number_text(t), "times that increase");
+    if (!m.time.empty() && !(t > m.time.back()))
+      measured_error(file, n, header[time_at], number_text(t), "times that increase");
     m.time.push_back(t);
     for (std::size_t k = 0; k < at.size(); ++k) m.signals[k].push_back(number(cells, at[k], n, false));
   }
@@ -307,8 +311,8 @@ void write_calibration(const std::filesystem::path& dir, bool force, const Study
   std::string fit = "key,unit,start,fitted,standard_error,min,max\n";
   for (std::size_t j = 0; j < spec.variables.size(); ++j) {
     const StudyVariable& v = spec.variables[j];
-    fit += fmt::format("{},{},{},{},{},{},{}\n", v.key, v.unit, r.start[j], r.fitted[j], number_text(r.standard_error[j]),
-                       v.lower, v.upper);
+    fit += fmt::format("{},{},{},{},{},{},{}\n", v.key, v.unit, r.start[j], r.fitted[j],
+                       number_text(r.standard_error[j]), v.lower, v.upper);
   }
   std::string residual = "signal,simulated,sigma,rms\n";
   for (std::size_t k = 0; k < spec.calibration.signals.size(); ++k) {
@@ -318,7 +322,8 @@ void write_calibration(const std::filesystem::path& dir, bool force, const Study
   residual += fmt::format("# points {}, sum of squares {}, residual variance {}, iterations {}, runs {}\n", r.points,
                           r.sum_of_squares, number_text(r.residual_variance), r.iterations, r.evaluations);
   std::string traces = "time";
-  for (const CalibrationSignal& g : spec.calibration.signals) traces += ",measured." + g.column + ",simulated." + g.column;
+  for (const CalibrationSignal& g : spec.calibration.signals)
+    traces += ",measured." + g.column + ",simulated." + g.column;
   traces += "\n";
   for (std::size_t i = 0; i < r.measured.time.size(); ++i) {
     traces += number_text(r.measured.time[i]);
@@ -342,7 +347,8 @@ std::string calibration_summary(const StudySpec& spec, const CalibrationResult& 
     out += fmt::format(" {} = {} ± {}{}{}", spec.variables[j].key, r.fitted[j], r.standard_error[j],
                        spec.variables[j].unit.empty() ? "" : " ", spec.variables[j].unit);
   }
-  for (std::size_t k = 0; k < r.rms.size(); ++k) out += fmt::format("; RMS {} {}", spec.calibration.signals[k].column, r.rms[k]);
+  for (std::size_t k = 0; k < r.rms.size(); ++k)
+    out += fmt::format("; RMS {} {}", spec.calibration.signals[k].column, r.rms[k]);
   return out;
 }
 

@@ -31,16 +31,16 @@ MeasuredRun read_measured_run(const std::filesystem::path& file, const Calibrati
 
 struct CalibrationResult {
   MeasuredRun measured;
-  std::vector<double> start;           // per key, in its unit
-  std::vector<double> fitted;          // per key, in its unit
-  std::vector<double> standard_error;  // per key: √ of the covariance's diagonal
+  std::vector<double> start;                   // per key, in its unit
+  std::vector<double> fitted;                  // per key, in its unit
+  std::vector<double> standard_error;          // per key: √ of the covariance's diagonal
   std::vector<std::vector<double>> simulated;  // at the fit, per signal, per measured time
-  std::vector<double> rms;             // per signal: RMS of simulated − measured, in the signal's unit
-  double sum_of_squares = 0.0;         // Σ r² (r divided by σ) at the fit
-  double residual_variance = 0.0;      // s² = Σ r²/(n − p)
-  std::size_t points = 0;              // n, the measured values fitted
+  std::vector<double> rms;                     // per signal: RMS of simulated − measured, in the signal's unit
+  double sum_of_squares = 0.0;                 // Σ r² (r divided by σ) at the fit
+  double residual_variance = 0.0;              // s² = Σ r²/(n − p)
+  std::size_t points = 0;                      // n, the measured values fitted
   std::size_t iterations = 0;
-  std::size_t evaluations = 0;         // runs
+  std::size_t evaluations = 0;  // runs
 };
 
 CalibrationResult calibrate(const StudySpec& spec, const BaseScenario& base, const MeasuredRun& measured,

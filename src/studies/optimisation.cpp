@@ -24,13 +24,20 @@ std::string number_text(double x) { return std::isnan(x) ? "" : fmt::format("{}"
 
 nlopt::algorithm nlopt_algorithm(Method m) {
   switch (m) {
-    case Method::direct: return nlopt::GN_DIRECT_L;
-    case Method::crs2: return nlopt::GN_CRS2_LM;
-    case Method::isres: return nlopt::GN_ISRES;
-    case Method::cobyla: return nlopt::LN_COBYLA;
-    case Method::bobyqa: return nlopt::LN_BOBYQA;
-    case Method::nelder_mead: return nlopt::LN_NELDERMEAD;
-    case Method::nsga2: break;
+    case Method::direct:
+      return nlopt::GN_DIRECT_L;
+    case Method::crs2:
+      return nlopt::GN_CRS2_LM;
+    case Method::isres:
+      return nlopt::GN_ISRES;
+    case Method::cobyla:
+      return nlopt::LN_COBYLA;
+    case Method::bobyqa:
+      return nlopt::LN_BOBYQA;
+    case Method::nelder_mead:
+      return nlopt::LN_NELDERMEAD;
+    case Method::nsga2:
+      break;
   }
   return nlopt::LN_COBYLA;
 }
@@ -59,8 +66,10 @@ class Search {
   Search(const StudySpec& spec, const BaseScenario& base, unsigned threads)
       : spec_(spec), base_(base), threads_(threads) {
     result.runs.measures = measure_names();
-    for (const Objective& o : spec.optimisation.objectives) objective_at_.push_back(measure_index(result.runs.measures, o.measure));
-    for (const Constraint& c : spec.optimisation.constraints) constraint_at_.push_back(measure_index(result.runs.measures, c.measure));
+    for (const Objective& o : spec.optimisation.objectives)
+      objective_at_.push_back(measure_index(result.runs.measures, o.measure));
+    for (const Constraint& c : spec.optimisation.constraints)
+      constraint_at_.push_back(measure_index(result.runs.measures, c.measure));
   }
 
   std::vector<std::vector<double>> evaluate(const std::vector<std::vector<double>>& points) {
@@ -82,9 +91,11 @@ class Search {
     for (std::size_t i = 0; i < points.size(); ++i) {
       const std::vector<double>& m = runs.values[i];
       double excess = 0.0;
-      for (std::size_t k = 0; k < constraint_at_.size(); ++k) excess += violation(spec_.optimisation.constraints[k], m[constraint_at_[k]]);
+      for (std::size_t k = 0; k < constraint_at_.size(); ++k)
+        excess += violation(spec_.optimisation.constraints[k], m[constraint_at_[k]]);
       std::vector<double> f;
-      for (std::size_t k = 0; k < objective_at_.size(); ++k) f.push_back(objective_value(spec_.optimisation.objectives[k], m[objective_at_[k]]));
+      for (std::size_t k = 0; k < objective_at_.size(); ++k)
+        f.push_back(objective_value(spec_.optimisation.objectives[k], m[objective_at_[k]]));
       std::vector<double> p = f;
       for (double& y : p) y = std::isnan(y) ? unusable : y + spec_.optimisation.penalty * excess;
       penalised.push_back(std::move(p));
@@ -175,12 +186,14 @@ void choose(const OptimisationSettings& o, OptimisationResult& r) {
     const std::size_t m = o.objectives.size();
     std::vector<double> lo(m, std::numeric_limits<double>::infinity()), hi(m, -lo[0]);
     for (const std::size_t i : r.pareto) {
-      for (std::size_t k = 0; k < m; ++k) lo[k] = std::min(lo[k], r.objectives[i][k]), hi[k] = std::max(hi[k], r.objectives[i][k]);
+      for (std::size_t k = 0; k < m; ++k)
+        lo[k] = std::min(lo[k], r.objectives[i][k]), hi[k] = std::max(hi[k], r.objectives[i][k]);
     }
     double nearest = std::numeric_limits<double>::infinity();
     for (const std::size_t i : r.pareto) {
       double d = 0.0;
-      for (std::size_t k = 0; k < m; ++k) d += std::pow(hi[k] > lo[k] ? (r.objectives[i][k] - lo[k]) / (hi[k] - lo[k]) : 0.0, 2);
+      for (std::size_t k = 0; k < m; ++k)
+        d += std::pow(hi[k] > lo[k] ? (r.objectives[i][k] - lo[k]) / (hi[k] - lo[k]) : 0.0, 2);
       if (d < nearest) nearest = d, r.best = i;
     }
     return;
@@ -211,11 +224,14 @@ std::string evaluations_csv(const StudySpec& spec, const OptimisationResult& r, 
   const OptimisationSettings& o = spec.optimisation;
   std::vector<std::size_t> at;
   std::string out = "evaluation" + key_header(spec) + ",feasible,violation";
-  for (const Objective& x : o.objectives) out += "," + x.measure, at.push_back(measure_index(r.runs.measures, x.measure));
-  for (const Constraint& c : o.constraints) out += "," + c.measure, at.push_back(measure_index(r.runs.measures, c.measure));
+  for (const Objective& x : o.objectives)
+    out += "," + x.measure, at.push_back(measure_index(r.runs.measures, x.measure));
+  for (const Constraint& c : o.constraints)
+    out += "," + c.measure, at.push_back(measure_index(r.runs.measures, c.measure));
   out += "\n";
   for (const std::size_t i : rows) {
-    out += std::to_string(i + 1) + point_cells(r.x[i]) + (r.violation[i] == 0.0 ? ",1," : ",0,") + number_text(r.violation[i]);
+    out += std::to_string(i + 1) + point_cells(r.x[i]) + (r.violation[i] == 0.0 ? ",1," : ",0,") +
+           number_text(r.violation[i]);
     for (const std::size_t k : at) out += "," + number_text(r.runs.values[i][k]);
     out += "\n";
   }
@@ -226,9 +242,12 @@ std::string evaluations_csv(const StudySpec& spec, const OptimisationResult& r, 
 
 double objective_value(const Objective& o, double measure) {
   switch (o.sense) {
-    case Sense::minimise: return measure;
-    case Sense::maximise: return -measure;
-    case Sense::target: return std::abs(measure - o.target);
+    case Sense::minimise:
+      return measure;
+    case Sense::maximise:
+      return -measure;
+    case Sense::target:
+      return std::abs(measure - o.target);
   }
   return measure;
 }
@@ -257,7 +276,9 @@ std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& v
 
 OptimisationResult optimise(const StudySpec& spec, const BaseScenario& base, unsigned threads) {
   Search search(spec, base, threads);
-  const Evaluate evaluate = [&search](const std::vector<std::vector<double>>& points) { return search.evaluate(points); };
+  const Evaluate evaluate = [&search](const std::vector<std::vector<double>>& points) {
+    return search.evaluate(points);
+  };
   if (spec.optimisation.method == Method::nsga2) {
     nsga2_search(spec.optimisation, spec.variables.size(), spec.seed, evaluate);
   } else {
@@ -270,7 +291,8 @@ OptimisationResult optimise(const StudySpec& spec, const BaseScenario& base, uns
 io::LoadedScenario load_point(const StudySpec& spec, const BaseScenario& base, const std::vector<double>& x) {
   io::Node doc = base.document;
   std::vector<io::Assignment> edits = spec.set;
-  for (std::size_t j = 0; j < x.size(); ++j) edits.push_back({spec.variables[j].key, unit_value(x[j], spec.variables[j].unit)});
+  for (std::size_t j = 0; j < x.size(); ++j)
+    edits.push_back({spec.variables[j].key, unit_value(x[j], spec.variables[j].unit)});
   io::assign_all(doc, edits);
   return io::load_scenario_document(doc, base.source);
 }
@@ -289,7 +311,8 @@ void write_optimisation(const std::filesystem::path& dir, bool force, const Stud
                                        {"best.csv", text(evaluations_csv(spec, r, {r.best}))},
                                        {"best.toml", text(point_scenario_toml(spec, base, r.x[r.best]))},
                                        {"study.resolved.toml", text(resolved_study_toml(spec, base.source))}};
-  if (spec.optimisation.objectives.size() > 1) files.push_back({"pareto.csv", text(evaluations_csv(spec, r, r.pareto))});
+  if (spec.optimisation.objectives.size() > 1)
+    files.push_back({"pareto.csv", text(evaluations_csv(spec, r, r.pareto))});
   io::write_directory(dir, force, files);
 }
 

@@ -29,7 +29,9 @@ struct StudyBatch {
   vector_double operator()(const pagmo::problem& p, const vector_double& dvs) const {
     const std::size_t n = p.get_nx();
     std::vector<std::vector<double>> points;
-    for (std::size_t i = 0; i < dvs.size(); i += n) points.emplace_back(dvs.begin() + static_cast<std::ptrdiff_t>(i), dvs.begin() + static_cast<std::ptrdiff_t>(i + n));
+    for (std::size_t i = 0; i < dvs.size(); i += n)
+      points.emplace_back(dvs.begin() + static_cast<std::ptrdiff_t>(i),
+                          dvs.begin() + static_cast<std::ptrdiff_t>(i + n));
     vector_double out;
     for (const std::vector<double>& f : (*evaluate)(points)) out.insert(out.end(), f.begin(), f.end());
     return out;

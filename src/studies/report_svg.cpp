@@ -17,11 +17,20 @@ std::string escaped(const std::string& s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -75,15 +84,17 @@ class Frame {
         width, height, width / 2, escaped(axes.title));
     const double ys = nice_step(y_.hi - y_.lo, 5);
     for (double v = y_.lo; y_ticks && v <= y_.hi + ys * 1e-6; v += ys) {
-      svg_ += fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#e0e0e0\"/>"
-                          "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\">{5}</text>\n",
-                          left, width - right, py(v), left - 6, py(v) + 4, number_label(v, ys));
+      svg_ += fmt::format(
+          "<line x1=\"{0}\" x2=\"{1}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#e0e0e0\"/>"
+          "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\">{5}</text>\n",
+          left, width - right, py(v), left - 6, py(v) + 4, number_label(v, ys));
     }
     const double xs = nice_step(x_.hi - x_.lo, 6);
     for (double v = x_.lo; v <= x_.hi + xs * 1e-6; v += xs) {
-      svg_ += fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#e0e0e0\"/>"
-                          "<text x=\"{0:.1f}\" y=\"{3}\" text-anchor=\"middle\">{4}</text>\n",
-                          px(v), top, height - bottom, height - bottom + 16, number_label(v, xs));
+      svg_ += fmt::format(
+          "<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#e0e0e0\"/>"
+          "<text x=\"{0:.1f}\" y=\"{3}\" text-anchor=\"middle\">{4}</text>\n",
+          px(v), top, height - bottom, height - bottom + 16, number_label(v, xs));
     }
     svg_ += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", left,
                         top, width - left - right, height - top - bottom);
@@ -94,14 +105,17 @@ class Frame {
   }
 
   [[nodiscard]] double px(double x) const { return left + (x - x_.lo) / (x_.hi - x_.lo) * (width - left - right); }
-  [[nodiscard]] double py(double y) const { return height - bottom - (y - y_.lo) / (y_.hi - y_.lo) * (height - top - bottom); }
+  [[nodiscard]] double py(double y) const {
+    return height - bottom - (y - y_.lo) / (y_.hi - y_.lo) * (height - top - bottom);
+  }
 
   void add(const std::string& s) { svg_ += s; }
   void marker(std::optional<double> x) {
     if (!x) return;
-    svg_ += fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#c0392b\" "
-                        "stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n",
-                        px(*x), top, height - bottom);
+    svg_ += fmt::format(
+        "<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#c0392b\" "
+        "stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n",
+        px(*x), top, height - bottom);
   }
   std::string done() { return svg_ + "</svg>\n"; }
 
@@ -148,9 +162,10 @@ std::string svg_histogram(const std::vector<double>& values, std::size_t bins, c
     const double x0 = f.px(nx.lo + w * static_cast<double>(b));
     const double x1 = f.px(nx.lo + w * static_cast<double>(b + 1));
     const double y1 = f.py(static_cast<double>(counts[b]));
-    f.add(fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\" "
-                      "fill-opacity=\"0.8\" stroke=\"white\"/>\n",
-                      x0, y1, x1 - x0, f.py(0) - y1, ink));
+    f.add(
+        fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\" "
+                    "fill-opacity=\"0.8\" stroke=\"white\"/>\n",
+                    x0, y1, x1 - x0, f.py(0) - y1, ink));
   }
   f.marker(marker);
   return f.done();
@@ -169,7 +184,8 @@ std::string svg_cdf(const std::vector<double>& values, const Axes& axes, std::op
     sy.insert(sy.end(), {static_cast<double>(i) / static_cast<double>(v.size()),
                          static_cast<double>(i + 1) / static_cast<double>(v.size())});
   }
-  f.add(fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>\n", polyline(f, sx, sy), ink));
+  f.add(fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>\n", polyline(f, sx, sy),
+                    ink));
   f.marker(marker);
   return f.done();
 }
@@ -200,10 +216,11 @@ std::string svg_tornado(const std::vector<Bar>& bars, double base, const Axes& a
   f.add(fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#222\"/>\n", f.px(base), top,
                     height - bottom));
   if (!legend) return f.done();
-  f.add(fmt::format("<rect x=\"{0}\" y=\"{1}\" width=\"10\" height=\"10\" fill=\"#2e86c1\"/>"
-                    "<text x=\"{2}\" y=\"{3}\">low</text><rect x=\"{4}\" y=\"{1}\" width=\"10\" height=\"10\" "
-                    "fill=\"#e67e22\"/><text x=\"{5}\" y=\"{3}\">high</text>\n",
-                    width - 130, top - 16, width - 116, top - 7, width - 80, width - 66));
+  f.add(
+      fmt::format("<rect x=\"{0}\" y=\"{1}\" width=\"10\" height=\"10\" fill=\"#2e86c1\"/>"
+                  "<text x=\"{2}\" y=\"{3}\">low</text><rect x=\"{4}\" y=\"{1}\" width=\"10\" height=\"10\" "
+                  "fill=\"#e67e22\"/><text x=\"{5}\" y=\"{3}\">high</text>\n",
+                  width - 130, top - 16, width - 116, top - 7, width - 80, width - 66));
   return f.done();
 }
 
@@ -220,7 +237,8 @@ std::string svg_band(const std::vector<double>& x, const std::vector<double>& y,
   std::vector<double> by(lower.rbegin(), lower.rend());
   f.add(fmt::format("<polygon points=\"{}{}\" fill=\"{}\" fill-opacity=\"0.2\"/>\n", polyline(f, x, upper),
                     polyline(f, bx, by), ink));
-  f.add(fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>\n", polyline(f, x, y), ink));
+  f.add(fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>\n", polyline(f, x, y),
+                    ink));
   for (std::size_t i = 0; i < x.size(); ++i) {
     f.add(fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"{}\"/>\n", f.px(x[i]), f.py(y[i]), ink));
   }

@@ -20,9 +20,9 @@ enum class DistributionKind { uniform, normal, lognormal, triangular, choice };
 
 struct Distribution {
   DistributionKind kind = DistributionKind::uniform;
-  double a = 0.0;  // uniform: low; normal: mean; lognormal: median; triangular: low
-  double b = 1.0;  // uniform: high; normal: standard deviation; lognormal: σ of ln x; triangular: mode
-  double c = 0.0;  // triangular: high
+  double a = 0.0;               // uniform: low; normal: mean; lognormal: median; triangular: low
+  double b = 1.0;               // uniform: high; normal: standard deviation; lognormal: σ of ln x; triangular: mode
+  double c = 0.0;               // triangular: high
   std::vector<double> weights;  // choice: one per value (need not sum to 1)
   double min = -1e300;          // every draw is clipped to [min, max]
   double max = 1e300;

@@ -44,9 +44,9 @@ SensitivityDesign morris_design(std::size_t variables, std::size_t trajectories,
                                 std::uint64_t seed);
 
 struct ElementaryEffects {
-  double mu = 0.0;       // mean of EE_j
-  double mu_star = 0.0;  // mean of |EE_j|
-  double sigma = 0.0;    // standard deviation of EE_j (NaN with fewer than 2)
+  double mu = 0.0;        // mean of EE_j
+  double mu_star = 0.0;   // mean of |EE_j|
+  double sigma = 0.0;     // standard deviation of EE_j (NaN with fewer than 2)
   std::size_t count = 0;  // effects with both ends finite
 };
 
@@ -54,8 +54,8 @@ struct ElementaryEffects {
 std::vector<ElementaryEffects> morris_effects(const SensitivityDesign& d, const std::vector<double>& y);
 
 struct TornadoBar {
-  double low = 0.0;   // y with the variable at low
-  double high = 0.0;  // at high
+  double low = 0.0;                             // y with the variable at low
+  double high = 0.0;                            // at high
   [[nodiscard]] double swing() const noexcept;  // |high − low|
 };
 

@@ -220,7 +220,8 @@ void read_distribution(TableReader& r, StudyVariable& v, std::vector<io::InputPr
     case DistributionKind::lognormal:
       d.a = need("median");
       d.b = need("sigma");
-      if (problems.size() == before && !(d.a > 0 && d.b > 0)) r.report(r.take("sigma"), "sigma", "median > 0 and sigma > 0");
+      if (problems.size() == before && !(d.a > 0 && d.b > 0))
+        r.report(r.take("sigma"), "sigma", "median > 0 and sigma > 0");
       break;
     case DistributionKind::triangular:
       d.a = need("low");
@@ -281,7 +282,8 @@ std::string read_measure(TableReader& r) {
   const std::optional<std::string> m = r.text("measure");
   const std::vector<std::string> names = measure_names();
   if (m && std::find(names.begin(), names.end(), *m) != names.end()) return *m;
-  r.report(r.take("measure"), "measure", "a measure of the run as runs.csv names it (docs/studies.md), e.g. \"stopping_distance_m\"");
+  r.report(r.take("measure"), "measure",
+           "a measure of the run as runs.csv names it (docs/studies.md), e.g. \"stopping_distance_m\"");
   return {};
 }
 
@@ -312,7 +314,8 @@ CalibrationSignal read_signal(TableReader& r) {
   CalibrationSignal g;
   const auto column = r.text("column");
   const auto simulated = r.text("simulated");
-  if (!column || !simulated) r.report(nullptr, "column", "column (of the measured CSV) and simulated (a recorded signal or \"distance\")");
+  if (!column || !simulated)
+    r.report(nullptr, "column", "column (of the measured CSV) and simulated (a recorded signal or \"distance\")");
   g.column = column.value_or("");
   g.simulated = simulated.value_or("");
   if (const auto sigma = r.number("sigma")) {
@@ -409,9 +412,8 @@ StudyVariable read_variable(const Node& table, const std::string& path, StudyKin
     r.report(nullptr, "key", "the scenario key that varies (e.g. \"environment.adhesion[1].mu0\")");
   }
   if (const Node* also = r.take("also")) {
-    const bool strings = also->is_array() && std::all_of(also->items.begin(), also->items.end(), [](const Node& n) {
-      return n.kind == Node::Kind::string;
-    });
+    const bool strings = also->is_array() && std::all_of(also->items.begin(), also->items.end(),
+                                                         [](const Node& n) { return n.kind == Node::Kind::string; });
     if (strings) {
       for (const Node& n : also->items) v.also.push_back(n.string);
     } else {

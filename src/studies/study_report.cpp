@@ -26,11 +26,16 @@ constexpr const char* main_measures[] = {stopping,
 std::string html(const std::string& s) {
   std::string out;
   for (const char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -76,7 +81,8 @@ std::optional<ReportFigure> pareto_figure(const std::string& csv) {
     x.push_back(std::strtod(a.c_str(), nullptr));
     y.push_back(std::strtod(b.c_str(), nullptr));
   }
-  return ReportFigure{"pareto_front", "The Pareto front of the optimisation: " + names[0] + " against " + names[1] + ".",
+  return ReportFigure{"pareto_front",
+                      "The Pareto front of the optimisation: " + names[0] + " against " + names[1] + ".",
                       svg_scatter(x, y, {"Pareto front", names[0], names[1]})};
 }
 
@@ -85,7 +91,8 @@ std::optional<ReportFigure> pareto_figure(const std::string& csv) {
 std::vector<ReportFigure> report_figures(const StudySpec& spec, const StudyResults& r, const std::string& pareto_csv) {
   std::vector<ReportFigure> out;
   const std::vector<double> d = column(r, stopping);
-  const std::string limit = spec.overrun_limit ? fmt::format("; dashed: the overrun limit, {:g} m", *spec.overrun_limit) : "";
+  const std::string limit =
+      spec.overrun_limit ? fmt::format("; dashed: the overrun limit, {:g} m", *spec.overrun_limit) : "";
   out.push_back({"stopping_distance_histogram", "Stopping distance of the runs" + limit + ".",
                  svg_histogram(d, std::clamp<std::size_t>(r.values.size() / 5, 5, 40),
                                {"Stopping distance", "stopping distance [m]", "runs"}, spec.overrun_limit)});
@@ -126,14 +133,17 @@ std::vector<ReportFigure> report_figures(const StudySpec& spec, const StudyResul
       for (std::size_t j = 0; j < t.size(); ++j) bars.push_back({spec.variables[j].key, t[j].low, t[j].high});
       std::stable_sort(bars.begin(), bars.end(),
                        [](const Bar& a, const Bar& b) { return std::abs(a.high - a.low) > std::abs(b.high - b.low); });
-      out.push_back({"tornado", "Stopping distance with each key alone at its low and its high, the others at the base.",
-                     svg_tornado(bars, d.empty() ? 0.0 : d[0], {"Tornado: stopping distance", "stopping distance [m]", ""}, true)});
+      out.push_back({"tornado",
+                     "Stopping distance with each key alone at its low and its high, the others at the base.",
+                     svg_tornado(bars, d.empty() ? 0.0 : d[0],
+                                 {"Tornado: stopping distance", "stopping distance [m]", ""}, true)});
     } else {
       const std::vector<ElementaryEffects> e = morris_effects(design, d);
       for (std::size_t j = 0; j < e.size(); ++j) bars.push_back({spec.variables[j].key, 0.0, e[j].mu_star});
       std::stable_sort(bars.begin(), bars.end(), [](const Bar& a, const Bar& b) { return a.high > b.high; });
-      out.push_back({"morris_mu_star", "Morris μ* of the stopping distance: the mean absolute change over each key's range.",
-                     svg_tornado(bars, 0.0, {"Morris μ*: stopping distance", "μ* [m per low-to-high range]", ""}, false)});
+      out.push_back(
+          {"morris_mu_star", "Morris μ* of the stopping distance: the mean absolute change over each key's range.",
+           svg_tornado(bars, 0.0, {"Morris μ*: stopping distance", "μ* [m per low-to-high range]", ""}, false)});
     }
   }
   if (!pareto_csv.empty()) {
@@ -144,20 +154,26 @@ std::vector<ReportFigure> report_figures(const StudySpec& spec, const StudyResul
 
 std::string report_html(const StudySpec& spec, const StudyResults& r, const std::vector<ReportFigure>& figures) {
   std::string out =
-      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + html(spec.name.empty() ? "labrador study" : spec.name) +
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
+      html(spec.name.empty() ? "labrador study" : spec.name) +
       "</title>\n<style>body{font-family:Helvetica,Arial,sans-serif;max-width:1150px;margin:2em auto;color:#222}"
       "table{border-collapse:collapse;font-size:13px;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;"
       "text-align:right}th{background:#f0f4f8}td.t,th.t{text-align:left}figure{display:inline-block;margin:0.5em;"
       "vertical-align:top;width:540px}figure svg{width:100%;height:auto}figcaption{font-size:13px;color:#555}"
       ".scroll{max-height:480px;overflow:auto}</style></head><body>\n";
-  const char* kind = spec.kind == StudyKind::grid ? "grid" : spec.kind == StudyKind::monte_carlo ? "Monte Carlo" : "sensitivity";
+  const char* kind = spec.kind == StudyKind::grid          ? "grid"
+                     : spec.kind == StudyKind::monte_carlo ? "Monte Carlo"
+                                                           : "sensitivity";
   out += "<h1>" + html(spec.name.empty() ? "labrador study" : spec.name) + "</h1>\n";
   out += fmt::format("<p>A {} study of {} runs on the base scenario <code>{}</code>; varied: ", kind, r.values.size(),
                      html(spec.base));
-  for (std::size_t j = 0; j < spec.variables.size(); ++j) out += (j ? ", <code>" : "<code>") + html(spec.variables[j].key) + "</code>";
-  out += ". Every measure of every run is in <code>runs.csv</code> and <code>runs.h5</code>; the figures are also "
-         "SVG files, <code>figure-*.svg</code>.</p>\n<h2>Statistics</h2>\n<table><tr><th class=\"t\">measure</th><th>count</th>"
-         "<th>mean</th><th>standard deviation</th><th>p5</th><th>p50</th><th>p95</th><th>p99</th></tr>\n";
+  for (std::size_t j = 0; j < spec.variables.size(); ++j)
+    out += (j ? ", <code>" : "<code>") + html(spec.variables[j].key) + "</code>";
+  out +=
+      ". Every measure of every run is in <code>runs.csv</code> and <code>runs.h5</code>; the figures are also "
+      "SVG files, <code>figure-*.svg</code>.</p>\n<h2>Statistics</h2>\n<table><tr><th "
+      "class=\"t\">measure</th><th>count</th>"
+      "<th>mean</th><th>standard deviation</th><th>p5</th><th>p50</th><th>p95</th><th>p99</th></tr>\n";
   for (const char* m : main_measures) {
     const std::vector<double> c = column(r, m);
     if (c.empty()) continue;
@@ -171,13 +187,15 @@ std::string report_html(const StudySpec& spec, const StudyResults& r, const std:
     std::vector<bool> exceeds;
     for (const double x : column(r, stopping)) exceeds.push_back(x > *spec.overrun_limit);
     const Proportion p = convergence(exceeds).back();
-    out += fmt::format("<p><b>P(stopping distance &gt; {:g} m) = {:.3f}</b> ({} of {} runs), Wilson 95 % interval "
-                       "{:.3f}–{:.3f}.</p>\n",
-                       *spec.overrun_limit, p.estimate, p.successes, p.trials, p.lower, p.upper);
+    out += fmt::format(
+        "<p><b>P(stopping distance &gt; {:g} m) = {:.3f}</b> ({} of {} runs), Wilson 95 % interval "
+        "{:.3f}–{:.3f}.</p>\n",
+        *spec.overrun_limit, p.estimate, p.successes, p.trials, p.lower, p.upper);
   }
   out += "<h2>Figures</h2>\n";
   for (const ReportFigure& f : figures) {
-    out += "<figure>" + f.svg + "<figcaption>" + html(f.caption) + " (<code>figure-" + f.name + ".svg</code>)</figcaption></figure>\n";
+    out += "<figure>" + f.svg + "<figcaption>" + html(f.caption) + " (<code>figure-" + f.name +
+           ".svg</code>)</figcaption></figure>\n";
   }
   out += "<h2>Runs</h2>\n<div class=\"scroll\"><table><tr><th>run</th>";
   for (const StudyVariable& v : spec.variables) out += "<th class=\"t\">" + html(v.key) + "</th>";
@@ -195,7 +213,8 @@ std::string report_html(const StudySpec& spec, const StudyResults& r, const std:
     out += "</tr>\n";
   }
   out += "</table></div>\n";
-  if (r.values.size() > max_rows) out += fmt::format("<p>The first {} runs of {}; all are in runs.csv.</p>\n", max_rows, r.values.size());
+  if (r.values.size() > max_rows)
+    out += fmt::format("<p>The first {} runs of {}; all are in runs.csv.</p>\n", max_rows, r.values.size());
   return out + "</body></html>\n";
 }
 

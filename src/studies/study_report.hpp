@@ -30,7 +30,8 @@ struct ReportFigure {
 };
 
 // `pareto_csv`: the study's pareto.csv text, or empty.
-std::vector<ReportFigure> report_figures(const StudySpec& spec, const StudyResults& r, const std::string& pareto_csv = {});
+std::vector<ReportFigure> report_figures(const StudySpec& spec, const StudyResults& r,
+                                         const std::string& pareto_csv = {});
 
 std::string report_html(const StudySpec& spec, const StudyResults& r, const std::vector<ReportFigure>& figures);
 

@@ -91,12 +91,14 @@ StudyRow parse_row(std::string_view rest, std::size_t measures, const std::files
     if (comma == std::string_view::npos) break;
     at = comma + 1;
   }
-  if (cells.size() != measures + 1) bad_row(file, line, "has " + std::to_string(cells.size()) + " cells after the inputs",
-                                             std::to_string(measures + 1) + ": the end reason and every measure");
+  if (cells.size() != measures + 1)
+    bad_row(file, line, "has " + std::to_string(cells.size()) + " cells after the inputs",
+            std::to_string(measures + 1) + ": the end reason and every measure");
   const auto reason = std::find_if(all_end_reasons.begin(), all_end_reasons.end(),
                                    [&](EndReason e) { return cells[0] == end_reason_name(e); });
   if (reason == all_end_reasons.end() || *reason == EndReason::cancelled) {
-    bad_row(file, line, "end reason '" + std::string(cells[0]) + "'", "standstill, time_limit, distance_limit or non_finite");
+    bad_row(file, line, "end reason '" + std::string(cells[0]) + "'",
+            "standstill, time_limit, distance_limit or non_finite");
   }
   row.end = *reason;
   for (std::size_t k = 1; k < cells.size(); ++k) {
@@ -149,8 +151,8 @@ StudyRow run_of_study(const StudySpec& spec, const BaseScenario& base, const std
   return {result.reason, measure_values(summarise(loaded.model, result))};
 }
 
-void run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads, StudyResults& r,
-               std::stop_token stop, const std::function<void(std::size_t finished)>& done) {
+void run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads, StudyResults& r, std::stop_token stop,
+               const std::function<void(std::size_t finished)>& done) {
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < r.finished.size(); ++i) {
     if (!r.finished[i]) todo.push_back(i);
@@ -199,7 +201,8 @@ void read_finished_runs(const std::filesystem::path& dir, const StudySpec& spec,
               "1 to " + std::to_string(r.finished.size()));
     }
     const std::string start = row_start(r, run - 1);
-    if (!line.starts_with(start)) bad_row(file, number, "inputs differ from the study's run " + std::to_string(run), start);
+    if (!line.starts_with(start))
+      bad_row(file, number, "inputs differ from the study's run " + std::to_string(run), start);
     StudyRow row = parse_row(std::string_view(line).substr(start.size()), r.measures.size(), file, number);
     r.ends[run - 1] = row.end;
     r.values[run - 1] = std::move(row.values);
@@ -252,7 +255,8 @@ std::string sensitivity_csv(const StudySpec& spec, const StudyResults& r) {
   std::vector<double> y(r.values.size());
   for (std::size_t k = 0; k < r.measures.size(); ++k) {
     for (std::size_t i = 0; i < y.size(); ++i) y[i] = r.values[i][k];
-    const std::vector<ElementaryEffects> effects = morris ? morris_effects(design, y) : std::vector<ElementaryEffects>{};
+    const std::vector<ElementaryEffects> effects =
+        morris ? morris_effects(design, y) : std::vector<ElementaryEffects>{};
     const std::vector<TornadoBar> bars = morris ? std::vector<TornadoBar>{} : tornado(design, y);
     for (std::size_t j = 0; j < spec.variables.size(); ++j) {
       out += r.measures[k] + "," + csv_field(spec.variables[j].key);
@@ -276,12 +280,15 @@ void write_study(const std::filesystem::path& dir, bool force, const StudySpec& 
   std::vector<io::OutputFile> files = {{"runs.csv", text(runs_csv(spec, r))},
                                        {"study.resolved.toml", text(resolved_study_toml(spec, base.source))}};
   if (!r.complete()) {
-    files.push_back({"INCOMPLETE", text(std::to_string(r.finished_count()) + " of " + std::to_string(r.finished.size()) +
-                                        " runs finished; to run the others:\n" + resume + "\n")});
+    files.push_back(
+        {"INCOMPLETE", text(std::to_string(r.finished_count()) + " of " + std::to_string(r.finished.size()) +
+                            " runs finished; to run the others:\n" + resume + "\n")});
   } else {
     files.push_back({"statistics.csv", text(statistics_csv(r))});
-    files.push_back({"runs.h5", {}, [&spec, &r, resolved = resolved_study_toml(spec, base.source)](
-                                        const std::filesystem::path& p) { write_runs_hdf5(spec, r, resolved, p); }});
+    files.push_back(
+        {"runs.h5", {}, [&spec, &r, resolved = resolved_study_toml(spec, base.source)](const std::filesystem::path& p) {
+           write_runs_hdf5(spec, r, resolved, p);
+         }});
     if (spec.overrun_limit) files.push_back({"overrun.csv", text(overrun_csv(spec, r))});
     if (spec.kind == StudyKind::sensitivity) files.push_back({"sensitivity.csv", text(sensitivity_csv(spec, r))});
     const std::vector<ReportFigure> figures = report_figures(spec, r);

@@ -41,11 +41,16 @@ Node drawn_value(const StudyVariable& v, double x) {
 
 constexpr std::string_view distribution_name(DistributionKind k) {
   switch (k) {
-    case DistributionKind::uniform: return "uniform";
-    case DistributionKind::normal: return "normal";
-    case DistributionKind::lognormal: return "lognormal";
-    case DistributionKind::triangular: return "triangular";
-    case DistributionKind::choice: return "choice";
+    case DistributionKind::uniform:
+      return "uniform";
+    case DistributionKind::normal:
+      return "normal";
+    case DistributionKind::lognormal:
+      return "lognormal";
+    case DistributionKind::triangular:
+      return "triangular";
+    case DistributionKind::choice:
+      return "choice";
   }
   return "";
 }
@@ -91,10 +96,18 @@ Node variable_node(const StudySpec& s, const StudyVariable& v) {
   t.members.emplace_back("distribution", text_node(std::string(distribution_name(d.kind))));
   const auto put = [&t](const char* key, double x) { t.members.emplace_back(key, number_node(x)); };
   switch (d.kind) {
-    case DistributionKind::uniform: put("low", d.a), put("high", d.b); break;
-    case DistributionKind::normal: put("mean", d.a), put("standard_deviation", d.b); break;
-    case DistributionKind::lognormal: put("median", d.a), put("sigma", d.b); break;
-    case DistributionKind::triangular: put("low", d.a), put("mode", d.b), put("high", d.c); break;
+    case DistributionKind::uniform:
+      put("low", d.a), put("high", d.b);
+      break;
+    case DistributionKind::normal:
+      put("mean", d.a), put("standard_deviation", d.b);
+      break;
+    case DistributionKind::lognormal:
+      put("median", d.a), put("sigma", d.b);
+      break;
+    case DistributionKind::triangular:
+      put("low", d.a), put("mode", d.b), put("high", d.c);
+      break;
     case DistributionKind::choice: {
       t.members.emplace_back("values", array_node(v.values));
       std::vector<Node> w;
@@ -110,24 +123,36 @@ Node variable_node(const StudySpec& s, const StudyVariable& v) {
 
 constexpr std::string_view kind_name(StudyKind k) {
   switch (k) {
-    case StudyKind::grid: return "grid";
-    case StudyKind::monte_carlo: return "monte_carlo";
-    case StudyKind::optimisation: return "optimisation";
-    case StudyKind::calibration: return "calibration";
-    case StudyKind::sensitivity: return "sensitivity";
+    case StudyKind::grid:
+      return "grid";
+    case StudyKind::monte_carlo:
+      return "monte_carlo";
+    case StudyKind::optimisation:
+      return "optimisation";
+    case StudyKind::calibration:
+      return "calibration";
+    case StudyKind::sensitivity:
+      return "sensitivity";
   }
   return "";
 }
 
 constexpr std::string_view method_name(Method m) {
   switch (m) {
-    case Method::direct: return "direct";
-    case Method::crs2: return "crs2";
-    case Method::isres: return "isres";
-    case Method::cobyla: return "cobyla";
-    case Method::bobyqa: return "bobyqa";
-    case Method::nelder_mead: return "nelder_mead";
-    case Method::nsga2: return "nsga2";
+    case Method::direct:
+      return "direct";
+    case Method::crs2:
+      return "crs2";
+    case Method::isres:
+      return "isres";
+    case Method::cobyla:
+      return "cobyla";
+    case Method::bobyqa:
+      return "bobyqa";
+    case Method::nelder_mead:
+      return "nelder_mead";
+    case Method::nsga2:
+      return "nsga2";
   }
   return "";
 }
@@ -158,9 +183,10 @@ void put_search(const StudySpec& s, Node& root) {
     root.members.emplace_back("time_column", text_node(c.time_column));
     root.members.emplace_back("max_iterations", integer_node(c.max_iterations));
     root.members.emplace_back("signal", tables(c.signals, [](const CalibrationSignal& g) {
-      return table_of({{"column", text_node(g.column)}, {"simulated", text_node(g.simulated)},
-                             {"sigma", number_node(g.sigma)}});
-    }));
+                                return table_of({{"column", text_node(g.column)},
+                                                 {"simulated", text_node(g.simulated)},
+                                                 {"sigma", number_node(g.sigma)}});
+                              }));
     return;
   }
   const OptimisationSettings& o = s.optimisation;
@@ -171,21 +197,22 @@ void put_search(const StudySpec& s, Node& root) {
   root.members.emplace_back("generations", integer_node(o.generations));
   root.members.emplace_back("penalty", number_node(o.penalty));
   root.members.emplace_back("objective", tables(o.objectives, [](const Objective& x) {
-    Node t = table_of({{"measure", text_node(x.measure)}});
-    if (x.sense == Sense::target) {
-      t.members.emplace_back("target", number_node(x.target));
-    } else {
-      t.members.emplace_back("sense", text_node(x.sense == Sense::minimise ? "minimise" : "maximise"));
-    }
-    return t;
-  }));
+                              Node t = table_of({{"measure", text_node(x.measure)}});
+                              if (x.sense == Sense::target) {
+                                t.members.emplace_back("target", number_node(x.target));
+                              } else {
+                                t.members.emplace_back("sense",
+                                                       text_node(x.sense == Sense::minimise ? "minimise" : "maximise"));
+                              }
+                              return t;
+                            }));
   if (o.constraints.empty()) return;
   root.members.emplace_back("constraint", tables(o.constraints, [](const Constraint& c) {
-    Node t = table_of({{"measure", text_node(c.measure)}});
-    if (c.at_most) t.members.emplace_back("max", number_node(*c.at_most));
-    if (c.at_least) t.members.emplace_back("min", number_node(*c.at_least));
-    return t;
-  }));
+                              Node t = table_of({{"measure", text_node(c.measure)}});
+                              if (c.at_most) t.members.emplace_back("max", number_node(*c.at_most));
+                              if (c.at_least) t.members.emplace_back("min", number_node(*c.at_least));
+                              return t;
+                            }));
 }
 
 }  // namespace
@@ -275,7 +302,8 @@ std::string resolved_study_toml(const StudySpec& s, const std::string& base_sour
     if (morris) {
       Node n;
       n.kind = Node::Kind::integer;
-      for (const auto& [key, x] : {std::pair{"trajectories", s.trajectories}, {"levels", s.levels}, {"seed", std::size_t(s.seed)}}) {
+      for (const auto& [key, x] :
+           {std::pair{"trajectories", s.trajectories}, {"levels", s.levels}, {"seed", std::size_t(s.seed)}}) {
         n.integer = static_cast<std::int64_t>(x);
         root.members.emplace_back(key, n);
       }

@@ -36,15 +36,15 @@ enum class SensitivityMethod { morris, one_at_a_time };
 enum class Combine { product, zip };
 
 struct StudyVariable {
-  std::string key;               // dotted key path of the scenario
+  std::string key;                // dotted key path of the scenario
   std::vector<std::string> also;  // more keys given the same value (a patch's `to` and the next one's `from`)
-  std::string unit;              // appended to each number drawn or ranged ("m": "250.5 m"); empty: bare number
-  std::vector<io::Node> values;  // grid: the values; monte_carlo choice: the choices
-  Distribution distribution;     // monte_carlo; sensitivity: low (a) and high (b) unless `values`
-  std::optional<double> base;    // sensitivity one_at_a_time: the others' value (default midway)
-  double lower = 0.0;            // optimisation, calibration: bounds, in `unit`
+  std::string unit;               // appended to each number drawn or ranged ("m": "250.5 m"); empty: bare number
+  std::vector<io::Node> values;   // grid: the values; monte_carlo choice: the choices
+  Distribution distribution;      // monte_carlo; sensitivity: low (a) and high (b) unless `values`
+  std::optional<double> base;     // sensitivity one_at_a_time: the others' value (default midway)
+  double lower = 0.0;             // optimisation, calibration: bounds, in `unit`
   double upper = 0.0;
-  std::optional<double> start;   // where a local method or the fit starts (default: mid-range)
+  std::optional<double> start;  // where a local method or the fit starts (default: mid-range)
 };
 
 // One objective of an optimisation: a measure (summary_measures.hpp) to
@@ -67,7 +67,7 @@ struct Constraint {
 enum class Method { direct, crs2, isres, cobyla, bobyqa, nelder_mead, nsga2 };
 
 struct OptimisationSettings {
-  Method method = Method::direct;  // default: direct for one objective, nsga2 for several
+  Method method = Method::direct;     // default: direct for one objective, nsga2 for several
   std::size_t max_evaluations = 100;  // NLopt methods
   double tolerance = 1e-3;            // NLopt: relative change of x or f that stops a local method
   std::size_t population = 16;        // nsga2: a multiple of 4, ≥ 8

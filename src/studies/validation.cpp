@@ -51,20 +51,20 @@ void fig9(ValidationReport& report, unsigned threads) {
   } units[] = {{"validation/fig9-class153.toml", "Class 153"},
                {"validation/fig9-class158-tare.toml", "Class 158 tare"},
                {"validation/fig9-class158-crush.toml", "Class 158 crush laden"}};
-  ValidationTable table{"fig9.csv",
-                        "Paper §4 / Fig. 9 — stopping distance against initial speed, dry rail, notch 3",
-                        "Simulated: the full model (Davis drag, pneumatic dead time and lag, rotating masses, Polach "
-                        "dry contact). Constant deceleration: v0²/2a at the demanded 9 %g. EN 14531-1 mean value: "
-                        "v0·t_e + v0²/2a with t_e = t_a + t_b/2 from the pneumatic parameters (t_a to 10 %, t_b 10–90 % "
-                        "of the first-order rise). Two systematic differences make the simulation shorter, so the "
-                        "tolerance is one-sided: the mean-value method leaves out the Davis drag, which grows with "
-                        "speed (up to ≈ 4 % of the retarding force at 90 mph), and its t_b/2 overstates the effective "
-                        "delay of an exponential rise (t_d + 1.20 τ against the exact t_d + τ − aτ²/2v0), which "
-                        "matters most at low speed where v0·t_e is a large part of the distance. The paper too found "
-                        "LABRADOR shorter than the BR tests at high speed for the Class 153 (tread-brake fade, §4).",
-                        {"unit", "speed [mph]", "simulated [m]", "constant deceleration [m]", "EN 14531-1 [m]",
-                         "simulated vs EN"},
-                        {}};
+  ValidationTable table{
+      "fig9.csv",
+      "Paper §4 / Fig. 9 — stopping distance against initial speed, dry rail, notch 3",
+      "Simulated: the full model (Davis drag, pneumatic dead time and lag, rotating masses, Polach "
+      "dry contact). Constant deceleration: v0²/2a at the demanded 9 %g. EN 14531-1 mean value: "
+      "v0·t_e + v0²/2a with t_e = t_a + t_b/2 from the pneumatic parameters (t_a to 10 %, t_b 10–90 % "
+      "of the first-order rise). Two systematic differences make the simulation shorter, so the "
+      "tolerance is one-sided: the mean-value method leaves out the Davis drag, which grows with "
+      "speed (up to ≈ 4 % of the retarding force at 90 mph), and its t_b/2 overstates the effective "
+      "delay of an exponential rise (t_d + 1.20 τ against the exact t_d + τ − aτ²/2v0), which "
+      "matters most at low speed where v0·t_e is a large part of the distance. The paper too found "
+      "LABRADOR shorter than the BR tests at high speed for the Class 153 (tread-brake fade, §4).",
+      {"unit", "speed [mph]", "simulated [m]", "constant deceleration [m]", "EN 14531-1 [m]", "simulated vs EN"},
+      {}};
   for (const auto& u : units) {
     const io::LoadedScenario base = load_library(u.file);
     const double v_max = base.scenario.environment.initial_speed;
@@ -94,7 +94,8 @@ void fig9(ValidationReport& report, unsigned threads) {
       const double deviation = simulated / en - 1.0;
       lowest = std::min(lowest, deviation);
       highest = std::max(highest, deviation);
-      table.rows.push_back({u.unit, num(v / mph, 0), num(simulated, 1), num(constant, 1), num(en, 1), percent(deviation, 1)});
+      table.rows.push_back(
+          {u.unit, num(v / mph, 0), num(simulated, 1), num(constant, 1), num(en, 1), percent(deviation, 1)});
     }
     report.cases.push_back({std::string("Fig. 9, ") + u.unit + ": simulation against EN 14531-1 mean value",
                             fmt::format("{} to {} (t_e = {:.2f} s)", percent(lowest, 1), percent(highest, 1), t_e),
@@ -110,7 +111,8 @@ void fig7(ValidationReport& report) {
   const RunResult r = run(s.model);
   const std::vector<double> increments = sand_increments(s.model, r, 2, 4);
   const double expected[] = {0.06, 0.03, 0.015, 0.0075};
-  ValidationTable table{"fig7.csv", "Paper §3.7 / Fig. 7 — adhesion boost from one sander on wheelset 3 of a 2-car train",
+  ValidationTable table{"fig7.csv",
+                        "Paper §3.7 / Fig. 7 — adhesion boost from one sander on wheelset 3 of a 2-car train",
                         "Increment of the incoming μ0 found by each wheelset where wheelset 3 was sanding "
                         "(Lawton: boost 0.06, residual 50 % per following wheelset).",
                         {"wheelset", "paper", "simulated"},
@@ -141,10 +143,10 @@ void analytic(ValidationReport& report, unsigned threads) {
   const double a = ideal.model.brake_demand.demand(0.0, 0.0);
   const double d_ideal = stopping_distance(models[0], r[0]);
   const double expected = v0 * v0 / (2.0 * a);
-  report.cases.push_back({"Ideal 9 %g stop from 90 mph (J → 0, no drag, instant brake)",
-                          fmt::format("{:.2f} m against v0²/2a = {:.2f} m ({})", d_ideal, expected,
-                                      percent(d_ideal / expected - 1.0, 3)),
-                          "±0.5 % (917 m)", std::abs(d_ideal / expected - 1.0) <= 0.005});
+  report.cases.push_back(
+      {"Ideal 9 %g stop from 90 mph (J → 0, no drag, instant brake)",
+       fmt::format("{:.2f} m against v0²/2a = {:.2f} m ({})", d_ideal, expected, percent(d_ideal / expected - 1.0, 3)),
+       "±0.5 % (917 m)", std::abs(d_ideal / expected - 1.0) <= 0.005});
   const double gradient_factor = stopping_distance(models[1], r[1]) / d_ideal;
   report.cases.push_back({"1 % falling gradient factor", fmt::format("× {:.4f}", gradient_factor), "1.125 ± 1 %",
                           std::abs(gradient_factor / 1.125 - 1.0) <= 0.01});
@@ -165,7 +167,8 @@ void analytic(ValidationReport& report, unsigned threads) {
 void convergence(ValidationReport& report, unsigned threads) {
   const io::LoadedScenario default_scenario = io::load_default_scenario();
   const io::LoadedScenario slide = load_library("validation/full-slide.toml");
-  ValidationTable table{"convergence.csv", "Time-step convergence of the stopping distance",
+  ValidationTable table{"convergence.csv",
+                        "Time-step convergence of the stopping distance",
                         "Observed order p = log2(|d(Δt) − d(Δt/2)| / |d(Δt/2) − d(Δt/4)|). With WSP cycling every "
                         "release is an event whose time moves by up to a step, so the default scenario converges "
                         "without a clean order; the full-slide case shows the scheme's first order.",
@@ -190,8 +193,8 @@ void convergence(ValidationReport& report, unsigned threads) {
     const double change = std::abs(d[1] / d[0] - 1.0);
     const double order = std::log2(std::abs(d[0] - d[1]) / std::abs(d[1] - d[2]));
     report.cases.push_back({"Convergence, " + s->scenario.name,
-                            fmt::format("{} when Δt halves from {:.0f} ms; observed order {:.2f}", percent(d[1] / d[0] - 1.0, 3),
-                                        dt * 1e3, order),
+                            fmt::format("{} when Δt halves from {:.0f} ms; observed order {:.2f}",
+                                        percent(d[1] / d[0] - 1.0, 3), dt * 1e3, order),
                             "< 0.1 % change when the step halves", change < 0.001});
   }
   report.tables.push_back(std::move(table));
@@ -218,15 +221,15 @@ void low_adhesion(ValidationReport& report, unsigned threads) {
   }
   const std::vector<RunResult> r = run_models(models, threads, true);
   const double d_dry = stopping_distance(models[0], r[0]);
-  ValidationTable table{"low_adhesion.csv",
-                        "Low adhesion — WSP adhesion utilisation and stopping-distance extension over dry",
-                        "Class 158 2-car, 90 mph, emergency, WSP on every wheelset (true reference speed); wet "
-                        "Polach shape at μ0 over the whole stop; sanding: a sander on the leading wheelset of each "
-                        "car. Utilisation: Σ wheel–rail force / Σ peak of the Polach curve at the current speed and "
-                        "incoming μ0 (drag excluded).",
-                        {"μ0", "dry [m]", "no sanding [m]", "extension", "utilisation", "sanding [m]", "extension",
-                         "utilisation"},
-                        {}};
+  ValidationTable table{
+      "low_adhesion.csv",
+      "Low adhesion — WSP adhesion utilisation and stopping-distance extension over dry",
+      "Class 158 2-car, 90 mph, emergency, WSP on every wheelset (true reference speed); wet "
+      "Polach shape at μ0 over the whole stop; sanding: a sander on the leading wheelset of each "
+      "car. Utilisation: Σ wheel–rail force / Σ peak of the Polach curve at the current speed and "
+      "incoming μ0 (drag excluded).",
+      {"μ0", "dry [m]", "no sanding [m]", "extension", "utilisation", "sanding [m]", "extension", "utilisation"},
+      {}};
   for (std::size_t k = 0; k < 3; ++k) {
     const std::size_t plain = 1 + 2 * k;
     const std::size_t sanded = plain + 1;
@@ -297,16 +300,18 @@ void sensitivity(ValidationReport& report, unsigned threads) {
   std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
     return std::max(std::abs(a.minus), std::abs(a.plus)) > std::max(std::abs(b.minus), std::abs(b.plus));
   });
-  ValidationTable table{"sensitivity.csv", "Sensitivity (tornado) — stopping distance change for ±10 % in a parameter",
+  ValidationTable table{"sensitivity.csv",
+                        "Sensitivity (tornado) — stopping distance change for ±10 % in a parameter",
                         fmt::format("Base: {} — {:.1f} m. Largest effect first. Changes of ~0.1 % are within the WSP's "
                                     "cycle-to-cycle scatter.",
                                     base.scenario.name, d0),
                         {"parameter", "−10 %", "+10 %"},
                         {}};
   for (const Row& row : rows) table.rows.push_back({row.name, percent(row.minus), percent(row.plus)});
-  report.cases.push_back({"Sensitivity table", fmt::format("largest: {} ({} / {})", rows.front().name,
-                                                           percent(rows.front().minus), percent(rows.front().plus)),
-                          "reported, not judged", true, true});
+  report.cases.push_back(
+      {"Sensitivity table",
+       fmt::format("largest: {} ({} / {})", rows.front().name, percent(rows.front().minus), percent(rows.front().plus)),
+       "reported, not judged", true, true});
   report.tables.push_back(std::move(table));
 }
 
@@ -333,7 +338,8 @@ void t1107(ValidationReport& report, unsigned threads) {
     const std::string preset = "preset = \"class387\"\n";
     text.insert(text.find(preset) + preset.size(), "units = 2\n");
     const std::string second = "sanded_axles = [9]";
-    if (const std::size_t at = text.find(second); at != std::string::npos) text.replace(at, second.size(), "sanded_axles = [9, 25]");
+    if (const std::size_t at = text.find(second); at != std::string::npos)
+      text.replace(at, second.size(), "sanded_axles = [9, 25]");
     return text;
   };
   std::vector<Model> models;
@@ -349,16 +355,18 @@ void t1107(ValidationReport& report, unsigned threads) {
   }
   const std::vector<RunResult> r = run_models(models, threads, false);
   std::vector<double> layer(n);
-  ValidationTable table{"t1107.csv", "RSSB T1107 — Class 387 sander arrangements, step 3 from 55 mph on μ ≈ 0.02",
-                        "4-car Class 387 (preset `class387`, estimates), 0.9 m/s² from 55 mph, wet Polach shape at μ0 = "
-                        "0.02, WSP on every axle, sand laid from the first WSP request to the stop. Sand layer: the "
-                        "calibrated `sand_layer` law (Δμ_max, ρ_s fixed beforehand; r fitted to the axle-3 point by "
-                        "scripts/calibrate-t1107.sh). Only the first two rows' trial figures were used; the other "
-                        "rows are predictions. Lawton: the paper's law (+0.06 at the sanded wheelset, 50 % residual) "
-                        "with the same sanders. 8-car: two units coupled, the second unit's leading car sanding too "
-                        "(an extrapolation: not calibrated).",
-                        {"arrangement", "trial (used)", "sand layer [m]", "sand used [kg]", "Lawton [m]", "8-car sand layer [m]"},
-                        {}};
+  ValidationTable table{
+      "t1107.csv",
+      "RSSB T1107 — Class 387 sander arrangements, step 3 from 55 mph on μ ≈ 0.02",
+      "4-car Class 387 (preset `class387`, estimates), 0.9 m/s² from 55 mph, wet Polach shape at μ0 = "
+      "0.02, WSP on every axle, sand laid from the first WSP request to the stop. Sand layer: the "
+      "calibrated `sand_layer` law (Δμ_max, ρ_s fixed beforehand; r fitted to the axle-3 point by "
+      "scripts/calibrate-t1107.sh). Only the first two rows' trial figures were used; the other "
+      "rows are predictions. Lawton: the paper's law (+0.06 at the sanded wheelset, 50 % residual) "
+      "with the same sanders. 8-car: two units coupled, the second unit's leading car sanding too "
+      "(an extrapolation: not calibrated).",
+      {"arrangement", "trial (used)", "sand layer [m]", "sand used [kg]", "Lawton [m]", "8-car sand layer [m]"},
+      {}};
   for (std::size_t i = 0; i < n; ++i) {
     const auto distance = [&](std::size_t k) {
       const RunResult& run = r[3 * i + k];
@@ -368,8 +376,8 @@ void t1107(ValidationReport& report, unsigned threads) {
     layer[i] = stopping_distance(models[3 * i], r[3 * i]);
     double sand = 0.0;
     for (const SanderState& sander : r[3 * i].final_state.sanders) sand += sander.sand_used;
-    table.rows.push_back({arrangements[i].arrangement, arrangements[i].trial, distance(0), num(sand, 2), distance(1),
-                          distance(2)});
+    table.rows.push_back(
+        {arrangements[i].arrangement, arrangements[i].trial, distance(0), num(sand, 2), distance(1), distance(2)});
   }
   report.cases.push_back({"T1107 calibration: no sanders", fmt::format("{:.0f} m", layer[0]),
                           "does not stop within 1,200 m (trial)", layer[0] > 1200.0});
@@ -378,12 +386,12 @@ void t1107(ValidationReport& report, unsigned threads) {
                           "800 m ± 2 % (trial ≈ 800 m)", std::abs(layer[1] / 800.0 - 1.0) <= 0.02});
   const double fixed2 = layer[2];
   const double variable1 = layer[3];
-  const bool ordered = layer[0] > layer[1] && layer[1] > std::max(fixed2, variable1) &&
-                       std::min(fixed2, variable1) > layer[4];
-  report.cases.push_back({"T1107 prediction: order of the five arrangements",
-                          fmt::format("{:.0f} > {:.0f} > {{{:.0f}, {:.0f}}} > {:.0f} m", layer[0], layer[1], fixed2,
-                                      variable1, layer[4]),
-                          "none > one fixed > {two fixed, one variable} > two variable (trial)", ordered});
+  const bool ordered =
+      layer[0] > layer[1] && layer[1] > std::max(fixed2, variable1) && std::min(fixed2, variable1) > layer[4];
+  report.cases.push_back(
+      {"T1107 prediction: order of the five arrangements",
+       fmt::format("{:.0f} > {:.0f} > {{{:.0f}, {:.0f}}} > {:.0f} m", layer[0], layer[1], fixed2, variable1, layer[4]),
+       "none > one fixed > {two fixed, one variable} > two variable (trial)", ordered});
   report.cases.push_back({"T1107 prediction: two fixed ≈ one variable",
                           fmt::format("one variable {} against two fixed{}", percent(variable1 / fixed2 - 1.0, 0),
                                       std::abs(variable1 / fixed2 - 1.0) <= 0.10 ? "" : " — not within 10 %"),
@@ -428,8 +436,8 @@ std::string ValidationReport::markdown() const {
       << "table is in the CSV file named with it.\n\n"
       << "## Summary\n\n| result | case | measured | tolerance |\n|---|---|---|---|\n";
   for (const ValidationCase& c : cases) {
-    out << "| " << (c.informational ? "info" : (c.passed ? "PASS" : "**FAIL**")) << " | " << c.name << " | " << c.measured
-        << " | " << c.tolerance << " |\n";
+    out << "| " << (c.informational ? "info" : (c.passed ? "PASS" : "**FAIL**")) << " | " << c.name << " | "
+        << c.measured << " | " << c.tolerance << " |\n";
   }
   for (const ValidationTable& t : tables) {
     out << "\n## " << t.title << "\n\n" << t.note << " (`" << t.file << "`)\n\n|";

@@ -26,9 +26,9 @@ struct ValidationCase {
 
 // A table of the report, also written as CSV.
 struct ValidationTable {
-  std::string file;   // CSV file name
+  std::string file;  // CSV file name
   std::string title;
-  std::string note;   // how it was computed, what to read from it
+  std::string note;  // how it was computed, what to read from it
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
 };

@@ -50,13 +50,15 @@ struct AllocationParams {
 
 template <class V>
 void visit(V& v, AllocationParams& p) {
-  v.choice(p.strategy, {"strategy", Dimension::dimensionless, "How the driver's demand is shared between vehicles",
-                        "paper §2.2 item 3"},
-           std::span<const Choice<DemandAllocation>>(demand_allocation_choices));
-  v.quantity(p.max_compensation, {"max_compensation", Dimension::dimensionless,
-                                  "compensate_wsp: largest demand of a vehicle as a multiple of its own share",
-                                  "choice, docs/model.md §2.2"},
-             between(1.0, 3.0, "a vehicle asked for 3 times its share is at its adhesion limit"));
+  v.choice(
+      p.strategy,
+      {"strategy", Dimension::dimensionless, "How the driver's demand is shared between vehicles", "paper §2.2 item 3"},
+      std::span<const Choice<DemandAllocation>>(demand_allocation_choices));
+  v.quantity(
+      p.max_compensation,
+      {"max_compensation", Dimension::dimensionless,
+       "compensate_wsp: largest demand of a vehicle as a multiple of its own share", "choice, docs/model.md §2.2"},
+      between(1.0, 3.0, "a vehicle asked for 3 times its share is at its adhesion limit"));
 }
 
 struct TrainParams {
@@ -87,17 +89,21 @@ void visit(V& v, DavisParams& p) {
 
 template <class V>
 void visit(V& v, TrainParams& p) {
-  v.table_list(p.vehicles, {"vehicles", Dimension::dimensionless, "Vehicles from the front of the train", "paper §2.2"});
-  v.check(p.vehicles.size() <= max_train_vehicles, "vehicles", "at most 1000 vehicles (the longest trains had ~680 wagons)");
+  v.table_list(p.vehicles,
+               {"vehicles", Dimension::dimensionless, "Vehicles from the front of the train", "paper §2.2"});
+  v.check(p.vehicles.size() <= max_train_vehicles, "vehicles",
+          "at most 1000 vehicles (the longest trains had ~680 wagons)");
   v.table(p.davis, {"davis", Dimension::dimensionless, "Davis drag of the whole train", "paper §3.4"});
   v.table(p.allocation, {"allocation", Dimension::dimensionless, "Allocation of the demand to vehicles", "paper §2.2"});
   v.table(p.blending, {"blending", Dimension::dimensionless, "Dynamic / friction brake blending", "paper §3.8"});
-  v.flag(p.rotating_mass_in_demand, {"rotating_mass_in_demand", Dimension::dimensionless,
-                                     "A %g demand includes an allowance for rotating mass", "choice, docs/model.md §3.5"});
-  v.integer_list(p.sanded_axles, {"sanded_axles", Dimension::dimensionless,
-                                  "Further sanders at these wheelsets of the train, numbered from the front (1-based), "
-                                  "with the sander parameters of their vehicle",
-                                  "user; docs/model.md §Sand layer"},
+  v.flag(p.rotating_mass_in_demand,
+         {"rotating_mass_in_demand", Dimension::dimensionless, "A %g demand includes an allowance for rotating mass",
+          "choice, docs/model.md §3.5"});
+  v.integer_list(p.sanded_axles,
+                 {"sanded_axles", Dimension::dimensionless,
+                  "Further sanders at these wheelsets of the train, numbered from the front (1-based), "
+                  "with the sander parameters of their vehicle",
+                  "user; docs/model.md §Sand layer"},
                  1, 4096);
 }
 

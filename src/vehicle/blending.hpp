@@ -45,19 +45,20 @@ struct BlendingParams {
 
 template <class V>
 void visit(V& v, BlendPoint& p) {
-  v.quantity(p.speed, {"speed", Dimension::speed, "Train speed of this point", "user"},
-             train_speed_or_zero_range);
-  v.quantity(p.dynamic_fraction, {"dynamic_fraction", Dimension::dimensionless,
-                                  "Share of the brake demand asked of the dynamic brake", "user"},
-             between(0.0, 1.0, "a share of the demand"));
+  v.quantity(p.speed, {"speed", Dimension::speed, "Train speed of this point", "user"}, train_speed_or_zero_range);
+  v.quantity(
+      p.dynamic_fraction,
+      {"dynamic_fraction", Dimension::dimensionless, "Share of the brake demand asked of the dynamic brake", "user"},
+      between(0.0, 1.0, "a share of the demand"));
 }
 
 template <class V>
 void visit(V& v, BlendingParams& p) {
   v.choice(p.scope, {"scope", Dimension::dimensionless, "Where dynamic and friction brake are blended", "paper §3.8"},
            std::span<const Choice<BlendingScope>>(blending_scope_choices));
-  v.table_list(p.curve, {"curve", Dimension::dimensionless,
-                         "Dynamic share against speed, increasing speeds (empty: all to the dynamic brake)", "paper §3.8"});
+  v.table_list(p.curve,
+               {"curve", Dimension::dimensionless,
+                "Dynamic share against speed, increasing speeds (empty: all to the dynamic brake)", "paper §3.8"});
 }
 
 // The curve's dynamic share at speed v.
@@ -67,7 +68,8 @@ void visit(V& v, BlendingParams& p) {
   for (std::size_t i = 1; i < p.curve.size(); ++i) {
     const BlendPoint& a = p.curve[i - 1];
     const BlendPoint& b = p.curve[i];
-    if (v <= b.speed) return a.dynamic_fraction + (b.dynamic_fraction - a.dynamic_fraction) * (v - a.speed) / (b.speed - a.speed);
+    if (v <= b.speed)
+      return a.dynamic_fraction + (b.dynamic_fraction - a.dynamic_fraction) * (v - a.speed) / (b.speed - a.speed);
   }
   return p.curve.back().dynamic_fraction;
 }

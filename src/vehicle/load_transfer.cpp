@@ -10,7 +10,8 @@ std::array<double, 4> wheelset_loads(const LoadTransferParams& p, const LoadTran
   const double coupler = F[0] + F[1] + F[2] + F[3] - in.mass * D;
 
   // Body on its two pivots.
-  const double body_moment = m_b * D * (p.body_cog_height - p.pivot_height) + coupler * (p.coupler_height - p.pivot_height);
+  const double body_moment =
+      m_b * D * (p.body_cog_height - p.pivot_height) + coupler * (p.coupler_height - p.pivot_height);
   const double W_b = m_b * in.normal_gravity;
   const double W_g = m_g * in.normal_gravity;
   const double N[2] = {0.5 * W_b + body_moment / in.bogie_spacing, 0.5 * W_b - body_moment / in.bogie_spacing};

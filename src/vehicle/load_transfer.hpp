@@ -25,11 +25,11 @@ namespace labrador {
 struct LoadTransferParams {
   bool operator==(const LoadTransferParams&) const = default;
   bool enabled = false;
-  double bogie_mass = 7000.0;       // m_g, each bogie with its wheelsets [kg]
-  double body_cog_height = 1.6;     // h_b above rail [m]
-  double bogie_cog_height = 0.55;   // h_g above rail [m]
-  double pivot_height = 0.75;       // h_p: where longitudinal forces pass from body to bogie [m]
-  double coupler_height = 1.0;      // h_c [m]
+  double bogie_mass = 7000.0;      // m_g, each bogie with its wheelsets [kg]
+  double body_cog_height = 1.6;    // h_b above rail [m]
+  double bogie_cog_height = 0.55;  // h_g above rail [m]
+  double pivot_height = 0.75;      // h_p: where longitudinal forces pass from body to bogie [m]
+  double coupler_height = 1.0;     // h_c [m]
 };
 
 // Heights above the rail [m]: within the loading gauge (~4-5 m).
@@ -38,26 +38,28 @@ inline constexpr Bounds cog_height = between(0.0, 5.0, "above the rail, within t
 template <class V>
 void visit(V& v, LoadTransferParams& p) {
   constexpr std::string_view est = "estimate for UK multiple units";
-  v.flag(p.enabled, {"enabled", Dimension::dimensionless, "Wheel loads follow the pitch balance (else static)", "paper §2.3"});
+  v.flag(p.enabled,
+         {"enabled", Dimension::dimensionless, "Wheel loads follow the pitch balance (else static)", "paper §2.3"});
   v.quantity(p.bogie_mass, {"bogie_mass", Dimension::mass, "Mass of each bogie including its wheelsets", est},
              between(500.0, 5e4, "bogies weigh 3-15 t; motor bogies of locomotives up to ~40 t"));
   v.quantity(p.body_cog_height, {"body_cog_height", Dimension::length, "Height of the body's centre of gravity", est},
              cog_height);
   v.quantity(p.bogie_cog_height, {"bogie_cog_height", Dimension::length, "Height of a bogie's centre of gravity", est},
              cog_height);
-  v.quantity(p.pivot_height, {"pivot_height", Dimension::length,
-                              "Height of the longitudinal body–bogie connection (traction rods / pivot)", est},
+  v.quantity(p.pivot_height,
+             {"pivot_height", Dimension::length,
+              "Height of the longitudinal body–bogie connection (traction rods / pivot)", est},
              cog_height);
   v.quantity(p.coupler_height, {"coupler_height", Dimension::length, "Height of the couplers", est}, cog_height);
 }
 
 struct LoadTransferInputs {
-  double mass = 0.0;                 // vehicle mass m [kg]
-  double normal_gravity = 0.0;       // g·cos θ [m/s²]
-  double deceleration = 0.0;         // D = −(ẍ + g·i) [m/s²]
+  double mass = 0.0;                         // vehicle mass m [kg]
+  double normal_gravity = 0.0;               // g·cos θ [m/s²]
+  double deceleration = 0.0;                 // D = −(ẍ + g·i) [m/s²]
   std::array<double, 4> wheel_rail_force{};  // braking forces of wheelsets 1–4 [N]
-  double bogie_spacing = 0.0;        // L [m]
-  double wheelbase = 0.0;            // w [m]
+  double bogie_spacing = 0.0;                // L [m]
+  double wheelbase = 0.0;                    // w [m]
 };
 
 // Normal loads of the four wheelsets (both wheels) [N].

@@ -25,11 +25,11 @@ namespace labrador {
 
 struct VehicleParams {
   std::string name = "car";
-  double mass = 38500.0;            // M [kg]
-  double length = 22.57;            // Vl [m], eq. (1)
-  double spacing = 0.64;            // Vs [m], eq. (1): gap to the next vehicle
-  double wheelset_spacing = 2.6;    // Ws [m], eq. (2): bogie wheelbase
-  double bogie_spacing = 16.0;      // Bs [m], eq. (3): bogie centres
+  double mass = 38500.0;                   // M [kg]
+  double length = 22.57;                   // Vl [m], eq. (1)
+  double spacing = 0.64;                   // Vs [m], eq. (1): gap to the next vehicle
+  double wheelset_spacing = 2.6;           // Ws [m], eq. (2): bogie wheelbase
+  double bogie_spacing = 16.0;             // Bs [m], eq. (3): bogie centres
   std::vector<double> wheelset_positions;  // explicit distances behind the first wheelset [m]
   WheelsetParams wheelset;
   DynamicBrakeParams dynamic_brake;
@@ -52,10 +52,11 @@ void visit(V& v, VehicleParams& p) {
   v.quantity(p.bogie_spacing, {"bogie_spacing", Dimension::length, "Bogie spacing Bs (eq. 3)", "preset"},
              between(1.0, 40.0, "bogie centres are 10-20 m apart, within a vehicle"));
   v.check(p.bogie_spacing > p.wheelset_spacing, "bogie_spacing", "bogie_spacing > wheelset_spacing");
-  v.quantity_list(p.wheelset_positions, {"wheelset_positions", Dimension::length,
-                                         "Explicit wheelset distances behind the first wheelset, starting at 0 "
-                                         "(empty: 4 wheelsets by eqs. 2–3)",
-                                         "user"},
+  v.quantity_list(p.wheelset_positions,
+                  {"wheelset_positions", Dimension::length,
+                   "Explicit wheelset distances behind the first wheelset, starting at 0 "
+                   "(empty: 4 wheelsets by eqs. 2–3)",
+                   "user"},
                   between(0.0, 50.0, "within a vehicle, at most 50 m long"));
   v.check(p.wheelset_positions.size() <= static_cast<std::size_t>(max_vehicle_wheelsets), "wheelset_positions",
           "at most 16 wheelsets in one vehicle (eight-axle locomotives have the most)");

@@ -71,8 +71,8 @@ inline double atan_nonnegative(double y) noexcept {
     x = (y - 1.0) / (y + 1.0);
   }
   const double z = x * x;
-  const double p = z * ((((P0 * z + P1) * z + P2) * z + P3) * z + P4) /
-                   (((((z + Q0) * z + Q1) * z + Q2) * z + Q3) * z + Q4);
+  const double p =
+      z * ((((P0 * z + P1) * z + P2) * z + P3) * z + P4) / (((((z + Q0) * z + Q1) * z + Q2) * z + Q3) * z + Q4);
   return base + ((x * p + x) + low);
 }
 

@@ -28,9 +28,8 @@ PolachScale polach_scale(const ContactGeometry& g, double shear_modulus, double 
 //   dF/du = (2Q/π)·[C·h'(ε) + μ'(u)·(h − ε h')],  μ'(u) = −B·V·μ0(1−A)e^(−B·u·V).
 // At u = 0, h = ε·h' = 0, so the μ' term vanishes and the slope is the
 // linear-theory value (kA+kS)·G·a·b·c11/2 of docs/sources.md §2.1 — no special case.
-CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g,
-                              double shear_modulus, double normal_load, double creepage,
-                              double reference_speed) noexcept {
+CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
+                              double normal_load, double creepage, double reference_speed) noexcept {
   return polach_creep_force(c, polach_scale(g, shear_modulus, normal_load), creepage, reference_speed);
 }
 
@@ -82,9 +81,8 @@ double max_contact_pressure(double normal_load, double a, double b) noexcept {
   return 3.0 * normal_load / (2.0 * pi * a * b);
 }
 
-double contact_temperature(const ContactThermalParams& p, double max_pressure,
-                           double friction_coefficient, double a, double speed,
-                           double slip_ratio) noexcept {
+double contact_temperature(const ContactThermalParams& p, double max_pressure, double friction_coefficient, double a,
+                           double speed, double slip_ratio) noexcept {
   // Slip ratio 1 is a locked wheel; beyond that (or for a negative ratio of
   // the other sign) the square root of eq. (14) would be undefined.
   const double s = std::min(std::fabs(slip_ratio), 1.0);

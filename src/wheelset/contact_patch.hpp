@@ -29,9 +29,9 @@ struct ContactGeometry {
 };
 
 struct CreepForce {
-  double force = 0.0;                  // F_x [N], eq. (9)
-  double dforce_dcreepage = 0.0;       // ∂F_x/∂s [N], including the μ(w) term
-  double friction_coefficient = 0.0;   // μ(w), eq. (8)
+  double force = 0.0;                 // F_x [N], eq. (9)
+  double dforce_dcreepage = 0.0;      // ∂F_x/∂s [N], including the μ(w) term
+  double friction_coefficient = 0.0;  // μ(w), eq. (8)
 };
 
 // eq. (8): μ = μ0[(1−A)e^(−B·w) + A], w ≥ 0 the slip velocity [m/s].
@@ -61,13 +61,12 @@ enum class PolachKernel : unsigned char { reference, fast };
 // Q > 0; Q ≤ 0 (an unloaded wheel) gives F = 0 rather than NaN; a NaN input
 // gives a NaN force, for the caller to report. Well defined at s = 0 and
 // V = 0; F(−s) = −F(s) bit for bit. Inline (below): the wheel solver's inner loop.
-CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, double creepage,
-                              double reference_speed, PolachKernel kernel = PolachKernel::reference) noexcept;
+CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, double creepage, double reference_speed,
+                              PolachKernel kernel = PolachKernel::reference) noexcept;
 
 // The same for a contact given by its geometry and load.
-CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g,
-                              double shear_modulus, double normal_load, double creepage,
-                              double reference_speed) noexcept;
+CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
+                              double normal_load, double creepage, double reference_speed) noexcept;
 
 // The adhesion the rail can give: the peak of F_x over creepage s ∈ (0, 1] at
 // reference speed V, with the creepage at which it occurs (golden-section
@@ -84,7 +83,7 @@ struct ContactThermalParams {
   bool operator==(const ContactThermalParams&) const = default;
   double conductivity = 46.0;    // K [W/(m·K)], steel, paper §3.9
   double diffusivity = 0.12e-4;  // α [m²/s], steel, paper §3.9
-  double cap = 1000.0;           // upper limit of the rise θ_w [K]; see docs/model.md (eq. 14 exceeds melting in full slide)
+  double cap = 1000.0;  // upper limit of the rise θ_w [K]; see docs/model.md (eq. 14 exceeds melting in full slide)
 };
 
 // eq. (15): P_m = 3N/(2πab) [Pa].
@@ -93,9 +92,8 @@ double max_contact_pressure(double normal_load, double a, double b) noexcept;
 // eq. (14): θ_w = 2.26·P_m·μ/K·(a·α·V/π)^½·{1 − (1 − s)^½}, with |s| clamped
 // to [0, 1] and the result limited to `cap`. V ≥ 0 the vehicle speed. θ_w is
 // the flash temperature rise above the rail [K], not an absolute temperature.
-double contact_temperature(const ContactThermalParams& p, double max_pressure,
-                           double friction_coefficient, double a, double speed,
-                           double slip_ratio) noexcept;
+double contact_temperature(const ContactThermalParams& p, double max_pressure, double friction_coefficient, double a,
+                           double speed, double slip_ratio) noexcept;
 
 // The force is evaluated for u = |s| and given the sign of s afterwards, so
 // F(−s) = −F(s) and ∂F/∂s(−s) = ∂F/∂s(s) hold bit for bit whatever the

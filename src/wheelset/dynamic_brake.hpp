@@ -21,29 +21,32 @@ namespace labrador {
 struct DynamicBrakeParams {
   bool operator==(const DynamicBrakeParams&) const = default;
   bool enabled = false;
-  double max_force = 0.0;      // F_max,dynamic at the rail for the whole vehicle [N]
-  double fade_speed = 2.5;     // S_fade [m/s] (9 km/h)
-  double base_speed = 20.0;    // S_base [m/s] (72 km/h)
-  double top_speed = 44.7;     // S_top [m/s] (100 mph)
-  double alpha = 0.4;          // α: fraction of F_max left at S_top [1]
-  std::vector<int> motored_wheelsets;     // 1-based indices of the wheelsets it acts on (empty: all)
+  double max_force = 0.0;              // F_max,dynamic at the rail for the whole vehicle [N]
+  double fade_speed = 2.5;             // S_fade [m/s] (9 km/h)
+  double base_speed = 20.0;            // S_base [m/s] (72 km/h)
+  double top_speed = 44.7;             // S_top [m/s] (100 mph)
+  double alpha = 0.4;                  // α: fraction of F_max left at S_top [1]
+  std::vector<int> motored_wheelsets;  // 1-based indices of the wheelsets it acts on (empty: all)
 };
 
 template <class V>
 void visit(V& v, DynamicBrakeParams& p) {
   constexpr std::string_view src = "paper §3.8; values estimates (docs/sources.md §4.6)";
   v.flag(p.enabled, {"enabled", Dimension::dimensionless, "Dynamic brake fitted and in use", "paper §2.6"});
-  v.quantity(p.max_force, {"max_force", Dimension::force, "Maximum dynamic brake force at the rail, whole vehicle", src},
+  v.quantity(p.max_force,
+             {"max_force", Dimension::force, "Maximum dynamic brake force at the rail, whole vehicle", src},
              between(0.0, 1e6, "the strongest locomotives brake electrically with ~300 kN"));
   v.quantity(p.fade_speed, {"fade_speed", Dimension::speed, "S_fade: below it the effort fades linearly to 0", src},
              train_speed_range);
-  v.quantity(p.base_speed, {"base_speed", Dimension::speed, "S_base: above it the effort falls with speed squared", src},
+  v.quantity(p.base_speed,
+             {"base_speed", Dimension::speed, "S_base: above it the effort falls with speed squared", src},
              train_speed_range);
   v.quantity(p.top_speed, {"top_speed", Dimension::speed, "S_top: top (design) speed", src}, train_speed_range);
   v.quantity(p.alpha, {"alpha", Dimension::dimensionless, "α: fraction of max_force available at S_top", src},
              above(0.0, 1.0, "a fraction of max_force"));
-  v.integer_list(p.motored_wheelsets, {"motored_wheelsets", Dimension::dimensionless,
-                                        "1-based wheelset numbers of the motored axles (empty: all)", "vehicle make-up"},
+  v.integer_list(p.motored_wheelsets,
+                 {"motored_wheelsets", Dimension::dimensionless,
+                  "1-based wheelset numbers of the motored axles (empty: all)", "vehicle make-up"},
                  1, max_vehicle_wheelsets);
   v.check(p.fade_speed <= p.base_speed, "base_speed", "fade_speed ≤ base_speed");
   v.check(p.base_speed < p.top_speed, "top_speed", "base_speed < top_speed");

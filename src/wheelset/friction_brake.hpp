@@ -17,8 +17,8 @@ namespace labrador {
 
 struct FrictionBrakeParams {
   bool operator==(const FrictionBrakeParams&) const = default;
-  double dead_time = 0.3;           // pure delay from demand to first cylinder response [s]
-  double apply_time_constant = 0.6;  // first-order lag while the torque rises [s]
+  double dead_time = 0.3;              // pure delay from demand to first cylinder response [s]
+  double apply_time_constant = 0.6;    // first-order lag while the torque rises [s]
   double release_time_constant = 0.4;  // first-order lag while the torque falls [s]
 };
 
@@ -27,11 +27,11 @@ void visit(V& v, FrictionBrakeParams& p) {
   constexpr std::string_view src = "estimate (EP brake; docs/sources.md §5, §6)";
   v.quantity(p.dead_time, {"dead_time", Dimension::time, "Pneumatic dead time before the cylinder responds", src},
              between(0.0, 10.0, "EP brakes respond in < 1 s, long freight air brakes in a few s"));
-  v.quantity(p.apply_time_constant, {"apply_time_constant", Dimension::time,
-                                     "First-order time constant of brake application", src},
+  v.quantity(p.apply_time_constant,
+             {"apply_time_constant", Dimension::time, "First-order time constant of brake application", src},
              between(0.0, 20.0, "brake cylinders fill in 1-10 s even on long air-braked trains"));
-  v.quantity(p.release_time_constant, {"release_time_constant", Dimension::time,
-                                       "First-order time constant of brake release", src},
+  v.quantity(p.release_time_constant,
+             {"release_time_constant", Dimension::time, "First-order time constant of brake release", src},
              between(0.0, 20.0, "brake cylinders vent in 1-10 s even on long air-braked trains"));
 }
 

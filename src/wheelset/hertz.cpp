@@ -17,8 +17,8 @@ namespace {
   // Shortest round-trip form: 10.1 reads "10.1", 0.0999999 is not shown as 0.1.
   char buffer[32];
   const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  throw std::domain_error(std::string("hertz_contact: ") + what + " = " +
-                          std::string(buffer, end) + ", expected " + expected);
+  throw std::domain_error(std::string("hertz_contact: ") + what + " = " + std::string(buffer, end) + ", expected " +
+                          expected);
 }
 
 // The two combinations of complete elliptic integrals (modulus e) that the
@@ -70,8 +70,8 @@ double curvature_ratio(double e) {
 
 }  // namespace
 
-HertzContact hertz_contact(double normal_load, double wheel_radius, double rail_crown_radius,
-                           double youngs_modulus, double poisson_ratio) {
+HertzContact hertz_contact(double normal_load, double wheel_radius, double rail_crown_radius, double youngs_modulus,
+                           double poisson_ratio) {
   // Negated comparisons so that NaN is rejected too.
   if (!(normal_load > 0.0)) throw_invalid("normal load [N]", normal_load, "> 0");
   if (!(wheel_radius > 0.0)) throw_invalid("wheel radius [m]", wheel_radius, "> 0");

@@ -18,7 +18,7 @@ struct HertzContact {
 };
 
 // Throws std::domain_error for non-positive inputs or ν outside [0, 0.5).
-HertzContact hertz_contact(double normal_load, double wheel_radius, double rail_crown_radius,
-                           double youngs_modulus, double poisson_ratio);
+HertzContact hertz_contact(double normal_load, double wheel_radius, double rail_crown_radius, double youngs_modulus,
+                           double poisson_ratio);
 
 }  // namespace labrador

@@ -17,22 +17,36 @@ namespace {
 // g = 1 row, so the lookup is continuous at a = b.
 using Row = std::array<double, 3>;
 constexpr std::array<Row, 10> c11_a_less_b{{
-    {2.51, 3.31, 4.85}, {2.59, 3.37, 4.81}, {2.68, 3.44, 4.80}, {2.78, 3.53, 4.82},
-    {2.88, 3.62, 4.83}, {2.98, 3.72, 4.91}, {3.09, 3.81, 4.97}, {3.19, 3.91, 5.05},
-    {3.29, 4.01, 5.12}, {3.40, 4.12, 5.20},
+    {2.51, 3.31, 4.85},
+    {2.59, 3.37, 4.81},
+    {2.68, 3.44, 4.80},
+    {2.78, 3.53, 4.82},
+    {2.88, 3.62, 4.83},
+    {2.98, 3.72, 4.91},
+    {3.09, 3.81, 4.97},
+    {3.19, 3.91, 5.05},
+    {3.29, 4.01, 5.12},
+    {3.40, 4.12, 5.20},
 }};
 constexpr std::array<Row, 10> c11_a_greater_b{{
-    {10.7, 11.7, 12.9}, {6.96, 7.78, 8.82}, {5.57, 6.34, 7.34}, {4.84, 5.57, 6.57},
-    {4.37, 5.10, 6.11}, {4.06, 4.78, 5.80}, {3.82, 4.54, 5.58}, {3.65, 4.36, 5.42},
-    {3.51, 4.22, 5.30}, {3.40, 4.12, 5.20},
+    {10.7, 11.7, 12.9},
+    {6.96, 7.78, 8.82},
+    {5.57, 6.34, 7.34},
+    {4.84, 5.57, 6.57},
+    {4.37, 5.10, 6.11},
+    {4.06, 4.78, 5.80},
+    {3.82, 4.54, 5.58},
+    {3.65, 4.36, 5.42},
+    {3.51, 4.22, 5.30},
+    {3.40, 4.12, 5.20},
 }};
 
 [[noreturn]] void throw_out_of_range(const char* what, double value, const char* range) {
   // Shortest round-trip form: 10.1 reads "10.1", 0.0999999 is not shown as 0.1.
   char buffer[32];
   const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  throw std::domain_error(std::string("kalker_c11: ") + what + " = " +
-                          std::string(buffer, end) + " is outside " + range);
+  throw std::domain_error(std::string("kalker_c11: ") + what + " = " + std::string(buffer, end) + " is outside " +
+                          range);
 }
 
 }  // namespace

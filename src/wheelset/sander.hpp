@@ -50,19 +50,19 @@ inline constexpr Choice<SanderControl> sander_control_choices[] = {
 
 struct SanderParams {
   bool operator==(const SanderParams&) const = default;
-  std::vector<int> wheelsets;            // 1-based wheelsets of the vehicle fitted with a sander (empty: none)
-  double rate = 2.0 / 60.0;              // sand rate [kg/s] (2 kg/min)
-  double boost = 0.06;                   // adhesion increment at the sanded wheelset [1]
-  double lag = 0.5;                      // from request to sand on the rail [s]
+  std::vector<int> wheelsets;                   // 1-based wheelsets of the vehicle fitted with a sander (empty: none)
+  double rate = 2.0 / 60.0;                     // sand rate [kg/s] (2 kg/min)
+  double boost = 0.06;                          // adhesion increment at the sanded wheelset [1]
+  double lag = 0.5;                             // from request to sand on the rail [s]
   double min_demand = 0.06 * standard_gravity;  // sand only at this brake demand or more (step 2) [m/s²]
   double max_speed = std::numeric_limits<double>::infinity();  // sand only below this speed [m/s]
-  double hopper_capacity = 30.0;         // sand per sander [kg]
+  double hopper_capacity = 30.0;                               // sand per sander [kg]
   SandRateMode mode = SandRateMode::fixed;
   SanderControl control = SanderControl::wsp;
-  double calibration_speed = 20.0;       // V_cal: speed of Lawton's fixed-rate calibration point [m/s]
-  double min_rate = 0.5 / 60.0;          // variable rate limits [kg/s]
+  double calibration_speed = 20.0;  // V_cal: speed of Lawton's fixed-rate calibration point [m/s]
+  double min_rate = 0.5 / 60.0;     // variable rate limits [kg/s]
   double max_rate = 4.0 / 60.0;
-  double saturation = 2.0;               // B∞ / boost of the variable-rate boost law [1]
+  double saturation = 2.0;  // B∞ / boost of the variable-rate boost law [1]
 };
 
 template <class V>
@@ -70,17 +70,22 @@ void visit(V& v, SanderParams& p) {
   constexpr std::string_view lawton = "paper §3.7 (Lawton [11])";
   constexpr std::string_view est = "estimate, docs/model.md §3.7";
   constexpr std::string_view sand_rate_reason = "rail sanders lay 0.5-4 kg/min; 1 kg/s is 15 times the most";
-  v.integer_list(p.wheelsets, {"wheelsets", Dimension::dimensionless,
-                               "Wheelsets of this vehicle fitted with a sander, 1-based (empty: none)", "vehicle make-up"},
+  v.integer_list(p.wheelsets,
+                 {"wheelsets", Dimension::dimensionless,
+                  "Wheelsets of this vehicle fitted with a sander, 1-based (empty: none)", "vehicle make-up"},
                  1, max_vehicle_wheelsets);
-  v.quantity(p.rate, {"rate", Dimension::mass_rate, "Sand rate (fixed mode; calibration point of variable mode)", lawton},
+  v.quantity(p.rate,
+             {"rate", Dimension::mass_rate, "Sand rate (fixed mode; calibration point of variable mode)", lawton},
              above(0.0, 1.0, sand_rate_reason));
-  v.quantity(p.boost, {"boost", Dimension::dimensionless, "Adhesion increment at the sanded wheelset (Lawton's laws; unused by sand_layer)", lawton},
+  v.quantity(p.boost,
+             {"boost", Dimension::dimensionless,
+              "Adhesion increment at the sanded wheelset (Lawton's laws; unused by sand_layer)", lawton},
              between(0.0, 0.5, "sand raises μ0 by ~0.06 (Lawton); μ0 itself is at most 1"));
   v.quantity(p.lag, {"lag", Dimension::time, "Delay from sanding request to sand on the rail", "paper §2.8"},
              between(0.0, 30.0, "sand reaches the rail within ~1 s of the valve opening"));
-  v.quantity(p.min_demand, {"min_demand", Dimension::acceleration, "Sand only at this brake demand or above (\"6 %g\": step 2)",
-                            "docs/sources.md §5 (sanding in step 2+)"},
+  v.quantity(p.min_demand,
+             {"min_demand", Dimension::acceleration, "Sand only at this brake demand or above (\"6 %g\": step 2)",
+              "docs/sources.md §5 (sanding in step 2+)"},
              brake_demand_range);
   v.quantity(p.max_speed, {"max_speed", Dimension::speed, "Sand only below this speed (default: no limit)", "user"},
              train_speed_range);
@@ -88,18 +93,20 @@ void visit(V& v, SanderParams& p) {
              between(0.0, 1000.0, "sand hoppers hold 20-100 kg; 1 t is beyond any vehicle's"));
   v.choice(p.mode, {"mode", Dimension::dimensionless, "Sand rate model", "paper §3.7; RSSB variable-rate sanders"},
            std::span<const Choice<SandRateMode>>(sand_rate_choices));
-  v.choice(p.control, {"control", Dimension::dimensionless, "When the sander lays sand",
-                       "paper §3.7; RSSB T1107 (sand throughout the stop)"},
+  v.choice(p.control,
+           {"control", Dimension::dimensionless, "When the sander lays sand",
+            "paper §3.7; RSSB T1107 (sand throughout the stop)"},
            std::span<const Choice<SanderControl>>(sander_control_choices));
-  v.quantity(p.calibration_speed, {"calibration_speed", Dimension::speed,
-                                   "Speed at which the variable-rate model equals Lawton's fixed-rate point", est},
+  v.quantity(p.calibration_speed,
+             {"calibration_speed", Dimension::speed,
+              "Speed at which the variable-rate model equals Lawton's fixed-rate point", est},
              train_speed_range);
   v.quantity(p.min_rate, {"min_rate", Dimension::mass_rate, "Lowest rate of the variable-rate sander", est},
              between(0.0, 1.0, sand_rate_reason));
   v.quantity(p.max_rate, {"max_rate", Dimension::mass_rate, "Highest rate of the variable-rate sander", est},
              above(0.0, 1.0, sand_rate_reason));
-  v.quantity(p.saturation, {"saturation", Dimension::dimensionless,
-                            "Variable mode: largest boost as a multiple of `boost`", est},
+  v.quantity(p.saturation,
+             {"saturation", Dimension::dimensionless, "Variable mode: largest boost as a multiple of `boost`", est},
              between(1.0001, 100.0, "above 1 so that the curve saturates; 100× Lawton's boost exceeds μ0 ≤ 1"));
   v.check(p.min_rate <= p.max_rate, "min_rate", "min_rate ≤ max_rate");
 }
@@ -113,9 +120,9 @@ struct SanderState {
 };
 
 struct SanderInputs {
-  bool request = false;        // from the WSP & FB module
-  double brake_demand = 0.0;   // driver's demand [m/s²]
-  double speed = 0.0;          // train speed [m/s]
+  bool request = false;       // from the WSP & FB module
+  double brake_demand = 0.0;  // driver's demand [m/s²]
+  double speed = 0.0;         // train speed [m/s]
 };
 
 struct SanderOutputs {

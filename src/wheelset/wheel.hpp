@@ -32,34 +32,37 @@ namespace labrador {
 
 struct WheelParams {
   bool operator==(const WheelParams&) const = default;
-  double radius = 0.42;    // rolling radius R [m]
-  double inertia = 90.0;   // J, wheelset with discs and gears [kg·m²]
+  double radius = 0.42;   // rolling radius R [m]
+  double inertia = 90.0;  // J, wheelset with discs and gears [kg·m²]
 };
 
 template <class V>
 void visit(V& v, WheelParams& p) {
-  v.quantity(p.radius, {"radius", Dimension::length, "Wheel rolling radius R", "estimate: 0.84 m new wheels (docs/sources.md §4)"},
-             between(0.2, 0.7, "rail wheels are 0.4-1.25 m in diameter"));
-  v.quantity(p.inertia, {"inertia", Dimension::moment_of_inertia, "Wheelset rotational inertia J (eq. 6)",
-                         "estimate (docs/sources.md §4.5)"},
+  v.quantity(
+      p.radius,
+      {"radius", Dimension::length, "Wheel rolling radius R", "estimate: 0.84 m new wheels (docs/sources.md §4)"},
+      between(0.2, 0.7, "rail wheels are 0.4-1.25 m in diameter"));
+  v.quantity(p.inertia,
+             {"inertia", Dimension::moment_of_inertia, "Wheelset rotational inertia J (eq. 6)",
+              "estimate (docs/sources.md §4.5)"},
              between(0.0, 2000.0, "a wheelset with discs and gearing has 50-500 kg·m²"));
 }
 
 // What the wheel sees of one contact during a step.
 struct WheelContact {
   const AdhesionCondition* condition = nullptr;
-  PolachScale scale;              // of its geometry and the wheel load Q of one wheel
-  int contacts = 2;               // wheel–rail contacts per wheelset
-  double min_reference_speed = 0.01;  // V_min of the creepage regularisation [m/s]
+  PolachScale scale;                         // of its geometry and the wheel load Q of one wheel
+  int contacts = 2;                          // wheel–rail contacts per wheelset
+  double min_reference_speed = 0.01;         // V_min of the creepage regularisation [m/s]
   PolachKernel kernel = PolachKernel::fast;  // exp and atan of eqs. (8)–(9): bounded or the C library's
 };
 
 struct WheelStep {
-  double angular_speed = 0.0;    // ω at the end of the step [rad/s]
-  double creepage = 0.0;         // s = (V − ωR)/max(V, V_min) [1]
-  double wheel_rail_force = 0.0; // n·F, the wheelset's braking force on the train [N]
+  double angular_speed = 0.0;         // ω at the end of the step [rad/s]
+  double creepage = 0.0;              // s = (V − ωR)/max(V, V_min) [1]
+  double wheel_rail_force = 0.0;      // n·F, the wheelset's braking force on the train [N]
   double friction_coefficient = 0.0;  // μ(w) of eq. (8)
-  double brake_torque = 0.0;     // torque actually transmitted by the brakes [N·m]
+  double brake_torque = 0.0;          // torque actually transmitted by the brakes [N·m]
   bool locked = false;
 };
 
@@ -74,8 +77,8 @@ struct WheelStep {
 
 // The residual of the backward-Euler equation and its slope at one ω.
 struct WheelResidual {
-  double g = 0.0;       // g(ω)
-  double dg = 0.0;      // ∂g/∂ω
+  double g = 0.0;   // g(ω)
+  double dg = 0.0;  // ∂g/∂ω
   double creepage = 0.0;
   CreepForce creep;
 };
@@ -101,7 +104,8 @@ inline WheelStep wheel_update(const WheelParams& p, const WheelContact& c, doubl
   // The brake holds the wheel if it can absorb the creep torque and the
   // remaining angular momentum at ω = 0, i.e. g(0) ≥ 0. Since F(s(0)) ≥ 0,
   // that needs T_b > J·ω₀/Δt: only then is g(0) worth evaluating.
-  const WheelResidual at_rest = brake_torque > inertia_rate * angular_speed ? residual(0.0) : WheelResidual{-1.0, 0.0, 0.0, {}};
+  const WheelResidual at_rest =
+      brake_torque > inertia_rate * angular_speed ? residual(0.0) : WheelResidual{-1.0, 0.0, 0.0, {}};
   if (at_rest.g >= 0.0) {
     out.locked = true;
     out.angular_speed = 0.0;

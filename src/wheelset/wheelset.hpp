@@ -23,12 +23,12 @@ namespace labrador {
 
 // Contact between each wheel and its rail: the ellipse given, or from Hertz.
 struct ContactParams {
-  double semi_axis_a = 0.0;  // longitudinal semi-axis a [m]; 0: from Hertz theory
-  double semi_axis_b = 0.0;  // lateral semi-axis b [m]; 0: from Hertz theory
-  double rail_crown_radius = 0.30;  // rail head crown radius [m] (Hertz)
-  double youngs_modulus = 210e9;    // E of wheel and rail steel [Pa] (Hertz)
-  double poisson_ratio = 0.30;      // ν of wheel and rail steel (Hertz, Kalker c11)
-  double shear_modulus = 8.4e10;    // G [Pa], eq. (10)
+  double semi_axis_a = 0.0;           // longitudinal semi-axis a [m]; 0: from Hertz theory
+  double semi_axis_b = 0.0;           // lateral semi-axis b [m]; 0: from Hertz theory
+  double rail_crown_radius = 0.30;    // rail head crown radius [m] (Hertz)
+  double youngs_modulus = 210e9;      // E of wheel and rail steel [Pa] (Hertz)
+  double poisson_ratio = 0.30;        // ν of wheel and rail steel (Hertz, Kalker c11)
+  double shear_modulus = 8.4e10;      // G [Pa], eq. (10)
   double min_reference_speed = 0.01;  // V_min of the creepage regularisation [m/s]
   ContactThermalParams thermal;
 };
@@ -41,40 +41,46 @@ struct WheelsetParams {
 
 template <class V>
 void visit(V& v, ContactThermalParams& p) {
-  v.quantity(p.conductivity, {"conductivity", Dimension::thermal_conductivity, "Thermal conductivity K of steel", "paper §3.9"},
+  v.quantity(p.conductivity,
+             {"conductivity", Dimension::thermal_conductivity, "Thermal conductivity K of steel", "paper §3.9"},
              between(1.0, 500.0, "steels conduct 15-60 W/(m·K); copper, the best metal, 400"));
-  v.quantity(p.diffusivity, {"diffusivity", Dimension::thermal_diffusivity, "Thermal diffusivity α of steel", "paper §3.9"},
+  v.quantity(p.diffusivity,
+             {"diffusivity", Dimension::thermal_diffusivity, "Thermal diffusivity α of steel", "paper §3.9"},
              between(1e-7, 1e-3, "steels diffuse heat at 4-20 mm²/s; all metals within 0.1-1000 mm²/s"));
-  v.quantity(p.cap, {"cap", Dimension::temperature_difference,
-                     "Upper limit of the temperature rise of eq. (14)", "choice, docs/model.md §3.9"},
+  v.quantity(p.cap,
+             {"cap", Dimension::temperature_difference, "Upper limit of the temperature rise of eq. (14)",
+              "choice, docs/model.md §3.9"},
              above(0.0, 5000.0, "steel melts ~1500 K above ambient; 5000 K is beyond any contact"));
 }
 
 // Semi-axes of a given contact ellipse [m]; 0 asks for the Hertz ellipse.
-inline constexpr Bounds contact_semi_axis =
-    between(0.0, 0.05, "wheel–rail contact ellipses have semi-axes of 3-10 mm");
+inline constexpr Bounds contact_semi_axis = between(0.0, 0.05, "wheel–rail contact ellipses have semi-axes of 3-10 mm");
 
 template <class V>
 void visit(V& v, ContactParams& p) {
-  v.quantity(p.semi_axis_a, {"semi_axis_a", Dimension::length, "Longitudinal contact semi-axis a (0: Hertz)", "paper §3.3"},
+  v.quantity(p.semi_axis_a,
+             {"semi_axis_a", Dimension::length, "Longitudinal contact semi-axis a (0: Hertz)", "paper §3.3"},
              contact_semi_axis);
   v.quantity(p.semi_axis_b, {"semi_axis_b", Dimension::length, "Lateral contact semi-axis b (0: Hertz)", "paper §3.3"},
              contact_semi_axis);
   v.check((p.semi_axis_a == 0.0) == (p.semi_axis_b == 0.0), "semi_axis_b",
           "semi_axis_a and semi_axis_b both given, or both 0 (Hertz)");
-  v.quantity(p.rail_crown_radius, {"rail_crown_radius", Dimension::length, "Rail head crown radius (Hertz)",
-                                   "estimate: UIC60 ≈ 300 mm (docs/sources.md §3.2)"},
+  v.quantity(p.rail_crown_radius,
+             {"rail_crown_radius", Dimension::length, "Rail head crown radius (Hertz)",
+              "estimate: UIC60 ≈ 300 mm (docs/sources.md §3.2)"},
              between(0.05, 1.5, "rail heads are crowned at 80-600 mm; Hertz stays within Kalker's table"));
-  v.quantity(p.youngs_modulus, {"youngs_modulus", Dimension::pressure, "Young's modulus of steel (Hertz)", "docs/sources.md §3.2"},
+  v.quantity(p.youngs_modulus,
+             {"youngs_modulus", Dimension::pressure, "Young's modulus of steel (Hertz)", "docs/sources.md §3.2"},
              between(5e10, 5e11, "steels 190-215 GPa; 50-500 GPa spans cast iron to tungsten carbide"));
-  v.quantity(p.poisson_ratio, {"poisson_ratio", Dimension::dimensionless, "Poisson's ratio of steel (Hertz, c11)",
-                               "docs/sources.md §3.2"},
-             between(0.0, 0.49, "an elastic solid has 0 ≤ ν < 0.5; steel 0.3"));
+  v.quantity(
+      p.poisson_ratio,
+      {"poisson_ratio", Dimension::dimensionless, "Poisson's ratio of steel (Hertz, c11)", "docs/sources.md §3.2"},
+      between(0.0, 0.49, "an elastic solid has 0 ≤ ν < 0.5; steel 0.3"));
   v.quantity(p.shear_modulus, {"shear_modulus", Dimension::pressure, "Shear modulus G of eq. (10)", "paper §3.3"},
              between(2e10, 2e11, "steels 80 GPa; 20-200 GPa spans the metals of wheels and rails"));
-  v.quantity(p.min_reference_speed, {"min_reference_speed", Dimension::speed,
-                                     "Lower limit of the speed dividing the creepage (regularisation as V → 0)",
-                                     "choice, docs/model.md §2.5"},
+  v.quantity(p.min_reference_speed,
+             {"min_reference_speed", Dimension::speed,
+              "Lower limit of the speed dividing the creepage (regularisation as V → 0)", "choice, docs/model.md §2.5"},
              above(0.0, 10.0, "a regularisation near standstill, well below running speeds"));
   v.table(p.thermal, {"thermal", Dimension::dimensionless, "Contact temperature (Tanvir)", "paper §3.9"});
 }
@@ -83,7 +89,8 @@ template <class V>
 void visit(V& v, WheelsetParams& p) {
   v.table(p.wheel, {"wheel", Dimension::dimensionless, "Wheel module", "paper §2.9"});
   v.table(p.contact, {"contact", Dimension::dimensionless, "Contact patch module", "paper §2.5"});
-  v.table(p.friction_brake, {"friction_brake", Dimension::dimensionless, "Friction brake (pneumatic model)", "paper §2.7"});
+  v.table(p.friction_brake,
+          {"friction_brake", Dimension::dimensionless, "Friction brake (pneumatic model)", "paper §2.7"});
 }
 
 // A wheelset as compiled for a run: geometry resolved, loads static.
@@ -96,15 +103,15 @@ struct WheelsetModel {
   ContactGeometry geometry;
   double shear_modulus = 8.4e10;
   double min_reference_speed = 0.01;
-  double wheel_load = 0.0;      // Q of one wheel [N] (static: half the wheelset load)
-  PolachScale polach;           // of `geometry` at the static `wheel_load`, eqs. (9)–(10)
-  double max_pressure = 0.0;    // P_m, eq. (15) [Pa]
-  int vehicle = 0;              // index of its vehicle
-  double offset = 0.0;          // distance behind the leading wheelset of the train [m]
+  double wheel_load = 0.0;           // Q of one wheel [N] (static: half the wheelset load)
+  PolachScale polach;                // of `geometry` at the static `wheel_load`, eqs. (9)–(10)
+  double max_pressure = 0.0;         // P_m, eq. (15) [Pa]
+  int vehicle = 0;                   // index of its vehicle
+  double offset = 0.0;               // distance behind the leading wheelset of the train [m]
   double dynamic_brake_share = 0.0;  // its share of the vehicle's F_max,dynamic [1] (0: not motored)
-  std::size_t wsp_channel = 0;  // its WSP channel (train-wide index)
-  int sander = -1;              // index of its sander in Model::sanders, or −1
-  std::size_t delay_begin = 0;  // its slots in the run's dead-time delay line
+  std::size_t wsp_channel = 0;       // its WSP channel (train-wide index)
+  int sander = -1;                   // index of its sander in Model::sanders, or −1
+  std::size_t delay_begin = 0;       // its slots in the run's dead-time delay line
   std::size_t delay_length = 0;
   // The C library's exp and atan in the wheel solver, for the accuracy guard's
   // reference runs (tests/simulation/kernel_guard_test.cpp); runs use `fast`.
@@ -113,30 +120,30 @@ struct WheelsetModel {
 
 // Continuous and discrete state of one wheelset.
 struct WheelsetState {
-  double angular_speed = 0.0;   // ω [rad/s]
-  double friction_torque = 0.0; // brake-cylinder torque after dead time, WSP and lag [N·m]
-  double creepage = 0.0;        // of the last step [1]
-  double creepage_before = 0.0; // of the step before: with `creepage`, the solver's predictor [1]
+  double angular_speed = 0.0;     // ω [rad/s]
+  double friction_torque = 0.0;   // brake-cylinder torque after dead time, WSP and lag [N·m]
+  double creepage = 0.0;          // of the last step [1]
+  double creepage_before = 0.0;   // of the step before: with `creepage`, the solver's predictor [1]
   double wheel_rail_force = 0.0;  // of the last step: for the load transfer [N]
-  std::size_t delay_slot = 0;   // next slot of its dead-time ring (0 … delay_length − 1)
+  std::size_t delay_slot = 0;     // next slot of its dead-time ring (0 … delay_length − 1)
 };
 
 struct WheelsetInputs {
-  double train_speed = 0.0;             // V [m/s]
-  double friction_torque_demand = 0.0;  // cylinder target after dead time and WSP [N·m]
-  double dynamic_torque_demand = 0.0;   // [N·m]
+  double train_speed = 0.0;                     // V [m/s]
+  double friction_torque_demand = 0.0;          // cylinder target after dead time and WSP [N·m]
+  double dynamic_torque_demand = 0.0;           // [N·m]
   const AdhesionCondition* adhesion = nullptr;  // incoming adhesion at its position, sand included
-  double load_ratio = 1.0;              // wheel load / static wheel load (load transfer)
+  double load_ratio = 1.0;                      // wheel load / static wheel load (load transfer)
 };
 
 struct WheelsetOutputs {
-  double wheel_rail_force = 0.0;  // braking force on the train, both wheels [N]
-  double creepage = 0.0;          // [1]
-  double adhesion = 0.0;          // utilised adhesion F/(n·Q), eq. (11) [1]
+  double wheel_rail_force = 0.0;      // braking force on the train, both wheels [N]
+  double creepage = 0.0;              // [1]
+  double adhesion = 0.0;              // utilised adhesion F/(n·Q), eq. (11) [1]
   double friction_coefficient = 0.0;  // μ(w), eq. (8)
-  double temperature_rise = 0.0;  // flash temperature rise θ_w above the rail, eq. (14) [K]
-  double friction_torque = 0.0;   // transmitted by the friction brake [N·m]
-  double dynamic_torque = 0.0;    // transmitted by the dynamic brake [N·m]
+  double temperature_rise = 0.0;      // flash temperature rise θ_w above the rail, eq. (14) [K]
+  double friction_torque = 0.0;       // transmitted by the friction brake [N·m]
+  double dynamic_torque = 0.0;        // transmitted by the dynamic brake [N·m]
   bool locked = false;
 };
 
@@ -186,8 +193,8 @@ inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInput
   out.friction_torque = s.friction_torque * transmitted_fraction;
   out.dynamic_torque = dynamic_torque * transmitted_fraction;
   // §3.9, eq. (14): heating by the adhesion actually transmitted (docs/model.md).
-  out.temperature_rise = contact_temperature(m.thermal, max_pressure, std::abs(out.adhesion), geometry.a, in.train_speed,
-                                        w.creepage);
+  out.temperature_rise =
+      contact_temperature(m.thermal, max_pressure, std::abs(out.adhesion), geometry.a, in.train_speed, w.creepage);
   return out;
 }
 

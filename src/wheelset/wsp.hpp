@@ -48,59 +48,63 @@ struct WspParams {
   bool enabled = false;
   WspReference reference = WspReference::true_speed;
   WspChannel channel = WspChannel::wheelset;
-  double sample_period = 0.01;      // controller sample period [s]
-  double release_slide = 0.08;      // [1]
-  double release_time = 0.02;       // [s]
-  double reapply_slide = 0.04;      // [1]
-  double reapply_time = 0.02;       // [s]
-  double reapply_delay = 0.0;       // [s]
-  double recovery_acceleration = 0.5;  // wheel surface acceleration below which a wheel has re-adhered [m/s²]
-  double sand_trigger_slide = 0.05; // [1]
-  double sand_trigger_time = 0.1;   // [s]
-  double sand_stop_slide = 0.01;    // [1]
-  double isolation_slide = 0.15;    // [1]
-  double isolation_time = 0.3;      // [s]
+  double sample_period = 0.01;          // controller sample period [s]
+  double release_slide = 0.08;          // [1]
+  double release_time = 0.02;           // [s]
+  double reapply_slide = 0.04;          // [1]
+  double reapply_time = 0.02;           // [s]
+  double reapply_delay = 0.0;           // [s]
+  double recovery_acceleration = 0.5;   // wheel surface acceleration below which a wheel has re-adhered [m/s²]
+  double sand_trigger_slide = 0.05;     // [1]
+  double sand_trigger_time = 0.1;       // [s]
+  double sand_stop_slide = 0.01;        // [1]
+  double isolation_slide = 0.15;        // [1]
+  double isolation_time = 0.3;          // [s]
   double estimator_deceleration = 1.5;  // fastest fall of the estimated reference speed [m/s²]
 };
 
 template <class V>
 void visit(V& v, WspParams& p) {
   constexpr std::string_view src = "paper §3.6; values tuned, docs/model.md §3.6";
-  v.flag(p.enabled, {"enabled", Dimension::dimensionless, "WSP releases and re-applies the friction brake", "paper §2.7"});
+  v.flag(p.enabled,
+         {"enabled", Dimension::dimensionless, "WSP releases and re-applies the friction brake", "paper §2.7"});
   v.choice(p.reference, {"reference", Dimension::dimensionless, "Reference train speed for the slide", "paper §3.6"},
            std::span<const Choice<WspReference>>(wsp_reference_choices));
   v.choice(p.channel, {"channel", Dimension::dimensionless, "Controller channels", "UIC 541-05 practice"},
            std::span<const Choice<WspChannel>>(wsp_channel_choices));
-  v.quantity(p.sample_period, {"sample_period", Dimension::time, "Controller sample period", src}, between(1e-4, 1.0, "WSP controllers sample every 5-50 ms"));
-  v.quantity(p.release_slide, {"release_slide", Dimension::dimensionless, "Slide above which the brake is released", src},
-             slide_ratio);
+  v.quantity(p.sample_period, {"sample_period", Dimension::time, "Controller sample period", src},
+             between(1e-4, 1.0, "WSP controllers sample every 5-50 ms"));
+  v.quantity(p.release_slide,
+             {"release_slide", Dimension::dimensionless, "Slide above which the brake is released", src}, slide_ratio);
   v.quantity(p.release_time, {"release_time", Dimension::time, "… for longer than this", src}, controller_time);
-  v.quantity(p.reapply_slide, {"reapply_slide", Dimension::dimensionless, "Slide below which the brake is re-applied", src},
+  v.quantity(p.reapply_slide,
+             {"reapply_slide", Dimension::dimensionless, "Slide below which the brake is re-applied", src},
              slide_ratio);
   v.quantity(p.reapply_time, {"reapply_time", Dimension::time, "… for longer than this", src}, controller_time);
   v.quantity(p.reapply_delay, {"reapply_delay", Dimension::time, "Delay before re-applying to the demanded level", src},
              controller_time);
-  v.quantity(p.recovery_acceleration, {"recovery_acceleration", Dimension::acceleration,
-                                       "Estimated reference: re-apply only once the wheel's surface acceleration is below this",
-                                       src},
+  v.quantity(p.recovery_acceleration,
+             {"recovery_acceleration", Dimension::acceleration,
+              "Estimated reference: re-apply only once the wheel's surface acceleration is below this", src},
              above(0.0, 100.0, "a recovering wheel's surface accelerates at a few m/s², < 10 g"));
   v.check(p.reapply_slide <= p.release_slide, "reapply_slide", "reapply_slide ≤ release_slide");
-  v.quantity(p.sand_trigger_slide, {"sand_trigger_slide", Dimension::dimensionless, "Slide that requests sanding",
-                                    "paper §3.7"},
+  v.quantity(p.sand_trigger_slide,
+             {"sand_trigger_slide", Dimension::dimensionless, "Slide that requests sanding", "paper §3.7"},
              slide_ratio);
   v.quantity(p.sand_trigger_time, {"sand_trigger_time", Dimension::time, "… for longer than this", "paper §3.7"},
              controller_time);
-  v.quantity(p.sand_stop_slide, {"sand_stop_slide", Dimension::dimensionless, "Creepage below which sanding stops",
-                                 "paper §3.7"},
+  v.quantity(p.sand_stop_slide,
+             {"sand_stop_slide", Dimension::dimensionless, "Creepage below which sanding stops", "paper §3.7"},
              slide_ratio);
-  v.quantity(p.isolation_slide, {"isolation_slide", Dimension::dimensionless,
-                                 "Excessive slide that isolates the dynamic brake until the stop", "paper §2.6"},
+  v.quantity(p.isolation_slide,
+             {"isolation_slide", Dimension::dimensionless,
+              "Excessive slide that isolates the dynamic brake until the stop", "paper §2.6"},
              slide_ratio);
   v.quantity(p.isolation_time, {"isolation_time", Dimension::time, "… for longer than this", "paper §2.6"},
              controller_time);
-  v.quantity(p.estimator_deceleration, {"estimator_deceleration", Dimension::acceleration,
-                                        "Fastest fall of the estimated reference speed while all wheels slide",
-                                        "choice, docs/model.md §3.6"},
+  v.quantity(p.estimator_deceleration,
+             {"estimator_deceleration", Dimension::acceleration,
+              "Fastest fall of the estimated reference speed while all wheels slide", "choice, docs/model.md §3.6"},
              above(0.0, 10.0, "a train decelerates at < 0.3 g; 10 m/s² is a bound on any estimate"));
 }
 
@@ -110,12 +114,12 @@ struct WspState {
   bool reapply_pending = false;
   bool sanding_request = false;
   bool dynamic_brake_isolated = false;  // latched until standstill
-  double above_release = 0.0;  // time the slide has exceeded release_slide [s]
-  double below_reapply = 0.0;  // time the slide has been under reapply_slide [s]
-  double reapply_timer = 0.0;  // time since re-application was decided [s]
+  double above_release = 0.0;           // time the slide has exceeded release_slide [s]
+  double below_reapply = 0.0;           // time the slide has been under reapply_slide [s]
+  double reapply_timer = 0.0;           // time since re-application was decided [s]
   double above_sand = 0.0;
   double above_isolation = 0.0;
-  int releases = 0;            // WSP cycles: brake releases
+  int releases = 0;  // WSP cycles: brake releases
   int reapplications = 0;
 };
 

@@ -17,17 +17,17 @@ TEST_F(AllProblems, ProblemsOfDifferentKindsAndTablesAreReportedTogether) {
   const fs::path file = scenario("many.toml",
                                  "[train]\n"
                                  "preset = \"class158-tare\"\n"
-                                 "all_vehicles = { mass = \"-3 t\" }\n"           // 3: range
+                                 "all_vehicles = { mass = \"-3 t\" }\n"  // 3: range
                                  "[environment]\n"
-                                 "initial_speed = true\n"                          // 5: type
-                                 "rail_temperature = \"20 furlongs\"\n"            // 6: unit
-                                 "initial_sped = 3\n"                              // 7: unknown key
+                                 "initial_speed = true\n"                // 5: type
+                                 "rail_temperature = \"20 furlongs\"\n"  // 6: unit
+                                 "initial_sped = 3\n"                    // 7: unknown key
                                  "[simulation]\n"
                                  "time_step = \"50 ms\"\n"
-                                 "output_interval = \"10 ms\"\n"                  // 10: cross-field rule
+                                 "output_interval = \"10 ms\"\n"  // 10: cross-field rule
                                  "[[adhesion_conditions]]\n"
                                  "name = \"greasy\"\n"
-                                 "mu0 = 2\n");                                     // 13: range
+                                 "mu0 = 2\n");  // 13: range
   const CommandResult r = labrador("check " + quoted(file.string()));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   const std::string at = file.string() + ":";

@@ -38,7 +38,10 @@ std::vector<BadInputCase> bad_input_cases() {
        "\n"
        "[environment]\n"
        "initial_sped = \"90 mph\"\n",
-       5, "environment.initial_sped", "", {"unknown key", "initial_speed"}},
+       5,
+       "environment.initial_sped",
+       "",
+       {"unknown key", "initial_speed"}},
       {"unknown_key_in_second_vehicle",
        "[[train.vehicles]]\n"
        "name = \"DMSL\"\n"
@@ -46,14 +49,20 @@ std::vector<BadInputCase> bad_input_cases() {
        "[[train.vehicles]]\n"
        "name = \"DMS\"\n"
        "brake_mas = \"40 t\"\n",
-       6, "train.vehicles[1].brake_mas", "", {"unknown key", "mass", "wheelset_spacing"}},
+       6,
+       "train.vehicles[1].brake_mas",
+       "",
+       {"unknown key", "mass", "wheelset_spacing"}},
       {"vehicles_next_to_a_preset",
        "[train]\n"
        "preset = \"class158-tare\"\n"
        "\n"
        "[[train.vehicles]]\n"
        "name = \"Solo\"\n",
-       4, "train.vehicles", "", {"train.preset", "[[train.overrides]]", "without a preset"}},
+       4,
+       "train.vehicles",
+       "",
+       {"train.preset", "[[train.overrides]]", "without a preset"}},
       {"override_selects_no_vehicle",
        "[train]\n"
        "preset = \"class158-tare\"\n"
@@ -61,42 +70,69 @@ std::vector<BadInputCase> bad_input_cases() {
        "[[train.overrides]]\n"
        "vehicle = 3\n"
        "mass = \"40 t\"\n",
-       4, "train.overrides[0].vehicle", "3", {"selects no vehicle", "1 to 2"}},
+       4,
+       "train.overrides[0].vehicle",
+       "3",
+       {"selects no vehicle", "1 to 2"}},
       {"mass_is_a_boolean",
        "[[train.vehicles]]\n"
        "name = \"A\"\n"
        "mass = true\n",
-       3, "train.vehicles[0].mass", "true", {"expected a mass", "kg"}},
+       3,
+       "train.vehicles[0].mass",
+       "true",
+       {"expected a mass", "kg"}},
       {"demand_is_a_number",
        "[environment]\n"
        "brake_demand = { demand = 3 }\n",
-       2, "environment.brake_demand.demand", "3", {"a string"}},
+       2,
+       "environment.brake_demand.demand",
+       "3",
+       {"a string"}},
       {"brake_demand_is_not_a_table",
        "[environment]\n"
        "initial_speed = \"90 mph\"\n"
        "brake_demand = \"notch 3\"\n",
-       3, "environment.brake_demand", "notch 3", {"a table"}},
+       3,
+       "environment.brake_demand",
+       "notch 3",
+       {"a table"}},
       {"adhesion_condition_without_name",
        "[[adhesion_conditions]]\n"
        "mu0 = 0.2\n",
-       1, "adhesion_conditions[0].name", "", {"a non-empty name"}},
+       1,
+       "adhesion_conditions[0].name",
+       "",
+       {"a non-empty name"}},
       {"unknown_unit",
        "[environment]\n"
        "initial_speed = \"90 mpg\"\n",
-       2, "environment.initial_speed", "90 mpg", {"unknown unit \"mpg\"", "expected a speed", "mph", "km/h"}},
+       2,
+       "environment.initial_speed",
+       "90 mpg",
+       {"unknown unit \"mpg\"", "expected a speed", "mph", "km/h"}},
       {"unit_of_another_dimension",
        "[environment]\n"
        "initial_speed = \"90 m\"\n",
-       2, "environment.initial_speed", "90 m", {"is a length", "expected a speed", "mph"}},
+       2,
+       "environment.initial_speed",
+       "90 m",
+       {"is a length", "expected a speed", "mph"}},
       {"negative_mass",
        "[[train.vehicles]]\n"
        "mass = \"-3 t\"\n",
-       2, "train.vehicles[0].mass", "-3 t", {"≥ 1000 kg", "≤ 200000 kg"}},
+       2,
+       "train.vehicles[0].mass",
+       "-3 t",
+       {"≥ 1000 kg", "≤ 200000 kg"}},
       {"negative_mass_for_all_vehicles",
        "[train]\n"
        "preset = \"class158-tare\"\n"
        "all_vehicles = { mass = \"-3 t\" }\n",
-       3, "train.all_vehicles.mass", "-3 t", {"≥ 1000 kg"}},
+       3,
+       "train.all_vehicles.mass",
+       "-3 t",
+       {"≥ 1000 kg"}},
       {"mu0_zero_in_named_condition",
        "[[adhesion_conditions]]\n"
        "name = \"greasy\"\n"
@@ -108,7 +144,10 @@ std::vector<BadInputCase> bad_input_cases() {
        "\n"
        "[[environment.adhesion]]\n"
        "condition = \"greasy\"\n",
-       3, "adhesion_conditions[0].mu0", "0", {"> 0"}},
+       3,
+       "adhesion_conditions[0].mu0",
+       "0",
+       {"> 0"}},
       {"mu0_zero_as_segment_override",
        "[[environment.adhesion]]\n"
        "to = \"300 m\"\n"
@@ -118,7 +157,10 @@ std::vector<BadInputCase> bad_input_cases() {
        "from = \"300 m\"\n"
        "condition = \"wet\"\n"
        "mu0 = 0.0\n",
-       8, "environment.adhesion[1].mu0", "0.0", {"> 0"}},
+       8,
+       "environment.adhesion[1].mu0",
+       "0.0",
+       {"> 0"}},
       {"kS_above_kA_in_named_condition",
        "[[adhesion_conditions]]\n"
        "name = \"greasy\"\n"
@@ -127,7 +169,10 @@ std::vector<BadInputCase> bad_input_cases() {
        "B = 0.6\n"
        "kA = 0.1\n"
        "kS = 0.3\n",
-       7, "adhesion_conditions[0].kS", "0.3", {"kS ≤ kA"}},
+       7,
+       "adhesion_conditions[0].kS",
+       "0.3",
+       {"kS ≤ kA"}},
       {"kS_above_kA_after_segment_overrides",
        "[[environment.adhesion]]\n"
        "to = \"300 m\"\n"
@@ -137,7 +182,10 @@ std::vector<BadInputCase> bad_input_cases() {
        "condition = \"wet\"\n"
        "kA = 0.2\n"
        "kS = 0.5\n",
-       8, "environment.adhesion[1].kS", "0.5", {"kS ≤ kA"}},
+       8,
+       "environment.adhesion[1].kS",
+       "0.5",
+       {"kS ≤ kA"}},
       {"overlapping_adhesion_segments",
        "[[environment.adhesion]]\n"
        "to = \"300 m\"\n"
@@ -146,7 +194,10 @@ std::vector<BadInputCase> bad_input_cases() {
        "[[environment.adhesion]]\n"
        "from = \"250 m\"\n"
        "condition = \"wet\"\n",
-       6, "environment.adhesion[1].from", "250 m", {"contiguous", "overlap", "300 m"}},
+       6,
+       "environment.adhesion[1].from",
+       "250 m",
+       {"contiguous", "overlap", "300 m"}},
       {"gapped_adhesion_segments",
        "[[environment.adhesion]]\n"
        "to = \"300 m\"\n"
@@ -155,7 +206,10 @@ std::vector<BadInputCase> bad_input_cases() {
        "[[environment.adhesion]]\n"
        "from = \"350 m\"\n"
        "condition = \"wet\"\n",
-       6, "environment.adhesion[1].from", "350 m", {"contiguous", "gap", "300 m"}},
+       6,
+       "environment.adhesion[1].from",
+       "350 m",
+       {"contiguous", "gap", "300 m"}},
       {"first_adhesion_segment_with_finite_from",
        "[[environment.adhesion]]\n"
        "from = \"10 m\"\n"
@@ -164,11 +218,17 @@ std::vector<BadInputCase> bad_input_cases() {
        "[[environment.adhesion]]\n"
        "from = \"300 m\"\n"
        "condition = \"wet\"\n",
-       2, "environment.adhesion[0].from", "10 m", {"first segment", "omit `from`"}},
+       2,
+       "environment.adhesion[0].from",
+       "10 m",
+       {"first segment", "omit `from`"}},
       {"last_adhesion_segment_with_finite_to",
        "[[environment.adhesion]]\n"
        "to = \"300 m\"\n",
-       2, "environment.adhesion[0].to", "300 m", {"last segment", "omit `to`"}},
+       2,
+       "environment.adhesion[0].to",
+       "300 m",
+       {"last segment", "omit `to`"}},
       {"overlapping_gradient_segments",
        "[[environment.gradient]]\n"
        "to = \"1 km\"\n"
@@ -176,7 +236,10 @@ std::vector<BadInputCase> bad_input_cases() {
        "\n"
        "[[environment.gradient]]\n"
        "from = \"900 m\"\n",
-       6, "environment.gradient[1].from", "900 m", {"contiguous", "overlap", "1000 m"}},
+       6,
+       "environment.gradient[1].from",
+       "900 m",
+       {"contiguous", "overlap", "1000 m"}},
       {"unknown_adhesion_condition",
        "[[adhesion_conditions]]\n"
        "name = \"greasy\"\n"
@@ -184,21 +247,33 @@ std::vector<BadInputCase> bad_input_cases() {
        "\n"
        "[[environment.adhesion]]\n"
        "condition = \"icy\"\n",
-       6, "environment.adhesion[0].condition", "icy", {"\"dry\"", "\"wet\"", "\"greasy\""}},
+       6,
+       "environment.adhesion[0].condition",
+       "icy",
+       {"\"dry\"", "\"wet\"", "\"greasy\""}},
       {"unknown_preset",
        "name = \"x\"\n"
        "[train]\n"
        "preset = \"class158\"\n",
-       3, "train.preset", "class158", {"class153", "class158-tare", "class158-crush"}},
+       3,
+       "train.preset",
+       "class158",
+       {"class153", "class158-tare", "class158-crush"}},
       {"units_out_of_range",
        "[train]\n"
        "preset = \"class153\"\n"
        "units = 0\n",
-       3, "train.units", "0", {"from 1 to 100"}},
+       3,
+       "train.units",
+       "0",
+       {"from 1 to 100"}},
       {"bad_brake_demand_text",
        "[environment]\n"
        "brake_demand = { demand = \"notch 7\" }\n",
-       2, "environment.brake_demand.demand", "notch 7", {"notch 3", "emergency", "%g"}},
+       2,
+       "environment.brake_demand.demand",
+       "notch 7",
+       {"notch 3", "emergency", "%g"}},
       {"bad_brake_demand_in_schedule",
        "[environment.brake_demand]\n"
        "demand = \"notch 1\"\n"
@@ -210,7 +285,10 @@ std::vector<BadInputCase> bad_input_cases() {
        "[[environment.brake_demand.schedule]]\n"
        "time = \"4 s\"\n"
        "demand = \"full\"\n",
-       10, "environment.brake_demand.schedule[1].demand", "full", {"notch 3", "emergency"}},
+       10,
+       "environment.brake_demand.schedule[1].demand",
+       "full",
+       {"notch 3", "emergency"}},
       {"schedule_mixing_time_and_position",
        "[environment.brake_demand]\n"
        "demand = \"notch 1\"\n"
@@ -222,26 +300,41 @@ std::vector<BadInputCase> bad_input_cases() {
        "[[environment.brake_demand.schedule]]\n"
        "position = \"100 m\"\n"
        "demand = \"notch 3\"\n",
-       8, "environment.brake_demand.schedule[1]", "", {"every step of the schedule by time"}},
+       8,
+       "environment.brake_demand.schedule[1]",
+       "",
+       {"every step of the schedule by time"}},
       {"unknown_output_signal",
        "[simulation]\n"
        "outputs = [\"speed\", \"creep\"]\n",
-       2, "simulation.outputs[1]", "creep", {"a signal name", "creepage"}},
+       2,
+       "simulation.outputs[1]",
+       "creep",
+       {"a signal name", "creepage"}},
       {"output_wheelset_beyond_the_train",
        "[train]\n"
        "preset = \"class158-tare\"\n"
        "\n"
        "[simulation]\n"
        "outputs = [\"speed\", \"ws3-9.creepage\"]\n",
-       5, "simulation.outputs[1]", "ws3-9.creepage", {"ws1 to ws8"}},
+       5,
+       "simulation.outputs[1]",
+       "ws3-9.creepage",
+       {"ws1 to ws8"}},
       {"output_pattern_malformed",
        "[simulation]\n"
        "outputs = [\"ws.creepage\"]\n",
-       2, "simulation.outputs[0]", "ws.creepage", {"PLACE.SIGNAL", "wsN-M"}},
+       2,
+       "simulation.outputs[0]",
+       "ws.creepage",
+       {"PLACE.SIGNAL", "wsN-M"}},
       {"output_pattern_unknown_signal_at_a_place",
        "[simulation]\n"
        "outputs = [\"veh1.creep\"]\n",
-       2, "simulation.outputs[0]", "veh1.creep", {"a signal name", "creepage", "gradient"}},
+       2,
+       "simulation.outputs[0]",
+       "veh1.creep",
+       {"a signal name", "creepage", "gradient"}},
       {"all_vehicles_breaks_a_later_vehicle",
        "[train]\n"
        "all_vehicles = { wheelset_spacing = \"5 m\" }\n"
@@ -252,18 +345,27 @@ std::vector<BadInputCase> bad_input_cases() {
        "[[train.vehicles]]\n"
        "name = \"B\"\n"
        "bogie_spacing = \"4 m\"\n",
-       2, "train.all_vehicles.bogie_spacing", "", {"train.vehicles[1]", "bogie_spacing > wheelset_spacing"}},
+       2,
+       "train.all_vehicles.bogie_spacing",
+       "",
+       {"train.vehicles[1]", "bogie_spacing > wheelset_spacing"}},
       {"toml_syntax_error_unterminated_string",
        "name = \"x\"\n"
        "[environment]\n"
        "initial_speed = \"90 mph\n",
-       3, "", "", {"TOML syntax error", "a valid TOML document"}},
+       3,
+       "",
+       "",
+       {"TOML syntax error", "a valid TOML document"}},
       {"toml_syntax_error_key_defined_twice",
        "[environment]\n"
        "initial_speed = \"90 mph\"\n"
        "\n"
        "initial_speed = \"80 mph\"\n",
-       4, "", "", {"TOML syntax error"}},
+       4,
+       "",
+       "",
+       {"TOML syntax error"}},
   };
 }
 
@@ -274,7 +376,8 @@ class BadInput : public CliTest, public ::testing::WithParamInterface<BadInputCa
   // that names none is given one at its end (its line numbers unchanged).
   fs::path bad_file() const {
     const std::string& toml = GetParam().toml;
-    return scenario("bad.toml", toml.find("train") == std::string::npos ? toml + "\n[train]\npreset = \"class158-tare\"\n" : toml);
+    return scenario("bad.toml",
+                    toml.find("train") == std::string::npos ? toml + "\n[train]\npreset = \"class158-tare\"\n" : toml);
   }
 
   // The one stderr line that reports the case's problem, checked in full.
@@ -337,13 +440,16 @@ TEST_P(BadInput, RunWithTheDefaultOutputDirectoryWritesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cli, BadInput, ::testing::ValuesIn(bad_input_cases()),
-                         [](const ::testing::TestParamInfo<BadInputCase>& param_info) { return param_info.param.name; });
+                         [](const ::testing::TestParamInfo<BadInputCase>& param_info) {
+                           return param_info.param.name;
+                         });
 
 // ---- output directory -------------------------------------------------------
 
 using CliOutput = CliTest;
 
-const std::set<std::string> result_files{".labrador-manifest", "events.csv", "scenario.resolved.toml", "summary.json", "timeseries.csv"};
+const std::set<std::string> result_files{".labrador-manifest", "events.csv", "scenario.resolved.toml", "summary.json",
+                                         "timeseries.csv"};
 
 TEST_F(CliOutput, ParentIsARegularFile) {
   const fs::path plain = work() / "plain.txt";
@@ -443,7 +549,8 @@ TEST_F(CliOutput, DefaultOutputDirectoryIsResultsSlashScenarioName) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(entries(work() / "results" / "default"), result_files);
 
-  const fs::path file = scenario("slow.toml", "[train]\npreset = \"class153\"\n[environment]\ninitial_speed = \"10 mph\"\n");
+  const fs::path file =
+      scenario("slow.toml", "[train]\npreset = \"class153\"\n[environment]\ninitial_speed = \"10 mph\"\n");
   const CommandResult named = labrador("run -q " + quoted(file.string()));
   EXPECT_EQ(named.exit_code, 0) << named.err;
   EXPECT_EQ(entries(work() / "results" / "slow"), result_files);
@@ -477,9 +584,7 @@ TEST_F(CliCommands, CheckOfAMissingFileIsBadInput) {
   EXPECT_NE(r.err.find("none.toml"), std::string::npos) << r.err;
 }
 
-TEST_F(CliCommands, CheckWithoutAFileIsBadInput) {
-  EXPECT_EQ(labrador("check").exit_code, 2);
-}
+TEST_F(CliCommands, CheckWithoutAFileIsBadInput) { EXPECT_EQ(labrador("check").exit_code, 2); }
 
 TEST_F(CliCommands, Help) {
   const CommandResult r = labrador("--help");
@@ -500,9 +605,9 @@ TEST_F(CliCommands, RunHelp) {
 TEST_F(CliCommands, ParamsListsEveryKind) {
   const CommandResult r = labrador("params");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  for (const char* key : {"environment.initial_speed", "train.vehicles[].mass", "environment.adhesion[].mu0",
-                          "simulation.outputs", "train.preset", "train.all_vehicles", "train.units",
-                          "train.overrides[].unit_vehicle"}) {
+  for (const char* key :
+       {"environment.initial_speed", "train.vehicles[].mass", "environment.adhesion[].mu0", "simulation.outputs",
+        "train.preset", "train.all_vehicles", "train.units", "train.overrides[].unit_vehicle"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
 }

@@ -120,8 +120,8 @@ class CliTest : public ::testing::Test {
   CommandResult labrador(const std::string& args, const std::string& env = "") const {
     const fs::path out = root_ / "stdout.txt";
     const fs::path err = root_ / "stderr.txt";
-    const std::string cmd = "cd " + quoted(work().string()) + " && " + env + " " + quoted(exe_.string()) + " " + args + " >" +
-                            quoted(out.string()) + " 2>" + quoted(err.string());
+    const std::string cmd = "cd " + quoted(work().string()) + " && " + env + " " + quoted(exe_.string()) + " " + args +
+                            " >" + quoted(out.string()) + " 2>" + quoted(err.string());
     const int status = std::system(cmd.c_str());
     CommandResult r;
     if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
@@ -188,6 +188,5 @@ struct Pty {
     return text;
   }
 };
-
 
 }  // namespace labrador::cli_test

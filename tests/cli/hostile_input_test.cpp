@@ -127,8 +127,13 @@ class HostileInput : public CliTest {
       const std::string unit = row.unit.empty() || row.unit == "1" ? "" : " " + row.unit;
       const double width = b.max - b.min;
       std::vector<std::string> values = {
-          "inf", "-inf", "nan", "1e300", "\"inf" + unit + "\"",
-          number_text(b.min - width - 1.0), number_text(b.max + width + 1.0),
+          "inf",
+          "-inf",
+          "nan",
+          "1e300",
+          "\"inf" + unit + "\"",
+          number_text(b.min - width - 1.0),
+          number_text(b.max + width + 1.0),
       };
       if (b.min_open) values.push_back(number_text(b.min));
       if (b.max_open) values.push_back(number_text(b.max));
@@ -137,25 +142,31 @@ class HostileInput : public CliTest {
   }
 
   void add_resource_cases() {
-    add("adhesion map of 3 GB", base + "[simulation]\ndistance_limit = \"2000 km\"\n[environment.conditioning]\nresolution = 0.01\n",
+    add("adhesion map of 3 GB",
+        base + "[simulation]\ndistance_limit = \"2000 km\"\n[environment.conditioning]\nresolution = 0.01\n",
         "environment.conditioning.resolution");
     add("5e9 wheelset-steps", base + "[simulation]\ntime_step = 1e-6\n", "simulation.time_step");
     add("time series of 800 GB", base + "[simulation]\ntime_step = 1e-6\noutput_interval = 1e-6\n",
         "simulation.output_interval");
     add("a day at 1 ms with 100 units", base + "units = 100\n[simulation]\ntime_step = 1e-3\ntime_limit = \"24 h\"\n",
         "simulation");
-    add("dead-time delay lines", base + "all_vehicles.wheelset.friction_brake = { dead_time = 10 }\nunits = 100\n"
-                                        "[simulation]\ntime_step = 1e-5\ntime_limit = 1\noutput_interval = 1\n",
+    add("dead-time delay lines",
+        base +
+            "all_vehicles.wheelset.friction_brake = { dead_time = 10 }\nunits = 100\n"
+            "[simulation]\ntime_step = 1e-5\ntime_limit = 1\noutput_interval = 1\n",
         "simulation.time_step");
     std::string many = "[[train.vehicles]]\nname = \"wagon\"\n";
     std::string vehicles;
     for (int i = 0; i < 1001; ++i) vehicles += many;
     add("1001 vehicles", vehicles, "train.vehicles");
-    add("10 units of 101 vehicles", [&] {
-      std::string t = "[train]\nunits = 10\n";
-      for (int i = 0; i < 101; ++i) t += many;
-      return t;
-    }(), "train.vehicles");
+    add(
+        "10 units of 101 vehicles",
+        [&] {
+          std::string t = "[train]\nunits = 10\n";
+          for (int i = 0; i < 101; ++i) t += many;
+          return t;
+        }(),
+        "train.vehicles");
     std::string positions = "0";
     for (int i = 1; i < 10000; ++i) positions += ", " + std::to_string(3 * i);
     add("one vehicle with 10000 wheelsets over 30 km", "[[train.vehicles]]\nwheelset_positions = [" + positions + "]\n",
@@ -269,8 +280,8 @@ TEST_F(HostileInput, EveryCaseIsRefusedClearlyAndQuickly) {
     EXPECT_NE(o.err.find(needle), std::string::npos) << c.name << ": the message does not name " << needle << ":\n"
                                                      << excerpt_of(o.err);
   }
-  std::cout << "hostile corpus: " << cases_.size() << " cases, " << refused << " refused, " << accepted
-            << " accepted, " << crashes << " crashes, " << hangs << " hangs\n";
+  std::cout << "hostile corpus: " << cases_.size() << " cases, " << refused << " refused, " << accepted << " accepted, "
+            << crashes << " crashes, " << hangs << " hangs\n";
   RecordProperty("cases", static_cast<int>(cases_.size()));
   RecordProperty("refused", refused);
   EXPECT_EQ(refused, static_cast<int>(cases_.size()));
@@ -290,7 +301,9 @@ TEST_F(HostileInput, EachKeyAtItsDefaultIsAccepted) {
   }
   const std::vector<Outcome> outcomes = check_all();
   for (std::size_t i = 0; i < cases_.size(); ++i) {
-    EXPECT_EQ(outcomes[i].exit_code, 0) << cases_[i].name << ":\n" << read_text(cases_[i].file) << "\n" << outcomes[i].err;
+    EXPECT_EQ(outcomes[i].exit_code, 0) << cases_[i].name << ":\n"
+                                        << read_text(cases_[i].file) << "\n"
+                                        << outcomes[i].err;
   }
   EXPECT_GT(controls, 70);
 }

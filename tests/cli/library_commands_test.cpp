@@ -40,7 +40,8 @@ TEST_F(LibraryCommands, RunByNameRunsTheLibraryScenarioAndSaysSo) {
   const CommandResult r = labrador("run class158-leaf-patch");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("running scenarios/library/class158-leaf-patch.toml (built in)"), std::string::npos) << r.out;
-  EXPECT_EQ(scenario_of(work() / "results" / "class158-leaf-patch"), "Class 158 2-car, 60 mph, notch 3, 20 m leaf patch");
+  EXPECT_EQ(scenario_of(work() / "results" / "class158-leaf-patch"),
+            "Class 158 2-car, 60 mph, notch 3, 20 m leaf patch");
 }
 
 TEST_F(LibraryCommands, AFileOfTheSameNameWins) {

@@ -93,7 +93,8 @@ TEST_F(OutputDirectory, ForceRefusesAFileChangedSinceLabradorWroteIt) {
 }
 
 TEST_F(OutputDirectory, TheScenarioFileInTheOutputDirectoryIsNeverDeleted) {
-  const std::string text = "name = \"here\"\n[train]\npreset = \"class153\"\n[environment]\ninitial_speed = \"20 mph\"\n";
+  const std::string text =
+      "name = \"here\"\n[train]\npreset = \"class153\"\n[environment]\ninitial_speed = \"20 mph\"\n";
   fs::create_directories(work() / "study");
   write_text(work() / "study" / "here.toml", text);
   const CommandResult r = labrador("run -q study/here.toml -o study --force");
@@ -168,8 +169,8 @@ TEST_F(OutputDirectory, LeftoversOfDeadProcessesAreCleanedAndLiveOnesKept) {
 
   const CommandResult r = labrador("run -q -o out");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(entries(work()), (std::set<std::string>{"out", "out.kept-1", ".out.labrador-tmp-" + live + "-0",
-                                                    ".out.labrador-tmp-mine"}));
+  EXPECT_EQ(entries(work()),
+            (std::set<std::string>{"out", "out.kept-1", ".out.labrador-tmp-" + live + "-0", ".out.labrador-tmp-mine"}));
   EXPECT_EQ(entries(work() / "out.kept-1"), (std::set<std::string>{manifest, "late.txt"}));
   EXPECT_NE(r.err.find("kept"), std::string::npos) << r.err;
 }

@@ -42,7 +42,8 @@ TEST_F(CliOutputFormat, FormatFlagWritesHdf5AndTheEchoSaysSo) {
   const fs::path out = work() / "h5";
   const CommandResult r = labrador("run -q --format hdf5 -o " + quoted(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(entries(out), (std::set<std::string>{".labrador-manifest", "events.csv", "scenario.resolved.toml", "summary.json", "timeseries.h5"}));
+  EXPECT_EQ(entries(out), (std::set<std::string>{".labrador-manifest", "events.csv", "scenario.resolved.toml",
+                                                 "summary.json", "timeseries.h5"}));
   EXPECT_TRUE(is_hdf5(out / "timeseries.h5"));
   EXPECT_EQ(format_line(out / "scenario.resolved.toml"), "hdf5");
 
@@ -74,8 +75,8 @@ TEST_F(CliOutputFormat, ParallelRunsEachWriteTheirHdf5) {
   for (const char* name : {"a.toml", "b.toml", "c.toml"}) {
     scenario(name, "[train]\npreset = \"class153\"\n[simulation]\noutputs = [\"speed\", \"ws*.creepage\"]\n");
   }
-  const CommandResult r = labrador("run -q -j 3 --format hdf5 " + quoted(in().string()) + " -o " +
-                                   quoted((work() / "all").string()));
+  const CommandResult r =
+      labrador("run -q -j 3 --format hdf5 " + quoted(in().string()) + " -o " + quoted((work() / "all").string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* name : {"a", "b", "c"}) EXPECT_TRUE(is_hdf5(work() / "all" / name / "timeseries.h5")) << name;
 }

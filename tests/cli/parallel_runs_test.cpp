@@ -14,7 +14,8 @@ class ParallelRuns : public CliTest {
     std::vector<std::string> names;
     for (const char* name : {"class158-low-adhesion-wsp-sanding", "class158-low-adhesion-no-wsp", "class158-leaf-patch",
                              "emu4-low-adhesion-blending"}) {
-      scenario(std::string(name) + ".toml", std::string(*io::find_embedded_file("library/" + std::string(name) + ".toml")));
+      scenario(std::string(name) + ".toml",
+               std::string(*io::find_embedded_file("library/" + std::string(name) + ".toml")));
       names.emplace_back(name);
     }
     return names;
@@ -38,11 +39,13 @@ TEST_F(ParallelRuns, ADirectoryRunsOnTwoThreadsExactlyAsOneAtATime) {
   EXPECT_NE(batch.err.find("[4/4] runs finished"), std::string::npos) << batch.err;  // the progress line
 
   for (const std::string& name : names) {
-    const CommandResult single = labrador("run " + quoted((in() / (name + ".toml")).string()) + " -o single/" + name + " -q");
+    const CommandResult single =
+        labrador("run " + quoted((in() / (name + ".toml")).string()) + " -o single/" + name + " -q");
     ASSERT_EQ(single.exit_code, 0) << single.err;
     const fs::path a = work() / "batch" / name;
     const fs::path b = work() / "single" / name;
-    ASSERT_EQ(entries(a), (std::set<std::string>{".labrador-manifest", "events.csv", "scenario.resolved.toml", "summary.json", "timeseries.csv"}));
+    ASSERT_EQ(entries(a), (std::set<std::string>{".labrador-manifest", "events.csv", "scenario.resolved.toml",
+                                                 "summary.json", "timeseries.csv"}));
     EXPECT_EQ(read_text(a / "timeseries.csv"), read_text(b / "timeseries.csv")) << name;
     EXPECT_EQ(read_text(a / "events.csv"), read_text(b / "events.csv")) << name;
     EXPECT_EQ(summary_without_source(a), summary_without_source(b)) << name;

@@ -18,7 +18,7 @@
 namespace labrador::cli_test {
 namespace {
 
-constexpr double mph = 0.44704;  // m/s, by definition
+constexpr double mph = 0.44704;               // m/s, by definition
 constexpr std::size_t default_wheelsets = 8;  // class158-tare: 2 vehicles × 4
 
 struct Csv {
@@ -92,7 +92,8 @@ class CliRunOutputs : public CliTest {
 };
 
 TEST_F(CliRunOutputs, WritesTheFourFilesAndNothingElse) {
-  EXPECT_EQ(entries(out_), (std::set<std::string>{".labrador-manifest", "events.csv", "scenario.resolved.toml", "summary.json", "timeseries.csv"}));
+  EXPECT_EQ(entries(out_), (std::set<std::string>{".labrador-manifest", "events.csv", "scenario.resolved.toml",
+                                                  "summary.json", "timeseries.csv"}));
   EXPECT_EQ(entries(work()), std::set<std::string>{"default"}) << "no temporary directory may be left";
 }
 
@@ -230,10 +231,12 @@ TEST_F(CliRunOutputSelection, ContactTemperatureIsTheRailTemperaturePlusTheRise)
 
   const nlohmann::json s = nlohmann::json::parse(read_text(out / "summary.json"));
   EXPECT_DOUBLE_EQ(s.at("rail_temperature_K").get<double>(), rail);
-  EXPECT_DOUBLE_EQ(s.at("max_contact_temperature_K").get<double>(), rail + s.at("max_temperature_rise_K").get<double>());
+  EXPECT_DOUBLE_EQ(s.at("max_contact_temperature_K").get<double>(),
+                   rail + s.at("max_temperature_rise_K").get<double>());
   EXPECT_GE(s.at("max_temperature_rise_K").get<double>(), max_rise);
   for (const nlohmann::json& w : s.at("wheelsets")) {
-    EXPECT_DOUBLE_EQ(w.at("max_contact_temperature_K").get<double>(), rail + w.at("max_temperature_rise_K").get<double>());
+    EXPECT_DOUBLE_EQ(w.at("max_contact_temperature_K").get<double>(),
+                     rail + w.at("max_temperature_rise_K").get<double>());
   }
   EXPECT_FALSE(s.contains("max_temperature_K")) << "the old, ambiguous name is gone";
 }

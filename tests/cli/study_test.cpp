@@ -46,9 +46,9 @@ TEST_F(Study, SetGivesBitForBitWhatTheSameChangeInTheFileGives) {
   edited.replace(edited.find("{ enabled = true }"), 18, "{ enabled = false }");
   const fs::path changed = scenario("changed.toml", edited);
 
-  const CommandResult set = labrador("run " + quoted(file.string()) + " -q -o set --set " +
-                                     quoted("environment.initial_speed=\"50 mph\"") +
-                                     " --set 'environment.adhesion[1].mu0=0.05' --set train.all_vehicles.wsp.enabled=false");
+  const CommandResult set =
+      labrador("run " + quoted(file.string()) + " -q -o set --set " + quoted("environment.initial_speed=\"50 mph\"") +
+               " --set 'environment.adhesion[1].mu0=0.05' --set train.all_vehicles.wsp.enabled=false");
   ASSERT_EQ(set.exit_code, 0) << set.err;
   ASSERT_EQ(labrador("run " + quoted(changed.string()) + " -q -o file").exit_code, 0);
   ASSERT_EQ(labrador("run " + quoted(file.string()) + " -q -o plain").exit_code, 0);
@@ -91,7 +91,8 @@ TEST_F(Study, MonteCarloIsBitIdenticalOnOneAndTwoThreadsAndSeedsDiffer) {
   EXPECT_NE(runs, read_text(work() / "seed2" / "runs.csv"));
   EXPECT_EQ(lines_with(runs, ",standstill,").size(), 8u) << runs;
   EXPECT_EQ(runs.rfind("run,environment.adhesion[1].mu0,environment.brake_demand.demand,end,", 0), 0u) << runs;
-  EXPECT_EQ(lines_with(read_text(work() / "one" / "overrun.csv"), ",200").size(), 1u);  // N = 8 < 10: the final row only
+  EXPECT_EQ(lines_with(read_text(work() / "one" / "overrun.csv"), ",200").size(),
+            1u);  // N = 8 < 10: the final row only
 
   // The resolved study runs to the same table.
   fs::copy_file(work() / "one" / "study.resolved.toml", in() / "resolved.toml");
@@ -172,7 +173,8 @@ values = [true, false]
 }
 
 TEST_F(Study, ABadStudyFileIsAnErrorNamingTheKey) {
-  const fs::path study = scenario("bad.toml", "base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"x\"\nvalus = [1]\n");
+  const fs::path study =
+      scenario("bad.toml", "base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"x\"\nvalus = [1]\n");
   const CommandResult r = labrador("study " + quoted(study.string()) + " -o bad");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("'vary[0].valus'"), std::string::npos) << r.err;
@@ -218,8 +220,8 @@ target = 300
   const CommandResult r = labrador("study " + quoted(file.string()) + " -o o");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("20 evaluations"), std::string::npos) << r.out;
-  EXPECT_EQ(entries(work() / "o"), (std::set<std::string>{".labrador-manifest", "best.csv", "best.toml", "evaluations.csv",
-                                                           "runs.csv", "study.resolved.toml"}));
+  EXPECT_EQ(entries(work() / "o"), (std::set<std::string>{".labrador-manifest", "best.csv", "best.toml",
+                                                          "evaluations.csv", "runs.csv", "study.resolved.toml"}));
   EXPECT_EQ(lines_with(read_text(work() / "o" / "evaluations.csv"), ",1,0,").size(), 20u);
   // best.csv: evaluation, speed, feasible, violation, stopping distance.
   const std::vector<std::string> best = last_row(read_text(work() / "o" / "best.csv"));

@@ -71,20 +71,21 @@ TEST_P(SuggestionOfValue, NamesTheClosestKnownValue) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cli, SuggestionOfValue,
-    ::testing::Values(
-        Case{"preset", "[train]\npreset = \"class158-tar\"\n", "train.preset", "\"class158-tare\""},
-        Case{"output_format", "[train]\npreset = \"class153\"\n[simulation]\nformat = \"hdf\"\n", "simulation.format",
-             "\"hdf5\""},
-        Case{"wsp_channel", "[train]\npreset = \"class153\"\nall_vehicles.wsp = { channel = \"bogy\" }\n",
-             "train.all_vehicles.wsp.channel", "\"bogie\""},
-        Case{"adhesion_condition",
-             "[train]\npreset = \"class153\"\n[[adhesion_conditions]]\nname = \"greasy\"\nmu0 = 0.1\n"
-             "[[environment.adhesion]]\ncondition = \"greazy\"\n",
-             "environment.adhesion[0].condition", "\"greasy\""},
-        Case{"output_signal", "[train]\npreset = \"class153\"\n[simulation]\noutputs = [\"speed\", \"creepag\"]\n",
-             "simulation.outputs[1]", "\"creepage\""},
-        Case{"output_signal_at_a_place", "[train]\npreset = \"class153\"\n[simulation]\noutputs = [\"ws2.adhesoin\"]\n",
-             "simulation.outputs[0]", "\"ws2.adhesion\""}),
+    ::testing::Values(Case{"preset", "[train]\npreset = \"class158-tar\"\n", "train.preset", "\"class158-tare\""},
+                      Case{"output_format", "[train]\npreset = \"class153\"\n[simulation]\nformat = \"hdf\"\n",
+                           "simulation.format", "\"hdf5\""},
+                      Case{"wsp_channel", "[train]\npreset = \"class153\"\nall_vehicles.wsp = { channel = \"bogy\" }\n",
+                           "train.all_vehicles.wsp.channel", "\"bogie\""},
+                      Case{"adhesion_condition",
+                           "[train]\npreset = \"class153\"\n[[adhesion_conditions]]\nname = \"greasy\"\nmu0 = 0.1\n"
+                           "[[environment.adhesion]]\ncondition = \"greazy\"\n",
+                           "environment.adhesion[0].condition", "\"greasy\""},
+                      Case{"output_signal",
+                           "[train]\npreset = \"class153\"\n[simulation]\noutputs = [\"speed\", \"creepag\"]\n",
+                           "simulation.outputs[1]", "\"creepage\""},
+                      Case{"output_signal_at_a_place",
+                           "[train]\npreset = \"class153\"\n[simulation]\noutputs = [\"ws2.adhesoin\"]\n",
+                           "simulation.outputs[0]", "\"ws2.adhesion\""}),
     [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
 
 TEST_F(Suggestion, MisspeltSetKeyIsNamedAsGiven) {
@@ -117,8 +118,9 @@ TEST_F(Suggestion, MisspeltLibraryNames) {
 
 TEST_F(Suggestion, MisspeltStudyKey) {
   scenario("base.toml", "[train]\npreset = \"class153\"\n");
-  const fs::path file = scenario("s.toml", "base = \"base.toml\"\nkind = \"grid\"\nsampels = 3\n"
-                                           "[[vary]]\nkey = \"environment.initial_speed\"\nvalues = [\"30 mph\"]\n");
+  const fs::path file = scenario("s.toml",
+                                 "base = \"base.toml\"\nkind = \"grid\"\nsampels = 3\n"
+                                 "[[vary]]\nkey = \"environment.initial_speed\"\nvalues = [\"30 mph\"]\n");
   const CommandResult r = labrador("study " + quoted(file.string()) + " -o out");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   const std::string line = line_of(r, "sampels");

@@ -34,16 +34,16 @@ TEST_P(TrainRequired, CheckAndRunRefuseSayingWhatToWrite) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cli, TrainRequired,
-                         ::testing::Values(Case{"empty_file", "empty.toml", ""},
-                                           Case{"comments_only", "comments.toml", "# nothing here\n"},
-                                           Case{"bare_train", "bare.toml", "[train]\n"},
-                                           Case{"train_without_vehicles", "units.toml", "[train]\nunits = 2\n"},
-                                           Case{"environment_only", "env.toml", "[environment]\ninitial_speed = \"60 mph\"\n"},
-                                           Case{"json_empty_object", "empty.json", "{}"},
-                                           Case{"json_bare_train", "train.json", "{\"train\": {}}"},
-                                           Case{"json_array", "array.json", "[{\"train\": {\"preset\": \"class153\"}}]"}),
-                         [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
+INSTANTIATE_TEST_SUITE_P(
+    Cli, TrainRequired,
+    ::testing::Values(Case{"empty_file", "empty.toml", ""}, Case{"comments_only", "comments.toml", "# nothing here\n"},
+                      Case{"bare_train", "bare.toml", "[train]\n"},
+                      Case{"train_without_vehicles", "units.toml", "[train]\nunits = 2\n"},
+                      Case{"environment_only", "env.toml", "[environment]\ninitial_speed = \"60 mph\"\n"},
+                      Case{"json_empty_object", "empty.json", "{}"},
+                      Case{"json_bare_train", "train.json", "{\"train\": {}}"},
+                      Case{"json_array", "array.json", "[{\"train\": {\"preset\": \"class153\"}}]"}),
+    [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
 
 using TrainGiven = CliTest;
 

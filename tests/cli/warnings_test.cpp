@@ -68,18 +68,31 @@ TEST_P(Warning, RunPrintsItUnlessQuietAndSummaryJsonKeepsIt) {
 INSTANTIATE_TEST_SUITE_P(
     Cli, Warning,
     ::testing::Values(
-        Case{"bare_speed_above_top_speed", "[environment]\ninitial_speed = 75\n", 4, "environment.initial_speed",
+        Case{"bare_speed_above_top_speed",
+             "[environment]\ninitial_speed = 75\n",
+             4,
+             "environment.initial_speed",
              {"= 75:", "75 m/s is 168 mph", "top speed of 125 mph", "\"75 mph\""}},
-        Case{"demand_above_emergency", "[environment]\nbrake_demand = { demand = \"15 %g\" }\n", 4,
-             "environment.brake_demand.demand", {"15 %g", "emergency rate", "12 %g"}},
+        Case{"demand_above_emergency",
+             "[environment]\nbrake_demand = { demand = \"15 %g\" }\n",
+             4,
+             "environment.brake_demand.demand",
+             {"15 %g", "emergency rate", "12 %g"}},
         Case{"scheduled_demand_above_emergency",
-             "[[environment.brake_demand.schedule]]\ntime = \"1 s\"\ndemand = \"2 m/s2\"\n", 5,
-             "environment.brake_demand.schedule[0].demand", {"2 m/s²", "emergency rate"}},
-        Case{"mu0_above_dry_rail", "[[environment.adhesion]]\nmu0 = 0.7\n", 4, "environment.adhesion[0].mu0",
+             "[[environment.brake_demand.schedule]]\ntime = \"1 s\"\ndemand = \"2 m/s2\"\n",
+             5,
+             "environment.brake_demand.schedule[0].demand",
+             {"2 m/s²", "emergency rate"}},
+        Case{"mu0_above_dry_rail",
+             "[[environment.adhesion]]\nmu0 = 0.7\n",
+             4,
+             "environment.adhesion[0].mu0",
              {"μ0 = 0.7", "dry rail's 0.55"}},
         Case{"time_step_coarser_than_wsp",
-             "all_vehicles.wsp = { enabled = true, release_time = \"2 ms\" }\n[simulation]\ntime_step = \"5 ms\"\n", 5,
-             "simulation.time_step", {"train.vehicles[0].wsp.release_time", "0.002 s", "whole steps"}}),
+             "all_vehicles.wsp = { enabled = true, release_time = \"2 ms\" }\n[simulation]\ntime_step = \"5 ms\"\n",
+             5,
+             "simulation.time_step",
+             {"train.vehicles[0].wsp.release_time", "0.002 s", "whole steps"}}),
     [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
 
 using Warnings = CliTest;
@@ -107,8 +120,9 @@ void expect_same_results(const fs::path& warned, const fs::path& plain, bool sam
     EXPECT_EQ(read_text(warned / f), read_text(plain / f)) << f;
   }
   if (same_resolved) {
-    EXPECT_EQ(read_text(warned / "scenario.resolved.toml").substr(read_text(warned / "scenario.resolved.toml").find("\n\n")),
-              read_text(plain / "scenario.resolved.toml").substr(read_text(plain / "scenario.resolved.toml").find("\n\n")));
+    EXPECT_EQ(
+        read_text(warned / "scenario.resolved.toml").substr(read_text(warned / "scenario.resolved.toml").find("\n\n")),
+        read_text(plain / "scenario.resolved.toml").substr(read_text(plain / "scenario.resolved.toml").find("\n\n")));
   }
   nlohmann::json a = nlohmann::json::parse(read_text(warned / "summary.json"));
   nlohmann::json b = nlohmann::json::parse(read_text(plain / "summary.json"));

@@ -16,10 +16,10 @@ TEST(EditDistance, CountsEachKindOfEditOnce) {
   EXPECT_EQ(edit_distance("speed", "speed"), 0u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);
   EXPECT_EQ(edit_distance("abc", ""), 3u);
-  EXPECT_EQ(edit_distance("initial_sped", "initial_speed"), 1u);  // insertion
+  EXPECT_EQ(edit_distance("initial_sped", "initial_speed"), 1u);    // insertion
   EXPECT_EQ(edit_distance("initial_speeed", "initial_speed"), 1u);  // deletion
-  EXPECT_EQ(edit_distance("mass", "mast"), 1u);                    // substitution
-  EXPECT_EQ(edit_distance("msas", "mass"), 1u);                    // swap of neighbours
+  EXPECT_EQ(edit_distance("mass", "mast"), 1u);                     // substitution
+  EXPECT_EQ(edit_distance("msas", "mass"), 1u);                     // swap of neighbours
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
 }
 

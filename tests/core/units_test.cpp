@@ -56,7 +56,7 @@ void expect_error_mentions(std::string_view text, Dimension dim, std::initialize
 }
 
 TEST(Units, Speed) {
-  expect_si("90 mph", Dimension::speed, 40.2336);         // 1 mph = 0.44704 m/s exactly
+  expect_si("90 mph", Dimension::speed, 40.2336);  // 1 mph = 0.44704 m/s exactly
   expect_si("145 km/h", Dimension::speed, 145.0 / 3.6);
   expect_si("145 kph", Dimension::speed, 145.0 / 3.6);
   expect_si("40 m/s", Dimension::speed, 40.0);

@@ -64,8 +64,7 @@ TEST(AdhesionCondition, BuiltinsSatisfyPolachConstraintsAndCiteSource) {
 
 // Wet rail is the lower-adhesion condition.
 TEST(AdhesionCondition, WetHasLowerPeakFrictionThanDry) {
-  EXPECT_LT(find_builtin_adhesion_condition("wet")->mu0,
-            find_builtin_adhesion_condition("dry")->mu0);
+  EXPECT_LT(find_builtin_adhesion_condition("wet")->mu0, find_builtin_adhesion_condition("dry")->mu0);
 }
 
 }  // namespace

@@ -37,9 +37,10 @@ TEST(BoundsDoc, ListsEveryRangeOfTheFieldList) {
     }
     ++ranges;
     const std::string reason = row["range"]["reason"];
-    const std::string expected_start = "| `" + key + "` | " + std::string(row["unit"]) + " | `" +
-                                       std::string(row["range"]["text"]) + "` | " + reason;
-    EXPECT_NE(doc.find(expected_start), std::string::npos) << "docs/bounds.md lacks or differs from: " << expected_start;
+    const std::string expected_start =
+        "| `" + key + "` | " + std::string(row["unit"]) + " | `" + std::string(row["range"]["text"]) + "` | " + reason;
+    EXPECT_NE(doc.find(expected_start), std::string::npos)
+        << "docs/bounds.md lacks or differs from: " << expected_start;
   }
   EXPECT_GT(ranges, 80);
 }

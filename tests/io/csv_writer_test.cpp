@@ -61,9 +61,24 @@ class CsvWriter : public ::testing::Test {
 // The writer's own shortest formatting, on values a stop does not record:
 // every magnitude and sign, integers above 2^53, subnormals, the extremes.
 TEST(CsvValues, AreStdToCharsTextForEveryKindOfDouble) {
-  std::vector<double> values{-0.0, 1e-7, 123456789012345680.0, 9007199254740993.0, 1e22, 1e23, -1e100, 5e-324,
-                             std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
-                             -std::numeric_limits<double>::max(), 0.1, 1.5, 100000.0, 123456.0, 1e15, 1e16, 1e17};
+  std::vector<double> values{-0.0,
+                             1e-7,
+                             123456789012345680.0,
+                             9007199254740993.0,
+                             1e22,
+                             1e23,
+                             -1e100,
+                             5e-324,
+                             std::numeric_limits<double>::min(),
+                             std::numeric_limits<double>::max(),
+                             -std::numeric_limits<double>::max(),
+                             0.1,
+                             1.5,
+                             100000.0,
+                             123456.0,
+                             1e15,
+                             1e16,
+                             1e17};
   std::uint64_t bits = 0x9E3779B97F4A7C15;  // a fixed pseudo-random sequence of bit patterns
   for (int i = 0; i < 200000; ++i) {
     bits = bits * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -78,7 +93,8 @@ TEST(CsvValues, AreStdToCharsTextForEveryKindOfDouble) {
   for (const double x : values) {
     char want[64];
     char got[64];
-    ASSERT_EQ(std::string(got, write_csv_value(got, x)), std::string(want, std::to_chars(want, want + sizeof want, x).ptr))
+    ASSERT_EQ(std::string(got, write_csv_value(got, x)),
+              std::string(want, std::to_chars(want, want + sizeof want, x).ptr))
         << std::bit_cast<std::uint64_t>(x);
   }
 }

@@ -63,7 +63,8 @@ TEST(DocumentEdit, GivesTheSameModelAsTheChangeWrittenInTheFile) {
 
 TEST(DocumentEdit, ErrorsNameTheKey) {
   EXPECT_NE(error_of("environment.initial_sped=3").find("'environment.initial_sped': unknown key"), std::string::npos);
-  EXPECT_NE(error_of("environment.initial_speed=\"60 parsecs\"").find("'environment.initial_speed'"), std::string::npos);
+  EXPECT_NE(error_of("environment.initial_speed=\"60 parsecs\"").find("'environment.initial_speed'"),
+            std::string::npos);
   EXPECT_NE(error_of("environment.adhesion[1].mu0=-1").find("'environment.adhesion[1].mu0'"), std::string::npos);
   const std::string past_end = error_of("environment.adhesion[2].mu0=0.1");
   EXPECT_NE(past_end.find("'environment.adhesion[2].mu0'"), std::string::npos) << past_end;

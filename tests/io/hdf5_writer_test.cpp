@@ -109,11 +109,12 @@ class Hdf5Writer : public ::testing::Test {
     // its own, a place's signal is named by its scope ("ws.creepage").
     std::vector<std::string> expected{"time"};
     for (const Column& c : rec.columns()) {
-      const std::string scope = c.signal->scope == SignalScope::wheelset ? "ws."
+      const std::string scope = c.signal->scope == SignalScope::wheelset  ? "ws."
                                 : c.signal->scope == SignalScope::vehicle ? "veh."
-                                                                           : "";
+                                                                          : "";
       const std::string name = scope + std::string(c.signal->name);
-      if (scope.empty() || std::find(expected.begin(), expected.end(), name) == expected.end()) expected.push_back(name);
+      if (scope.empty() || std::find(expected.begin(), expected.end(), name) == expected.end())
+        expected.push_back(name);
     }
     ASSERT_EQ(members(group), expected);
 
@@ -196,7 +197,8 @@ TEST_F(Hdf5Writer, EverySignalReadsBackBitForBit) {
 
 // Some places of a signal: its dataset holds only those, named.
 TEST_F(Hdf5Writer, ASelectionWritesTheSelectedPlaces) {
-  write({parse_assignment(R"(simulation.outputs=["ws3-6.adhesion", "speed", "veh2.gradient", "ws1.creepage"])", "test")});
+  write(
+      {parse_assignment(R"(simulation.outputs=["ws3-6.adhesion", "speed", "veh2.gradient", "ws1.creepage"])", "test")});
   const Recorder& rec = *result_.recording;
   ASSERT_EQ(rec.columns().size(), 7U);
   expect_recording_read_back();

@@ -74,7 +74,8 @@ TEST(JsonScenario, EveryScenarioFileGivesTheIdenticalModelFromTomlAndJson) {
 }
 
 TEST(JsonScenario, ModelComparisonSeesADifferenceDeepInside) {
-  const LoadedScenario s = load_scenario_text(*find_embedded_file("library/class158-low-adhesion-wsp-sanding.toml"), "x");
+  const LoadedScenario s =
+      load_scenario_text(*find_embedded_file("library/class158-low-adhesion-wsp-sanding.toml"), "x");
   Model m = s.model;
   ASSERT_TRUE(m == s.model);
   m.wheelsets.back().friction_brake.dead_time += 1e-9;
@@ -106,7 +107,8 @@ TEST(JsonScenario, EchoesInTomlAndJsonReadBackToTheIdenticalModel) {
 // The echo lists the Polach values of the built-in conditions a segment names
 // (Polach 2005: dry μ0 = 0.55, wet μ0 = 0.30, docs/sources.md §2.2).
 TEST(JsonScenario, EchoListsTheBuiltInConditionsItsSegmentsUse) {
-  const LoadedScenario s = load_scenario_text(*find_embedded_file("library/class158-low-adhesion-wsp-sanding.toml"), "x");
+  const LoadedScenario s =
+      load_scenario_text(*find_embedded_file("library/class158-low-adhesion-wsp-sanding.toml"), "x");
   const json echo = json::parse(resolved_scenario_json(s.scenario));
   ASSERT_TRUE(echo["adhesion_conditions"].is_array());
   std::vector<std::string> names;
@@ -188,7 +190,8 @@ TEST(JsonScenario, ProblemsDeepInsideAVehicleNameTheJsonPath) {
 }
 
 TEST(JsonScenario, SemanticProblemNamesTheJsonPath) {
-  const std::vector<InputProblem> problems = json_problems(R"({"train": {"preset": "class153"}, "environment": {"adhesion": [
+  const std::vector<InputProblem> problems =
+      json_problems(R"({"train": {"preset": "class153"}, "environment": {"adhesion": [
       {"to": "300 m"}, {"from": "350 m", "condition": "wet"}]}})");
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].key, "environment.adhesion[1].from");

@@ -60,10 +60,11 @@ TEST(TrainOverrides, VehicleNameSelectsEveryVehicleOfThatName) {
 }
 
 TEST(TrainOverrides, OverridesComeAfterAllVehiclesInTheOrderWritten) {
-  const LoadedScenario s = load(two_units +
-                                "all_vehicles = { mass = \"40 t\" }\n"
-                                "[[train.overrides]]\nunit_vehicle = 2\nmass = \"41 t\"\n"
-                                "[[train.overrides]]\nvehicle = 4\nmass = \"42 t\"\nwheelset.wheel.radius = \"0.4 m\"\n");
+  const LoadedScenario s =
+      load(two_units +
+           "all_vehicles = { mass = \"40 t\" }\n"
+           "[[train.overrides]]\nunit_vehicle = 2\nmass = \"41 t\"\n"
+           "[[train.overrides]]\nvehicle = 4\nmass = \"42 t\"\nwheelset.wheel.radius = \"0.4 m\"\n");
   EXPECT_EQ(masses(s), (std::vector<double>{40000, 41000, 40000, 42000}));
   EXPECT_DOUBLE_EQ(s.scenario.train.vehicles[3].wheelset.wheel.radius, 0.4);
   EXPECT_DOUBLE_EQ(s.scenario.train.vehicles[1].wheelset.wheel.radius, 0.42) << "the preset's value";
@@ -82,8 +83,8 @@ TEST(TrainOverrides, WorkWithAnExplicitVehicleList) {
 // ---- ambiguous or wrong set-ups -------------------------------------------------
 
 TEST(TrainOverrides, VehiclesNextToAPresetIsAnErrorThatPointsToOverrides) {
-  const std::vector<InputProblem> problems = problems_of(
-      "[train]\npreset = \"class158-tare\"\n\n[[train.vehicles]]\nname = \"Solo\"\nmass = \"50 t\"\n");
+  const std::vector<InputProblem> problems =
+      problems_of("[train]\npreset = \"class158-tare\"\n\n[[train.vehicles]]\nname = \"Solo\"\nmass = \"50 t\"\n");
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].key, "train.vehicles");
   EXPECT_EQ(problems[0].line, 4);
@@ -109,9 +110,10 @@ TEST(TrainOverrides, SelectorThatPicksNoVehicle) {
   struct Case {
     std::string selector, key, value, expected;
   };
-  for (const Case& c : {Case{"vehicle = 5", "train.overrides[0].vehicle", "5", "1 to 4"},
-                        Case{"unit_vehicle = 3", "train.overrides[0].unit_vehicle", "3", "1 to 2"},
-                        Case{"vehicle_name = \"DMX\"", "train.overrides[0].vehicle_name", "\"DMX\"", "\"DMSL\", \"DMS\""}}) {
+  for (const Case& c :
+       {Case{"vehicle = 5", "train.overrides[0].vehicle", "5", "1 to 4"},
+        Case{"unit_vehicle = 3", "train.overrides[0].unit_vehicle", "3", "1 to 2"},
+        Case{"vehicle_name = \"DMX\"", "train.overrides[0].vehicle_name", "\"DMX\"", "\"DMSL\", \"DMS\""}}) {
     SCOPED_TRACE(c.selector);
     const std::vector<InputProblem> problems =
         problems_of(two_units + "\n[[train.overrides]]\n" + c.selector + "\nmass = \"40 t\"\n");

@@ -75,15 +75,17 @@ TEST_F(ServerTest, CheckResolvesAScenarioAndListsItsSignals) {
   EXPECT_DOUBLE_EQ(j.at("resolved").at("environment").at("initial_speed").get<double>(), 75 * 0.44704);
   EXPECT_EQ(j.at("resolved").at("train").at("vehicles").size(), 2u);
   const json& signals = j.at("signals");
-  EXPECT_TRUE(std::any_of(signals.begin(), signals.end(), [](const json& s) { return s.at("name") == "ws8.creepage"; }));
+  EXPECT_TRUE(
+      std::any_of(signals.begin(), signals.end(), [](const json& s) { return s.at("name") == "ws8.creepage"; }));
   EXPECT_EQ(post("/api/check", json{{"toml", "[train]\npreset = \"class158-tare\"\n"}}).status, 200);
 }
 
 TEST_F(ServerTest, CheckGivesTheScenarioAsWrittenAndItsWarnings) {
   start();
   // A bare number above the train's top speed: a warning, as `labrador check` prints.
-  const Reply r = post("/api/check", json{{"toml", "[train]\npreset = \"class158-tare\"\n"
-                                                   "[environment]\ninitial_speed = 75\n"}});
+  const Reply r = post("/api/check", json{{"toml",
+                                           "[train]\npreset = \"class158-tare\"\n"
+                                           "[environment]\ninitial_speed = 75\n"}});
   ASSERT_EQ(r.status, 200) << r.body;
   const json j = r.body_json();
   EXPECT_EQ(j.at("scenario").at("train").at("preset"), "class158-tare");  // not expanded
@@ -166,7 +168,8 @@ TEST_F(ServerTest, DownloadsAreTheFilesOfLabradorRun) {
   // The resolved scenario reads back to the model that ran.
   const io::LoadedScenario loaded = io::load_scenario_json(class158.dump(), "here");
   EXPECT_TRUE(io::load_scenario_text(toml.body, "back").model == loaded.model);
-  EXPECT_TRUE(io::load_scenario_json(get("/api/runs/" + id + "/files/scenario.json").body, "back").model == loaded.model);
+  EXPECT_TRUE(io::load_scenario_json(get("/api/runs/" + id + "/files/scenario.json").body, "back").model ==
+              loaded.model);
   const Reply csv = get("/api/runs/" + id + "/files/timeseries.csv");
   ASSERT_EQ(csv.status, 200);
   EXPECT_TRUE(csv.body.starts_with("time [s],")) << csv.body.substr(0, 100);
@@ -176,7 +179,8 @@ TEST_F(ServerTest, DownloadsAreTheFilesOfLabradorRun) {
   EXPECT_TRUE(h5.body.starts_with("\x89HDF\r\n")) << "not an HDF5 file";
   EXPECT_TRUE(cli_test::entries(root_ / "results").empty()) << "the temporary HDF5 file is left behind";
   const json summary = json::parse(get("/api/runs/" + id + "/files/summary.json").body);
-  EXPECT_EQ(summary.at("stopping_distance_m").get<double>(), labrador::stopping_distance(loaded.model, labrador::run(loaded.model, {false})));
+  EXPECT_EQ(summary.at("stopping_distance_m").get<double>(),
+            labrador::stopping_distance(loaded.model, labrador::run(loaded.model, {false})));
   EXPECT_TRUE(get("/api/runs/" + id + "/files/events.csv").body.starts_with("time [s],position [m],event"));
 }
 

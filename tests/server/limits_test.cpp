@@ -12,12 +12,12 @@ namespace labrador::server_test {
 namespace {
 
 // Every refusal says why, as {"error": "..."}, and the server keeps serving.
-#define EXPECT_REFUSED(reply, code)                                                      \
-  do {                                                                                  \
-    const Reply r_ = (reply);                                                           \
-    EXPECT_EQ(r_.status, code) << r_.body;                                              \
-    EXPECT_FALSE(r_.body_json().at("error").get<std::string>().empty()) << r_.body;     \
-    EXPECT_EQ(get("/api/version").status, 200) << "the server stopped serving";         \
+#define EXPECT_REFUSED(reply, code)                                                 \
+  do {                                                                              \
+    const Reply r_ = (reply);                                                       \
+    EXPECT_EQ(r_.status, code) << r_.body;                                          \
+    EXPECT_FALSE(r_.body_json().at("error").get<std::string>().empty()) << r_.body; \
+    EXPECT_EQ(get("/api/version").status, 200) << "the server stopped serving";     \
   } while (false)
 
 TEST_F(ServerTest, BadRequestsGetAMessageAndTheServerKeepsServing) {
@@ -152,7 +152,8 @@ TEST_F(ServerTest, ARunOverTheServersBudgetIsRefusedNamingTheKey) {
 
 TEST_F(ServerTest, ASweepRunsOneScenarioPerValue) {
   start();
-  const json body = {{"scenario", class158}, {"key", "environment.initial_speed"}, {"values", {"40 mph", "60 mph", 30}}};
+  const json body = {
+      {"scenario", class158}, {"key", "environment.initial_speed"}, {"values", {"40 mph", "60 mph", 30}}};
   const Reply r = post("/api/sweeps", body);
   ASSERT_EQ(r.status, 202) << r.body;
   const json sweep = get("/api/sweeps/" + r.body_json().at("id").get<std::string>() + "?wait=60000").body_json();
@@ -172,7 +173,9 @@ TEST_F(ServerTest, ASweepRunsOneScenarioPerValue) {
   at60["environment"]["initial_speed"] = "60 mph";
   EXPECT_EQ(run_to_end(at60).at("summary").at("stopping_distance_m").get<double>(), distances[1]);
   // A bad value is refused before anything runs, naming it.
-  const Reply bad = post("/api/sweeps", json{{"scenario", class158}, {"key", "environment.initial_speed"}, {"values", {"40 mph", "-5 mph"}}});
+  const Reply bad =
+      post("/api/sweeps",
+           json{{"scenario", class158}, {"key", "environment.initial_speed"}, {"values", {"40 mph", "-5 mph"}}});
   ASSERT_EQ(bad.status, 422) << bad.body;
   EXPECT_EQ(bad.body_json().at("problems")[0].at("path"), "environment.initial_speed");
   EXPECT_NE(bad.body.find("values[1]"), std::string::npos) << bad.body;

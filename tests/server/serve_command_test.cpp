@@ -23,7 +23,8 @@ TEST_F(ServeCommandTest, PrintsItsUrlServesAndStopsOnSigterm) {
     ::dup2(out[1], STDOUT_FILENO);
     ::close(out[0]);
     const std::string results = (root_ / "results").string();
-    ::execl(exe_.c_str(), "labrador", "serve", "--port", "0", "--results", results.c_str(), static_cast<char*>(nullptr));
+    ::execl(exe_.c_str(), "labrador", "serve", "--port", "0", "--results", results.c_str(),
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ::close(out[1]);

@@ -12,11 +12,13 @@ using testing::value;
 using testing::ws;
 
 std::string two_cars(const std::string& train_keys, const std::string& rest) {
-  return "name = \"two cars\"\n[train]\npreset = \"class158-tare\"\nall_vehicles.wsp = { enabled = true }\n" + train_keys +
+  return "name = \"two cars\"\n[train]\npreset = \"class158-tare\"\nall_vehicles.wsp = { enabled = true }\n" +
+         train_keys +
          "\n[environment]\ninitial_speed = \"60 mph\"\nbrake_demand = { demand = \"notch 3\" }\n"
          "[[environment.adhesion]]\nto = \"100 m\"\ncondition = \"dry\"\n"
          "[[environment.adhesion]]\nfrom = \"100 m\"\ncondition = \"wet\"\nmu0 = 0.06\n"
-         "[simulation]\noutput_interval = \"5 ms\"\n" + rest;
+         "[simulation]\noutput_interval = \"5 ms\"\n" +
+         rest;
 }
 
 TEST(Allocation, CompensateWspAsksQuietVehiclesForWhatAReleasingOneCannotGive) {

@@ -16,7 +16,8 @@ constexpr double mph90 = 90 * 0.44704;
 double ideal_distance(double v0, double a) { return v0 * v0 / (2.0 * a); }
 
 TEST(AnalyticStop, NinePercentGFrom90MphStopsIn917m) {
-  const auto s = load(ideal_car("inertia = 0", "[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"9 %g\" }\n"));
+  const auto s = load(
+      ideal_car("inertia = 0", "[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"9 %g\" }\n"));
   const RunResult r = run(s.model, {false});
   ASSERT_EQ(r.reason, EndReason::standstill);
   const double expected = ideal_distance(mph90, 0.09 * standard_gravity);
@@ -26,7 +27,8 @@ TEST(AnalyticStop, NinePercentGFrom90MphStopsIn917m) {
 }
 
 TEST(AnalyticStop, NotchThreeEqualsNinePercentGAndSixtyMphStopsIn407m) {
-  const auto s = load(ideal_car("inertia = 0", "[environment]\ninitial_speed = \"60 mph\"\nbrake_demand = { demand = \"notch 3\" }\n"));
+  const auto s = load(
+      ideal_car("inertia = 0", "[environment]\ninitial_speed = \"60 mph\"\nbrake_demand = { demand = \"notch 3\" }\n"));
   const RunResult r = run(s.model, {false});
   EXPECT_NEAR(stopping_distance(s, r), 407.0, 0.005 * 407.0);
 }
@@ -35,8 +37,8 @@ TEST(AnalyticStop, OnePercentFallingGradientLengthensTheStopBy12Point5Percent) {
   const std::string env = "[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"9 %g\" }\n";
   const auto level = load(ideal_car("inertia = 0", env));
   const auto falling = load(ideal_car("inertia = 0", env + "[[environment.gradient]]\ngradient = \"1 % falling\"\n"));
-  const double ratio = stopping_distance(falling, run(falling.model, {false})) /
-                       stopping_distance(level, run(level.model, {false}));
+  const double ratio =
+      stopping_distance(falling, run(falling.model, {false})) / stopping_distance(level, run(level.model, {false}));
   EXPECT_NEAR(ratio, 0.09 / 0.08, 0.01 * 1.125);
   EXPECT_NEAR(ratio, 1.125, 0.01 * 1.125);
 }
@@ -66,8 +68,9 @@ TEST(AnalyticStop, DemandWithRotatingMassAllowanceGivesTheDemandedDeceleration) 
 TEST(AnalyticStop, StandstillIsLocatedWithinTheStepEvenWithACoarseStep) {
   // With constant deceleration the speed is linear in time, so locating the
   // zero crossing inside the last step is exact whatever the step.
-  const auto s = load(ideal_car("inertia = 0", "[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"9 %g\" }\n"
-                                    "[simulation]\ntime_step = \"47 ms\"\noutput_interval = \"47 ms\"\n"));
+  const auto s = load(ideal_car("inertia = 0",
+                                "[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"9 %g\" }\n"
+                                "[simulation]\ntime_step = \"47 ms\"\noutput_interval = \"47 ms\"\n"));
   const double expected = ideal_distance(mph90, 0.09 * standard_gravity);
   EXPECT_NEAR(stopping_distance(s, run(s.model, {false})), expected, 1e-3);
 }
@@ -79,8 +82,8 @@ TEST(AnalyticStop, PneumaticDeadTimeAddsSpeedTimesDeadTime) {
   std::string text = ideal_car("inertia = 0", env);
   text.replace(text.find("dead_time = 0"), 13, "dead_time = \"0.5 s\"");
   const auto delayed = load(text);
-  const double extra = stopping_distance(delayed, run(delayed.model, {false})) -
-                       stopping_distance(instant, run(instant.model, {false}));
+  const double extra =
+      stopping_distance(delayed, run(delayed.model, {false})) - stopping_distance(instant, run(instant.model, {false}));
   EXPECT_NEAR(extra, mph90 * 0.5, 0.01);
 }
 
@@ -92,8 +95,8 @@ TEST(AnalyticStop, FirstOrderLagAddsSpeedTimesTimeConstant) {
   std::string text = ideal_car("inertia = 0", env);
   text.replace(text.find("apply_time_constant = 0"), 23, "apply_time_constant = \"0.6 s\"");
   const auto lagged = load(text);
-  const double extra = stopping_distance(lagged, run(lagged.model, {false})) -
-                       stopping_distance(instant, run(instant.model, {false}));
+  const double extra =
+      stopping_distance(lagged, run(lagged.model, {false})) - stopping_distance(instant, run(instant.model, {false}));
   // v0·τ minus the second-order term a·τ²/2 (speed falls during the lag),
   // to within the scheme's first-order error: the train feels each step's
   // end-of-step force, at most v0·Δt of distance.

@@ -73,8 +73,9 @@ TEST(Blending, TotalBrakeForceEqualsTheDemandWhileAdhesionSuffices) {
 }
 
 TEST(Blending, LocalSplitFollowsTheUsersCurveWhereTheEffortCurveAllows) {
-  const std::string curve = "[{ speed = 0, dynamic_fraction = 0 }, { speed = \"36 km/h\", dynamic_fraction = 0.5 }, "
-                            "{ speed = \"144 km/h\", dynamic_fraction = 0.8 }]";
+  const std::string curve =
+      "[{ speed = 0, dynamic_fraction = 0 }, { speed = \"36 km/h\", dynamic_fraction = 0.5 }, "
+      "{ speed = \"144 km/h\", dynamic_fraction = 0.8 }]";
   const auto s = testing::load(emu_dry("{ scope = \"wheelset\", curve = " + curve + " }"));
   const Model& m = s.model;
   const RunResult r = run(m);

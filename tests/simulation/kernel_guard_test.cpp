@@ -44,8 +44,8 @@ constexpr double smooth_tolerance = 1e-9;
 TEST(KernelGuard, EveryScenarioStopsWithinWhatRoundingAloneMoves) {
   int scenarios = 0;
   int with_wsp = 0;
-  std::printf("%-44s %14s %6s %10s %9s %10s %6s\n", "scenario", "distance [m]", "cycles", "spread", "cycles",
-              "fast", "cycles");
+  std::printf("%-44s %14s %6s %10s %9s %10s %6s\n", "scenario", "distance [m]", "cycles", "spread", "cycles", "fast",
+              "cycles");
   for (const io::LibraryEntry& e : io::library_entries()) {
     if (e.kind == io::LibraryKind::preset || e.kind == io::LibraryKind::study) continue;
     SCOPED_TRACE(e.name);
@@ -64,8 +64,8 @@ TEST(KernelGuard, EveryScenarioStopsWithinWhatRoundingAloneMoves) {
     }
     const Stop fast = stop_with(s.model, PolachKernel::fast, 1.0);
     const double error = std::fabs(fast.distance - reference.distance) / reference.distance;
-    std::printf("%-44s %14.6f %6d %10.2e %4d-%-4d %10.2e %6d\n", e.name.c_str(), reference.distance,
-                reference.cycles, spread, fewest, most, error, fast.cycles);
+    std::printf("%-44s %14.6f %6d %10.2e %4d-%-4d %10.2e %6d\n", e.name.c_str(), reference.distance, reference.cycles,
+                spread, fewest, most, error, fast.cycles);
     ++scenarios;
     if (reference.cycles == 0 && most == 0) {
       EXPECT_EQ(fast.cycles, 0);

@@ -16,10 +16,11 @@ using testing::value;
 using testing::ws;
 
 std::string car(bool load_transfer, const std::string& gradient) {
-  return testing::ideal_car("inertia = 0", std::string("load_transfer = { enabled = ") + (load_transfer ? "true" : "false") +
+  return testing::ideal_car("inertia = 0", std::string("load_transfer = { enabled = ") +
+                                               (load_transfer ? "true" : "false") +
                                                " }\n[environment]\ninitial_speed = \"60 mph\"\n"
-                                               "brake_demand = { demand = \"9 %g\" }\n" + gradient +
-                                               "[simulation]\noutput_interval = \"5 ms\"\n");
+                                               "brake_demand = { demand = \"9 %g\" }\n" +
+                                               gradient + "[simulation]\noutput_interval = \"5 ms\"\n");
 }
 
 TEST(LoadTransferRun, FrontWheelsetGainsThePitchBalanceAmountAndTheSumIsConserved) {
@@ -57,7 +58,8 @@ TEST(LoadTransferRun, WithoutLoadTransferLoadsAreStatic) {
   const RunResult r = run(s.model);
   const Recorder& rec = *r.recording;
   for (std::size_t row = 0; row < rec.rows(); ++row) {
-    for (std::size_t j = 1; j <= 4; ++j) ASSERT_EQ(value(rec, row, ws(j, "wheel_load")), 38500.0 * standard_gravity / 4.0);
+    for (std::size_t j = 1; j <= 4; ++j)
+      ASSERT_EQ(value(rec, row, ws(j, "wheel_load")), 38500.0 * standard_gravity / 4.0);
   }
 }
 

@@ -40,7 +40,8 @@ TEST(LowAdhesionLock, DecelerationMatchesThePolachSlidingForcePlusDrag) {
   const std::size_t speed = column("speed");
   const std::size_t acceleration = column("acceleration");
   std::vector<std::size_t> locked;
-  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) locked.push_back(column("ws" + std::to_string(j + 1) + ".locked"));
+  for (std::size_t j = 0; j < m.wheelsets.size(); ++j)
+    locked.push_back(column("ws" + std::to_string(j + 1) + ".locked"));
 
   const AdhesionCondition& wet = m.adhesion.value(0);
   int checked = 0;

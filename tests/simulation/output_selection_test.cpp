@@ -37,8 +37,8 @@ std::size_t count_scope(SignalScope scope) {
 
 TEST(OutputSelection, EmptyAndStarSelectEverySignalEverywhere) {
   const std::vector<std::string> all = selected("[]");
-  const std::size_t expected = count_scope(SignalScope::train) + 2 * count_scope(SignalScope::vehicle) +
-                               8 * count_scope(SignalScope::wheelset);
+  const std::size_t expected =
+      count_scope(SignalScope::train) + 2 * count_scope(SignalScope::vehicle) + 8 * count_scope(SignalScope::wheelset);
   EXPECT_EQ(all.size(), expected);
   EXPECT_EQ(selected("[\"*\"]"), all);
   EXPECT_EQ(selected("[\"*\", \"speed\", \"ws*.*\"]"), all) << "each column once";
@@ -119,15 +119,12 @@ INSTANTIATE_TEST_SUITE_P(
     Patterns, OutputSelectionError,
     ::testing::Values(BadPattern{"creep", {"a signal name", "creepage", "wheelset:"}},
                       BadPattern{"ws1.creep", {"a signal name", "creepage"}},
-                      BadPattern{"ws9.creepage", {"ws1 to ws8"}},
-                      BadPattern{"ws7-9.creepage", {"ws1 to ws8"}},
+                      BadPattern{"ws9.creepage", {"ws1 to ws8"}}, BadPattern{"ws7-9.creepage", {"ws1 to ws8"}},
                       BadPattern{"veh3.gradient", {"veh1 to veh2"}},
                       BadPattern{"ws0.creepage", {"PLACE.SIGNAL", "numbered from 1"}},
                       BadPattern{"ws5-3.creepage", {"PLACE.SIGNAL", "N ≤ M"}},
-                      BadPattern{"ws.creepage", {"PLACE.SIGNAL"}},
-                      BadPattern{"ws3-.creepage", {"PLACE.SIGNAL"}},
-                      BadPattern{"wheel3.creepage", {"PLACE.SIGNAL"}},
-                      BadPattern{"ws3.", {"PLACE.SIGNAL"}},
+                      BadPattern{"ws.creepage", {"PLACE.SIGNAL"}}, BadPattern{"ws3-.creepage", {"PLACE.SIGNAL"}},
+                      BadPattern{"wheel3.creepage", {"PLACE.SIGNAL"}}, BadPattern{"ws3.", {"PLACE.SIGNAL"}},
                       BadPattern{"", {"PLACE.SIGNAL"}},
                       BadPattern{"ws1.speed", {"speed is a train signal", "write \"speed\""}},
                       BadPattern{"ws1.gradient", {"gradient is a vehicle signal", "veh1.gradient"}}),

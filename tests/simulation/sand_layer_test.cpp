@@ -56,10 +56,10 @@ TEST(SandLayer, SandOnTheRailIsWhatTheSanderLaidTimesTheRetention) {
     std::vector<double> errors;
     for (const char* resolution : {"0.5 m", "0.125 m"}) {
       SCOPED_TRACE("retention = " + std::to_string(retention) + ", cells " + resolution);
-      const auto s = testing::load(replaced(t1107("none", "sanded_axles = [16]\n",
-                                                  "layer_retention = " + std::to_string(retention) +
-                                                      "\nresolution = \"" + resolution + "\"\n"),
-                                            "wheelsets = [] }", "wheelsets = [], control = \"continuous\" }"));
+      const auto s = testing::load(
+          replaced(t1107("none", "sanded_axles = [16]\n",
+                         "layer_retention = " + std::to_string(retention) + "\nresolution = \"" + resolution + "\"\n"),
+                   "wheelsets = [] }", "wheelsets = [], control = \"continuous\" }"));
       const RunResult r = run(s.model, {false});
       const double used = r.final_state.sanders.at(0).sand_used;
       ASSERT_GT(used, 1.5);

@@ -21,7 +21,9 @@ std::string fig7(const std::string& sander_extra) {
   return "name = \"Fig. 7\"\n[train]\n"
          "davis = { A = \"2.0 kN\", B = \"0.020 kN/(km/h)\", C = \"0.00025 kN/(km/h)2\" }\n"
          "all_vehicles.wsp = { enabled = true }\n"
-         "vehicles = [ { name = \"DMSL\", mass = \"38.5 t\", sander = { wheelsets = [3]" + sander_extra + " } },\n"
+         "vehicles = [ { name = \"DMSL\", mass = \"38.5 t\", sander = { wheelsets = [3]" +
+         sander_extra +
+         " } },\n"
          "             { name = \"DMS\", mass = \"38.5 t\" } ]\n"
          "[environment]\ninitial_speed = \"60 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
          "[[environment.adhesion]]\ncondition = \"wet\"\nmu0 = 0.05\n"

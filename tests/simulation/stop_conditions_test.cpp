@@ -7,15 +7,16 @@
 namespace labrador {
 namespace {
 
-const std::string coasting = "name = \"coast\"\n[train]\npreset = \"class158-tare\"\n"
-                             "[environment]\ninitial_speed = \"60 mph\"\nbrake_demand = { demand = \"release\" }\n";
+const std::string coasting =
+    "name = \"coast\"\n[train]\npreset = \"class158-tare\"\n"
+    "[environment]\ninitial_speed = \"60 mph\"\nbrake_demand = { demand = \"release\" }\n";
 
 TEST(StopConditions, ARunEndsAtItsTimeLimit) {
   const auto s = testing::load(coasting + "[simulation]\ntime_limit = \"20 s\"\ndistance_limit = \"5 km\"\n");
   const RunResult r = run(s.model);
   EXPECT_EQ(r.reason, EndReason::time_limit);
   EXPECT_NEAR(r.final_state.time, 20.0, s.model.time_step);
-  EXPECT_GT(r.final_state.speed, 20.0);  // still running: drag alone
+  EXPECT_GT(r.final_state.speed, 20.0);                                                // still running: drag alone
   EXPECT_NEAR(r.recording->time(r.recording->rows() - 1), r.final_state.time, 1e-12);  // the end is recorded
 }
 

@@ -106,8 +106,9 @@ TEST(RunSummary, HoldsTheStopAndWhatEachWheelsetChannelAndSanderDid) {
 }
 
 TEST(RunSummary, UtilisationIsAbsentWhenItsSignalsWereNotRecorded) {
-  const auto s = testing::load("name = \"speed only\"\n[train]\npreset = \"class158-tare\"\n"
-                               "[simulation]\noutputs = [\"speed\"]\n");
+  const auto s = testing::load(
+      "name = \"speed only\"\n[train]\npreset = \"class158-tare\"\n"
+      "[simulation]\noutputs = [\"speed\"]\n");
   EXPECT_FALSE(summarise(s.model, run(s.model)).adhesion_utilisation.has_value());
   EXPECT_FALSE(summarise(s.model, run(s.model, {false})).adhesion_utilisation.has_value());
 }

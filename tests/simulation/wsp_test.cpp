@@ -16,13 +16,16 @@ namespace {
 using testing::value;
 using testing::ws;
 
-std::string library(const std::string& name) { return std::string(*io::find_embedded_file("library/" + name + ".toml")); }
+std::string library(const std::string& name) {
+  return std::string(*io::find_embedded_file("library/" + name + ".toml"));
+}
 
 // Class 158 2-car, 90 mph, emergency, on μ0 along the whole line (wet shape).
 std::string low_adhesion(double mu0, const std::string& wsp) {
   return "name = \"low adhesion\"\n[train]\npreset = \"class158-tare\"\nall_vehicles.wsp = { " + wsp +
          " }\n[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
-         "[[environment.adhesion]]\ncondition = \"wet\"\nmu0 = " + std::to_string(mu0) + "\n";
+         "[[environment.adhesion]]\ncondition = \"wet\"\nmu0 = " +
+         std::to_string(mu0) + "\n";
 }
 
 TEST(Wsp, WithoutWspAWheelsetLocksOnTheLowAdhesionSection) {
@@ -115,7 +118,8 @@ TEST(Wsp, EstimatedReferenceStopsNoShorterThanPerfectKnowledge) {
 TEST(Wsp, EnergyBalanceClosesOverALowAdhesionStopWithWspAndSanding) {
   const auto s = testing::load(library("class158-low-adhesion-wsp-sanding"));
   const RunResult r = run(s.model, {false});
-  EXPECT_GT(r.statistics.energy.work.slip, 0.01 * r.statistics.energy.initial_kinetic);  // slip work is a real part of it
+  EXPECT_GT(r.statistics.energy.work.slip,
+            0.01 * r.statistics.energy.initial_kinetic);  // slip work is a real part of it
   EXPECT_LT(std::abs(summarise(s.model, r).energy.relative_residual()), 0.005);
 }
 

@@ -15,7 +15,8 @@ namespace {
 TEST(Batch, ParallelForRunsEveryJobOnceAndReportsProgress) {
   std::vector<std::atomic<int>> calls(50);
   std::size_t last = 0;
-  parallel_for(calls.size(), 2, [&](std::size_t i) { ++calls[i]; }, [&](std::size_t finished) { last = finished; });
+  parallel_for(
+      calls.size(), 2, [&](std::size_t i) { ++calls[i]; }, [&](std::size_t finished) { last = finished; });
   for (const auto& c : calls) EXPECT_EQ(c.load(), 1);
   EXPECT_EQ(last, calls.size());
 }

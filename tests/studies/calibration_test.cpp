@@ -100,8 +100,9 @@ TEST(Calibration, MeasuredCsvErrorsNameFileLineAndColumn) {
 }
 
 TEST(Calibration, StudyFileNeedsAMeasuredRunAndSignals) {
-  const std::string head = "base = \"default\"\nkind = \"calibration\"\n[[vary]]\nkey = \"environment.adhesion[0].mu0\"\n"
-                           "min = 0.02\nmax = 0.2\n";
+  const std::string head =
+      "base = \"default\"\nkind = \"calibration\"\n[[vary]]\nkey = \"environment.adhesion[0].mu0\"\n"
+      "min = 0.02\nmax = 0.2\n";
   std::string what;
   try {
     read_study_text(head, "study.toml");

@@ -40,8 +40,8 @@ TEST(Optimisation, GlobalAndLocalMethodsFindTheSpeedThatStopsInATargetDistance) 
   const double v_star = std::sqrt(2 * deceleration * 500.0);
   for (const std::string method : {"direct", "cobyla", "crs2"}) {
     SCOPED_TRACE(method);
-    const OptimisationResult r = optimise_text(
-        speed_study(method, "min = 10\nmax = 40\nstart = 15\n[[objective]]\nmeasure = \"stopping_distance_m\"\ntarget = 500\n"));
+    const OptimisationResult r = optimise_text(speed_study(
+        method, "min = 10\nmax = 40\nstart = 15\n[[objective]]\nmeasure = \"stopping_distance_m\"\ntarget = 500\n"));
     EXPECT_LE(r.x.size(), 50u);
     EXPECT_NEAR(r.x[r.best][0], v_star, 0.05);
     // The best is the evaluation nearest the target.
@@ -50,13 +50,14 @@ TEST(Optimisation, GlobalAndLocalMethodsFindTheSpeedThatStopsInATargetDistance) 
 }
 
 TEST(Optimisation, AnOptimumAtABoundAndOneSetByAConstraint) {
-  const OptimisationResult bound = optimise_text(
-      speed_study("direct", "min = 20\nmax = 30\n[[objective]]\nmeasure = \"stopping_distance_m\"\n"));
+  const OptimisationResult bound =
+      optimise_text(speed_study("direct", "min = 20\nmax = 30\n[[objective]]\nmeasure = \"stopping_distance_m\"\n"));
   EXPECT_NEAR(bound.x[bound.best][0], 20.0, 0.02);
   // Shortest stop with the stop taking at least 30 s: v = a · 30 s = 26.48 m/s.
-  const OptimisationResult constrained = optimise_text(speed_study(
-      "direct", "min = 20\nmax = 30\n[[objective]]\nmeasure = \"stopping_distance_m\"\n"
-                "[[constraint]]\nmeasure = \"stopping_time_s\"\nmin = 30\n"));
+  const OptimisationResult constrained =
+      optimise_text(speed_study("direct",
+                                "min = 20\nmax = 30\n[[objective]]\nmeasure = \"stopping_distance_m\"\n"
+                                "[[constraint]]\nmeasure = \"stopping_time_s\"\nmin = 30\n"));
   EXPECT_EQ(constrained.violation[constrained.best], 0.0);
   EXPECT_NEAR(constrained.x[constrained.best][0], deceleration * 30.0, 0.1);
   EXPECT_TRUE(std::any_of(constrained.violation.begin(), constrained.violation.end(), [](double v) { return v > 0; }));

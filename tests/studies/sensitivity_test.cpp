@@ -63,8 +63,8 @@ TEST(Morris, MonotoneEffectsRankInOrderAndAStepShowsAsSpread) {
   // x0 strong and curved, x1 a step (a WSP threshold: no derivative), x2 weak.
   const SensitivityDesign d = morris_design(3, 20, 4, 5);
   const auto e = morris_effects(d, evaluate(d, [](const std::vector<double>& x) {
-    return 8 * x[0] * x[0] + (x[1] > 0.5 ? 3.0 : 0.0) + 0.5 * x[2];
-  }));
+                                  return 8 * x[0] * x[0] + (x[1] > 0.5 ? 3.0 : 0.0) + 0.5 * x[2];
+                                }));
   EXPECT_GT(e[0].mu_star, e[1].mu_star);
   EXPECT_GT(e[1].mu_star, e[2].mu_star);
   EXPECT_GT(e[0].sigma, 0.1) << "non-linear";

@@ -44,8 +44,8 @@ TEST(StudySpec, GridProductRunsEveryCombinationLastKeyFastest) {
   const auto runs = study_values(read_study_text(grid, "g.toml"));
   ASSERT_EQ(runs.size(), 6u);
   EXPECT_EQ(column(runs, 0), (std::vector<std::string>{"0.02", "0.02", "0.06", "0.06", "0.1", "0.1"}));
-  EXPECT_EQ(column(runs, 1),
-            (std::vector<std::string>{"\"60 mph\"", "\"90 mph\"", "\"60 mph\"", "\"90 mph\"", "\"60 mph\"", "\"90 mph\""}));
+  EXPECT_EQ(column(runs, 1), (std::vector<std::string>{"\"60 mph\"", "\"90 mph\"", "\"60 mph\"", "\"90 mph\"",
+                                                       "\"60 mph\"", "\"90 mph\""}));
 }
 
 TEST(StudySpec, GridZipPairsTheIthValuesAndRangesTakeUnitsAndCounts) {
@@ -62,7 +62,8 @@ unit = "mph"
 [[vary]]
 key = "environment.adhesion[1].mu0"
 values = [0.03, 0.05, 0.07]
-)", "z.toml"));
+)",
+                                                 "z.toml"));
   ASSERT_EQ(runs.size(), 3u);
   EXPECT_EQ(column(runs, 0), (std::vector<std::string>{"\"40 mph\"", "\"50 mph\"", "\"60 mph\""}));
   EXPECT_EQ(column(runs, 1), (std::vector<std::string>{"0.03", "0.05", "0.07"}));
@@ -110,7 +111,8 @@ key = "environment.adhesion[1].mu0"
 distribution = "normal"
 mean = 0.02
 standard_deviation = 0.05
-)", "b.toml"));
+)",
+                                                 "b.toml"));
   double lowest = 1.0;
   for (const auto& r : runs) lowest = std::min(lowest, r[0].floating);
   EXPECT_GT(lowest, 0.0);
@@ -118,21 +120,26 @@ standard_deviation = 0.05
 }
 
 TEST(StudySpec, ErrorsNameTheKey) {
-  EXPECT_NE(error_of("base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"a\"\nvalue = [1]\n").find("'vary[0].value'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"a\"\nvalue = [1]\n").find("'vary[0].value'"),
+      std::string::npos);
   EXPECT_NE(error_of("base = \"default\"\nkind = \"sweep\"\n[[vary]]\nkey = \"a\"\nvalues = [1]\n").find("'kind'"),
             std::string::npos);
-  const std::string zip = error_of("base = \"default\"\nkind = \"grid\"\ncombine = \"zip\"\n[[vary]]\nkey = \"a\"\n"
-                                   "values = [1, 2]\n[[vary]]\nkey = \"b\"\nvalues = [1]\n");
+  const std::string zip = error_of(
+      "base = \"default\"\nkind = \"grid\"\ncombine = \"zip\"\n[[vary]]\nkey = \"a\"\n"
+      "values = [1, 2]\n[[vary]]\nkey = \"b\"\nvalues = [1]\n");
   EXPECT_NE(zip.find("as many values"), std::string::npos) << zip;
-  const std::string uniform = error_of("base = \"default\"\nkind = \"monte_carlo\"\nsamples = 3\n[[vary]]\nkey = \"a\"\n"
-                                       "distribution = \"uniform\"\nlow = 2\nhigh = 1\n");
+  const std::string uniform = error_of(
+      "base = \"default\"\nkind = \"monte_carlo\"\nsamples = 3\n[[vary]]\nkey = \"a\"\n"
+      "distribution = \"uniform\"\nlow = 2\nhigh = 1\n");
   EXPECT_NE(uniform.find("'vary[0].high'"), std::string::npos) << uniform;
 }
 
 TEST(StudySpec, ABadValueInARunIsTheReadersErrorNamingKeyAndRun) {
-  StudySpec s = read_study_text("base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"environment.adhesion[1].mu0\"\n"
-                                "values = [-1.0]\n", "bad.toml");
+  StudySpec s = read_study_text(
+      "base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"environment.adhesion[1].mu0\"\n"
+      "values = [-1.0]\n",
+      "bad.toml");
   try {
     run_study(s, find_base_scenario(s.base, "."), 1);
     FAIL() << "no error";
@@ -153,21 +160,23 @@ base = 60
 key = "environment.brake_demand.demand"
 values = ["notch 3", "emergency"]
 )";
-  const StudySpec morris =
-      read_study_text("base = \"default\"\nkind = \"sensitivity\"\ntrajectories = 3\nlevels = 4\nseed = 5\n" + keys, "s.toml");
+  const StudySpec morris = read_study_text(
+      "base = \"default\"\nkind = \"sensitivity\"\ntrajectories = 3\nlevels = 4\nseed = 5\n" + keys, "s.toml");
   const auto runs = study_values(morris);
   ASSERT_EQ(runs.size(), 3u * (2 + 1));
   for (const std::string& v : column(runs, 0)) {
     EXPECT_TRUE(v == "\"40 mph\"" || v == "\"50 mph\"" || v == "\"60 mph\"" || v == "\"70 mph\"") << v;  // 4 levels
   }
-  const StudySpec oat = read_study_text("base = \"default\"\nkind = \"sensitivity\"\nmethod = \"one_at_a_time\"\n" + keys, "s.toml");
+  const StudySpec oat =
+      read_study_text("base = \"default\"\nkind = \"sensitivity\"\nmethod = \"one_at_a_time\"\n" + keys, "s.toml");
   EXPECT_EQ(column(study_values(oat), 0),
             (std::vector<std::string>{"\"60 mph\"", "\"40 mph\"", "\"70 mph\"", "\"60 mph\"", "\"60 mph\""}));
-  EXPECT_EQ(column(study_values(oat), 1), (std::vector<std::string>{"\"notch 3\"", "\"notch 3\"", "\"notch 3\"",
-                                                                     "\"notch 3\"", "\"emergency\""}));
+  EXPECT_EQ(column(study_values(oat), 1),
+            (std::vector<std::string>{"\"notch 3\"", "\"notch 3\"", "\"notch 3\"", "\"notch 3\"", "\"emergency\""}));
   const std::string odd = error_of("base = \"default\"\nkind = \"sensitivity\"\nlevels = 3\n" + keys);
   EXPECT_NE(odd.find("'levels'"), std::string::npos) << odd;
-  const std::string base = error_of("base = \"default\"\nkind = \"sensitivity\"\n[[vary]]\nkey = \"a\"\nlow = 1\nhigh = 2\nbase = 3\n");
+  const std::string base =
+      error_of("base = \"default\"\nkind = \"sensitivity\"\n[[vary]]\nkey = \"a\"\nlow = 1\nhigh = 2\nbase = 3\n");
   EXPECT_NE(base.find("'vary[0].base'"), std::string::npos) << base;
 }
 
@@ -187,7 +196,8 @@ values = ["400 m"]
   ASSERT_TRUE(r.complete());
   EXPECT_NE(resolved_study_toml(both, base.source).find("also = [ 'environment.adhesion[2].from' ]"), std::string::npos)
       << resolved_study_toml(both, base.source);
-  const std::string bad = error_of("base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"a\"\nvalues = [1]\nalso = \"b\"\n");
+  const std::string bad =
+      error_of("base = \"default\"\nkind = \"grid\"\n[[vary]]\nkey = \"a\"\nvalues = [1]\nalso = \"b\"\n");
   EXPECT_NE(bad.find("'vary[0].also'"), std::string::npos) << bad;
 }
 
@@ -221,7 +231,8 @@ key = "environment.adhesion[1].mu0"
 distribution = "lognormal"
 median = 0.04
 sigma = 0.5
-)", "mc.toml");
+)",
+                                      "mc.toml");
   const BaseScenario base = find_base_scenario(s.base, ".");
   const StudyResults one = run_study(s, base, 1);
   const StudyResults two = run_study(s, base, 2);

@@ -25,7 +25,8 @@ std::vector<io::InputProblem> problems_of(Load load, const std::string& text) {
 }
 
 inline const io::InputProblem* find_key(const std::vector<io::InputProblem>& problems, const std::string& key) {
-  const auto it = std::find_if(problems.begin(), problems.end(), [&](const io::InputProblem& p) { return p.key == key; });
+  const auto it =
+      std::find_if(problems.begin(), problems.end(), [&](const io::InputProblem& p) { return p.key == key; });
   return it == problems.end() ? nullptr : &*it;
 }
 

@@ -19,8 +19,11 @@ inline std::string ideal_car(const std::string& wheel, const std::string& rest) 
          "rotating_mass_in_demand = false\n"
          "[[train.vehicles]]\n"
          "mass = \"38.5 t\"\n"
-         "wheelset.wheel = { " + wheel + " }\n"
-         "wheelset.friction_brake = { dead_time = 0, apply_time_constant = 0, release_time_constant = 0 }\n" + rest;
+         "wheelset.wheel = { " +
+         wheel +
+         " }\n"
+         "wheelset.friction_brake = { dead_time = 0, apply_time_constant = 0, release_time_constant = 0 }\n" +
+         rest;
 }
 
 inline double stopping_distance(const io::LoadedScenario& s, const RunResult& r) {

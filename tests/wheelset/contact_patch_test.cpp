@@ -53,18 +53,16 @@ TEST(PolachFriction, FallsExponentiallyFromMu0ToAMu0) {
   // eq. (8): μ(0) = μ0, μ(∞) = A·μ0, and μ(1/B) = μ0[(1 − A)/e + A].
   EXPECT_DOUBLE_EQ(polach_friction_coefficient(dry, 0.0), dry.mu0);
   EXPECT_NEAR(polach_friction_coefficient(dry, 1e4), dry.A * dry.mu0, 1e-15);
-  EXPECT_NEAR(polach_friction_coefficient(dry, 1.0 / dry.B),
-              dry.mu0 * ((1.0 - dry.A) / std::numbers::e + dry.A), 1e-15);
+  EXPECT_NEAR(polach_friction_coefficient(dry, 1.0 / dry.B), dry.mu0 * ((1.0 - dry.A) / std::numbers::e + dry.A),
+              1e-15);
   EXPECT_LT(polach_friction_coefficient(wet, 2.0), polach_friction_coefficient(wet, 1.0));
 }
 
 TEST(PolachCreepForce, ReportsFrictionCoefficientAtSlipVelocity) {
   // w = |s|·V: 5 % creep at 20 m/s is 1 m/s of slip, either sign of s.
   const double expected = polach_friction_coefficient(dry, 1.0);
-  EXPECT_DOUBLE_EQ(polach_creep_force(dry, geometry, G, Q, 0.05, 20.0).friction_coefficient,
-                   expected);
-  EXPECT_DOUBLE_EQ(polach_creep_force(dry, geometry, G, Q, -0.05, 20.0).friction_coefficient,
-                   expected);
+  EXPECT_DOUBLE_EQ(polach_creep_force(dry, geometry, G, Q, 0.05, 20.0).friction_coefficient, expected);
+  EXPECT_DOUBLE_EQ(polach_creep_force(dry, geometry, G, Q, -0.05, 20.0).friction_coefficient, expected);
 }
 
 // docs/sources.md §2.1: F/Q → μ(w) → A·μ0 as w → ∞ (eq. 9 with ε → ∞).
@@ -72,8 +70,7 @@ TEST(PolachCreepForce, FullSlideAtHighSlipVelocityApproachesAMu0) {
   for (const AdhesionCondition& c : {dry, wet}) {
     const double limit = c.A * c.mu0;
     EXPECT_NEAR(adhesion(c, 1.0, 1000.0), limit, 0.005 * limit);
-    EXPECT_NEAR(polach_creep_force(c, geometry, G, Q, 1.0, 1000.0).friction_coefficient, limit,
-                1e-15);
+    EXPECT_NEAR(polach_creep_force(c, geometry, G, Q, 1.0, 1000.0).friction_coefficient, limit, 1e-15);
     // Approached from below: the bracket of eq. (9) tends to π/2 from below.
     EXPECT_LT(adhesion(c, 1.0, 1000.0), limit);
   }
@@ -175,9 +172,8 @@ TEST(PolachCreepForce, IsFiniteAndBoundedAtEdgeCases) {
   struct Case {
     double s, V;
   };
-  const std::vector<Case> cases{{0.0, 0.0},  {0.0, 30.0}, {1.0, 0.0},  {-1.0, 0.0},
-                                {1.0, 20.0}, {-1.0, 20.0}, {1e6, 100.0}, {-1e6, 0.0},
-                                {1e300, 1e300}, {0.5, 1e5}, {1e-300, 0.0}, {-0.0, 0.0}};
+  const std::vector<Case> cases{{0.0, 0.0},   {0.0, 30.0}, {1.0, 0.0},     {-1.0, 0.0}, {1.0, 20.0},   {-1.0, 20.0},
+                                {1e6, 100.0}, {-1e6, 0.0}, {1e300, 1e300}, {0.5, 1e5},  {1e-300, 0.0}, {-0.0, 0.0}};
   for (const AdhesionCondition& c : {dry, wet}) {
     for (const Case& k : cases) {
       SCOPED_TRACE(::testing::Message() << "s = " << k.s << ", V = " << k.V);
@@ -237,10 +233,8 @@ TEST(ContactTemperature, ClampsSlipRatioAndSpeed) {
   EXPECT_EQ(contact_temperature(p, Pm, 0.05, a, 20.0, 0.0), 0.0);
   EXPECT_EQ(contact_temperature(p, Pm, 0.05, a, 0.0, 0.5), 0.0);
   EXPECT_EQ(contact_temperature(p, Pm, 0.05, a, -5.0, 0.5), 0.0);
-  EXPECT_EQ(contact_temperature(p, Pm, 0.05, a, 20.0, -0.1),
-            contact_temperature(p, Pm, 0.05, a, 20.0, 0.1));
-  EXPECT_EQ(contact_temperature(p, Pm, 0.05, a, 20.0, 3.0),
-            contact_temperature(p, Pm, 0.05, a, 20.0, 1.0));
+  EXPECT_EQ(contact_temperature(p, Pm, 0.05, a, 20.0, -0.1), contact_temperature(p, Pm, 0.05, a, 20.0, 0.1));
+  EXPECT_EQ(contact_temperature(p, Pm, 0.05, a, 20.0, 3.0), contact_temperature(p, Pm, 0.05, a, 20.0, 1.0));
   EXPECT_TRUE(std::isfinite(contact_temperature(p, Pm, 0.05, a, 20.0, -7.0)));
 }
 

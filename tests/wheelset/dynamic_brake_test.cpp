@@ -18,9 +18,7 @@ DynamicBrakeParams curve() {
   return p;
 }
 
-TEST(DynamicBrakeEffort, ZeroAtStandstill) {
-  EXPECT_EQ(dynamic_brake_effort_fraction(curve(), 0.0), 0.0);
-}
+TEST(DynamicBrakeEffort, ZeroAtStandstill) { EXPECT_EQ(dynamic_brake_effort_fraction(curve(), 0.0), 0.0); }
 
 TEST(DynamicBrakeEffort, LinearFadeBelowFadeSpeed) {
   const DynamicBrakeParams p = curve();

@@ -26,8 +26,8 @@ TEST(HertzContact, UicWheelOnRailMatchesReference) {
   struct Row {
     double N, a_mm, b_mm, p0_MPa;
   };
-  for (const Row& r : {Row{50e3, 5.44, 4.35, 1011}, Row{60e3, 5.78, 4.62, 1074},
-                       Row{70e3, 6.08, 4.86, 1130}, Row{100e3, 6.85, 5.47, 1273}}) {
+  for (const Row& r : {Row{50e3, 5.44, 4.35, 1011}, Row{60e3, 5.78, 4.62, 1074}, Row{70e3, 6.08, 4.86, 1130},
+                       Row{100e3, 6.85, 5.47, 1273}}) {
     SCOPED_TRACE("N = " + std::to_string(r.N));
     const HertzContact c = hertz_contact(r.N, 0.42, 0.30, E, nu);
     expect_within_percent(c.a, r.a_mm * 1e-3, 1.0);
@@ -41,10 +41,8 @@ TEST(HertzContact, OtherGeometriesMatchReference) {
   struct Row {
     double R_w, R_c, N, a_mm, b_mm, p0_MPa;
   };
-  for (const Row& r : {Row{0.42, 0.305, 50e3, 5.42, 4.38, 1005},
-                       Row{0.42, 0.305, 100e3, 6.83, 5.52, 1266},
-                       Row{0.46, 0.30, 50e3, 5.68, 4.28, 982},
-                       Row{0.46, 0.30, 100e3, 7.16, 5.39, 1238}}) {
+  for (const Row& r : {Row{0.42, 0.305, 50e3, 5.42, 4.38, 1005}, Row{0.42, 0.305, 100e3, 6.83, 5.52, 1266},
+                       Row{0.46, 0.30, 50e3, 5.68, 4.28, 982}, Row{0.46, 0.30, 100e3, 7.16, 5.39, 1238}}) {
     SCOPED_TRACE("R_w = " + std::to_string(r.R_w) + ", R_c = " + std::to_string(r.R_c) +
                  ", N = " + std::to_string(r.N));
     const HertzContact c = hertz_contact(r.N, r.R_w, r.R_c, E, nu);

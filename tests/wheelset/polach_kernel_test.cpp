@@ -52,7 +52,8 @@ TEST(PolachKernel, MatchesEquationsEightToTenOverADenseGrid) {
           ASSERT_EQ(exact.friction_coefficient, full.friction_coefficient);
           // The fast kernel within the bound of docs/model.md §Numerics: μ, F and ∂F/∂s
           // to 1e-15 relative (∂F/∂s also to 1e-15 of its linear-theory scale C·(kA+kS)·2Q/π).
-          ASSERT_LE(std::fabs(fast.friction_coefficient - exact.friction_coefficient), 1e-15 * exact.friction_coefficient);
+          ASSERT_LE(std::fabs(fast.friction_coefficient - exact.friction_coefficient),
+                    1e-15 * exact.friction_coefficient);
           ASSERT_LE(std::fabs(fast.force - exact.force), 1e-15 * exact.force);
           const double slope_scale = scale.C * (c.kA + c.kS) * scale.force;
           ASSERT_LE(std::fabs(fast.dforce_dcreepage - exact.dforce_dcreepage),
@@ -88,9 +89,12 @@ TEST(PolachKernel, BoundedExpAndAtanAgreeWithTheCLibraryOverTheirDomain) {
   const auto check = [&](double z) {
     // Beyond z = 708, e^(−z) is subnormal and the bounded form gives 0.
     const double e = std::exp(-z);
-    if (z < 708.0) worst_exp = std::max(worst_exp, std::fabs(bounded::exp_negative(z) - e) / e);
-    else ASSERT_LE(bounded::exp_negative(z), std::numeric_limits<double>::min());
-    if (z > 0.0) worst_atan = std::max(worst_atan, std::fabs(bounded::atan_nonnegative(z) - std::atan(z)) / std::atan(z));
+    if (z < 708.0)
+      worst_exp = std::max(worst_exp, std::fabs(bounded::exp_negative(z) - e) / e);
+    else
+      ASSERT_LE(bounded::exp_negative(z), std::numeric_limits<double>::min());
+    if (z > 0.0)
+      worst_atan = std::max(worst_atan, std::fabs(bounded::atan_nonnegative(z) - std::atan(z)) / std::atan(z));
   };
   for (double z = 1e-300; z < 1e300; z *= 1.001) check(z);
   for (double z = 0.0; z < 60.0; z += 1.1e-5) check(z);

@@ -42,8 +42,8 @@ TEST(SanderDelivery, FixedModeIsLawtonsRateAndBoostAtEverySpeed) {
 // Lag 0.5 s with 0.01 s steps: since the request 0.01, …, 0.50 s (not more
 // than the lag), then 0.51 s at step 51.
 TEST(SanderUpdate, LaysOnlyAfterTheLag) {
-  for (const auto& [lag, step] : {std::pair{0.0, 1}, std::pair{0.05, 6}, std::pair{0.1, 11},
-                                  std::pair{0.3, 31}, std::pair{0.5, 51}, std::pair{0.055, 6}}) {
+  for (const auto& [lag, step] : {std::pair{0.0, 1}, std::pair{0.05, 6}, std::pair{0.1, 11}, std::pair{0.3, 31},
+                                  std::pair{0.5, 51}, std::pair{0.055, 6}}) {
     SCOPED_TRACE("lag = " + std::to_string(lag));
     SanderParams p;
     p.lag = lag;
@@ -218,9 +218,9 @@ TEST(SanderDelivery, VariableRateIsProportionalToSpeedWithinLimits) {
   EXPECT_NEAR(sander_delivery(p, 20.0).rate, 1.0 / 30.0, 1e-15);  // calibration point
   EXPECT_NEAR(sander_delivery(p, 10.0).rate, 1.0 / 60.0, 1e-15);
   EXPECT_NEAR(sander_delivery(p, 30.0).rate, 0.05, 1e-15);
-  EXPECT_NEAR(sander_delivery(p, 2.0).rate, 1.0 / 120.0, 1e-15);   // 1/300 held at min_rate
+  EXPECT_NEAR(sander_delivery(p, 2.0).rate, 1.0 / 120.0, 1e-15);  // 1/300 held at min_rate
   EXPECT_NEAR(sander_delivery(p, 0.0).rate, 1.0 / 120.0, 1e-15);
-  EXPECT_NEAR(sander_delivery(p, 60.0).rate, 1.0 / 15.0, 1e-15);   // 1/10 held at max_rate
+  EXPECT_NEAR(sander_delivery(p, 60.0).rate, 1.0 / 15.0, 1e-15);  // 1/10 held at max_rate
 }
 
 // Within the proportional band the sand per metre is Lawton's, so is the boost.

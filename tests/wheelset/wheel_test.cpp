@@ -25,9 +25,7 @@ constexpr double G = 8.4e10;  // shear modulus of steel [Pa]
 const WheelContact contact{&low, polach_scale(geometry, G, Q), 2, 0.01};
 
 // The torque the rail can give the wheelset at its adhesion peak [N·m].
-double peak_torque() {
-  return 2.0 * polach_peak_force(low, geometry, G, Q, V).force * wheel.radius;
-}
+double peak_torque() { return 2.0 * polach_peak_force(low, geometry, G, Q, V).force * wheel.radius; }
 
 // g(ω) of the header: the backward-Euler torque balance that the step solves.
 double residual(const WheelStep& w, double omega0, double brake_torque) {
@@ -104,8 +102,7 @@ TEST(WheelUpdate, ALockedWheelUnlocksWhenTheBrakeIsReleasedAndRecoversFromFullSl
   // Back on the stable side of the creep curve, where the rail balances the brake.
   EXPECT_LT(creepage, peak.creepage);
   EXPECT_GT(creepage, 0.0);
-  EXPECT_NEAR(2.0 * polach_creep_force(low, geometry, G, Q, creepage, V).force * wheel.radius,
-              brake, 1e-3 * brake);
+  EXPECT_NEAR(2.0 * polach_creep_force(low, geometry, G, Q, creepage, V).force * wheel.radius, brake, 1e-3 * brake);
 }
 
 // A wheelset of the test's contact, as compile() would give it.

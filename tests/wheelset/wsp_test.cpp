@@ -49,8 +49,8 @@ bool is_isolated(const WspState& s) { return s.dynamic_brake_isolated; }
 
 TEST(WspSlide, IsTheSpeedDeficitOverTheReference) {
   EXPECT_DOUBLE_EQ(wsp_slide(20.0, 18.0), 0.1);
-  EXPECT_DOUBLE_EQ(wsp_slide(20.0, 0.0), 1.0);     // locked wheel
-  EXPECT_DOUBLE_EQ(wsp_slide(20.0, 22.0), -0.1);   // wheel faster than the train
+  EXPECT_DOUBLE_EQ(wsp_slide(20.0, 0.0), 1.0);    // locked wheel
+  EXPECT_DOUBLE_EQ(wsp_slide(20.0, 22.0), -0.1);  // wheel faster than the train
   EXPECT_DOUBLE_EQ(wsp_slide(20.0, 20.0), 0.0);
 }
 
@@ -74,8 +74,8 @@ TEST(WspRelease, OnFirstSampleLongerThanReleaseTime) {
 // Release times that are exact multiples of the period, whose running sums
 // of 0.01 s round both ways (0.1 → 0.0999…, 0.3 → 0.3000…01).
 TEST(WspRelease, ExactMultiplesOfThePeriodAreNotExceededEarly) {
-  for (const auto& [time, sample] : {std::pair{0.0, 1}, std::pair{0.05, 6}, std::pair{0.1, 11},
-                                     std::pair{0.2, 21}, std::pair{0.3, 31}, std::pair{0.5, 51}}) {
+  for (const auto& [time, sample] : {std::pair{0.0, 1}, std::pair{0.05, 6}, std::pair{0.1, 11}, std::pair{0.2, 21},
+                                     std::pair{0.3, 31}, std::pair{0.5, 51}}) {
     SCOPED_TRACE("release_time = " + std::to_string(time));
     WspParams p = enabled_params();
     p.release_time = time;
