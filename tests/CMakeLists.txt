@@ -115,3 +115,15 @@ if(labrador_node AND labrador_chromium)
 else()
   message(STATUS "No node or no chromium: the workbench's browser test (workbench_e2e) is skipped")
 endif()
+
+# The C++ sources keep the style of .clang-format (issue 8): a change that
+# leaves a file unformatted fails here; `clang-format -i FILE` fixes it.
+find_program(LABRADOR_CLANG_FORMAT clang-format)
+if(LABRADOR_CLANG_FORMAT)
+  file(GLOB_RECURSE labrador_formatted CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp ${PROJECT_SOURCE_DIR}/apps/*.cpp
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp ${PROJECT_SOURCE_DIR}/bench/*.cpp
+       ${PROJECT_SOURCE_DIR}/bench/*.hpp ${PROJECT_SOURCE_DIR}/python/src/*.cpp ${PROJECT_SOURCE_DIR}/python/src/*.hpp
+       ${PROJECT_SOURCE_DIR}/fuzz/*.cpp)
+  add_test(NAME format COMMAND ${LABRADOR_CLANG_FORMAT} --dry-run --Werror ${labrador_formatted})
+endif()
