@@ -111,10 +111,15 @@ if(NOT LABRADOR_HDF5_ARCHIVE OR NOT LABRADOR_SZ_ARCHIVE OR NOT LABRADOR_AEC_ARCH
   message(FATAL_ERROR "HDF5's static archive and its filters (libhdf5.a, libsz.a, libaec.a, libz.a) are needed: "
                       "bash scripts/install-deps.sh")
 endif()
+# A shared object (the Python module) cannot take the archive, which is not
+# position-independent code: a target with the property LABRADOR_SHARED_HDF5
+# links the shared library instead.
 add_library(labrador_hdf5 INTERFACE)
 target_include_directories(labrador_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(labrador_hdf5 INTERFACE ${LABRADOR_HDF5_ARCHIVE} ${LABRADOR_SZ_ARCHIVE} ${LABRADOR_AEC_ARCHIVE}
-                      ${LABRADOR_Z_ARCHIVE} ${CMAKE_DL_LIBS} m)
+set(labrador_hdf5_archives ${LABRADOR_HDF5_ARCHIVE} ${LABRADOR_SZ_ARCHIVE} ${LABRADOR_AEC_ARCHIVE} ${LABRADOR_Z_ARCHIVE}
+                           ${CMAKE_DL_LIBS} m)
+target_link_libraries(labrador_hdf5 INTERFACE
+  "$<IF:$<BOOL:$<TARGET_PROPERTY:LABRADOR_SHARED_HDF5>>,${HDF5_C_LIBRARIES},${labrador_hdf5_archives}>")
 
 # labrador-mpi: the CLI with Open MPI, for `mpirun -n N labrador study …`
 # (docs/studies.md, "MPI"); Debian libopenmpi-dev and openmpi-bin.
