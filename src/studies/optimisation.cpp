@@ -104,6 +104,7 @@ class Search {
       result.violation.push_back(excess);
       result.runs.inputs.push_back(runs.inputs[i]);
       result.runs.ends.push_back(runs.ends[i]);
+      result.runs.finished.push_back(runs.finished[i]);
       result.runs.values.push_back(m);
     }
     return penalised;
