@@ -12,6 +12,7 @@
 #include "io/output_directory.hpp"
 #include "io/scenario_loader.hpp"
 #include "studies/optimisation_nsga2.hpp"
+#include "studies/study_report.hpp"
 #include "studies/summary_measures.hpp"
 
 namespace labrador::studies {
@@ -239,6 +240,18 @@ std::string evaluations_csv(const StudySpec& spec, const OptimisationResult& r, 
   return out;
 }
 
+// The front's first two objectives, the columns the report's figure plots.
+std::string front_csv(const StudySpec& spec, const OptimisationResult& r) {
+  const std::vector<Objective>& o = spec.optimisation.objectives;
+  const std::size_t a = measure_index(r.runs.measures, o[0].measure);
+  const std::size_t b = measure_index(r.runs.measures, o[1].measure);
+  std::string out = o[0].measure + "," + o[1].measure + "\n";
+  for (const std::size_t i : r.pareto) {
+    out += number_text(r.runs.values[i][a]) + "," + number_text(r.runs.values[i][b]) + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 double objective_value(const Objective& o, double measure) {
@@ -312,8 +325,12 @@ void write_optimisation(const std::filesystem::path& dir, bool force, const Stud
                                        {"best.csv", text(evaluations_csv(spec, r, {r.best}))},
                                        {"best.toml", text(point_scenario_toml(spec, base, r.x[r.best]))},
                                        {"study.resolved.toml", text(resolved_study_toml(spec, base.source))}};
-  if (spec.optimisation.objectives.size() > 1)
-    files.push_back({"pareto.csv", text(evaluations_csv(spec, r, r.pareto))});
+  const bool front = spec.optimisation.objectives.size() > 1;
+  if (front) files.push_back({"pareto.csv", text(evaluations_csv(spec, r, r.pareto))});
+  // The report of every study (studies/study_report.hpp), with the front.
+  const std::vector<ReportFigure> figures = report_figures(spec, r.runs, front ? front_csv(spec, r) : "");
+  files.push_back({"report.html", text(report_html(spec, r.runs, figures))});
+  for (const ReportFigure& f : figures) files.push_back({"figure-" + f.name + ".svg", text(f.svg)});
   io::write_directory(dir, force, files);
 }
 

@@ -220,8 +220,11 @@ target = 300
   const CommandResult r = labrador("study " + quoted(file.string()) + " -o o");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("20 evaluations"), std::string::npos) << r.out;
-  EXPECT_EQ(entries(work() / "o"), (std::set<std::string>{".labrador-manifest", "best.csv", "best.toml",
-                                                          "evaluations.csv", "runs.csv", "study.resolved.toml"}));
+  EXPECT_EQ(entries(work() / "o"),
+            (std::set<std::string>{".labrador-manifest", "best.csv", "best.toml", "evaluations.csv",
+                                   "figure-stopping_distance_against_1.svg", "figure-stopping_distance_cdf.svg",
+                                   "figure-stopping_distance_histogram.svg", "report.html", "runs.csv",
+                                   "study.resolved.toml"}));
   EXPECT_EQ(lines_with(read_text(work() / "o" / "evaluations.csv"), ",1,0,").size(), 20u);
   // best.csv: evaluation, speed, feasible, violation, stopping distance.
   const std::vector<std::string> best = last_row(read_text(work() / "o" / "best.csv"));
@@ -231,6 +234,38 @@ target = 300
   const nlohmann::json summary = nlohmann::json::parse(read_text(work() / "b" / "summary.json"));
   EXPECT_DOUBLE_EQ(summary["stopping_distance_m"].get<double>(), std::stod(best[4]));
   EXPECT_NEAR(std::stod(best[4]), 300.0, 5.0);
+}
+
+TEST_F(Study, SeveralObjectivesDrawTheirParetoFrontInTheReport) {
+  const fs::path file = scenario("front.toml", R"(
+base = "validation/ideal-stop"
+kind = "optimisation"
+population = 8
+generations = 2
+[[vary]]
+key = "environment.initial_speed"
+unit = "m/s"
+min = 10
+max = 40
+[[objective]]
+measure = "stopping_distance_m"
+sense = "minimise"
+[[objective]]
+measure = "stopping_time_s"
+sense = "maximise"
+)");
+  const CommandResult r = labrador("study " + quoted(file.string()) + " -o o -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string report = read_text(work() / "o" / "report.html");
+  EXPECT_NE(report.find("The Pareto front of the optimisation: stopping_distance_m against stopping_time_s"),
+            std::string::npos);
+  // Every point of the figure is a row of pareto.csv.
+  const std::string svg = read_text(work() / "o" / "figure-pareto_front.svg");
+  const std::size_t front = lines_with(read_text(work() / "o" / "pareto.csv"), ",1,").size();
+  EXPECT_GT(front, 1u);
+  std::size_t points = 0;
+  for (std::size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++points;
+  EXPECT_EQ(points, front);
 }
 
 TEST_F(Study, ShippedCalibrationRecoversTheMu0OfItsMeasuredRun) {
