@@ -37,17 +37,25 @@ export function createSweep(container, model) {
       ...result.runs.map((r) => el('tr', {}, el('td', {}, String(r.value)),
         el('td', {}, r.summary ? formatNumber(m.get(r.summary), 5) : r.status), el('td', {}, r.run))));
     container.dataset.points = String(points.length);
+    // Fig. 9 sets the EN 14531-1 mean-value estimate (the server's en14531_m)
+    // beside the simulated stopping distance.
+    const estimate = m.name === 'Stopping distance' && done.some((r) => typeof r.en14531_m === 'number');
+    const byValue = new Map(done.map((r) => [typeof r.value === 'number' ? r.value : parseFloat(r.value), r.en14531_m]));
     if (points.length) {
+      const series = [{ label: key.value }, { label: m.name, stroke: '#1f5fa8', width: 2, points: { show: true, size: 6 } }];
+      const data = [points.map((p) => p[0]), points.map((p) => p[1])];
+      if (estimate) {
+        series.push({ label: 'EN 14531-1 mean value', stroke: '#888', width: 2, dash: [6, 4], points: { show: true, size: 5 } });
+        data.push(points.map((p) => byValue.get(p[0]) ?? null));
+      }
       plot = new uPlot({ width: Math.max(320, chart.clientWidth || 480), height: 220,
-        scales: { x: { time: false } },
-        series: [{ label: key.value }, { label: m.name, stroke: '#1f5fa8', width: 2, points: { show: true, size: 6 } }],
+        scales: { x: { time: false } }, series,
         axes: [{ label: `${key.value} (as given)` }, { label: `${m.name}${m.unit ? ` [${m.unit}]` : ''}` }] },
-      [points.map((p) => p[0]), points.map((p) => p[1])], chart);
+      data, chart);
     }
-    // Fig. 9 sets the EN 14531-1 mean-value estimate beside the simulation;
-    // /api/sweeps gives no estimate yet, so the page says so rather than guess.
-    note.textContent = /initial_speed|mu0/.test(key.value) && m.name === 'Stopping distance'
-      ? 'EN 14531-1 estimate (paper Fig. 9): not shown — the server’s sweep result carries no estimate yet (labrador validate reports it for the Fig. 9 cases).' : '';
+    container.dataset.estimate = estimate ? 'shown' : '';
+    note.textContent = estimate
+      ? 'Dashed: the EN 14531-1 mean-value estimate, v0·t_e + v0²/2a from the leading vehicle’s brake response and the demand at the start (dry rail, no drag), as in the paper’s Fig. 9.' : '';
   }
 
   async function run() {

@@ -19,6 +19,7 @@
 #include "server/run_json.hpp"
 #include "server/scenario_request.hpp"
 #include "server/web_assets.hpp"
+#include "simulation/mean_value_estimate.hpp"
 
 namespace labrador::server {
 namespace {
@@ -320,6 +321,9 @@ struct Server::Impl {
       entry["status"] = run_status_name(s.status);
       if (run->finished()) {
         entry["summary"] = io::summary_document(run->loaded, *run->summary);
+        // The paper's Fig. 9 sets it beside the simulated stop.
+        const MeanValueEstimate en = en14531_mean_value(run->loaded.scenario, run->loaded.model);
+        if (en.deceleration > 0.0) entry["en14531_m"] = en.stopping_distance;
       } else {
         all_finished = false;
       }

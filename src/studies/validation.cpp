@@ -11,6 +11,7 @@
 #include "io/embedded_files.hpp"
 #include "io/results.hpp"
 #include "io/scenario_loader.hpp"
+#include "simulation/mean_value_estimate.hpp"
 #include "simulation/summary.hpp"
 #include "studies/batch.hpp"
 #include "studies/measures.hpp"
@@ -36,14 +37,8 @@ std::string num(double x, int digits) { return fmt::format("{:.{}f}", x, digits)
 std::string percent(double x, int digits = 2) { return fmt::format("{:+.{}f} %", 100.0 * x, digits); }
 
 // ---------------------------------------------------------------------------
-// Paper §4 / Fig. 9: stopping distance against initial speed, dry, notch 3.
-//
-// EN 14531-1 mean-value method: s = v0·t_e + v0²/(2·a_e), with the
-// equivalent response time t_e = t_a + t_b/2 (t_a: delay until the brake
-// force reaches 10 % of its final value, t_b: build-up from 10 % to 90 %;
-// the formula as recalled in docs/sources.md §6 [E]). For the dead time t_d and
-// first-order lag τ of the pneumatic model, t_a = t_d + τ·ln(10/9) and
-// t_b = τ·ln 9, so t_e = t_d + 1.204·τ; a_e is the demanded deceleration.
+// Paper §4 / Fig. 9: stopping distance against initial speed, dry, notch 3,
+// beside the EN 14531-1 mean-value estimate (simulation/mean_value_estimate.hpp).
 void fig9(ValidationReport& report, unsigned threads) {
   const struct {
     const char* file;
@@ -79,11 +74,9 @@ void fig9(ValidationReport& report, unsigned threads) {
     }
     const std::vector<RunResult> results = run_models(models, threads, false);
 
-    const double a = base.model.brake_demand.demand(0.0, 0.0);
-    const FrictionBrakeParams& brake = base.scenario.train.vehicles.front().wheelset.friction_brake;
-    const double t_a = brake.dead_time + brake.apply_time_constant * std::log(10.0 / 9.0);
-    const double t_b = brake.apply_time_constant * std::log(9.0);
-    const double t_e = t_a + 0.5 * t_b;
+    const MeanValueEstimate estimate = en14531_mean_value(base.scenario, base.model);
+    const double a = estimate.deceleration;
+    const double t_e = estimate.response_time;
     double lowest = std::numeric_limits<double>::infinity();
     double highest = -lowest;
     for (std::size_t i = 0; i < speeds.size(); ++i) {

@@ -203,4 +203,6 @@ test('a sweep of initial speed plots stopping distance against it', async () => 
   assert.equal(distances.length, 3);
   assert.ok(distances[0] < distances[1] && distances[1] < distances[2], distances.join(' < '));
   assert.equal(await page.locator('.sweep-chart canvas').count(), 1);
+  // The EN 14531-1 mean value is drawn beside the simulated stopping distance (Fig. 9).
+  assert.equal(await page.getAttribute('#sweep', 'data-estimate'), 'shown');
 });

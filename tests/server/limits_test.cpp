@@ -165,6 +165,14 @@ TEST_F(ServerTest, ASweepRunsOneScenarioPerValue) {
     distances.push_back(run.at("summary").at("stopping_distance_m"));
   }
   EXPECT_EQ(sweep.at("runs")[2].at("value"), 30);
+  // Beside each, the EN 14531-1 mean value v·t_e + v²/2a (paper Fig. 9): en/v is
+  // linear in v, with the same slope 1/2a between every pair of speeds.
+  const double v[] = {40 * 0.44704, 60 * 0.44704, 30.0};
+  double per_speed[3];
+  for (int i = 0; i < 3; ++i) per_speed[i] = sweep.at("runs")[i].at("en14531_m").get<double>() / v[i];
+  const double slope = (per_speed[1] - per_speed[0]) / (v[1] - v[0]);
+  EXPECT_GT(slope, 0.0);
+  EXPECT_NEAR((per_speed[2] - per_speed[1]) / (v[2] - v[1]), slope, 1e-9 * slope);
   // 40 mph < 60 mph < 30 m/s (67 mph): a faster start stops further on.
   EXPECT_LT(distances[0], distances[1]);
   EXPECT_LT(distances[1], distances[2]);
