@@ -25,6 +25,16 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 void ClosestName::consider(std::string_view candidate) {
+  // The word as the first part of a name ("class158" of "class158-tare") is
+  // what was meant, however far the edit distance: it wins over any other.
+  const bool part = candidate.size() > word_.size() && candidate.starts_with(word_) &&
+                    std::string_view("-_./").find(candidate[word_.size()]) != std::string_view::npos;
+  if (part) {
+    if (!first_part_) best_ = std::string(candidate);
+    first_part_ = any_ = true;
+    return;
+  }
+  if (first_part_) return;
   // A name far longer or shorter than the word cannot be close: skip the programme.
   const std::size_t longer = std::max(word_.size(), candidate.size());
   const std::size_t limit = std::max<std::size_t>(2, longer / 3);

@@ -6,7 +6,8 @@
 // deletions, substitutions and swaps of two neighbours, each costing 1), but
 // only when that one is close — distance ≤ max(2, length/3) of the longer
 // name, and less than the length of the shorter — so an unrelated word gets
-// no suggestion rather than a silly one.
+// no suggestion rather than a silly one. A name that begins with the word and
+// a separator ("class158" of "class158-tare") is preferred to any of those.
 #pragma once
 
 #include <cstddef>
@@ -33,6 +34,7 @@ class ClosestName {
   std::string best_;
   std::size_t distance_ = 0;
   bool any_ = false;
+  bool first_part_ = false;  // best_ begins with the word
 };
 
 // best() of the names in `candidates` (strings, string_views, …).

@@ -56,6 +56,14 @@ TEST(ClosestName, AHugeWordIsComparedCheaplyAndGetsNoSuggestion) {
   EXPECT_EQ(closest_name(huge, std::vector<std::string>{"mph", "mass"}), std::nullopt);
 }
 
+TEST(ClosestName, AWordThatBeginsANameSuggestsThatName) {
+  // "class158" is one edit from "class153", but the Class 158 presets were meant.
+  const std::vector<std::string> presets{"class153", "class158-crush", "class158-tare", "class387"};
+  EXPECT_EQ(closest_name("class158", presets), "class158-crush");  // the first of them
+  EXPECT_EQ(closest_name("class15", presets), "class153");         // no separator follows: edits decide
+  EXPECT_EQ(closest_name("stop", std::vector<std::string>{"stop_x", "step"}), "stop_x");
+}
+
 TEST(ClosestName, TiesGoToTheFirstCandidate) {
   EXPECT_EQ(closest_name("kB", std::vector<std::string>{"kA", "kS"}), "kA");
 }
