@@ -51,10 +51,10 @@ void visit(V& v, WheelParams& p) {
 // What the wheel sees of one contact during a step.
 struct WheelContact {
   const AdhesionCondition* condition = nullptr;
-  PolachScale scale;                         // of its geometry and the wheel load Q of one wheel
-  int contacts = 2;                          // wheel–rail contacts per wheelset
-  double min_reference_speed = 0.01;         // V_min of the creepage regularisation [m/s]
-  PolachKernel kernel = PolachKernel::fast;  // exp and atan of eqs. (8)–(9): bounded or the C library's
+  PolachScale scale;                              // of its geometry and the wheel load Q of one wheel
+  int contacts = 2;                               // wheel–rail contacts per wheelset
+  double min_reference_speed = 0.01;              // V_min of the creepage regularisation [m/s]
+  PolachKernel kernel = PolachKernel::reference;  // exp and atan of eqs. (8)–(9): bounded or the C library's
 };
 
 struct WheelStep {

@@ -113,9 +113,11 @@ struct WheelsetModel {
   int sander = -1;                   // index of its sander in Model::sanders, or −1
   std::size_t delay_begin = 0;       // its slots in the run's dead-time delay line
   std::size_t delay_length = 0;
-  // The C library's exp and atan in the wheel solver, for the accuracy guard's
-  // reference runs (tests/simulation/kernel_guard_test.cpp); runs use `fast`.
-  PolachKernel polach_kernel = PolachKernel::fast;
+  // The C library's exp and atan in the wheel solver (`reference`), or the
+  // inlined ones of wheelset/bounded_math.hpp (`fast`: 6 % fewer instructions
+  // but 7 % slower a stop on this machine, README "Performance"); both within
+  // the accuracy guard of tests/simulation/kernel_guard_test.cpp.
+  PolachKernel polach_kernel = PolachKernel::reference;
 };
 
 // Continuous and discrete state of one wheelset.
