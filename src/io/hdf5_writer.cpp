@@ -46,6 +46,22 @@ Handle creation_properties(hid_t cls) {
 }
 
 // A scalar string: an attribute of `object`, or a dataset under `parent`.
+// Variable-length UTF-8 text, the type of every text dataset and attribute.
+Handle utf8_string_type() {
+  Handle t(H5Tcopy(H5T_C_S1), H5Tclose, "create a string type");
+  check(H5Tset_size(t, H5T_VARIABLE), "size a string type");
+  check(H5Tset_cset(t, H5T_CSET_UTF8), "set a string type's character set");
+  return t;
+}
+
+// A group that lists its members in the order they were written (h5py and
+// pandas show the columns as the CSV has them).
+Handle ordered_group(hid_t file, const char* name) {
+  const Handle gcpl = creation_properties(H5P_GROUP_CREATE);
+  check(H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), "track creation order");
+  return Handle(H5Gcreate2(file, name, H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose, "create a group");
+}
+
 void write_attribute(hid_t object, const char* name, std::string_view text, hid_t string_type, hid_t scalar) {
   const std::string value(text);
   const char* data = value.c_str();
@@ -145,13 +161,9 @@ void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, s
   check(H5Pset_sieve_buf_size(fapl, 0), "switch off the sieve buffer");
   Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, "create the file");
 
-  Handle string_type(H5Tcopy(H5T_C_S1), H5Tclose, "create a string type");
-  check(H5Tset_size(string_type, H5T_VARIABLE), "size a string type");
-  check(H5Tset_cset(string_type, H5T_CSET_UTF8), "set a string type's character set");
+  const Handle string_type = utf8_string_type();
   Handle scalar(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar dataspace");
-  const Handle gcpl = creation_properties(H5P_GROUP_CREATE);
-  check(H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), "track creation order");
-  Handle group(H5Gcreate2(file, "timeseries", H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose, "create /timeseries");
+  const Handle group = ordered_group(file, "timeseries");
   // Every value is written once: no fill values first.
   const Handle dcpl = creation_properties(H5P_DATASET_CREATE);
   check(H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER), "disable fill values");
@@ -206,14 +218,9 @@ void write_table_hdf5(std::string_view group_name, const std::vector<Hdf5Column>
   const std::lock_guard lock(hdf5_mutex);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create the file");
-  Handle string_type(H5Tcopy(H5T_C_S1), H5Tclose, "create a string type");
-  check(H5Tset_size(string_type, H5T_VARIABLE), "size a string type");
-  check(H5Tset_cset(string_type, H5T_CSET_UTF8), "set a string type's character set");
+  const Handle string_type = utf8_string_type();
   Handle scalar(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar dataspace");
-  const Handle gcpl = creation_properties(H5P_GROUP_CREATE);
-  check(H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), "track creation order");
-  const std::string gname(group_name);
-  Handle group(H5Gcreate2(file, gname.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose, "create a group");
+  const Handle group = ordered_group(file, std::string(group_name).c_str());
   const Handle dcpl = creation_properties(H5P_DATASET_CREATE);
   for (const Hdf5Column& c : columns) {
     const bool text = !c.texts.empty();
