@@ -33,47 +33,104 @@ CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry&
   return polach_creep_force(c, polach_scale(g, shear_modulus, normal_load), creepage, reference_speed);
 }
 
+namespace {
+
+// A point of the creep-force curve: creepage, F, dF/ds and μ.
+struct CurvePoint {
+  double s = 0.0;
+  double force = 0.0;
+  double slope = 0.0;
+  double mu = 0.0;
+};
+
+// The local maximum of F between a, where dF/ds > 0, and b, where dF/ds ≤ 0:
+// the root of dF/ds by Brent's method (Brent 1973, ch. 4: inverse quadratic
+// interpolation where it converges, bisection where it does not), to 1e-9
+// relative in s — F is flat there, so F is exact to rounding.
+template <class Curve>
+CurvePoint refine_peak(const Curve& at, CurvePoint a, CurvePoint b) noexcept {
+  CurvePoint c = a;
+  double d = b.s - a.s;
+  double e = d;
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    if ((b.slope > 0.0) == (c.slope > 0.0)) {
+      c = a;
+      d = e = b.s - a.s;
+    }
+    if (std::fabs(c.slope) < std::fabs(b.slope)) {
+      a = b;
+      b = c;
+      c = a;
+    }
+    const double tol = 1e-9 * b.s;
+    const double m = 0.5 * (c.s - b.s);
+    if (std::fabs(m) <= tol || b.slope == 0.0) break;
+    if (std::fabs(e) < tol || std::fabs(a.slope) <= std::fabs(b.slope)) {
+      d = e = m;
+    } else {
+      // Secant where only two points are distinct, else inverse quadratic.
+      const double ba = b.slope / a.slope;
+      double p = 2.0 * m * ba;
+      double q = 1.0 - ba;
+      if (a.s != c.s) {
+        const double ac = a.slope / c.slope;
+        const double bc = b.slope / c.slope;
+        p = ba * (2.0 * m * ac * (ac - bc) - (b.s - a.s) * (bc - 1.0));
+        q = (ac - 1.0) * (bc - 1.0) * (ba - 1.0);
+      }
+      if (p > 0.0) {
+        q = -q;
+      } else {
+        p = -p;
+      }
+      const double previous = e;
+      e = d;
+      if (2.0 * p < 3.0 * m * q - std::fabs(tol * q) && p < std::fabs(0.5 * previous * q)) {
+        d = p / q;
+      } else {
+        d = e = m;
+      }
+    }
+    a = b;
+    b = at(b.s + (std::fabs(d) > tol ? d : std::copysign(tol, m)));
+  }
+  return b;
+}
+
+}  // namespace
+
 PeakCreepForce polach_peak_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
                                  double normal_load, double reference_speed) noexcept {
-  const auto force = [&](double s) {
-    return polach_creep_force(c, g, shear_modulus, normal_load, s, reference_speed).force;
+  const PolachScale k = polach_scale(g, shear_modulus, normal_load);
+  const auto at = [&](double s) {
+    const CreepForce f = polach_creep_force(c, k, s, reference_speed);
+    return CurvePoint{s, f.force, f.dforce_dcreepage, f.friction_coefficient};
   };
-  // Bracket the peak on a logarithmic grid (the curve can rise again towards
-  // s = 1 where μ has fallen to Aμ0, so the grid, not unimodality, picks the
-  // bracket), then refine by golden section. Each force is evaluated once:
-  // the summary's adhesion utilisation calls this per sample and wheelset.
-  double best = 1e-6;
-  double best_force = force(best);
-  for (double s = 1e-6 * 1.25; s <= 1.0; s *= 1.25) {
-    if (const double f = force(s); f > best_force) {
-      best = s;
-      best_force = f;
+  if (!(normal_load > 0.0)) return {};
+  // The curve rises from s = 0 and may have more than one maximum on (0, 1]:
+  // after the first it can rise again towards s = 1 as μ levels out at Aμ0
+  // while the atan of eq. (9) still grows (kS < kA). So walk up in steps of
+  // 2 from well inside the linear range (an eighth of the creepage at which
+  // the linear force reaches Qμ0) and refine each maximum the walk brackets.
+  // A maximum beyond s exceeds none found so far once (2Q/π)·μ(s)·sup h does
+  // not: μ falls with s and h = kA ε/(1 + (kA ε)²) + atan(kS ε) < 1/2 + π/2.
+  constexpr double h_bound = 0.5 + 0.5 * pi;
+  const double linear_limit = c.mu0 / (k.C * (c.kA + c.kS));
+  CurvePoint previous = at(std::clamp(0.125 * linear_limit, 1e-6, 0.5));
+  while (previous.slope <= 0.0 && previous.s > 1e-6) previous = at(std::max(0.125 * previous.s, 1e-6));
+  CurvePoint best = previous;
+  while (previous.s < 1.0) {
+    const CurvePoint next = at(std::min(2.0 * previous.s, 1.0));
+    if (previous.slope > 0.0 && next.slope <= 0.0) {
+      const CurvePoint peak = refine_peak(at, previous, next);
+      if (peak.force > best.force) best = peak;
+    } else if (next.force > best.force) {
+      best = next;
     }
+    if (k.force * next.mu * h_bound <= best.force) break;
+    previous = next;
   }
-  constexpr double golden = 0.6180339887498949;
-  double lo = best / 1.25;
-  double hi = std::min(best * 1.25, 1.0);
-  double a = hi - golden * (hi - lo);
-  double b = lo + golden * (hi - lo);
-  double fa = force(a);
-  double fb = force(b);
-  while (hi - lo > 1e-9) {
-    if (fa < fb) {
-      lo = a;
-      a = b;
-      fa = fb;
-      b = lo + golden * (hi - lo);
-      fb = force(b);
-    } else {
-      hi = b;
-      b = a;
-      fb = fa;
-      a = hi - golden * (hi - lo);
-      fa = force(a);
-    }
-  }
-  const double s = 0.5 * (lo + hi);
-  return {force(s), s};
+  return {best.force, best.s};
 }
 
 double max_contact_pressure(double normal_load, double a, double b) noexcept {

@@ -68,9 +68,9 @@ CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, 
 CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
                               double normal_load, double creepage, double reference_speed) noexcept;
 
-// The adhesion the rail can give: the peak of F_x over creepage s ∈ (0, 1] at
-// reference speed V, with the creepage at which it occurs (golden-section
-// search on the unimodal Polach curve, to 1e-9 in s).
+// The adhesion the rail can give: the highest peak of F_x over creepage
+// s ∈ [1e-6, 1] at reference speed V, with the creepage at which it occurs
+// (to 1e-9 relative in s); zero for an unloaded wheel.
 struct PeakCreepForce {
   double force = 0.0;     // [N]
   double creepage = 0.0;  // [1]

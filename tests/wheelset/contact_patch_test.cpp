@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace labrador {
@@ -267,6 +268,46 @@ TEST(PolachPeakForce, FindsThePeakOfTheCreepCurveAtPhysicsMdValues) {
     ASSERT_LE(polach_creep_force(*find_builtin_adhesion_condition("wet"), g, 8.4e10, 60e3, s, 20.0).force,
               wet_peak.force * (1.0 + 1e-12));
   }
+}
+
+// Against a scan of 4,000 creepages per decade over [1e-6, 1], for rail
+// conditions spanning the bounds of docs/bounds.md (kS ≤ kA), loads and
+// speeds: the search finds the highest peak, not just the first (at high
+// speed the curve rises again towards s = 1, where μ has levelled out at Aμ0).
+TEST(PolachPeakForce, FindsTheHighestPeakOverRailConditionsLoadsAndSpeeds) {
+  const ContactGeometry g{5.78e-3, 4.62e-3, 4.45};
+  for (const double mu0 : {0.02, 0.08, 0.3, 0.6})
+    for (const double A : {0.1, 0.4, 1.0})
+      for (const double B : {0.0, 0.2, 2.0})
+        for (const auto& [kA, kS] : {std::pair{1.0, 0.4}, std::pair{0.3, 0.1}, std::pair{0.5, 0.5}, std::pair{1.0, 0.01}})
+          for (const double load : {20e3, 80e3})
+            for (const double V : {2.0, 40.0, 100.0}) {
+              const AdhesionCondition c{.mu0 = mu0, .A = A, .B = B, .kA = kA, .kS = kS};
+              const PeakCreepForce peak = polach_peak_force(c, g, 8.4e10, load, V);
+              double scan = 0.0;
+              double scan_s = 0.0;
+              for (int i = 0; i <= 24000; ++i) {
+                const double s = std::pow(10.0, -6.0 + i / 4000.0);
+                const double f = polach_creep_force(c, g, 8.4e10, load, s, V).force;
+                if (f > scan) {
+                  scan = f;
+                  scan_s = s;
+                }
+              }
+              // The scan's points are 5.8e-4 apart in s/s and F is flat at a
+              // maximum, so its best is within 1e-6 of the peak; the search may
+              // not do worse than the scan, nor report a force the curve lacks.
+              ASSERT_GE(peak.force, scan * (1.0 - 1e-12)) << "mu0 " << mu0 << " A " << A << " B " << B << " kA " << kA
+                                                          << " kS " << kS << " Q " << load << " V " << V << " scan at " << scan_s;
+              ASSERT_LE(peak.force, scan * (1.0 + 1e-6));
+              EXPECT_EQ(polach_creep_force(c, g, 8.4e10, load, peak.creepage, V).force, peak.force);
+            }
+}
+
+TEST(PolachPeakForce, UnloadedWheelGivesNoForce) {
+  const ContactGeometry g{5.78e-3, 4.62e-3, 4.45};
+  EXPECT_EQ(polach_peak_force(*find_builtin_adhesion_condition("dry"), g, 8.4e10, 0.0, 20.0).force, 0.0);
+  EXPECT_TRUE(std::isnan(polach_peak_force(*find_builtin_adhesion_condition("dry"), g, 8.4e10, 60e3, std::numeric_limits<double>::quiet_NaN()).force));
 }
 
 }  // namespace
