@@ -5,8 +5,8 @@
 // could give) at the speed of each time-series sample above `min_speed`,
 // drag not counted. The incoming adhesion of each wheelset, sand included, is
 // what the rail could give it. Taken from the recording at the output
-// interval rather than accumulated per step: one peak search costs as much
-// as a few hundred force evaluations, more than the steps between samples.
+// interval rather than accumulated per step: one peak search costs about 17
+// force evaluations (wheelset/contact_patch.hpp), more than a step does.
 #pragma once
 
 #include <optional>

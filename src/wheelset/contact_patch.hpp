@@ -51,7 +51,7 @@ struct PolachScale {
 PolachScale polach_scale(const ContactGeometry& g, double shear_modulus, double normal_load) noexcept;
 
 // How the kernel evaluates the e^(−Bw) of eq. (8) and the atan of eq. (9):
-// `reference` calls the C library; `fast` (what runs use) inlines the bounded
+// `reference` (what runs use) calls the C library; `fast` inlines the bounded
 // forms of wheelset/bounded_math.hpp, relative error < 2.3e-16 each, which
 // moves a stop no more than rounding does (docs/model.md §Numerics, "Fast
 // kernel"; tests/simulation/kernel_guard_test.cpp).
