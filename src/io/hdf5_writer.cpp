@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <memory>
 #include <mutex>
 #include <string_view>
 #include <stdexcept>
@@ -188,15 +189,16 @@ void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, s
   // slab [rows of the block, its columns], which is contiguous in the file.
   const std::size_t row_length = rec.columns().size() + 1;
   const std::size_t block_rows = std::max<std::size_t>(1, block_doubles / row_length);
-  std::vector<double> buffer(std::min(block_rows, rows) * row_length);
+  // Every element is copied in before it is written: no zeroing first.
+  const auto buffer = std::make_unique_for_overwrite<double[]>(std::min(block_rows, rows) * row_length);
   for (std::size_t r0 = 0; r0 < rows; r0 += block_rows) {
     const std::size_t n = std::min(block_rows, rows - r0);
-    double* slab = buffer.data();
+    double* slab = buffer.get();
     for (const Series& s : series) {
       for (std::size_t r = 0; r < n; ++r) std::copy_n(rec.row(r0 + r).data() + s.first, s.width, slab + r * s.width);
       slab += n * s.width;
     }
-    slab = buffer.data();
+    slab = buffer.get();
     for (std::size_t k = 0; k < series.size(); ++k) {
       const hsize_t start[2] = {r0, 0};
       const hsize_t count[2] = {n, series[k].width};
