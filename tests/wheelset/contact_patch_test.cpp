@@ -279,7 +279,8 @@ TEST(PolachPeakForce, FindsTheHighestPeakOverRailConditionsLoadsAndSpeeds) {
   for (const double mu0 : {0.02, 0.08, 0.3, 0.6})
     for (const double A : {0.1, 0.4, 1.0})
       for (const double B : {0.0, 0.2, 2.0})
-        for (const auto& [kA, kS] : {std::pair{1.0, 0.4}, std::pair{0.3, 0.1}, std::pair{0.5, 0.5}, std::pair{1.0, 0.01}})
+        for (const auto& [kA, kS] :
+             {std::pair{1.0, 0.4}, std::pair{0.3, 0.1}, std::pair{0.5, 0.5}, std::pair{1.0, 0.01}})
           for (const double load : {20e3, 80e3})
             for (const double V : {2.0, 40.0, 100.0}) {
               const AdhesionCondition c{.mu0 = mu0, .A = A, .B = B, .kA = kA, .kS = kS};
@@ -297,8 +298,9 @@ TEST(PolachPeakForce, FindsTheHighestPeakOverRailConditionsLoadsAndSpeeds) {
               // The scan's points are 5.8e-4 apart in s/s and F is flat at a
               // maximum, so its best is within 1e-6 of the peak; the search may
               // not do worse than the scan, nor report a force the curve lacks.
-              ASSERT_GE(peak.force, scan * (1.0 - 1e-12)) << "mu0 " << mu0 << " A " << A << " B " << B << " kA " << kA
-                                                          << " kS " << kS << " Q " << load << " V " << V << " scan at " << scan_s;
+              ASSERT_GE(peak.force, scan * (1.0 - 1e-12))
+                  << "mu0 " << mu0 << " A " << A << " B " << B << " kA " << kA << " kS " << kS << " Q " << load << " V "
+                  << V << " scan at " << scan_s;
               ASSERT_LE(peak.force, scan * (1.0 + 1e-6));
               EXPECT_EQ(polach_creep_force(c, g, 8.4e10, load, peak.creepage, V).force, peak.force);
             }
@@ -307,7 +309,9 @@ TEST(PolachPeakForce, FindsTheHighestPeakOverRailConditionsLoadsAndSpeeds) {
 TEST(PolachPeakForce, UnloadedWheelGivesNoForce) {
   const ContactGeometry g{5.78e-3, 4.62e-3, 4.45};
   EXPECT_EQ(polach_peak_force(*find_builtin_adhesion_condition("dry"), g, 8.4e10, 0.0, 20.0).force, 0.0);
-  EXPECT_TRUE(std::isnan(polach_peak_force(*find_builtin_adhesion_condition("dry"), g, 8.4e10, 60e3, std::numeric_limits<double>::quiet_NaN()).force));
+  EXPECT_TRUE(std::isnan(polach_peak_force(*find_builtin_adhesion_condition("dry"), g, 8.4e10, 60e3,
+                                           std::numeric_limits<double>::quiet_NaN())
+                             .force));
 }
 
 }  // namespace
