@@ -1,12 +1,16 @@
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/labrador/*.cpp)
 add_executable(labrador_cli ${app_sources})
 set_target_properties(labrador_cli PROPERTIES OUTPUT_NAME labrador RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(labrador_cli PRIVATE labrador CLI11::CLI11 labrador_warnings)
-# Start-up (README "Performance"): a static executable would need no dynamic
-# loader — relocating libstdc++ was most of `labrador check`'s time — but
-# Debian ships NLopt and TBB (pagmo's, for the optimisation studies) as
-# shared libraries only, so the CLI is linked dynamically (README
-# "Performance" has the start-up cost).
+target_link_libraries(labrador_cli PRIVATE labrador_studies CLI11::CLI11 labrador_warnings)
+# Start-up (README "Performance"): a static executable needs no dynamic loader
+# — relocating libstdc++ was most of `labrador check`'s time. What needs
+# shared libraries runs in a sibling executable that labrador hands over to:
+# labrador-serve (cpp-httplib), labrador-study (the search studies: NLopt,
+# pagmo's TBB) and labrador-mpi (Open MPI). The sanitizers' runtimes cannot be
+# linked statically, so a sanitizer build (CI's build-asan/) links dynamically.
+if(NOT LABRADOR_SANITIZE)
+  target_link_options(labrador_cli PRIVATE -static)
+endif()
 
 # `labrador --version`: the project version and, where the sources are a git
 # checkout, `git describe` of it when CMake was configured.
@@ -28,14 +32,21 @@ set_target_properties(labrador_serve PROPERTIES OUTPUT_NAME labrador-serve RUNTI
 target_link_libraries(labrador_serve PRIVATE labrador_server labrador_studies CLI11::CLI11 labrador_warnings)
 target_compile_definitions(labrador_serve PRIVATE LABRADOR_VERSION="${PROJECT_VERSION}"
                                                   LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
-# `labrador serve` needs it: building labrador builds it too.
-add_dependencies(labrador_cli labrador_serve)
+# The same CLI with the search studies, which `labrador study` hands
+# optimisation and calibration studies to.
+add_executable(labrador_study_cli ${app_sources})
+set_target_properties(labrador_study_cli PROPERTIES OUTPUT_NAME labrador-study RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(labrador_study_cli PRIVATE labrador CLI11::CLI11 labrador_warnings)
+target_compile_definitions(labrador_study_cli PRIVATE LABRADOR_WITH_SEARCH LABRADOR_VERSION="${PROJECT_VERSION}"
+                                                      LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
+# labrador needs them: building labrador builds them too.
+add_dependencies(labrador_cli labrador_serve labrador_study_cli)
 # The same CLI with MPI (Open MPI loads its transports as plugins, at a cost
 # every start-up would pay); labrador hands over to it under mpirun or srun.
 if(LABRADOR_MPI)
   add_executable(labrador_mpi_cli ${app_sources})
   set_target_properties(labrador_mpi_cli PROPERTIES OUTPUT_NAME labrador-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   target_link_libraries(labrador_mpi_cli PRIVATE labrador labrador_mpi CLI11::CLI11 labrador_warnings)
-  target_compile_definitions(labrador_mpi_cli PRIVATE LABRADOR_WITH_MPI LABRADOR_VERSION="${PROJECT_VERSION}"
+  target_compile_definitions(labrador_mpi_cli PRIVATE LABRADOR_WITH_MPI LABRADOR_WITH_SEARCH LABRADOR_VERSION="${PROJECT_VERSION}"
                                                      LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
 endif()

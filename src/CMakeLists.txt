@@ -7,8 +7,11 @@
 # upward include ("simulation/model.hpp" in wheelset/) does not compile
 # (tested: tests/CMakeLists.txt, label layering).
 function(labrador_layer name dir)
-  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(L "" "" "DEPS;EXCLUDE" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  foreach(excluded IN LISTS L_EXCLUDE)
+    list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/${excluded})
+  endforeach()
   set(root ${PROJECT_BINARY_DIR}/include/${dir})
   file(MAKE_DIRECTORY ${root})
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${dir} ${root}/${dir} SYMBOLIC)
@@ -52,19 +55,24 @@ target_sources(labrador_io PRIVATE ${embedded_cpp})
 target_link_libraries(labrador_io PRIVATE labrador_hdf5)
 
 find_package(Threads REQUIRED)
-labrador_layer(labrador_studies studies DEPS labrador_io Threads::Threads)
-# Optimisation and calibration studies (docs/studies.md): NLopt's
-# derivative-free methods, pagmo2's NSGA-II.
-target_link_libraries(labrador_studies PRIVATE NLopt::nlopt labrador_pagmo)
+# The search studies, optimisation and calibration (docs/studies.md), are a
+# target of their own: NLopt's derivative-free methods and pagmo2's NSGA-II
+# need shared libraries (Debian ships NLopt and TBB no other way), which
+# would keep the CLI from being linked statically (start-up, README
+# "Performance"); labrador hands these studies to labrador-study.
+set(search_sources studies/optimisation.cpp studies/optimisation_nsga2.cpp studies/calibration.cpp)
+labrador_layer(labrador_studies studies DEPS labrador_io Threads::Threads EXCLUDE ${search_sources})
+add_library(labrador_search STATIC ${search_sources})
+target_link_libraries(labrador_search PUBLIC labrador_studies PRIVATE NLopt::nlopt labrador_pagmo labrador_warnings)
 if(LABRADOR_MPI)
-  labrador_layer(labrador_mpi mpi DEPS labrador_studies MPI::MPI_C)
+  labrador_layer(labrador_mpi mpi DEPS labrador_search MPI::MPI_C)
   # The C API only: Open MPI's deprecated C++ bindings need libmpi_cxx.
   target_compile_definitions(labrador_mpi PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 endif()
 
 # The library a user links: model, simulation, scenario I/O and studies.
 add_library(labrador INTERFACE)
-target_link_libraries(labrador INTERFACE labrador_studies)
+target_link_libraries(labrador INTERFACE labrador_search)
 
 # `labrador serve` (docs/workbench.md): the HTTP API and the page, whose files
 # (web/, cmake/web_assets.cmake) are compiled in like the scenario library so

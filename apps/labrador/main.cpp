@@ -37,10 +37,12 @@
 #include "simulation/run.hpp"
 #include "simulation/summary.hpp"
 #include "studies/batch.hpp"
-#include "studies/calibration.hpp"
-#include "studies/optimisation.hpp"
 #include "studies/study_run.hpp"
 #include "studies/validation.hpp"
+#ifdef LABRADOR_WITH_SEARCH
+#include "studies/calibration.hpp"
+#include "studies/optimisation.hpp"
+#endif
 #ifdef LABRADOR_WITH_MPI
 #include "mpi/study_mpi.hpp"
 #endif
@@ -322,7 +324,18 @@ struct StudyOptions {
   bool quiet = false;
   bool resume = false;
   unsigned threads = 1;
+  char** argv = nullptr;  // the command line, for handing over to labrador-study
 };
+
+// Runs the program `name` beside this one with `argv` in place of this
+// process; returns only by throwing, when it cannot.
+[[noreturn]] void hand_over(const char* name, char** argv) {
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  const std::string program = (self.parent_path() / name).string();
+  ::execv(program.c_str(), argv);
+  throw io::OutputError(fmt::format("{} needs the program {} beside {}: {}", argv[0], name, self.string(),
+                                    std::strerror(errno)));
+}
 
 int study_command(StudyOptions o) {
   // A file, or else a study of the built-in library by name (`labrador list`).
@@ -337,6 +350,9 @@ int study_command(StudyOptions o) {
       studies::find_base_scenario(spec.base, entry ? "" : fs::path(o.file).parent_path());
   if (o.output.empty()) o.output = "results/" + fs::path(o.file).stem().string();
   if (spec.kind == studies::StudyKind::optimisation || spec.kind == studies::StudyKind::calibration) {
+#ifndef LABRADOR_WITH_SEARCH
+    hand_over("labrador-study", o.argv);
+#else
 #ifdef LABRADOR_WITH_MPI
     // An optimisation's next runs depend on its last: rank 0 searches on its threads.
     if (mpi::rank() != 0) return ok;
@@ -354,6 +370,7 @@ int study_command(StudyOptions o) {
     studies::write_calibration(o.output, o.force, spec, base, r);
     if (!o.quiet) std::cout << studies::calibration_summary(spec, r) << "\nresults in " << o.output << "\n";
     return ok;
+#endif
   }
 #ifdef LABRADOR_WITH_MPI
   // Ranks other than 0 run what rank 0 hands out and write nothing.
@@ -470,14 +487,10 @@ int check_command(const std::string& scenario) {
 // beside this one (apps/serve/): Debian's cpp-httplib is a shared library,
 // and loading it (with OpenSSL) would cost every other command its start-up
 // time (README "Performance").
-int serve_command(int argc, char** argv) {
-  const fs::path self = fs::read_symlink("/proc/self/exe");
-  const std::string server = (self.parent_path() / "labrador-serve").string();
+[[noreturn]] void serve_command(int argc, char** argv) {
   const int at = static_cast<int>(std::find(argv, argv + argc, std::string_view("serve")) - argv);
   argv[at] = const_cast<char*>("labrador serve");  // its name in messages
-  ::execv(server.c_str(), argv + at);
-  throw io::OutputError("labrador serve needs the program labrador-serve beside " + self.string() + ": " +
-                        std::strerror(errno));
+  hand_over("labrador-serve", argv + at);
 }
 
 // The project version, with `git describe` of the checkout it was configured from.
@@ -616,10 +629,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*serve) return serve_command(argc, argv);
+    if (*serve) serve_command(argc, argv);
     if (*run) return run_command(scenarios, output, force, quiet, threads, format_flag(format_name), set_args);
     if (*check) return check_command(check_file);
-    if (*study) return study_command({study_file, study_output, study_force, study_quiet, study_resume, study_threads});
+    if (*study)
+      return study_command({study_file, study_output, study_force, study_quiet, study_resume, study_threads, argv});
     if (*list) return list_command();
     if (*show) return show_command(show_name);
     if (*validate) return validate_command(validation_output, validation_force, validation_quiet, validation_threads);
