@@ -333,8 +333,8 @@ struct StudyOptions {
   const fs::path self = fs::read_symlink("/proc/self/exe");
   const std::string program = (self.parent_path() / name).string();
   ::execv(program.c_str(), argv);
-  throw io::OutputError(fmt::format("{} needs the program {} beside {}: {}", argv[0], name, self.string(),
-                                    std::strerror(errno)));
+  throw io::OutputError(
+      fmt::format("{} needs the program {} beside {}: {}", argv[0], name, self.string(), std::strerror(errno)));
 }
 
 int study_command(StudyOptions o) {
