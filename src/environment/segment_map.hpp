@@ -27,6 +27,13 @@ class SegmentMap {
     const auto it = std::upper_bound(starts_.begin() + 1, starts_.end(), position);
     return static_cast<std::size_t>(it - starts_.begin()) - 1;
   }
+  // The same, starting from the segment `hint` (the last one found, say):
+  // two comparisons where the position is still in it, else the search.
+  [[nodiscard]] std::size_t index_at(double position, std::size_t hint) const noexcept {
+    const bool inside = hint < starts_.size() && (hint == 0 || starts_[hint] <= position) &&
+                        (hint + 1 == starts_.size() || position < starts_[hint + 1]);
+    return inside ? hint : index_at(position);
+  }
   [[nodiscard]] const T& at(double position) const noexcept { return values_[index_at(position)]; }
   [[nodiscard]] std::size_t size() const noexcept { return values_.size(); }
   [[nodiscard]] const T& value(std::size_t i) const noexcept { return values_[i]; }

@@ -100,12 +100,12 @@ void EventDetector::update(const Model& m, const State& s, const StepOutputs& o,
     }
   }
   // §2.1: segment boundaries under the leading wheelset.
-  const std::size_t adhesion = m.adhesion.index_at(s.position);
+  const std::size_t adhesion = m.adhesion.index_at(s.position, adhesion_segment_);
   if (adhesion != adhesion_segment_) {
     events.push_back({s.time, s.position, EventKind::adhesion_segment, adhesion, 0});
     adhesion_segment_ = adhesion;
   }
-  const std::size_t gradient = m.gradient.index_at(s.position);
+  const std::size_t gradient = m.gradient.index_at(s.position, gradient_segment_);
   if (gradient != gradient_segment_) {
     events.push_back({s.time, s.position, EventKind::gradient_segment, gradient, 0});
     gradient_segment_ = gradient;

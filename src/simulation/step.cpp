@@ -182,7 +182,7 @@ void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcep
     // §2.1 item 5: incoming adhesion at the wheelset's own position: the base
     // condition and what the wheelsets ahead left on the rail head.
     const double x = s.position - m.wheelsets[j].offset;
-    out.adhesion_segment[j] = m.adhesion.index_at(x);
+    out.adhesion_segment[j] = m.adhesion.index_at(x, out.adhesion_segment[j]);
     out.rail_found[j] = s.adhesion_map.read(x);
     out.adhesion_in[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + out.rail_found[j].sand +
                          out.rail_found[j].cleaning + sand_layer_boost(m.conditioning, out.rail_found[j].sand_mass);
