@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -15,6 +17,7 @@
 #include "io/hdf5_writer.hpp"
 #include "io/results.hpp"
 #include "server/scenario_request.hpp"
+#include "simulation/events.hpp"
 #include "simulation/output_selection.hpp"
 
 namespace labrador::server {
@@ -72,6 +75,28 @@ void append_series(std::string& out, const Recorder& rec, std::size_t stored) {
   out += ']';
 }
 
+// The f64 framing (docs/workbench.md): `header` as JSON, padded with spaces
+// so that the columns start at a multiple of 8 bytes, then '\n', then each
+// column's `rows` values as native (little-endian) doubles, one column after
+// another. A page reads them as Float64Arrays without parsing any text.
+std::string framed(nlohmann::json header, std::size_t rows, std::size_t columns, const auto& value) {
+  static_assert(std::endian::native == std::endian::little, "the f64 framing is little-endian");
+  header["rows"] = rows;
+  std::string out = header.dump();
+  out.append(7 - out.size() % 8, ' ');
+  out += '\n';
+  const std::size_t start = out.size();
+  out.resize(start + rows * columns * sizeof(double));
+  char* at = out.data() + start;
+  for (std::size_t c = 0; c < columns; ++c) {
+    for (std::size_t r = 0; r < rows; ++r, at += sizeof(double)) {
+      const double x = value(c, r);
+      std::memcpy(at, &x, sizeof x);
+    }
+  }
+  return out;
+}
+
 const Recorder& finished_recording(const Run& run) {
   if (!run.finished())
     throw RequestError(409,
@@ -103,15 +128,53 @@ nlohmann::json run_json(const Run& run) {
   const bool finished = s.status != RunStatus::queued && s.status != RunStatus::running;
   if (finished && run.result) {
     j["summary"] = io::summary_document(run.loaded, *run.summary);
-    j["events"] = events_json(run.result->events);
+    j["event_count"] = run.result->events.size();
     if (run.result->reason == EndReason::non_finite) j["error"] = run.result->failure;
-  } else {
-    j["events"] = nlohmann::json::array();
   }
   return j;
 }
 
-std::string signals_json(const Run& run, std::string_view names) {
+SeriesFormat series_format(std::string_view text) {
+  if (text.empty() || text == "json") return SeriesFormat::json;
+  if (text == "f64") return SeriesFormat::f64;
+  throw RequestError(400, "format: expected json or f64, got \"" + std::string(text) + "\"");
+}
+
+std::string events_body(const Run& run, SeriesFormat format) {
+  if (!run.finished() || !run.result)
+    throw RequestError(409, "run " + run.id + " has not finished yet; its events are not there");
+  const std::vector<RunEvent>& events = run.result->events;
+  if (format == SeriesFormat::json) return events_json(events).dump();
+  // The kinds in the order they first happen; `event` is an index into them.
+  std::vector<EventKind> kinds;
+  std::vector<double> kind_of(events.size());
+  for (std::size_t r = 0; r < events.size(); ++r) {
+    const auto it = std::find(kinds.begin(), kinds.end(), events[r].kind);
+    kind_of[r] = static_cast<double>(it - kinds.begin());
+    if (it == kinds.end()) kinds.push_back(events[r].kind);
+  }
+  nlohmann::json kind_names = nlohmann::json::array();
+  for (const EventKind k : kinds) kind_names.push_back(event_name(k));
+  // As events.csv: numbers 1-based.
+  return framed({{"columns", {"time", "position", "event", "number", "vehicle"}}, {"kinds", std::move(kind_names)}},
+                events.size(), 5, [&](std::size_t c, std::size_t r) {
+                  const RunEvent& e = events[r];
+                  switch (c) {
+                    case 0:
+                      return e.time;
+                    case 1:
+                      return e.position;
+                    case 2:
+                      return kind_of[r];
+                    case 3:
+                      return static_cast<double>(e.index + 1);
+                    default:
+                      return static_cast<double>(e.vehicle + 1);
+                  }
+                });
+}
+
+std::string signals_body(const Run& run, std::string_view names, SeriesFormat format) {
   const std::vector<std::string> patterns = split_names(names);
   std::vector<Column> columns;
   try {
@@ -129,10 +192,20 @@ std::string signals_json(const Run& run, std::string_view names) {
     }
     stored.push_back(*found + 1);
   }
+  const std::optional<std::size_t> position = rec.find_column("position");
+  if (format == SeriesFormat::f64) {
+    nlohmann::json signals = nlohmann::json::array();
+    for (const Column& c : columns) signals.push_back({{"name", c.name}, {"unit", c.signal->unit}});
+    // Columns: time, position (when recorded), then the signals.
+    std::vector<std::size_t> sent{0};
+    if (position) sent.push_back(*position + 1);
+    sent.insert(sent.end(), stored.begin(), stored.end());
+    return framed({{"position", position.has_value()}, {"signals", std::move(signals)}}, rec.rows(), sent.size(),
+                  [&](std::size_t c, std::size_t r) { return rec.row(r)[sent[c]]; });
+  }
   std::string out = "{\"time\":";
   append_series(out, rec, 0);
   out += ",\"position\":";
-  const std::optional<std::size_t> position = rec.find_column("position");
   if (position) {
     append_series(out, rec, *position + 1);
   } else {

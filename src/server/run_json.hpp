@@ -14,15 +14,31 @@
 
 namespace labrador::server {
 
-// {"id","label","status","progress","summary"?,"events","error"?}: summary
-// (summary.json's document) and events once the run has finished.
+// {"id","label","status","progress","summary"?,"event_count"?,"error"?}:
+// summary (summary.json's document) and the number of events once the run
+// has finished; the events themselves come from events_body (a 12-car stop
+// logs thousands, which a progress poll need not carry).
 nlohmann::json run_json(const Run& run);
 
+// How series are sent (?format=): JSON text, or the f64 framing of
+// docs/workbench.md (a JSON header, then little-endian doubles), which the
+// page reads without parsing. Both carry every value exactly as recorded.
+enum class SeriesFormat { json, f64 };
+
+// "json" or "" → json, "f64" → f64; anything else throws RequestError 400.
+SeriesFormat series_format(std::string_view text);
+
 // The columns `names` selects (comma-separated patterns, the syntax of
-// simulation.outputs) as {"time","position","signals":[{"name","unit","values"}]},
-// values exactly as recorded (shortest round-trip text). Throws RequestError:
+// simulation.outputs): JSON {"time","position","signals":[{"name","unit","values"}]}
+// (shortest round-trip text), or f64 with header {"rows","position","signals":[{"name","unit"}]}
+// and columns time, position (when recorded), then the signals. Throws RequestError:
 // 400 for an unknown or unrecorded signal, 409 before the run has finished.
-std::string signals_json(const Run& run, std::string_view names);
+std::string signals_body(const Run& run, std::string_view names, SeriesFormat format);
+
+// The event log of a finished run: JSON [{"time","position","event","subject","number","vehicle"}]
+// (numbers 1-based, as events.csv), or f64 with header {"rows","columns","kinds"} and columns
+// time, position, event (index into kinds), number, vehicle. Throws RequestError 409 before the end.
+std::string events_body(const Run& run, SeriesFormat format);
 
 // The names a run's files may be downloaded under; nothing else is served.
 inline constexpr std::string_view download_names[] = {"scenario.toml", "scenario.json", "timeseries.csv",

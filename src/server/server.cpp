@@ -34,9 +34,21 @@ struct Sweep {
   std::vector<std::string> runs;  // ids, one per value
 };
 
+// With a charset, which httplib does not compress: it would pick Brotli for
+// a browser, at about 3 ms per 1 kB here (a 12-car run's answers took
+// seconds), to save bytes on what is mostly a loopback connection.
+constexpr const char* json_type = "application/json; charset=utf-8";
+constexpr const char* f64_type = "application/octet-stream";
+
 void send_json(httplib::Response& res, const json& j, int status = 200) {
   res.status = status;
-  res.set_content(j.dump(), "application/json");
+  res.set_content(j.dump(), json_type);
+}
+
+const char* series_type(SeriesFormat f) { return f == SeriesFormat::f64 ? f64_type : json_type; }
+
+SeriesFormat format_of(const httplib::Request& req) {
+  return series_format(req.has_param("format") ? req.get_param_value("format") : "");
 }
 
 void send_error(httplib::Response& res, int status, const std::string& message) {
@@ -165,7 +177,7 @@ struct Server::Impl {
                send_json(res, {{"version", options.version}});
              }));
     http.Get("/api/schema",
-             [this](const httplib::Request&, httplib::Response& res) { res.set_content(schema, "application/json"); });
+             [this](const httplib::Request&, httplib::Response& res) { res.set_content(schema, json_type); });
     http.Get("/api/library", api([](const httplib::Request&, httplib::Response& res) {
                json list = json::array();
                for (const io::LibraryEntry& e : io::library_entries()) {
@@ -217,7 +229,12 @@ struct Server::Impl {
                const std::shared_ptr<Run> run = run_of(req);
                if (!req.has_param("names"))
                  throw RequestError(400, "names: give the signals to send, e.g. ?names=speed,ws*.creepage");
-               res.set_content(signals_json(*run, req.get_param_value("names")), "application/json");
+               const SeriesFormat format = format_of(req);
+               res.set_content(signals_body(*run, req.get_param_value("names"), format), series_type(format));
+             }));
+    http.Get("/api/runs/([^/]+)/events", api([this](const httplib::Request& req, httplib::Response& res) {
+               const SeriesFormat format = format_of(req);
+               res.set_content(events_body(*run_of(req), format), series_type(format));
              }));
     http.Post("/api/runs/([^/]+)/cancel", api([this](const httplib::Request& req, httplib::Response& res) {
                 const std::shared_ptr<Run> run = run_of(req);

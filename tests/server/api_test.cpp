@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <set>
+#include <vector>
 
 #include "io/param_reference.hpp"
 #include "io/scenario_loader.hpp"
@@ -125,7 +127,95 @@ TEST_F(ServerTest, RunGivesTheStoppingDistanceOfLabradorRun) {
   EXPECT_EQ(status.at("progress").at("fraction"), 1.0);
   // The events, as events.csv counts them.
   const std::string events = cli_test::read_text(work() / "out" / "events.csv");
-  EXPECT_EQ(status.at("events").size(), static_cast<std::size_t>(std::count(events.begin(), events.end(), '\n') - 1));
+  const auto logged = static_cast<std::size_t>(std::count(events.begin(), events.end(), '\n') - 1);
+  EXPECT_EQ(status.at("event_count"), logged);
+  EXPECT_EQ(get("/api/runs/" + status.at("id").get<std::string>() + "/events").body_json().size(), logged);
+}
+
+// The f64 framing (docs/workbench.md): the JSON header and the columns of doubles after it.
+struct Framed {
+  json header;
+  std::vector<std::vector<double>> columns;
+};
+
+Framed unframe(const std::string& body, std::size_t columns) {
+  const std::size_t newline = body.find('\n');
+  EXPECT_NE(newline, std::string::npos);
+  EXPECT_EQ((newline + 1) % 8, 0u) << "the columns start off a multiple of 8 bytes";
+  Framed f{json::parse(body.substr(0, newline)), {}};
+  const std::size_t rows = f.header.at("rows");
+  EXPECT_EQ(body.size(), newline + 1 + rows * columns * sizeof(double));
+  for (std::size_t c = 0; c < columns; ++c) {
+    std::vector<double> column(rows);
+    std::memcpy(column.data(), body.data() + newline + 1 + c * rows * sizeof(double), rows * sizeof(double));
+    f.columns.push_back(std::move(column));
+  }
+  return f;
+}
+
+TEST_F(ServerTest, BinarySignalsAreTheRecordedValues) {
+  start();
+  const std::string id = run_to_end(class158).at("id");
+  const Reply r = get("/api/runs/" + id + "/signals?names=speed,ws1.creepage&format=f64");
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 500);
+  EXPECT_EQ(r.content_type, "application/octet-stream");
+  const io::LoadedScenario loaded = io::load_scenario_json(class158.dump(), "here");
+  const RunResult here = labrador::run(loaded.model);
+  const Recorder& rec = *here.recording;
+  // time, position, speed, ws1.creepage
+  const Framed f = unframe(r.body, 4);
+  ASSERT_EQ(f.header.at("rows"), rec.rows());
+  EXPECT_EQ(f.header.at("position"), true);
+  ASSERT_EQ(f.header.at("signals").size(), 2u);
+  EXPECT_EQ(f.header.at("signals")[1].at("name"), "ws1.creepage");
+  EXPECT_EQ(f.header.at("signals")[1].at("unit"), "1");
+  const std::size_t position = *rec.find_column("position");
+  const std::size_t speed = *rec.find_column("speed");
+  const std::size_t creepage = *rec.find_column("ws1.creepage");
+  for (std::size_t row = 0; row < rec.rows(); ++row) {
+    ASSERT_EQ(f.columns[0][row], rec.time(row));
+    ASSERT_EQ(f.columns[1][row], rec.value(row, position));
+    ASSERT_EQ(f.columns[2][row], rec.value(row, speed));
+    ASSERT_EQ(f.columns[3][row], rec.value(row, creepage)) << "row " << row;
+  }
+}
+
+TEST_F(ServerTest, BinaryEventsAreTheEventLog) {
+  start();
+  // The leaf patch makes the WSP release and re-apply.
+  const json leaf = get("/api/library/class158-leaf-patch").body_json().at("scenario");
+  const json status = run_to_end(leaf);
+  const std::string id = status.at("id");
+  const json listed = get("/api/runs/" + id + "/events").body_json();
+  const Reply r = get("/api/runs/" + id + "/events?format=f64");
+  ASSERT_EQ(r.status, 200);
+  const Framed f = unframe(r.body, 5);
+  ASSERT_EQ(f.header.at("rows"), listed.size());
+  ASSERT_GT(listed.size(), 0u);
+  EXPECT_EQ(status.at("event_count"), listed.size());
+  for (std::size_t i = 0; i < listed.size(); ++i) {
+    EXPECT_EQ(f.columns[0][i], listed[i].at("time").get<double>());
+    EXPECT_EQ(f.columns[1][i], listed[i].at("position").get<double>());
+    EXPECT_EQ(f.header.at("kinds").at(static_cast<std::size_t>(f.columns[2][i])), listed[i].at("event"));
+    EXPECT_EQ(f.columns[3][i], listed[i].at("number").get<double>());
+    EXPECT_EQ(f.columns[4][i], listed[i].at("vehicle").get<double>());
+  }
+}
+
+TEST_F(ServerTest, AnswersAreNotCompressed) {
+  start();
+  const std::string id = run_to_end(class158).at("id");
+  // A browser accepts Brotli; compressing costs far more than it saves on loopback.
+  const httplib::Headers browser = {{"Accept-Encoding", "gzip, deflate, br"}};
+  client_->set_decompress(false);
+  for (const std::string& path :
+       std::vector<std::string>{"/api/runs/" + id, "/api/runs/" + id + "/signals?names=speed", "/api/schema"}) {
+    const httplib::Result r = client_->Get(path.c_str(), browser);
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 200) << path;
+    EXPECT_FALSE(r->has_header("Content-Encoding")) << path << ": " << r->get_header_value("Content-Encoding");
+    EXPECT_TRUE(json::accept(r->body)) << path;
+  }
 }
 
 TEST_F(ServerTest, SignalsAreTheRecordedValues) {

@@ -35,6 +35,9 @@ TEST_F(ServerTest, BadRequestsGetAMessageAndTheServerKeepsServing) {
   EXPECT_REFUSED(get("/api/runs/" + id + "/signals?names=ws99.creepage"), 400);
   EXPECT_REFUSED(get("/api/runs/" + id + "/signals?names=speed,,"), 400);
   EXPECT_REFUSED(get("/api/runs/" + id + "/signals"), 400);
+  EXPECT_REFUSED(get("/api/runs/" + id + "/signals?names=speed&format=f32"), 400);
+  EXPECT_REFUSED(get("/api/runs/" + id + "/events?format=csv"), 400);
+  EXPECT_REFUSED(get("/api/runs/r999/events"), 404);
   EXPECT_REFUSED(get("/api/runs/" + id + "?wait=soon"), 400);
   EXPECT_REFUSED(post("/api/runs", json{{"scenario", class158}, {"label", 3}}), 400);
 }
