@@ -31,4 +31,23 @@ export async function request(method, url, body) {
 }
 
 export const get = (url) => request('GET', url);
+
+// GET of a ?format=f64 answer (docs/workbench.md): its JSON header and one
+// Float64Array per column, read in place from the bytes, with no parsing.
+export async function getColumns(url) {
+  const response = await fetch(url);
+  if (!response.ok) {
+    const text = await response.text();
+    received.bytes += text.length;
+    throw new ApiError(response.status, JSON.parse(text));
+  }
+  const buffer = await response.arrayBuffer();
+  received.bytes += buffer.byteLength;
+  const bytes = new Uint8Array(buffer);
+  const start = bytes.indexOf(10) + 1;  // after the header's '\n', a multiple of 8
+  const header = JSON.parse(new TextDecoder().decode(bytes.subarray(0, start)));
+  const columns = [];
+  for (let at = start; at < buffer.byteLength; at += header.rows * 8) columns.push(new Float64Array(buffer, at, header.rows));
+  return { header, columns };
+}
 export const post = (url, body) => request('POST', url, body);

@@ -7,7 +7,7 @@ import { createPanels } from './panels.js';
 import { catalogue } from './signals.js';
 import { createFigure } from './plots.js';
 import { defaultLayout, serialise, deserialise } from './layout.js';
-import { startRun, cancelRun, forgetRun, ensureSignals } from './runs.js';
+import { startRun, cancelRun, forgetRun, ensureSignals, freeHue } from './runs.js';
 import { renderComparison } from './compareview.js';
 import { createSweep } from './sweep.js';
 import { toToml } from './toml.js';
@@ -90,7 +90,7 @@ async function run() {
   const label = `#${++state.runCount} ${state.edited.name ?? state.edited.train?.preset ?? 'scenario'}`.slice(0, 40);
   let run;
   try {
-    run = await startRun(state.edited, label, state.signals, (r, progress) => {
+    run = await startRun(state.edited, label, freeHue(state.runs.filter((r) => r.kept)), state.signals, (r, progress) => {
       if (r !== state.active) return;
       $('#progress').value = progress.fraction ?? 0;
       setStatus(`${r.status}${progress.time !== undefined ? `: t = ${formatNumber(progress.time, 3)} s, ${formatNumber(progress.position, 4)} m, ${formatNumber(progress.speed, 3)} m/s` : ''}`);
@@ -134,7 +134,7 @@ function refreshRuns() {
     relabel: () => figure.update(),
     remove: (r) => { forgetRun(r); state.runs = state.runs.filter((x) => x !== r); refreshRuns(); figure.update(); },
   });
-  panelView.refresh();
+  panelView.drawProfiles();
 }
 
 async function start(name) {

@@ -160,11 +160,15 @@ export function createPanels(container, panelList, model) {
       row.hint.textContent = typeof resolved === 'number' && (own !== undefined || /m\/s|K$/.test(row.field.unit))
         ? `= ${formatQuantity(resolved, row.field.unit)}` : '';
     }
-    for (const t of tables) {
-      if (!t.body.contains(document.activeElement)) fillTable(t);
-      if (t.canvas) drawProfile(t.canvas, t.table.path, model.resolved, model.runs);
-    }
+    for (const t of tables) if (!t.body.contains(document.activeElement)) fillTable(t);
+    drawProfiles();
     markProblems();
+  }
+
+  // The profiles alone, with each run's stopping point: all a new run changes
+  // here (refreshing every field would re-lay out the whole page).
+  function drawProfiles() {
+    for (const t of tables) if (t.canvas) drawProfile(t.canvas, t.table.path, model.resolved, model.runs);
   }
 
   function markProblems() {
@@ -182,5 +186,5 @@ export function createPanels(container, panelList, model) {
     }
   }
 
-  return { refresh };
+  return { refresh, drawProfiles };
 }

@@ -97,27 +97,35 @@ export function createFigure(container, model) {
     linking = false;
   }
 
+  // One path per kind of event and run (a 12-car stop logs thousands), of
+  // the events in view only.
   function drawEvents(u, plot, runs) {
     const { ctx, bbox } = u;
     const [x0, x1] = [u.scales.x.min, u.scales.x.max];
     const tick = 7 * devicePixelRatio;
+    ctx.lineWidth = devicePixelRatio;
     runs.forEach((run, r) => {
-      for (const ev of run.events ?? []) {
-        const colour = eventColours[ev.event];
-        const value = plot.x === 'time' ? ev.time : ev.position;
-        if (!colour || value < x0 || value > x1) continue;
-        const px = u.valToPos(value, 'x', true);
+      if (!run.events) return;
+      const { kinds, kind } = run.events;
+      const at = plot.x === 'time' ? run.events.time : run.events.position;
+      kinds.forEach((name, k) => {
+        const colour = eventColours[name];
+        if (!colour) return;
         ctx.strokeStyle = colour;
-        ctx.lineWidth = devicePixelRatio;
         ctx.beginPath();
-        ctx.moveTo(px, bbox.top + r * tick);
-        ctx.lineTo(px, bbox.top + (r + 1) * tick - devicePixelRatio);
+        for (let i = 0; i < at.length; ++i) {
+          if (kind[i] !== k || at[i] < x0 || at[i] > x1) continue;
+          const px = u.valToPos(at[i], 'x', true);
+          ctx.moveTo(px, bbox.top + r * tick);
+          ctx.lineTo(px, bbox.top + (r + 1) * tick - devicePixelRatio);
+        }
         ctx.stroke();
-      }
+      });
     });
   }
 
-  function chartOptions(plot, runs, series, units, width) {
+  function chartOptions(entry, series, units, width) {
+    const { plot } = entry;
     const axes = [{ label: xLabels[plot.x] }];
     // A ratio's axis is named by what it plots (creepage, adhesion), others by their unit.
     const ratioNames = [...new Set(plot.series.map((e) => e.base))].join(', ');
@@ -132,7 +140,7 @@ export function createFigure(container, model) {
       hooks: {
         setScale: [(u, key) => { if (key === 'x') linkScale(u, plot); }],
         setCursor: [(u) => linkCursor(u, plot)],
-        draw: [(u) => drawEvents(u, plot, runs)],
+        draw: [(u) => drawEvents(u, plot, entry.runs)],
         ready: [(u) => {
           // Wheel zooms about the cursor; shift-drag pans; both linked via setScale.
           u.over.addEventListener('wheel', (e) => {
@@ -158,12 +166,11 @@ export function createFigure(container, model) {
     };
   }
 
+  // Updates the chart in place (setData) when only the data and the runs'
+  // labels changed, as when re-running a scenario; otherwise builds it anew.
   function draw(entry) {
     const { plot, node } = entry;
-    entry.chart?.destroy();
-    entry.chart = null;
     const host = node.querySelector('.chart');
-    host.replaceChildren();
     const runs = model.runs.filter((r) => r.time);
     const tables = [];
     const series = [{ label: xLabels[plot.x] }];
@@ -178,7 +185,7 @@ export function createFigure(container, model) {
         const unit = run.signals.get(n).unit;
         if (!units.includes(unit)) units.push(unit);
         const light = names.length > 1 ? 30 + (40 * i) / (names.length - 1) : 42;
-        series.push({ label: `${run.label}: ${n}`, stroke: `hsl(${run.hue} 70% ${light}%)`, width: 1.5,
+        series.push({ label: `${run.label}: ${n}`, name: n, stroke: `hsl(${run.hue} 70% ${light}%)`, width: 1.5,
           scale: units.indexOf(unit) < 2 ? unit : units[1], spanGaps: true,
           value: (u, v) => (v === null || v === undefined ? '–' : formatNumber(v, 4)) });
         points += ys[i].length;
@@ -187,12 +194,28 @@ export function createFigure(container, model) {
     node.dataset.series = String(series.length - 1);
     node.dataset.points = String(points);
     node.dataset.runs = String(tables.length);
+    entry.runs = runs;
     if (!tables.length) {
-      host.append(el('p', { class: 'empty' }, runs.length ? 'No such signal in these runs.' : 'Run a scenario to fill this plot.'));
+      entry.chart?.destroy();
+      entry.chart = null;
+      host.replaceChildren(el('p', { class: 'empty' }, runs.length ? 'No such signal in these runs.' : 'Run a scenario to fill this plot.'));
       return;
     }
     const width = Math.max(300, host.clientWidth || container.clientWidth - 20);
-    entry.chart = new uPlot(chartOptions(plot, runs, series, units, width), overlay(tables), host);
+    const shape = JSON.stringify([width, units, series.slice(1).map((s) => [s.name, s.stroke, s.scale])]);
+    if (entry.chart && entry.shape === shape) {
+      const legend = entry.chart.root.querySelectorAll('.u-legend .u-series .u-label');
+      series.forEach((s, i) => {
+        entry.chart.series[i].label = s.label;
+        if (legend[i]) legend[i].textContent = s.label;
+      });
+      entry.chart.setData(overlay(tables));
+      return;
+    }
+    entry.chart?.destroy();
+    host.replaceChildren();
+    entry.shape = shape;
+    entry.chart = new uPlot(chartOptions(entry, series, units, width), overlay(tables), host);
   }
 
   function render() {
