@@ -108,18 +108,17 @@ export function createFigure(container, model) {
       if (!run.events) return;
       const { kinds, kind } = run.events;
       const at = plot.x === 'time' ? run.events.time : run.events.position;
+      const paths = kinds.map(() => new Path2D());
+      for (let i = 0; i < at.length; ++i) {
+        if (at[i] < x0 || at[i] > x1) continue;
+        const px = u.valToPos(at[i], 'x', true);
+        paths[kind[i]].moveTo(px, bbox.top + r * tick);
+        paths[kind[i]].lineTo(px, bbox.top + (r + 1) * tick - devicePixelRatio);
+      }
       kinds.forEach((name, k) => {
-        const colour = eventColours[name];
-        if (!colour) return;
-        ctx.strokeStyle = colour;
-        ctx.beginPath();
-        for (let i = 0; i < at.length; ++i) {
-          if (kind[i] !== k || at[i] < x0 || at[i] > x1) continue;
-          const px = u.valToPos(at[i], 'x', true);
-          ctx.moveTo(px, bbox.top + r * tick);
-          ctx.lineTo(px, bbox.top + (r + 1) * tick - devicePixelRatio);
-        }
-        ctx.stroke();
+        if (!eventColours[name]) return;
+        ctx.strokeStyle = eventColours[name];
+        ctx.stroke(paths[k]);
       });
     });
   }

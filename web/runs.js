@@ -1,5 +1,5 @@
-// Runs on the server (POST /api/runs, long-polled GET /api/runs/<id>?wait=…,
-// cancel), kept on the page for comparison: each with its label, colour,
+// Runs on the server (POST /api/runs?wait=…, long-polled GET
+// /api/runs/<id>?wait=…, cancel), kept on the page for comparison: each with its label, colour,
 // summary, events and the signals fetched so far (only those a plot shows).
 import { get, getColumns, post, request } from './api.js';
 
@@ -14,16 +14,18 @@ export function newRun(id, label, hue, signals) {
     available: new Set(signals.map((s) => s.name)), signals: new Map(), time: null, position: null };
 }
 
-// Starts a run and follows it until it ends; onProgress(run, progress) on each answer.
+// Starts a run and follows it until it ends; onProgress(run, progress) on each
+// answer. The start waits briefly, so that a short run (a 2-car stop) is done
+// in one request, while a long one shows progress and can be cancelled soon.
 export async function startRun(scenario, label, hue, signals, onProgress) {
-  const { id } = await post('/api/runs', { scenario, label });
-  const run = newRun(id, label, hue, signals);
+  let answer = await post('/api/runs?wait=250', { scenario, label });
+  const run = newRun(answer.id, label, hue, signals);
   run.finished = (async () => {
     for (;;) {
-      const answer = await get(`/api/runs/${id}?wait=2000`);
       Object.assign(run, { status: answer.status, summary: answer.summary ?? null, error: answer.error });
       onProgress(run, answer.progress ?? {});
       if (!['queued', 'running'].includes(answer.status)) return run;
+      answer = await get(`/api/runs/${run.id}?wait=2000`);
     }
   })();
   return run;
