@@ -20,7 +20,11 @@ export function rising(x, ys) {
 // tables: [{x, ys: [[…], …]}] with each x rising → [union x, every y of every table…]
 export function overlay(tables) {
   if (tables.length === 1) return [tables[0].x, ...tables[0].ys];
-  const union = [...new Set(tables.flatMap((t) => t.x))].sort((a, b) => a - b);
+  // x may be a Float64Array (as the server sends it), which flatMap would not flatten.
+  const all = new Float64Array(tables.reduce((n, t) => n + t.x.length, 0));
+  tables.reduce((at, t) => { all.set(t.x, at); return at + t.x.length; }, 0);
+  all.sort();
+  const union = all.filter((u, k) => k === 0 || u !== all[k - 1]);
   const out = [union];
   for (const { x, ys } of tables) {
     const columns = ys.map(() => new Array(union.length).fill(null));

@@ -131,8 +131,12 @@ test('sweep values from a list or a range', () => {
 test('overlay: runs on different x samples share one x axis', async () => {
   const { overlay, rising } = await import('../align.js');
   const [x, a, b] = overlay([{ x: [0, 2], ys: [[0, 20]] }, { x: [1, 2, 3], ys: [[5, 6, 7]] }]);
-  assert.deepEqual(x, [0, 1, 2, 3]);
+  assert.deepEqual(Array.from(x), [0, 1, 2, 3]);
   assert.deepEqual(a, [0, 10, 20, null]);
   assert.deepEqual(b, [null, 5, 6, 7]);
   assert.deepEqual(rising([0, 1, 1, 2], [[9, 8, 7, 6]]), { x: [0, 1, 2], ys: [[9, 8, 6]] });
+  // As the server sends them (format=f64): typed arrays.
+  const typed = overlay([{ x: Float64Array.of(0, 2), ys: [Float64Array.of(0, 20)] }, { x: Float64Array.of(1, 2, 3), ys: [Float64Array.of(5, 6, 7)] }]);
+  assert.deepEqual(Array.from(typed[0]), [0, 1, 2, 3]);
+  assert.deepEqual(typed.slice(1).map((c) => Array.from(c)), [a, b].map((c) => Array.from(c)));
 });
