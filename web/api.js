@@ -46,8 +46,7 @@ export async function getColumns(url) {
   const bytes = new Uint8Array(buffer);
   const start = bytes.indexOf(10) + 1;  // after the header's '\n', a multiple of 8
   const header = JSON.parse(new TextDecoder().decode(bytes.subarray(0, start)));
-  const columns = [];
-  for (let at = start; at < buffer.byteLength; at += header.rows * 8) columns.push(new Float64Array(buffer, at, header.rows));
+  const columns = header.columns.map((_, c) => new Float64Array(buffer, start + c * header.rows * 8, header.rows));
   return { header, columns };
 }
 export const post = (url, body) => request('POST', url, body);

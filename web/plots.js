@@ -32,7 +32,8 @@ function interpolate(x, y, value) {
 
 // model: {layout, catalogue, counts, runs, ensureSignals(run, names), layoutChanged()}
 export function createFigure(container, model) {
-  const charts = new Map();  // plot id → {plot, chart, node}
+  const charts = new Map();  // plot id → {plot, chart, node, runs, shape}
+  model.charts = charts;  // read by the browser tests (tests/e2e)
   let linking = false;
 
   const entryLabel = (e) => (e.scope === 'train' ? e.base : `${e.scope === 'wheelset' ? 'ws' : 'veh'}[${e.which || 'all'}].${e.base}`);

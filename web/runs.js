@@ -46,10 +46,10 @@ export async function ensureSignals(run, names) {
     }),
     (run.time && !missing.length) || getColumns(`/api/runs/${run.id}/signals?format=f64&names=${encodeURIComponent((missing.length ? missing : ['speed']).join(','))}`)
       .then(({ header, columns }) => {
-        run.time = columns[0];
-        run.position = header.position ? columns[1] : null;
-        const first = header.position ? 2 : 1;
-        header.signals.forEach((s, i) => run.signals.set(s.name, { ...s, values: columns[first + i] }));
+        const column = (name) => columns[header.columns.indexOf(name)] ?? null;
+        run.time = column('time');
+        run.position = column('position');
+        header.signals.forEach((s) => run.signals.set(s.name, { ...s, values: column(s.name) }));
       }),
   ]);
 }

@@ -197,10 +197,15 @@ std::string signals_body(const Run& run, std::string_view names, SeriesFormat fo
     nlohmann::json signals = nlohmann::json::array();
     for (const Column& c : columns) signals.push_back({{"name", c.name}, {"unit", c.signal->unit}});
     // Columns: time, position (when recorded), then the signals.
+    nlohmann::json sent_names = {"time"};
     std::vector<std::size_t> sent{0};
-    if (position) sent.push_back(*position + 1);
+    if (position) {
+      sent_names.push_back("position");
+      sent.push_back(*position + 1);
+    }
+    for (const Column& c : columns) sent_names.push_back(c.name);
     sent.insert(sent.end(), stored.begin(), stored.end());
-    return framed({{"position", position.has_value()}, {"signals", std::move(signals)}}, rec.rows(), sent.size(),
+    return framed({{"columns", std::move(sent_names)}, {"signals", std::move(signals)}}, rec.rows(), sent.size(),
                   [&](std::size_t c, std::size_t r) { return rec.row(r)[sent[c]]; });
   }
   std::string out = "{\"time\":";

@@ -30,8 +30,8 @@ SeriesFormat series_format(std::string_view text);
 
 // The columns `names` selects (comma-separated patterns, the syntax of
 // simulation.outputs): JSON {"time","position","signals":[{"name","unit","values"}]}
-// (shortest round-trip text), or f64 with header {"rows","position","signals":[{"name","unit"}]}
-// and columns time, position (when recorded), then the signals. Throws RequestError:
+// (shortest round-trip text), or f64 with header {"rows","columns","signals":[{"name","unit"}]}
+// and the columns it names: time, position (when recorded), then the signals. Throws RequestError:
 // 400 for an unknown or unrecorded signal, 409 before the run has finished.
 std::string signals_body(const Run& run, std::string_view names, SeriesFormat format);
 

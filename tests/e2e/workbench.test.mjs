@@ -5,10 +5,11 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startServer, openBrowser, openPanel, setField, setCell, settled, run } from './browser.mjs';
+import { formatNumber } from '../../web/units.js';
 
 const [labrador, screenshot] = process.argv.slice(2);
 const work = mkdtempSync(join(tmpdir(), 'labrador-e2e-'));
@@ -16,6 +17,7 @@ let server;
 let browser;
 let page;
 let url;
+const pageErrors = [];  // uncaught in the page: each fails the test it happened in
 
 // `labrador run` of a TOML file: its summary.json.
 function cliSummary(file) {
@@ -38,10 +40,12 @@ test.before(async () => {
   ({ server, url } = await startServer(labrador));
   browser = await openBrowser();
   page = await browser.newPage({ viewport: { width: 1500, height: 1100 }, acceptDownloads: true });
-  page.on('pageerror', (e) => { throw e; });
+  page.on('pageerror', (e) => pageErrors.push(e.stack));
   await page.goto(url);
   await page.waitForSelector('body[data-ready=true]');
 });
+
+test.afterEach(() => assert.deepEqual(pageErrors.splice(0), []));
 
 test.after(async () => {
   await browser?.close();
@@ -98,6 +102,81 @@ test('a plot of ws1 creepage against distance has data', async () => {
   assert.ok(Number(data.points) > 100, `${data.points} points`);
   assert.equal(await plot.locator('.chip').textContent(), 'ws[1].creepage✕');
   assert.equal(await plot.locator('canvas').count(), 1);
+});
+
+// Each chart's x range and, at its cursor, the index, x and legend readouts.
+const charts = () => page.evaluate(() => [...window.labrador.charts.values()].map(({ plot, chart }) => ({
+  x: plot.x,
+  min: chart.scales.x.min,
+  max: chart.scales.x.max,
+  width: chart.over.clientWidth,
+  idx: chart.cursor.idx,
+  at: chart.cursor.idx === null || chart.cursor.idx === undefined ? null : chart.data[0][chart.cursor.idx],
+  names: chart.series.slice(1).map((s) => s.label.replace(/^.*: /, '')),
+  shown: [...chart.root.querySelectorAll('.u-legend .u-series .u-value')].map((e) => e.textContent),
+})));
+const overPlot = async (index) => page.locator('.plot').nth(index).locator('.u-over').boundingBox();
+
+test('zoom and pan on one plot move the plots with the same x axis', async () => {
+  // Plots 1 and 3 are against distance, plot 2 against time.
+  const before = await charts();
+  assert.deepEqual(before.map((c) => c.x), ['position', 'time', 'position']);
+  // Drag-select a part of plot 1's x axis: plot 3 shows the same range, plot 2 keeps its own.
+  const box = await overPlot(0);
+  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.6, box.y + box.height / 2, { steps: 5 });
+  await page.mouse.up();
+  const zoomed = await charts();
+  assert.ok(zoomed[0].max - zoomed[0].min < 0.5 * (before[0].max - before[0].min), `${zoomed[0].min}–${zoomed[0].max}`);
+  assert.equal(zoomed[2].min, zoomed[0].min);
+  assert.equal(zoomed[2].max, zoomed[0].max);
+  assert.deepEqual([zoomed[1].min, zoomed[1].max], [before[1].min, before[1].max]);
+  // The wheel zooms out about the cursor, on both distance plots.
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, 100);
+  const wheeled = await charts();
+  assert.ok(wheeled[0].max - wheeled[0].min > zoomed[0].max - zoomed[0].min);
+  assert.deepEqual([wheeled[2].min, wheeled[2].max], [wheeled[0].min, wheeled[0].max]);
+  // Shift-drag on plot 3 pans: the same width, moved, and plot 1 follows.
+  const third = await overPlot(2);
+  await page.keyboard.down('Shift');
+  await page.mouse.move(third.x + third.width * 0.6, third.y + third.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(third.x + third.width * 0.4, third.y + third.height / 2, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.up('Shift');
+  const panned = await charts();
+  const width = wheeled[2].max - wheeled[2].min;
+  assert.ok(Math.abs(panned[2].max - panned[2].min - width) < 1e-9 * width, `width ${panned[2].max - panned[2].min}, was ${width}`);
+  assert.ok(panned[2].min > wheeled[2].min, 'dragging left moves the view to larger distances');
+  assert.deepEqual([panned[0].min, panned[0].max], [panned[2].min, panned[2].max]);
+  // Double-click resets the zoom.
+  await page.mouse.dblclick(box.x + box.width / 2, box.y + box.height / 2);
+  const reset = await charts();
+  assert.deepEqual([reset[0].min, reset[0].max], [before[0].min, before[0].max]);
+});
+
+test('the cursor reads every plot at the hovered instant', async () => {
+  const box = await overPlot(1);  // creepage against time
+  await page.mouse.move(box.x + box.width * 0.37, box.y + box.height / 2);
+  const shown = await charts();
+  const run = await page.evaluate(() => {
+    const r = window.labrador.runs[0];
+    return { time: [...r.time], position: [...r.position], values: Object.fromEntries([...r.signals].map(([n, s]) => [n, [...s.values]])) };
+  });
+  // The hovered sample of the time plot, and the instant it stands for.
+  const k = run.time.indexOf(shown[1].at);
+  assert.ok(k > 0, `cursor at t = ${shown[1].at}`);
+  shown.forEach((c, i) => {
+    assert.notEqual(c.idx, null, `plot ${i + 1} has no cursor`);
+    // Every plot's cursor is at that instant (to within a pixel of its own x axis)…
+    const sample = run[c.x].indexOf(c.at);
+    assert.ok(sample >= 0, `plot ${i + 1}: ${c.at} is not a sample`);
+    assert.ok(Math.abs(c.at - run[c.x][k]) <= (1.5 * (c.max - c.min)) / c.width, `plot ${i + 1}: ${c.at}, hovered ${run[c.x][k]}`);
+    // … and its readout shows the run's values there.
+    c.names.forEach((name, j) => assert.equal(c.shown[j + 1], formatNumber(run.values[name][sample], 4), `plot ${i + 1}, ${name}`));
+  });
 });
 
 test('a second configuration with sanders is overlaid and compared', async () => {
@@ -205,4 +284,33 @@ test('a sweep of initial speed plots stopping distance against it', async () => 
   assert.equal(await page.locator('.sweep-chart canvas').count(), 1);
   // The EN 14531-1 mean value is drawn beside the simulated stopping distance (Fig. 9).
   assert.equal(await page.getAttribute('#sweep', 'data-estimate'), 'shown');
+});
+
+test('opening a TOML file fills the panels and runs to labrador run\'s stop', async () => {
+  const library = await (await page.request.get(`${url}api/library/class158-leaf-patch`)).json();
+  const file = join(work, 'opened.toml');
+  writeFileSync(file, library.toml.replace('initial_speed = "60 mph"', 'initial_speed = "55 mph"').replace('mu0 = 0.03', 'mu0 = 0.04'));
+  await page.setInputFiles('#open', file);
+  await page.waitForFunction(() => window.labrador.edited.environment?.initial_speed === '55 mph');
+  await settled(page);
+  assert.equal(await page.inputValue('[data-field="environment.initial_speed"] input'), '55 mph');
+  assert.equal(await page.inputValue('[data-path="environment.adhesion[1].mu0"]'), '0.04');
+  assert.equal(await page.inputValue('[data-field="environment.brake_demand.demand"] input, [data-field="environment.brake_demand.demand"] select'), 'notch 3');
+  await run(page);
+  const summary = await page.evaluate(() => window.labrador.runs.at(-1).summary);
+  assert.equal(summary.stopping_distance_m, cliSummary(file).stopping_distance_m);
+});
+
+test('auto-run re-runs after an edit and the summary follows', async () => {
+  await page.check('#autorun');
+  const before = await page.evaluate(() => ({ id: window.labrador.lastRun.id, summary: window.labrador.runs.at(-1).summary }));
+  await setField(page, 'environment.initial_speed', '45 mph');
+  await page.waitForFunction((id) => window.labrador.lastRun.id !== id, before.id, { timeout: 60000 });
+  const after = await page.evaluate(() => window.labrador.runs.at(-1).summary);
+  assert.ok(after.stopping_distance_m < before.summary.stopping_distance_m, `${after.stopping_distance_m} m after ${before.summary.stopping_distance_m} m`);
+  // The re-run is of the edited scenario: labrador run of the saved file agrees.
+  assert.equal(cliSummary(await saveScenario()).stopping_distance_m, after.stopping_distance_m);
+  assert.equal(Number(await page.textContent(`td[data-measure="Stopping distance"][data-run="${await page.evaluate(() => window.labrador.lastRun.id)}"] .value`)),
+    Number(after.stopping_distance_m.toPrecision(5)));
+  await page.uncheck('#autorun');
 });

@@ -165,7 +165,7 @@ TEST_F(ServerTest, BinarySignalsAreTheRecordedValues) {
   // time, position, speed, ws1.creepage
   const Framed f = unframe(r.body, 4);
   ASSERT_EQ(f.header.at("rows"), rec.rows());
-  EXPECT_EQ(f.header.at("position"), true);
+  EXPECT_EQ(f.header.at("columns"), json({"time", "position", "speed", "ws1.creepage"}));
   ASSERT_EQ(f.header.at("signals").size(), 2u);
   EXPECT_EQ(f.header.at("signals")[1].at("name"), "ws1.creepage");
   EXPECT_EQ(f.header.at("signals")[1].at("unit"), "1");
@@ -193,6 +193,7 @@ TEST_F(ServerTest, BinaryEventsAreTheEventLog) {
   ASSERT_EQ(f.header.at("rows"), listed.size());
   ASSERT_GT(listed.size(), 0u);
   EXPECT_EQ(status.at("event_count"), listed.size());
+  EXPECT_EQ(f.header.at("columns"), json({"time", "position", "event", "number", "vehicle"}));
   for (std::size_t i = 0; i < listed.size(); ++i) {
     EXPECT_EQ(f.columns[0][i], listed[i].at("time").get<double>());
     EXPECT_EQ(f.columns[1][i], listed[i].at("position").get<double>());
@@ -200,6 +201,15 @@ TEST_F(ServerTest, BinaryEventsAreTheEventLog) {
     EXPECT_EQ(f.columns[3][i], listed[i].at("number").get<double>());
     EXPECT_EQ(f.columns[4][i], listed[i].at("vehicle").get<double>());
   }
+}
+
+TEST_F(ServerTest, BinaryEventsOfARunWithoutEvents) {
+  start();
+  const json status = run_to_end(class158);  // dry: the WSP never acts
+  ASSERT_EQ(status.at("event_count"), 0u);
+  const Framed f = unframe(get("/api/runs/" + status.at("id").get<std::string>() + "/events?format=f64").body, 5);
+  EXPECT_EQ(f.header.at("rows"), 0u);
+  EXPECT_EQ(f.header.at("columns").size(), 5u);
 }
 
 TEST_F(ServerTest, AnswersAreNotCompressed) {
