@@ -43,10 +43,18 @@ for (const scenario of only.length ? only : ['default', 'benchmark/stop-12car'])
   const cpu0 = cpuNow();
   const server0 = cpuSeconds(server.pid);
   for (let i = 0; i < Number(repeats); ++i) {
-    const before = await page.evaluate(() => window.labrador.lastRun?.id ?? null);
-    await page.click('#run');
-    await page.waitForFunction((id) => window.labrador.lastRun && window.labrador.lastRun.id !== id, before, { timeout: 60000 });
-    const last = await page.evaluate(() => window.labrador.lastRun);
+    // Clicked and awaited inside the page: Playwright's own polling (each
+    // animation frame, over the DevTools protocol) would be counted as the page's CPU.
+    const last = await page.evaluate(() => new Promise((resolve) => {
+      const before = window.labrador.lastRun?.id;
+      document.querySelector('#run').click();
+      const poll = setInterval(() => {
+        if (window.labrador.lastRun && window.labrador.lastRun.id !== before) {
+          clearInterval(poll);
+          resolve(window.labrador.lastRun);
+        }
+      }, 5);
+    }));
     times.push(last.ms);
     computed.push(last.computedMs);
     bytes.push(last.bytes);
