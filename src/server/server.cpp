@@ -214,17 +214,18 @@ struct Server::Impl {
 
     http.Post("/api/runs", api([this](const httplib::Request& req, httplib::Response& res) {
                 const json body = parse_body(req.body);
+                // ?wait=MS: answer as GET /api/runs/<id>?wait=MS does, so that a
+                // short run needs no second request (read first: a bad one starts nothing).
+                const std::chrono::milliseconds wait = wait_of(req, options.max_wait);
                 std::vector<io::LoadedScenario> one;
                 one.push_back(checked(scenario_document(body)));
                 const std::vector<std::shared_ptr<Run>> runs = store.submit(std::move(one), label_of(body));
                 if (runs.empty()) throw RequestError(429, "the run queue is full; try again when a run has finished");
-                // ?wait=MS: answer as GET /api/runs/<id>?wait=MS does, so that a
-                // short run needs no second request.
                 if (!req.has_param("wait")) {
                   send_json(res, {{"id", runs.front()->id}}, 202);
                   return;
                 }
-                runs.front()->wait(wait_of(req, options.max_wait));
+                runs.front()->wait(wait);
                 send_json(res, run_json(*runs.front()), runs.front()->finished() ? 200 : 202);
               }));
     http.Get("/api/runs/([^/]+)", api([this](const httplib::Request& req, httplib::Response& res) {

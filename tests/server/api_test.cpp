@@ -132,6 +132,25 @@ TEST_F(ServerTest, RunGivesTheStoppingDistanceOfLabradorRun) {
   EXPECT_EQ(get("/api/runs/" + status.at("id").get<std::string>() + "/events").body_json().size(), logged);
 }
 
+TEST_F(ServerTest, StartingWithWaitAnswersWithTheRunOnceItIsDone) {
+  start();
+  const Reply r = post("/api/runs?wait=60000", json{{"scenario", class158}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json done = r.body_json();
+  EXPECT_EQ(done.at("status"), "done");
+  EXPECT_EQ(done.at("summary"), get("/api/runs/" + done.at("id").get<std::string>()).body_json().at("summary"));
+  // A run longer than the wait: 202 with its status, as a poll answers.
+  const Reply running = post("/api/runs?wait=1", json{{"scenario", long_run()}});
+  ASSERT_EQ(running.status, 202) << running.body;
+  const json status = running.body_json();
+  EXPECT_TRUE(status.at("status") == "queued" || status.at("status") == "running") << status.dump();
+  EXPECT_FALSE(status.contains("summary"));
+  EXPECT_EQ(post("/api/runs/" + status.at("id").get<std::string>() + "/cancel", std::string()).status, 200);
+  // A bad wait starts nothing: the next run is the third.
+  EXPECT_EQ(post("/api/runs?wait=soon", json{{"scenario", class158}}).status, 400);
+  EXPECT_EQ(post("/api/runs", json{{"scenario", class158}}).body_json().at("id"), "r3");
+}
+
 // The f64 framing (docs/workbench.md): the JSON header and the columns of doubles after it.
 struct Framed {
   json header;
