@@ -312,5 +312,20 @@ test('auto-run re-runs after an edit and the summary follows', async () => {
   assert.equal(cliSummary(await saveScenario()).stopping_distance_m, after.stopping_distance_m);
   assert.equal(Number(await page.textContent(`td[data-measure="Stopping distance"][data-run="${await page.evaluate(() => window.labrador.lastRun.id)}"] .value`)),
     Number(after.stopping_distance_m.toPrecision(5)));
+  // Two edits in one go start one run (debounced), of the last.
+  const runs = await page.evaluate(() => window.labrador.runCount);
+  const last = await page.evaluate(() => window.labrador.lastRun.id);
+  await page.evaluate(() => {
+    const input = document.querySelector('[data-field="environment.initial_speed"] input');
+    for (const text of ['50 mph', '52 mph']) {
+      input.value = text;
+      input.dispatchEvent(new Event('change'));
+    }
+  });
+  await page.waitForFunction((id) => window.labrador.lastRun.id !== id, last, { timeout: 60000 });
+  await new Promise((resolve) => setTimeout(resolve, 1000));  // a second run would have started by now
+  assert.equal(await page.evaluate(() => window.labrador.runCount), runs + 1);
+  assert.equal(await page.evaluate(() => window.labrador.edited.environment.initial_speed), '52 mph');
+  assert.equal(cliSummary(await saveScenario()).stopping_distance_m, await page.evaluate(() => window.labrador.runs.at(-1).summary.stopping_distance_m));
   await page.uncheck('#autorun');
 });
