@@ -18,29 +18,30 @@ export async function request(method, url, body) {
     headers: body === undefined ? {} : { 'Content-Type': 'application/json' },
     body: body === undefined ? undefined : JSON.stringify(body),
   });
-  const text = await response.text();
-  received.bytes += text.length;
-  let data;
-  try {
-    data = text ? JSON.parse(text) : {};
-  } catch {
-    data = { error: text };
-  }
+  const data = await answer(response);
   if (!response.ok) throw new ApiError(response.status, data);
   return data;
 }
 
+// A JSON answer's data; a body that is not JSON becomes the error message.
+async function answer(response) {
+  const text = await response.text();
+  received.bytes += text.length;
+  try {
+    return text ? JSON.parse(text) : {};
+  } catch {
+    return { error: text };
+  }
+}
+
 export const get = (url) => request('GET', url);
+export const post = (url, body) => request('POST', url, body);
 
 // GET of a ?format=f64 answer (docs/workbench.md): its JSON header and one
 // Float64Array per column, read in place from the bytes, with no parsing.
 export async function getColumns(url) {
   const response = await fetch(url);
-  if (!response.ok) {
-    const text = await response.text();
-    received.bytes += text.length;
-    throw new ApiError(response.status, JSON.parse(text));
-  }
+  if (!response.ok) throw new ApiError(response.status, await answer(response));
   const buffer = await response.arrayBuffer();
   received.bytes += buffer.byteLength;
   const bytes = new Uint8Array(buffer);
@@ -49,4 +50,3 @@ export async function getColumns(url) {
   const columns = header.columns.map((_, c) => new Float64Array(buffer, start + c * header.rows * 8, header.rows));
   return { header, columns };
 }
-export const post = (url, body) => request('POST', url, body);
