@@ -166,7 +166,9 @@ Framed unframe(const std::string& body, std::size_t columns) {
   EXPECT_EQ(body.size(), newline + 1 + rows * columns * sizeof(double));
   for (std::size_t c = 0; c < columns; ++c) {
     std::vector<double> column(rows);
-    std::memcpy(column.data(), body.data() + newline + 1 + c * rows * sizeof(double), rows * sizeof(double));
+    // (memcpy to an empty vector's data(), a null pointer, is undefined even for 0 bytes)
+    if (rows != 0)
+      std::memcpy(column.data(), body.data() + newline + 1 + c * rows * sizeof(double), rows * sizeof(double));
     f.columns.push_back(std::move(column));
   }
   return f;
@@ -229,6 +231,7 @@ TEST_F(ServerTest, BinaryEventsOfARunWithoutEvents) {
   const Framed f = unframe(get("/api/runs/" + status.at("id").get<std::string>() + "/events?format=f64").body, 5);
   EXPECT_EQ(f.header.at("rows"), 0u);
   EXPECT_EQ(f.header.at("columns").size(), 5u);
+  EXPECT_EQ(f.columns.size(), 5u);
 }
 
 TEST_F(ServerTest, AnswersAreNotCompressed) {
