@@ -34,15 +34,29 @@ struct Sweep {
   std::vector<std::string> runs;  // ids, one per value
 };
 
-// With a charset, which httplib does not compress: it would pick Brotli for
-// a browser, at about 3 ms per 1 kB here (a 12-car run's answers took
-// seconds), to save bytes on what is mostly a loopback connection.
 constexpr const char* json_type = "application/json; charset=utf-8";
 constexpr const char* f64_type = "application/octet-stream";
 
+// Every answer goes out as it is: httplib compresses a set_content body of a
+// text type, with Brotli for a browser, at about 3 ms per kB here (uPlot took
+// 0.65 s, a 12-car run's answers seconds), to save bytes on what is mostly a
+// loopback connection. A content provider of known length it sends unchanged.
+void send_body(httplib::Response& res, std::string body, std::string_view type) {
+  auto shared = std::make_shared<const std::string>(std::move(body));
+  res.set_content_provider(shared->size(), std::string(type),
+                           [shared](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                             return sink.write(shared->data() + offset, length);
+                           });
+}
+
 void send_json(httplib::Response& res, const json& j, int status = 200) {
   res.status = status;
-  res.set_content(j.dump(), json_type);
+  // An error (short) as a body, which tells the error handler below to keep it.
+  if (status >= 400) {
+    res.set_content(j.dump(), json_type);
+  } else {
+    send_body(res, j.dump(), json_type);
+  }
 }
 
 const char* series_type(SeriesFormat f) { return f == SeriesFormat::f64 ? f64_type : json_type; }
@@ -164,20 +178,20 @@ struct Server::Impl {
 
     http.Get("/", [](const httplib::Request&, httplib::Response& res) {
       const std::optional<std::string_view> page = find_web_file("index.html");
-      res.set_content(std::string(page.value_or(placeholder_page)), "text/html; charset=utf-8");
+      send_body(res, std::string(page.value_or(placeholder_page)), "text/html; charset=utf-8");
     });
     http.Get("/assets/(.+)", api([](const httplib::Request& req, httplib::Response& res) {
                const std::string path = req.matches[1].str();
                const std::optional<std::string_view> file = find_web_file(path);
                if (!file) throw RequestError(404, "no asset " + path);
-               res.set_content(std::string(*file), std::string(content_type(path)));
+               send_body(res, std::string(*file), content_type(path));
              }));
 
     http.Get("/api/version", api([this](const httplib::Request&, httplib::Response& res) {
                send_json(res, {{"version", options.version}});
              }));
     http.Get("/api/schema",
-             [this](const httplib::Request&, httplib::Response& res) { res.set_content(schema, json_type); });
+             [this](const httplib::Request&, httplib::Response& res) { send_body(res, schema, json_type); });
     http.Get("/api/library", api([](const httplib::Request&, httplib::Response& res) {
                json list = json::array();
                for (const io::LibraryEntry& e : io::library_entries()) {
@@ -238,11 +252,11 @@ struct Server::Impl {
                if (!req.has_param("names"))
                  throw RequestError(400, "names: give the signals to send, e.g. ?names=speed,ws*.creepage");
                const SeriesFormat format = format_of(req);
-               res.set_content(signals_body(*run, req.get_param_value("names"), format), series_type(format));
+               send_body(res, signals_body(*run, req.get_param_value("names"), format), series_type(format));
              }));
     http.Get("/api/runs/([^/]+)/events", api([this](const httplib::Request& req, httplib::Response& res) {
                const SeriesFormat format = format_of(req);
-               res.set_content(events_body(*run_of(req), format), series_type(format));
+               send_body(res, events_body(*run_of(req), format), series_type(format));
              }));
     http.Post("/api/runs/([^/]+)/cancel", api([this](const httplib::Request& req, httplib::Response& res) {
                 const std::shared_ptr<Run> run = run_of(req);
@@ -265,7 +279,7 @@ struct Server::Impl {
                                              "timeseries.h5, summary.json and events.csv");
                }
                res.set_header("Content-Disposition", "attachment; filename=\"" + run->id + "-" + name + "\"");
-               res.set_content(*file, std::string(content_type(name)));
+               send_body(res, *file, content_type(name));
              }));
 
     http.Post("/api/sweeps",

@@ -248,6 +248,17 @@ TEST_F(ServerTest, AnswersAreNotCompressed) {
     EXPECT_FALSE(r->has_header("Content-Encoding")) << path << ": " << r->get_header_value("Content-Encoding");
     EXPECT_TRUE(json::accept(r->body)) << path;
   }
+  // The page and its assets, as embedded.
+  const httplib::Result page = client_->Get("/", browser);
+  ASSERT_TRUE(page);
+  EXPECT_FALSE(page->has_header("Content-Encoding"));
+  EXPECT_EQ(page->body, server::find_web_file("index.html").value_or(server::placeholder_page));
+  for (const io::EmbeddedFile& f : server::web_files()) {
+    const httplib::Result r = client_->Get(("/assets/" + std::string(f.path)).c_str(), browser);
+    ASSERT_TRUE(r) << f.path;
+    EXPECT_FALSE(r->has_header("Content-Encoding")) << f.path;
+    EXPECT_EQ(r->body, f.text) << f.path;
+  }
 }
 
 TEST_F(ServerTest, SignalsAreTheRecordedValues) {
