@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <set>
+#include <vector>
 
 #include "io/param_reference.hpp"
 #include "io/scenario_loader.hpp"
@@ -125,7 +127,138 @@ TEST_F(ServerTest, RunGivesTheStoppingDistanceOfLabradorRun) {
   EXPECT_EQ(status.at("progress").at("fraction"), 1.0);
   // The events, as events.csv counts them.
   const std::string events = cli_test::read_text(work() / "out" / "events.csv");
-  EXPECT_EQ(status.at("events").size(), static_cast<std::size_t>(std::count(events.begin(), events.end(), '\n') - 1));
+  const auto logged = static_cast<std::size_t>(std::count(events.begin(), events.end(), '\n') - 1);
+  EXPECT_EQ(status.at("event_count"), logged);
+  EXPECT_EQ(get("/api/runs/" + status.at("id").get<std::string>() + "/events").body_json().size(), logged);
+}
+
+TEST_F(ServerTest, StartingWithWaitAnswersWithTheRunOnceItIsDone) {
+  start();
+  const Reply r = post("/api/runs?wait=60000", json{{"scenario", class158}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json done = r.body_json();
+  EXPECT_EQ(done.at("status"), "done");
+  EXPECT_EQ(done.at("summary"), get("/api/runs/" + done.at("id").get<std::string>()).body_json().at("summary"));
+  // A run longer than the wait: 202 with its status, as a poll answers.
+  const Reply running = post("/api/runs?wait=1", json{{"scenario", long_run()}});
+  ASSERT_EQ(running.status, 202) << running.body;
+  const json status = running.body_json();
+  EXPECT_TRUE(status.at("status") == "queued" || status.at("status") == "running") << status.dump();
+  EXPECT_FALSE(status.contains("summary"));
+  EXPECT_EQ(post("/api/runs/" + status.at("id").get<std::string>() + "/cancel", std::string()).status, 200);
+  // A bad wait starts nothing: the next run is the third.
+  EXPECT_EQ(post("/api/runs?wait=soon", json{{"scenario", class158}}).status, 400);
+  EXPECT_EQ(post("/api/runs", json{{"scenario", class158}}).body_json().at("id"), "r3");
+}
+
+// The f64 framing (docs/workbench.md): the JSON header and the columns of doubles after it.
+struct Framed {
+  json header;
+  std::vector<std::vector<double>> columns;
+};
+
+Framed unframe(const std::string& body, std::size_t columns) {
+  const std::size_t newline = body.find('\n');
+  EXPECT_NE(newline, std::string::npos);
+  EXPECT_EQ((newline + 1) % 8, 0u) << "the columns start off a multiple of 8 bytes";
+  Framed f{json::parse(body.substr(0, newline)), {}};
+  const std::size_t rows = f.header.at("rows");
+  EXPECT_EQ(body.size(), newline + 1 + rows * columns * sizeof(double));
+  for (std::size_t c = 0; c < columns; ++c) {
+    std::vector<double> column(rows);
+    // (memcpy to an empty vector's data(), a null pointer, is undefined even for 0 bytes)
+    if (rows != 0)
+      std::memcpy(column.data(), body.data() + newline + 1 + c * rows * sizeof(double), rows * sizeof(double));
+    f.columns.push_back(std::move(column));
+  }
+  return f;
+}
+
+TEST_F(ServerTest, BinarySignalsAreTheRecordedValues) {
+  start();
+  const std::string id = run_to_end(class158).at("id");
+  const Reply r = get("/api/runs/" + id + "/signals?names=speed,ws1.creepage&format=f64");
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 500);
+  EXPECT_EQ(r.content_type, "application/octet-stream");
+  const io::LoadedScenario loaded = io::load_scenario_json(class158.dump(), "here");
+  const RunResult here = labrador::run(loaded.model);
+  const Recorder& rec = *here.recording;
+  // time, position, speed, ws1.creepage
+  const Framed f = unframe(r.body, 4);
+  ASSERT_EQ(f.header.at("rows"), rec.rows());
+  EXPECT_EQ(f.header.at("columns"), json({"time", "position", "speed", "ws1.creepage"}));
+  ASSERT_EQ(f.header.at("signals").size(), 2u);
+  EXPECT_EQ(f.header.at("signals")[1].at("name"), "ws1.creepage");
+  EXPECT_EQ(f.header.at("signals")[1].at("unit"), "1");
+  const std::size_t position = *rec.find_column("position");
+  const std::size_t speed = *rec.find_column("speed");
+  const std::size_t creepage = *rec.find_column("ws1.creepage");
+  for (std::size_t row = 0; row < rec.rows(); ++row) {
+    ASSERT_EQ(f.columns[0][row], rec.time(row));
+    ASSERT_EQ(f.columns[1][row], rec.value(row, position));
+    ASSERT_EQ(f.columns[2][row], rec.value(row, speed));
+    ASSERT_EQ(f.columns[3][row], rec.value(row, creepage)) << "row " << row;
+  }
+}
+
+TEST_F(ServerTest, BinaryEventsAreTheEventLog) {
+  start();
+  // The leaf patch makes the WSP release and re-apply.
+  const json leaf = get("/api/library/class158-leaf-patch").body_json().at("scenario");
+  const json status = run_to_end(leaf);
+  const std::string id = status.at("id");
+  const json listed = get("/api/runs/" + id + "/events").body_json();
+  const Reply r = get("/api/runs/" + id + "/events?format=f64");
+  ASSERT_EQ(r.status, 200);
+  const Framed f = unframe(r.body, 5);
+  ASSERT_EQ(f.header.at("rows"), listed.size());
+  ASSERT_GT(listed.size(), 0u);
+  EXPECT_EQ(status.at("event_count"), listed.size());
+  EXPECT_EQ(f.header.at("columns"), json({"time", "position", "event", "number", "vehicle"}));
+  for (std::size_t i = 0; i < listed.size(); ++i) {
+    EXPECT_EQ(f.columns[0][i], listed[i].at("time").get<double>());
+    EXPECT_EQ(f.columns[1][i], listed[i].at("position").get<double>());
+    EXPECT_EQ(f.header.at("kinds").at(static_cast<std::size_t>(f.columns[2][i])), listed[i].at("event"));
+    EXPECT_EQ(f.columns[3][i], listed[i].at("number").get<double>());
+    EXPECT_EQ(f.columns[4][i], listed[i].at("vehicle").get<double>());
+  }
+}
+
+TEST_F(ServerTest, BinaryEventsOfARunWithoutEvents) {
+  start();
+  const json status = run_to_end(class158);  // dry: the WSP never acts
+  ASSERT_EQ(status.at("event_count"), 0u);
+  const Framed f = unframe(get("/api/runs/" + status.at("id").get<std::string>() + "/events?format=f64").body, 5);
+  EXPECT_EQ(f.header.at("rows"), 0u);
+  EXPECT_EQ(f.header.at("columns").size(), 5u);
+  EXPECT_EQ(f.columns.size(), 5u);
+}
+
+TEST_F(ServerTest, AnswersAreNotCompressed) {
+  start();
+  const std::string id = run_to_end(class158).at("id");
+  // A browser accepts Brotli; compressing costs far more than it saves on loopback.
+  const httplib::Headers browser = {{"Accept-Encoding", "gzip, deflate, br"}};
+  client_->set_decompress(false);
+  for (const std::string& path :
+       std::vector<std::string>{"/api/runs/" + id, "/api/runs/" + id + "/signals?names=speed", "/api/schema"}) {
+    const httplib::Result r = client_->Get(path.c_str(), browser);
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 200) << path;
+    EXPECT_FALSE(r->has_header("Content-Encoding")) << path << ": " << r->get_header_value("Content-Encoding");
+    EXPECT_TRUE(json::accept(r->body)) << path;
+  }
+  // The page and its assets, as embedded.
+  const httplib::Result page = client_->Get("/", browser);
+  ASSERT_TRUE(page);
+  EXPECT_FALSE(page->has_header("Content-Encoding"));
+  EXPECT_EQ(page->body, server::find_web_file("index.html").value_or(server::placeholder_page));
+  for (const io::EmbeddedFile& f : server::web_files()) {
+    const httplib::Result r = client_->Get(("/assets/" + std::string(f.path)).c_str(), browser);
+    ASSERT_TRUE(r) << f.path;
+    EXPECT_FALSE(r->has_header("Content-Encoding")) << f.path;
+    EXPECT_EQ(r->body, f.text) << f.path;
+  }
 }
 
 TEST_F(ServerTest, SignalsAreTheRecordedValues) {
