@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -324,6 +325,65 @@ struct StudyOptions {
   unsigned threads = 1;
 };
 
+// The `[k/N] runs` line of a study on a terminal (not with -q), `before` of
+// them finished by an earlier, interrupted run (--resume).
+class StudyProgress {
+ public:
+  StudyProgress(bool quiet, std::size_t total, std::size_t before)
+      : show_(!quiet && ::isatty(STDERR_FILENO) == 1), total_(total), before_(before) {}
+  void operator()(std::size_t finished) const {
+    // A search may run past its budget's estimate (a calibration's retried steps).
+    if (show_)
+      std::cerr << '\r' << io::batch_progress_line(finished, std::max(total_, finished), before_, elapsed()) << "\033[K"
+                << std::flush;
+  }
+  [[nodiscard]] std::function<void(std::size_t)> callback() const {
+    return [this](std::size_t finished) { (*this)(finished); };
+  }
+  void clear() const {
+    if (show_) std::cerr << "\r\033[K" << std::flush;
+  }
+  [[nodiscard]] double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  bool show_;
+  std::size_t total_, before_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// While it lives, Ctrl-C requests its stop: a study's runs in flight stop at
+// their next step and no more start. A watcher passes the signal's flag on.
+class CtrlCStops {
+ public:
+  CtrlCStops() { std::signal(SIGINT, on_interrupt); }
+  CtrlCStops(const CtrlCStops&) = delete;
+  CtrlCStops& operator=(const CtrlCStops&) = delete;
+  ~CtrlCStops() { std::signal(SIGINT, SIG_DFL); }
+  [[nodiscard]] std::stop_token token() const { return stop_.get_token(); }
+
+ private:
+  std::stop_source stop_;
+  std::jthread watcher_{[this](std::stop_token own) {
+    while (!own.stop_requested() && interrupt_requested == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (interrupt_requested != 0) stop_.request_stop();
+  }};
+};
+
+// The end of an optimisation or calibration: a stopped one says how to go on (exit 130).
+int search_ended(const StudyOptions& o, bool complete, std::size_t evaluations, const std::string& resume,
+                 const std::function<std::string()>& summary) {
+  if (!complete) {
+    std::cerr << fmt::format(
+        "labrador: interrupted; {} evaluations finished, kept in {} with the best so far; to go on:\n  {}\n",
+        evaluations, o.output, resume);
+    return interrupted;
+  }
+  if (!o.quiet) std::cout << summary() << "\nresults in " << o.output << "\n";
+  return ok;
+}
+
 int study_command(StudyOptions o) {
   // A file, or else a study of the built-in library by name (`labrador list`).
   const io::LibraryEntry* entry = fs::exists(o.file) ? nullptr : io::find_library_entry(o.file);
@@ -336,24 +396,43 @@ int study_command(StudyOptions o) {
   const studies::BaseScenario base =
       studies::find_base_scenario(spec.base, entry ? "" : fs::path(o.file).parent_path());
   if (o.output.empty()) o.output = "results/" + fs::path(o.file).stem().string();
+  const std::string resume = "labrador study " + o.file + " --resume -o " + o.output;
   if (spec.kind == studies::StudyKind::optimisation || spec.kind == studies::StudyKind::calibration) {
 #ifdef LABRADOR_WITH_MPI
     // An optimisation's next runs depend on its last: rank 0 searches on its threads.
     if (mpi::rank() != 0) return ok;
 #endif
-    io::check_output_directory(o.output, o.force);
+    if (!o.resume) io::check_output_directory(o.output, o.force);
+    // Interrupted, a search keeps its history; --resume runs it again from
+    // the start, answering the points evaluated from it (studies/optimisation_resume.hpp).
+    const std::size_t budget = studies::evaluation_budget(spec);
     if (spec.kind == studies::StudyKind::optimisation) {
-      const studies::OptimisationResult r = studies::optimise(spec, base, o.threads);
-      studies::write_optimisation(o.output, o.force, spec, base, r);
-      if (!o.quiet) std::cout << studies::optimisation_summary(spec, r) << "\nresults in " << o.output << "\n";
-      return ok;
+      const studies::SavedRuns saved =
+          o.resume ? studies::read_saved_evaluations(o.output, spec, base) : studies::SavedRuns{};
+      const StudyProgress progress(o.quiet, budget, saved.size());
+      studies::OptimisationResult r;
+      {
+        const CtrlCStops ctrl_c;
+        r = studies::optimise(spec, base, o.threads, {ctrl_c.token(), progress.callback()}, saved);
+      }
+      progress.clear();
+      studies::write_optimisation(o.output, o.force || o.resume, spec, base, r, resume);
+      return search_ended(o, r.complete, r.x.size(), resume, [&] { return studies::optimisation_summary(spec, r); });
     }
-    const fs::path measured = (entry ? fs::path() : fs::path(o.file).parent_path()) / spec.calibration.measured;
-    const studies::CalibrationResult r =
-        studies::calibrate(spec, base, studies::read_measured_run(measured, spec.calibration), o.threads);
-    studies::write_calibration(o.output, o.force, spec, base, r);
-    if (!o.quiet) std::cout << studies::calibration_summary(spec, r) << "\nresults in " << o.output << "\n";
-    return ok;
+    const fs::path measured_file = (entry ? fs::path() : fs::path(o.file).parent_path()) / spec.calibration.measured;
+    const studies::MeasuredRun measured = studies::read_measured_run(measured_file, spec.calibration);
+    const studies::SavedTraces saved =
+        o.resume ? studies::read_saved_traces(o.output, spec, base, measured) : studies::SavedTraces{};
+    const StudyProgress progress(o.quiet, budget, saved.size());
+    studies::CalibrationResult r;
+    {
+      const CtrlCStops ctrl_c;
+      r = studies::calibrate(spec, base, measured, o.threads, {ctrl_c.token(), progress.callback()}, saved);
+    }
+    progress.clear();
+    studies::write_calibration(o.output, o.force || o.resume, spec, base, r, resume);
+    return search_ended(o, r.complete, r.evaluated.size(), resume,
+                        [&] { return studies::calibration_summary(spec, r); });
   }
 #ifdef LABRADOR_WITH_MPI
   // Ranks other than 0 run what rank 0 hands out and write nothing.
@@ -367,39 +446,21 @@ int study_command(StudyOptions o) {
   if (o.resume) studies::read_finished_runs(o.output, spec, base, results);
   const std::size_t before = results.finished_count();
 
-  const bool progress = !o.quiet && ::isatty(STDERR_FILENO) == 1;
   const std::size_t total = results.finished.size();
-  const auto start = std::chrono::steady_clock::now();
-  const auto elapsed = [&start] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  const auto done = [&](std::size_t finished) {
-    if (progress)
-      std::cerr << '\r' << io::batch_progress_line(finished, total, before, elapsed()) << "\033[K" << std::flush;
-  };
-  // Ctrl-C stops the runs in flight at their next step and starts no more; a
-  // watcher passes the signal's flag on as a stop request.
-  std::stop_source stop;
-  std::signal(SIGINT, on_interrupt);
+  const StudyProgress progress(o.quiet, total, before);
   {
-    const std::jthread watcher([&stop](std::stop_token own) {
-      while (!own.stop_requested() && interrupt_requested == 0)
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (interrupt_requested != 0) stop.request_stop();
-    });
+    const CtrlCStops ctrl_c;
 #ifdef LABRADOR_WITH_MPI
     if (mpi::size() > 1) {
-      mpi::run_study(results, done);
+      mpi::run_study(results, progress.callback());
     } else {
-      studies::run_study(spec, base, o.threads, results, stop.get_token(), done);
+      studies::run_study(spec, base, o.threads, results, ctrl_c.token(), progress.callback());
     }
 #else
-    studies::run_study(spec, base, o.threads, results, stop.get_token(), done);
+    studies::run_study(spec, base, o.threads, results, ctrl_c.token(), progress.callback());
 #endif
   }
-  std::signal(SIGINT, SIG_DFL);
-  if (progress) std::cerr << "\r\033[K" << std::flush;
-  const std::string resume = "labrador study " + o.file + " --resume -o " + o.output;
+  progress.clear();
   studies::write_study(o.output, o.force || o.resume, spec, base, results, resume);
   if (!results.complete()) {
     std::cerr << fmt::format("labrador: interrupted; {} of {} runs finished, kept in {}; to run the others:\n  {}\n",
@@ -412,7 +473,8 @@ int study_command(StudyOptions o) {
     if (mpi::size() > 1) on = fmt::format("{} MPI ranks", mpi::size());
 #endif
     const std::string resumed = before > 0 ? fmt::format(" ({} of them now)", total - before) : "";
-    std::cout << fmt::format("{} runs{} on {} in {:.3f} s; results in {}\n", total, resumed, on, elapsed(), o.output);
+    std::cout << fmt::format("{} runs{} on {} in {:.3f} s; results in {}\n", total, resumed, on, progress.elapsed(),
+                             o.output);
   }
   return ok;
 }

@@ -83,10 +83,17 @@ std::vector<double> solve(std::vector<std::vector<double>> a, std::vector<double
   return y;
 }
 
+double sum_of_squares(const std::vector<double>& r) {
+  double s = 0.0;
+  for (const double x : r) s += x * x;
+  return s;
+}
+
 class Fit {
  public:
-  Fit(const StudySpec& spec, const BaseScenario& base, const MeasuredRun& measured, unsigned threads)
-      : spec_(spec), base_(base), measured_(measured), threads_(threads) {}
+  Fit(const StudySpec& spec, const BaseScenario& base, const MeasuredRun& measured, unsigned threads,
+      const SearchControl& control, const SavedTraces& saved, CalibrationResult& out)
+      : spec_(spec), base_(base), measured_(measured), threads_(threads), control_(control), saved_(saved), out_(out) {}
 
   // The keys at unit-cube point u, in their units.
   [[nodiscard]] std::vector<double> keys(const std::vector<double>& u) const {
@@ -98,29 +105,56 @@ class Fit {
     return x;
   }
 
-  // Each point's simulated signals at the measured times, run in parallel.
+  // Each point's simulated signals at the measured times, run in parallel
+  // (or answered from `saved`) and recorded in the history in the order of
+  // the points. Throws SearchStopped, the finished ones recorded, when a
+  // stop left some unrun.
   std::vector<std::vector<std::vector<double>>> simulate(const std::vector<std::vector<double>>& points) {
     std::vector<std::vector<std::vector<double>>> out(points.size());
-    parallel_for(points.size(), threads_, [&](std::size_t i) {
-      const io::LoadedScenario loaded = load_point(spec_, base_, keys(points[i]));
-      const RunResult result = labrador::run(loaded.model);
-      const Recorder& rec = *result.recording;
-      for (const CalibrationSignal& g : spec_.calibration.signals) {
-        const bool distance = g.simulated == "distance";
-        const std::optional<std::size_t> column = rec.find_column(distance ? "position" : g.simulated);
-        if (!column) {
-          io::InputProblem p;
-          p.file = base_.source;
-          p.key = "signal.simulated";
-          p.value = "\"" + g.simulated + "\"";
-          p.problem = "not recorded by the base scenario";
-          p.expected = "\"distance\" or a recorded signal of simulation.outputs (\"speed\", \"ws1.angular_speed\")";
-          throw io::InputError({p});
-        }
-        out[i].push_back(interpolate(rec, *column, distance ? loaded.model.initial_position : 0.0, measured_.time));
-      }
-    });
-    evaluations += points.size();
+    std::vector<unsigned char> finished(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (const auto* traces = saved_.find(keys(points[i]))) out[i] = *traces, finished[i] = 1;
+    }
+    const std::size_t before = out_.evaluated.size();
+    parallel_for(
+        points.size(), threads_,
+        [&](std::size_t i) {
+          if (finished[i] || control_.stop.stop_requested()) return;
+          const io::LoadedScenario loaded = load_point(spec_, base_, keys(points[i]));
+          RunOptions options;
+          options.stop = control_.stop;
+          const RunResult result = labrador::run(loaded.model, options);
+          if (result.reason == EndReason::cancelled) return;
+          const Recorder& rec = *result.recording;
+          for (const CalibrationSignal& g : spec_.calibration.signals) {
+            const bool distance = g.simulated == "distance";
+            const std::optional<std::size_t> column = rec.find_column(distance ? "position" : g.simulated);
+            if (!column) {
+              io::InputProblem p;
+              p.file = base_.source;
+              p.key = "signal.simulated";
+              p.value = "\"" + g.simulated + "\"";
+              p.problem = "not recorded by the base scenario";
+              p.expected = "\"distance\" or a recorded signal of simulation.outputs (\"speed\", \"ws1.angular_speed\")";
+              throw io::InputError({p});
+            }
+            out[i].push_back(
+                interpolate(rec, *column, distance ? loaded.model.initial_position : 0.0, measured_.time));
+          }
+          finished[i] = 1;
+        },
+        [&](std::size_t k) {
+          if (control_.done && !control_.stop.stop_requested()) control_.done(before + k);
+        });
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (!finished[i]) continue;
+      out_.evaluated.push_back(keys(points[i]));
+      out_.evaluated_sum_of_squares.push_back(sum_of_squares(residuals(out[i])));
+      out_.evaluated_traces.push_back(out[i]);
+    }
+    if (std::count(finished.begin(), finished.end(), 1) < static_cast<std::ptrdiff_t>(points.size()))
+      throw SearchStopped();
+    if (control_.done) control_.done(out_.evaluated.size());
     return out;
   }
 
@@ -159,20 +193,15 @@ class Fit {
     return columns;  // columns[j][i] = ∂r_i/∂u_j
   }
 
-  std::size_t evaluations = 0;
-
  private:
   const StudySpec& spec_;
   const BaseScenario& base_;
   const MeasuredRun& measured_;
   unsigned threads_;
+  const SearchControl& control_;
+  const SavedTraces& saved_;
+  CalibrationResult& out_;
 };
-
-double sum_of_squares(const std::vector<double>& r) {
-  double s = 0.0;
-  for (const double x : r) s += x * x;
-  return s;
-}
 
 // JᵀJ from J's columns.
 std::vector<std::vector<double>> normal_matrix(const std::vector<std::vector<double>>& columns) {
@@ -232,15 +261,14 @@ MeasuredRun read_measured_run(const std::filesystem::path& file, const Calibrati
   return m;
 }
 
-CalibrationResult calibrate(const StudySpec& spec, const BaseScenario& base, const MeasuredRun& measured,
-                            unsigned threads) {
-  CalibrationResult out;
-  out.measured = measured;
-  Fit fit(spec, base, measured, threads);
+namespace {
+
+// Levenberg–Marquardt from the start to the fit, recording `out`'s
+// iterations and, at the fit, its uncertainty and traces. Throws
+// SearchStopped with `u` the best point so far.
+void fit_keys(const StudySpec& spec, const MeasuredRun& measured, Fit& fit, std::vector<double>& u,
+              CalibrationResult& out) {
   const std::size_t p = spec.variables.size();
-  std::vector<double> u;
-  for (const StudyVariable& v : spec.variables) u.push_back((start_value(v) - v.lower) / (v.upper - v.lower));
-  out.start = fit.keys(u);
   std::vector<double> r = fit.residuals(fit.simulate({u}).front());
   double ss = sum_of_squares(r);
   double lambda = 1e-3;
@@ -291,7 +319,6 @@ CalibrationResult calibrate(const StudySpec& spec, const BaseScenario& base, con
     e[j] = 1.0;
     out.standard_error.push_back(std::sqrt(out.residual_variance * solve(a, e)[j]));
   }
-  out.fitted = fit.keys(u);
   out.simulated = fit.simulate({u}).front();
   for (std::size_t k = 0; k < out.simulated.size(); ++k) {
     double s = 0.0;
@@ -302,12 +329,106 @@ CalibrationResult calibrate(const StudySpec& spec, const BaseScenario& base, con
     }
     out.rms.push_back(count ? std::sqrt(s / static_cast<double>(count)) : nan);
   }
-  out.evaluations = fit.evaluations;
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const StudySpec& spec, const BaseScenario& base, const MeasuredRun& measured,
+                            unsigned threads, const SearchControl& control, const SavedTraces& saved) {
+  CalibrationResult out;
+  out.measured = measured;
+  Fit fit(spec, base, measured, threads, control, saved, out);
+  std::vector<double> u;
+  for (const StudyVariable& v : spec.variables) u.push_back((start_value(v) - v.lower) / (v.upper - v.lower));
+  out.start = fit.keys(u);
+  try {
+    fit_keys(spec, measured, fit, u, out);
+  } catch (const SearchStopped&) {
+    out.complete = false;
+  }
+  out.fitted = fit.keys(u);
   return out;
 }
 
+namespace {
+
+std::string evaluations_header(const StudySpec& spec) { return "evaluation" + key_header(spec) + ",sum_of_squares"; }
+
+std::string traces_header(const StudySpec& spec) {
+  std::string out = "evaluation,time";
+  for (const CalibrationSignal& g : spec.calibration.signals) out += ",simulated." + g.column;
+  return out;
+}
+
+[[noreturn]] void bad_history(const std::filesystem::path& file, std::size_t row, std::string problem,
+                              std::string expected) {
+  io::InputProblem p;
+  p.file = file.string();
+  p.line = static_cast<int>(row + 2);  // after the header, from 1
+  p.column = 1;
+  p.problem = std::move(problem);
+  p.expected = std::move(expected);
+  throw io::InputError({p});
+}
+
+}  // namespace
+
+SavedTraces read_saved_traces(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base,
+                              const MeasuredRun& measured) {
+  check_resumed_study(dir, spec, base);
+  const std::size_t p = spec.variables.size(), signals = spec.calibration.signals.size(), n = measured.time.size();
+  const std::filesystem::path keys_file = dir / "evaluations.csv", traces_file = dir / "evaluated_traces.csv";
+  const std::vector<std::vector<double>> keys = read_number_table(keys_file, evaluations_header(spec));
+  const std::vector<std::vector<double>> traces = read_number_table(traces_file, traces_header(spec));
+  if (traces.size() != keys.size() * n) {
+    bad_history(traces_file, traces.size(), "has " + std::to_string(traces.size()) + " rows",
+                std::to_string(n) + " (the measured times) for each of the " + std::to_string(keys.size()) +
+                    " evaluations of evaluations.csv");
+  }
+  SavedTraces saved;
+  for (std::size_t e = 0; e < keys.size(); ++e) {
+    if (keys[e].size() != p + 2 || keys[e][0] != static_cast<double>(e + 1))
+      bad_history(keys_file, e, "is not evaluation " + std::to_string(e + 1), "the evaluations in order");
+    std::vector<std::vector<double>> simulated(signals, std::vector<double>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::vector<double>& row = traces[e * n + i];
+      if (row.size() != signals + 2 || row[0] != static_cast<double>(e + 1) || row[1] != measured.time[i]) {
+        bad_history(traces_file, e * n + i,
+                    "is not evaluation " + std::to_string(e + 1) + " at t = " + number_text(measured.time[i]),
+                    "each evaluation's simulated signals at the measured run's times, in order");
+      }
+      for (std::size_t k = 0; k < signals; ++k) simulated[k][i] = row[k + 2];
+    }
+    saved.add(std::vector<double>(keys[e].begin() + 1, keys[e].begin() + static_cast<std::ptrdiff_t>(p + 1)),
+              std::move(simulated));
+  }
+  return saved;
+}
+
 void write_calibration(const std::filesystem::path& dir, bool force, const StudySpec& spec, const BaseScenario& base,
-                       const CalibrationResult& r) {
+                       const CalibrationResult& r, const std::string& resume) {
+  // The history: every run's keys and Σ r², and its simulated signals (what --resume answers from).
+  std::string evaluations = evaluations_header(spec) + "\n", evaluated = traces_header(spec) + "\n";
+  for (std::size_t e = 0; e < r.evaluated.size(); ++e) {
+    evaluations += std::to_string(e + 1);
+    for (const double x : r.evaluated[e]) evaluations += "," + number_text(x);
+    evaluations += "," + number_text(r.evaluated_sum_of_squares[e]) + "\n";
+    for (std::size_t i = 0; i < r.measured.time.size(); ++i) {
+      evaluated += std::to_string(e + 1) + "," + number_text(r.measured.time[i]);
+      for (const std::vector<double>& signal : r.evaluated_traces[e]) evaluated += "," + number_text(signal[i]);
+      evaluated += "\n";
+    }
+  }
+  const auto text = [](std::string s) { return [s = std::move(s)](std::ostream& o) { o << s; }; };
+  std::vector<io::OutputFile> files = {{"evaluations.csv", text(evaluations)},
+                                       {"evaluated_traces.csv", text(evaluated)},
+                                       {"study.resolved.toml", text(resolved_study_toml(spec, base.source))}};
+  if (!r.complete) {
+    files.push_back({"INCOMPLETE", text(incomplete_search_text(r.evaluated.size(), resume))});
+    files.push_back({"best_so_far.toml", text(point_scenario_toml(spec, base, r.fitted))});
+    io::write_directory(dir, force, files);
+    return;
+  }
   std::string fit = "key,unit,start,fitted,standard_error,min,max\n";
   for (std::size_t j = 0; j < spec.variables.size(); ++j) {
     const StudyVariable& v = spec.variables[j];
@@ -320,7 +441,7 @@ void write_calibration(const std::filesystem::path& dir, bool force, const Study
     residual += fmt::format("{},{},{},{}\n", g.column, g.simulated, g.sigma, number_text(r.rms[k]));
   }
   residual += fmt::format("# points {}, sum of squares {}, residual variance {}, iterations {}, runs {}\n", r.points,
-                          r.sum_of_squares, number_text(r.residual_variance), r.iterations, r.evaluations);
+                          r.sum_of_squares, number_text(r.residual_variance), r.iterations, r.evaluated.size());
   std::string traces = "time";
   for (const CalibrationSignal& g : spec.calibration.signals)
     traces += ",measured." + g.column + ",simulated." + g.column;
@@ -332,17 +453,15 @@ void write_calibration(const std::filesystem::path& dir, bool force, const Study
     }
     traces += "\n";
   }
-  const auto text = [](std::string s) { return [s = std::move(s)](std::ostream& o) { o << s; }; };
-  io::write_directory(dir, force,
-                      {{"fit.csv", text(fit)},
-                       {"residual.csv", text(residual)},
-                       {"traces.csv", text(traces)},
-                       {"best.toml", text(point_scenario_toml(spec, base, r.fitted))},
-                       {"study.resolved.toml", text(resolved_study_toml(spec, base.source))}});
+  files.push_back({"fit.csv", text(fit)});
+  files.push_back({"residual.csv", text(residual)});
+  files.push_back({"traces.csv", text(traces)});
+  files.push_back({"best.toml", text(point_scenario_toml(spec, base, r.fitted))});
+  io::write_directory(dir, force, files);
 }
 
 std::string calibration_summary(const StudySpec& spec, const CalibrationResult& r) {
-  std::string out = fmt::format("{} runs, {} iterations; fitted:", r.evaluations, r.iterations);
+  std::string out = fmt::format("{} runs, {} iterations; fitted:", r.evaluated.size(), r.iterations);
   for (std::size_t j = 0; j < spec.variables.size(); ++j) {
     out += fmt::format(" {} = {} ± {}{}{}", spec.variables[j].key, r.fitted[j], r.standard_error[j],
                        spec.variables[j].unit.empty() ? "" : " ", spec.variables[j].unit);

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "studies/optimisation_resume.hpp"
 #include "studies/study_spec.hpp"
 
 namespace labrador::studies {
@@ -40,16 +41,33 @@ struct CalibrationResult {
   double residual_variance = 0.0;              // s² = Σ r²/(n − p)
   std::size_t points = 0;                      // n, the measured values fitted
   std::size_t iterations = 0;
-  std::size_t evaluations = 0;  // runs
+  // The history, per run in order: the keys (in their units), Σ r², and per signal, per measured time, the simulated value.
+  std::vector<std::vector<double>> evaluated;
+  std::vector<double> evaluated_sum_of_squares;
+  std::vector<std::vector<std::vector<double>>> evaluated_traces;
+  bool complete = true;  // false: stopped (SearchControl); `fitted` is the best point so far, nothing else at the fit is set
 };
 
-CalibrationResult calibrate(const StudySpec& spec, const BaseScenario& base, const MeasuredRun& measured,
-                            unsigned threads);
+// Per point: each signal at the measured times (studies/optimisation_resume.hpp).
+using SavedTraces = SavedEvaluations<std::vector<std::vector<double>>>;
 
-// Writes fit.csv, traces.csv, best.toml (the base with the fitted values) and
-// study.resolved.toml into `dir` (io/output_directory.hpp).
+// Fits the keys, answering the points `saved` holds from it; stopped, it
+// returns the history and the best point so far, complete = false.
+CalibrationResult calibrate(const StudySpec& spec, const BaseScenario& base, const MeasuredRun& measured,
+                            unsigned threads, const SearchControl& control = {}, const SavedTraces& saved = {});
+
+// The runs an interrupted calibration wrote into `dir` (evaluations.csv,
+// evaluated_traces.csv). Throws io::InputError when `dir` is not this
+// study's or its rows are not those of `measured`'s times.
+SavedTraces read_saved_traces(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base,
+                              const MeasuredRun& measured);
+
+// Writes fit.csv, residual.csv, traces.csv, best.toml (the base with the
+// fitted values), the history (evaluations.csv, evaluated_traces.csv) and
+// study.resolved.toml into `dir` (io/output_directory.hpp); stopped, the
+// history, best_so_far.toml and INCOMPLETE naming `resume`, the command that goes on.
 void write_calibration(const std::filesystem::path& dir, bool force, const StudySpec& spec, const BaseScenario& base,
-                       const CalibrationResult& r);
+                       const CalibrationResult& r, const std::string& resume = {});
 
 // One line for the terminal: fitted values ± standard errors and the RMS residuals.
 std::string calibration_summary(const StudySpec& spec, const CalibrationResult& r);

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
+#include "io/input_error.hpp"
 #include "io/output_directory.hpp"
 #include "io/scenario_loader.hpp"
 #include "studies/optimisation_nsga2.hpp"
@@ -61,11 +62,13 @@ double violation(const Constraint& c, double m) {
 }
 
 // The evaluations of a search: each batch of points is run as a zipped grid
-// study of the same keys and recorded in the order of the points.
+// study of the same keys and recorded in the order of the points; points an
+// interrupted run saved are answered from it (studies/optimisation_resume.hpp).
 class Search {
  public:
-  Search(const StudySpec& spec, const BaseScenario& base, unsigned threads)
-      : spec_(spec), base_(base), threads_(threads) {
+  Search(const StudySpec& spec, const BaseScenario& base, unsigned threads, const SearchControl& control,
+         const SavedRuns& saved)
+      : spec_(spec), base_(base), threads_(threads), control_(control), saved_(saved) {
     result.runs.measures = measure_names();
     for (const Objective& o : spec.optimisation.objectives)
       objective_at_.push_back(measure_index(result.runs.measures, o.measure));
@@ -73,6 +76,7 @@ class Search {
       constraint_at_.push_back(measure_index(result.runs.measures, c.measure));
   }
 
+  // Throws SearchStopped, the finished points recorded, when a stop left some unrun.
   std::vector<std::vector<double>> evaluate(const std::vector<std::vector<double>>& points) {
     StudySpec batch = spec_;
     batch.kind = StudyKind::grid;
@@ -87,9 +91,17 @@ class Search {
       }
       xs.push_back(std::move(x));
     }
-    const StudyResults runs = run_study(batch, base_, threads_);
+    StudyResults runs = unfinished_results(batch);
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      if (const StudyRow* row = saved_.find(xs[i])) runs.ends[i] = row->end, runs.values[i] = row->values, runs.finished[i] = 1;
+    }
+    const std::size_t before = result.x.size();
+    run_study(batch, base_, threads_, runs, control_.stop, [&](std::size_t finished) {
+      if (control_.done) control_.done(before + finished);
+    });
     std::vector<std::vector<double>> penalised;
     for (std::size_t i = 0; i < points.size(); ++i) {
+      if (!runs.finished[i]) continue;
       const std::vector<double>& m = runs.values[i];
       double excess = 0.0;
       for (std::size_t k = 0; k < constraint_at_.size(); ++k)
@@ -105,9 +117,11 @@ class Search {
       result.violation.push_back(excess);
       result.runs.inputs.push_back(runs.inputs[i]);
       result.runs.ends.push_back(runs.ends[i]);
-      result.runs.finished.push_back(runs.finished[i]);
+      result.runs.finished.push_back(1);
       result.runs.values.push_back(m);
     }
+    if (penalised.size() < points.size()) throw SearchStopped();
+    if (control_.done) control_.done(result.x.size());
     return penalised;
   }
 
@@ -117,6 +131,8 @@ class Search {
   const StudySpec& spec_;
   const BaseScenario& base_;
   unsigned threads_;
+  const SearchControl& control_;
+  const SavedRuns& saved_;
   std::vector<std::size_t> objective_at_;
   std::vector<std::size_t> constraint_at_;
 };
@@ -209,28 +225,31 @@ void choose(const OptimisationSettings& o, OptimisationResult& r) {
   if (!any) r.best = least_violation();
 }
 
-std::string key_header(const StudySpec& spec) {
-  std::string out;
-  for (const StudyVariable& v : spec.variables) out += "," + v.key + (v.unit.empty() ? "" : " [" + v.unit + "]");
-  return out;
-}
-
 std::string point_cells(const std::vector<double>& x) {
   std::string out;
   for (const double y : x) out += "," + number_text(y);
   return out;
 }
 
+// The measures evaluations.csv shows: each objective's and constraint's.
+std::vector<std::string> shown_measures(const OptimisationSettings& o) {
+  std::vector<std::string> out;
+  for (const Objective& x : o.objectives) out.push_back(x.measure);
+  for (const Constraint& c : o.constraints) out.push_back(c.measure);
+  return out;
+}
+
+std::string evaluations_header(const StudySpec& spec) {
+  std::string out = "evaluation" + key_header(spec) + ",feasible,violation";
+  for (const std::string& m : shown_measures(spec.optimisation)) out += "," + m;
+  return out;
+}
+
 // evaluations.csv and pareto.csv: a row per evaluation with its keys, feasibility and the measures that matter.
 std::string evaluations_csv(const StudySpec& spec, const OptimisationResult& r, const std::vector<std::size_t>& rows) {
-  const OptimisationSettings& o = spec.optimisation;
   std::vector<std::size_t> at;
-  std::string out = "evaluation" + key_header(spec) + ",feasible,violation";
-  for (const Objective& x : o.objectives)
-    out += "," + x.measure, at.push_back(measure_index(r.runs.measures, x.measure));
-  for (const Constraint& c : o.constraints)
-    out += "," + c.measure, at.push_back(measure_index(r.runs.measures, c.measure));
-  out += "\n";
+  for (const std::string& m : shown_measures(spec.optimisation)) at.push_back(measure_index(r.runs.measures, m));
+  std::string out = evaluations_header(spec) + "\n";
   for (const std::size_t i : rows) {
     out += std::to_string(i + 1) + point_cells(r.x[i]) + (r.violation[i] == 0.0 ? ",1," : ",0,") +
            number_text(r.violation[i]);
@@ -288,18 +307,65 @@ std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& v
   return front;
 }
 
-OptimisationResult optimise(const StudySpec& spec, const BaseScenario& base, unsigned threads) {
-  Search search(spec, base, threads);
+OptimisationResult optimise(const StudySpec& spec, const BaseScenario& base, unsigned threads,
+                            const SearchControl& control, const SavedRuns& saved) {
+  Search search(spec, base, threads, control, saved);
   const Evaluate evaluate = [&search](const std::vector<std::vector<double>>& points) {
     return search.evaluate(points);
   };
-  if (spec.optimisation.method == Method::nsga2) {
-    nsga2_search(spec.optimisation, spec.variables.size(), spec.seed, evaluate);
-  } else {
-    nlopt_search(spec, evaluate);
+  try {
+    if (spec.optimisation.method == Method::nsga2) {
+      nsga2_search(spec.optimisation, spec.variables.size(), spec.seed, evaluate);
+    } else {
+      nlopt_search(spec, evaluate);
+    }
+  } catch (const SearchStopped&) {
+    search.result.complete = false;
   }
-  choose(spec.optimisation, search.result);
+  if (!search.result.x.empty()) choose(spec.optimisation, search.result);
   return std::move(search.result);
+}
+
+SavedRuns read_saved_evaluations(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base) {
+  check_resumed_study(dir, spec, base);
+  const std::filesystem::path file = dir / "evaluations.csv";
+  const std::vector<std::vector<double>> rows = read_number_table(file, evaluations_header(spec));
+  // The inputs of runs.csv are those of each evaluation's keys, which the
+  // table below checks row by row.
+  StudyResults runs;
+  runs.measures = measure_names();
+  std::vector<std::vector<double>> xs;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::size_t p = spec.variables.size();
+    if (rows[i].size() < p + 1 || rows[i][0] != static_cast<double>(i + 1)) {
+      io::InputProblem problem;
+      problem.file = file.string();
+      problem.line = static_cast<int>(i + 2);
+      problem.column = 1;
+      problem.problem = "is not evaluation " + std::to_string(i + 1) + " with its " + std::to_string(p) + " keys";
+      problem.expected = "the evaluations in order, as the search wrote them";
+      throw io::InputError({problem});
+    }
+    xs.emplace_back(rows[i].begin() + 1, rows[i].begin() + static_cast<std::ptrdiff_t>(p + 1));
+    std::vector<io::Node> inputs;
+    for (std::size_t j = 0; j < p; ++j) inputs.push_back(unit_value(xs.back()[j], spec.variables[j].unit));
+    runs.inputs.push_back(std::move(inputs));
+  }
+  runs.ends.resize(xs.size());
+  runs.values.resize(xs.size());
+  runs.finished.resize(xs.size());
+  read_runs_table(dir / "runs.csv", spec, runs);
+  SavedRuns saved;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    if (runs.finished[i]) saved.add(xs[i], StudyRow{runs.ends[i], runs.values[i]});
+  }
+  return saved;
+}
+
+std::string key_header(const StudySpec& spec) {
+  std::string out;
+  for (const StudyVariable& v : spec.variables) out += "," + v.key + (v.unit.empty() ? "" : " [" + v.unit + "]");
+  return out;
 }
 
 io::LoadedScenario load_point(const StudySpec& spec, const BaseScenario& base, const std::vector<double>& x) {
@@ -316,15 +382,24 @@ std::string point_scenario_toml(const StudySpec& spec, const BaseScenario& base,
 }
 
 void write_optimisation(const std::filesystem::path& dir, bool force, const StudySpec& spec, const BaseScenario& base,
-                        const OptimisationResult& r) {
+                        const OptimisationResult& r, const std::string& resume) {
   const auto text = [](std::string s) { return [s = std::move(s)](std::ostream& o) { o << s; }; };
   std::vector<std::size_t> all(r.x.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   std::vector<io::OutputFile> files = {{"runs.csv", text(runs_csv(spec, r.runs))},
                                        {"evaluations.csv", text(evaluations_csv(spec, r, all))},
-                                       {"best.csv", text(evaluations_csv(spec, r, {r.best}))},
-                                       {"best.toml", text(point_scenario_toml(spec, base, r.x[r.best]))},
                                        {"study.resolved.toml", text(resolved_study_toml(spec, base.source))}};
+  if (!r.complete) {
+    files.push_back({"INCOMPLETE", text(incomplete_search_text(r.x.size(), resume))});
+    if (!r.x.empty()) {
+      files.push_back({"best_so_far.csv", text(evaluations_csv(spec, r, {r.best}))});
+      files.push_back({"best_so_far.toml", text(point_scenario_toml(spec, base, r.x[r.best]))});
+    }
+    io::write_directory(dir, force, files);
+    return;
+  }
+  files.push_back({"best.csv", text(evaluations_csv(spec, r, {r.best}))});
+  files.push_back({"best.toml", text(point_scenario_toml(spec, base, r.x[r.best]))});
   const bool front = spec.optimisation.objectives.size() > 1;
   if (front) files.push_back({"pareto.csv", text(evaluations_csv(spec, r, r.pareto))});
   // The report of every study (studies/study_report.hpp), with the front.

@@ -181,14 +181,21 @@ StudyResults run_study(const StudySpec& spec, const BaseScenario& base, unsigned
   return r;
 }
 
-void read_finished_runs(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base,
-                        StudyResults& r) {
+void check_resumed_study(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base) {
   const std::filesystem::path resolved = dir / "study.resolved.toml";
   if (file_text(resolved) != resolved_study_toml(spec, base.source)) {
     bad_row(resolved, 0, "differs from the study being resumed",
             "the directory of an interrupted run of this same study (its study.resolved.toml)");
   }
-  const std::filesystem::path file = dir / "runs.csv";
+}
+
+void read_finished_runs(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base,
+                        StudyResults& r) {
+  check_resumed_study(dir, spec, base);
+  read_runs_table(dir / "runs.csv", spec, r);
+}
+
+void read_runs_table(const std::filesystem::path& file, const StudySpec& spec, StudyResults& r) {
   std::istringstream in(file_text(file));
   std::string line;
   std::getline(in, line);

@@ -84,6 +84,14 @@ StudyResults run_study(const StudySpec& spec, const BaseScenario& base, unsigned
 void read_finished_runs(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base,
                         StudyResults& r);
 
+// The two halves of read_finished_runs, for the searches (optimisation and
+// calibration), whose runs are known only once read: throws io::InputError
+// unless `dir`/study.resolved.toml is this study's; …
+void check_resumed_study(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base);
+// … marks the rows of the runs table `file` finished, each row's inputs
+// checked against those `r` holds for its run number.
+void read_runs_table(const std::filesystem::path& file, const StudySpec& spec, StudyResults& r);
+
 // A varied value as a cell: strings without their TOML quotes ("60 mph").
 std::string input_text(const io::Node& n);
 
