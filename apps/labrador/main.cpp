@@ -366,7 +366,8 @@ class CtrlCStops {
  private:
   std::stop_source stop_;
   std::jthread watcher_{[this](std::stop_token own) {
-    while (!own.stop_requested() && interrupt_requested == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    while (!own.stop_requested() && interrupt_requested == 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (interrupt_requested != 0) stop_.request_stop();
   }};
 };

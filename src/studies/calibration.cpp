@@ -138,8 +138,7 @@ class Fit {
               p.expected = "\"distance\" or a recorded signal of simulation.outputs (\"speed\", \"ws1.angular_speed\")";
               throw io::InputError({p});
             }
-            out[i].push_back(
-                interpolate(rec, *column, distance ? loaded.model.initial_position : 0.0, measured_.time));
+            out[i].push_back(interpolate(rec, *column, distance ? loaded.model.initial_position : 0.0, measured_.time));
           }
           finished[i] = 1;
         },

@@ -41,11 +41,14 @@ struct CalibrationResult {
   double residual_variance = 0.0;              // s² = Σ r²/(n − p)
   std::size_t points = 0;                      // n, the measured values fitted
   std::size_t iterations = 0;
-  // The history, per run in order: the keys (in their units), Σ r², and per signal, per measured time, the simulated value.
+  // The history, per run in order: the keys (in their units), Σ r², and the
+  // simulated signals (per signal, per measured time).
   std::vector<std::vector<double>> evaluated;
   std::vector<double> evaluated_sum_of_squares;
   std::vector<std::vector<std::vector<double>>> evaluated_traces;
-  bool complete = true;  // false: stopped (SearchControl); `fitted` is the best point so far, nothing else at the fit is set
+  // false: stopped (SearchControl); `fitted` is the best point so far and
+  // nothing else of the fit is set.
+  bool complete = true;
 };
 
 // Per point: each signal at the measured times (studies/optimisation_resume.hpp).

@@ -109,8 +109,7 @@ TEST_F(SearchResume, CtrlCKeepsTheFitsRunsAndResumeGivesTheUninterruptedCalibrat
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   ASSERT_EQ(labrador("study " + quoted(study.string()) + " -q -j 2 -o fresh").exit_code, 0);
   EXPECT_EQ(files_of(work() / "part"), files_of(work() / "fresh"));
-  EXPECT_NE(read_text(work() / "part" / "fit.csv").find("environment.adhesion[1].mu0,,0.12,0.07"),
-            std::string::npos);
+  EXPECT_NE(read_text(work() / "part" / "fit.csv").find("environment.adhesion[1].mu0,,0.12,0.07"), std::string::npos);
 }
 
 }  // namespace

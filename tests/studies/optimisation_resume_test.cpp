@@ -109,8 +109,8 @@ target = 400
 
 // Stopped after `k` evaluations on `threads`, resumed on `resumed_threads`:
 // the resumed directory is the uninterrupted one, file for file.
-void expect_resume_gives_uninterrupted(const fs::path& part, const fs::path& full, std::string_view toml,
-                                       std::size_t k, unsigned threads, unsigned resumed_threads) {
+void expect_resume_gives_uninterrupted(const fs::path& part, const fs::path& full, std::string_view toml, std::size_t k,
+                                       unsigned threads, unsigned resumed_threads) {
   const StudySpec spec = read_study_text(std::string(toml), "study.toml");
   const BaseScenario base = find_base_scenario(spec.base, ".");
   StopAfter stop(k);
