@@ -14,6 +14,7 @@
 #include "simulation/run.hpp"
 #include "studies/batch.hpp"
 #include "studies/optimisation.hpp"
+#include "studies/study_run.hpp"
 
 namespace labrador::studies {
 namespace {
@@ -359,17 +360,6 @@ std::string traces_header(const StudySpec& spec) {
   return out;
 }
 
-[[noreturn]] void bad_history(const std::filesystem::path& file, std::size_t row, std::string problem,
-                              std::string expected) {
-  io::InputProblem p;
-  p.file = file.string();
-  p.line = static_cast<int>(row + 2);  // after the header, from 1
-  p.column = 1;
-  p.problem = std::move(problem);
-  p.expected = std::move(expected);
-  throw io::InputError({p});
-}
-
 }  // namespace
 
 SavedTraces read_saved_traces(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base,
@@ -380,21 +370,22 @@ SavedTraces read_saved_traces(const std::filesystem::path& dir, const StudySpec&
   const std::vector<std::vector<double>> keys = read_number_table(keys_file, evaluations_header(spec));
   const std::vector<std::vector<double>> traces = read_number_table(traces_file, traces_header(spec));
   if (traces.size() != keys.size() * n) {
-    bad_history(traces_file, traces.size(), "has " + std::to_string(traces.size()) + " rows",
-                std::to_string(n) + " (the measured times) for each of the " + std::to_string(keys.size()) +
-                    " evaluations of evaluations.csv");
+    resume_error(traces_file, 0, "has " + std::to_string(traces.size()) + " rows",
+                 std::to_string(n) + " (the measured times) for each of the " + std::to_string(keys.size()) +
+                     " evaluations of evaluations.csv");
   }
   SavedTraces saved;
   for (std::size_t e = 0; e < keys.size(); ++e) {
     if (keys[e].size() != p + 2 || keys[e][0] != static_cast<double>(e + 1))
-      bad_history(keys_file, e, "is not evaluation " + std::to_string(e + 1), "the evaluations in order");
+      resume_error(keys_file, static_cast<int>(e + 2), "is not evaluation " + std::to_string(e + 1),
+                   "the evaluations in order");
     std::vector<std::vector<double>> simulated(signals, std::vector<double>(n));
     for (std::size_t i = 0; i < n; ++i) {
       const std::vector<double>& row = traces[e * n + i];
       if (row.size() != signals + 2 || row[0] != static_cast<double>(e + 1) || row[1] != measured.time[i]) {
-        bad_history(traces_file, e * n + i,
-                    "is not evaluation " + std::to_string(e + 1) + " at t = " + number_text(measured.time[i]),
-                    "each evaluation's simulated signals at the measured run's times, in order");
+        resume_error(traces_file, static_cast<int>(e * n + i + 2),
+                     "is not evaluation " + std::to_string(e + 1) + " at t = " + number_text(measured.time[i]),
+                     "each evaluation's simulated signals at the measured run's times, in order");
       }
       for (std::size_t k = 0; k < signals; ++k) simulated[k][i] = row[k + 2];
     }

@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
-#include "io/input_error.hpp"
 #include "io/output_directory.hpp"
 #include "io/scenario_loader.hpp"
 #include "studies/optimisation_nsga2.hpp"
@@ -339,13 +338,8 @@ SavedRuns read_saved_evaluations(const std::filesystem::path& dir, const StudySp
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::size_t p = spec.variables.size();
     if (rows[i].size() < p + 1 || rows[i][0] != static_cast<double>(i + 1)) {
-      io::InputProblem problem;
-      problem.file = file.string();
-      problem.line = static_cast<int>(i + 2);
-      problem.column = 1;
-      problem.problem = "is not evaluation " + std::to_string(i + 1) + " with its " + std::to_string(p) + " keys";
-      problem.expected = "the evaluations in order, as the search wrote them";
-      throw io::InputError({problem});
+      resume_error(file, static_cast<int>(i + 2), "is not evaluation " + std::to_string(i + 1),
+                   "the evaluations in order, each with its keys");
     }
     xs.emplace_back(rows[i].begin() + 1, rows[i].begin() + static_cast<std::ptrdiff_t>(p + 1));
     std::vector<io::Node> inputs;

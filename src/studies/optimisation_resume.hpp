@@ -14,7 +14,6 @@
 
 #include <bit>
 #include <cstdint>
-#include <filesystem>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -71,10 +70,6 @@ class SavedEvaluations {
 // max_evaluations (NLopt), population × (generations + 1) (NSGA-II), or for
 // a calibration its runs when every iteration's first step is taken.
 std::size_t evaluation_budget(const StudySpec& spec);
-
-// The rows of a table of numbers a search wrote (empty cells NaN), once its
-// header is `header`. Throws io::InputError naming file, line and cell.
-std::vector<std::vector<double>> read_number_table(const std::filesystem::path& file, const std::string& header);
 
 // The text of INCOMPLETE for a search stopped after `evaluations`.
 std::string incomplete_search_text(std::size_t evaluations, const std::string& resume);

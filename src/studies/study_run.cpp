@@ -18,6 +18,17 @@
 #include "studies/summary_measures.hpp"
 
 namespace labrador::studies {
+
+void resume_error(const std::filesystem::path& file, int line, std::string problem, std::string expected) {
+  io::InputProblem p;
+  p.file = file.string();
+  p.line = line;
+  p.column = line > 0 ? 1 : 0;
+  p.problem = std::move(problem);
+  p.expected = std::move(expected);
+  throw io::InputError({p});
+}
+
 namespace {
 
 // The shortest text that reads back to the same double; empty for NaN.
@@ -60,19 +71,9 @@ std::string row_start(const StudyResults& r, std::size_t i) {
   return out + ",";
 }
 
-[[noreturn]] void bad_row(const std::filesystem::path& file, int line, std::string problem, std::string expected) {
-  io::InputProblem p;
-  p.file = file.string();
-  p.line = line;
-  p.column = line > 0 ? 1 : 0;
-  p.problem = std::move(problem);
-  p.expected = std::move(expected);
-  throw io::InputError({p});
-}
-
 std::string file_text(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) bad_row(file, 0, "cannot be read", "the output directory of an interrupted study (--resume)");
+  if (!in) resume_error(file, 0, "cannot be read", "the output directory of an interrupted study (--resume)");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -92,13 +93,13 @@ StudyRow parse_row(std::string_view rest, std::size_t measures, const std::files
     at = comma + 1;
   }
   if (cells.size() != measures + 1)
-    bad_row(file, line, "has " + std::to_string(cells.size()) + " cells after the inputs",
-            std::to_string(measures + 1) + ": the end reason and every measure");
+    resume_error(file, line, "has " + std::to_string(cells.size()) + " cells after the inputs",
+                 std::to_string(measures + 1) + ": the end reason and every measure");
   const auto reason = std::find_if(all_end_reasons.begin(), all_end_reasons.end(),
                                    [&](EndReason e) { return cells[0] == end_reason_name(e); });
   if (reason == all_end_reasons.end() || *reason == EndReason::cancelled) {
-    bad_row(file, line, "end reason '" + std::string(cells[0]) + "'",
-            "standstill, time_limit, distance_limit or non_finite");
+    resume_error(file, line, "end reason '" + std::string(cells[0]) + "'",
+                 "standstill, time_limit, distance_limit or non_finite");
   }
   row.end = *reason;
   for (std::size_t k = 1; k < cells.size(); ++k) {
@@ -106,7 +107,7 @@ StudyRow parse_row(std::string_view rest, std::size_t measures, const std::files
     if (!cells[k].empty()) {
       const auto [end, ec] = std::from_chars(cells[k].data(), cells[k].data() + cells[k].size(), x);
       if (ec != std::errc{} || end != cells[k].data() + cells[k].size()) {
-        bad_row(file, line, "cell '" + std::string(cells[k]) + "'", "a number or an empty cell");
+        resume_error(file, line, "cell '" + std::string(cells[k]) + "'", "a number or an empty cell");
       }
     }
     row.values.push_back(x);
@@ -184,8 +185,8 @@ StudyResults run_study(const StudySpec& spec, const BaseScenario& base, unsigned
 void check_resumed_study(const std::filesystem::path& dir, const StudySpec& spec, const BaseScenario& base) {
   const std::filesystem::path resolved = dir / "study.resolved.toml";
   if (file_text(resolved) != resolved_study_toml(spec, base.source)) {
-    bad_row(resolved, 0, "differs from the study being resumed",
-            "the directory of an interrupted run of this same study (its study.resolved.toml)");
+    resume_error(resolved, 0, "differs from the study being resumed",
+                 "the directory of an interrupted run of this same study (its study.resolved.toml)");
   }
 }
 
@@ -199,22 +200,43 @@ void read_runs_table(const std::filesystem::path& file, const StudySpec& spec, S
   std::istringstream in(file_text(file));
   std::string line;
   std::getline(in, line);
-  if (line != runs_header(spec, r)) bad_row(file, 1, "header '" + line + "'", "'" + runs_header(spec, r) + "'");
+  if (line != runs_header(spec, r)) resume_error(file, 1, "header '" + line + "'", "'" + runs_header(spec, r) + "'");
   for (int number = 2; std::getline(in, line); ++number) {
     std::size_t run = 0;
     const auto [end, ec] = std::from_chars(line.data(), line.data() + line.size(), run);
     if (ec != std::errc{} || run < 1 || run > r.finished.size()) {
-      bad_row(file, number, "run number '" + line.substr(0, static_cast<std::size_t>(end - line.data())) + "'",
-              "1 to " + std::to_string(r.finished.size()));
+      resume_error(file, number, "run number '" + line.substr(0, static_cast<std::size_t>(end - line.data())) + "'",
+                   "1 to " + std::to_string(r.finished.size()));
     }
     const std::string start = row_start(r, run - 1);
     if (!line.starts_with(start))
-      bad_row(file, number, "inputs differ from the study's run " + std::to_string(run), start);
+      resume_error(file, number, "inputs differ from the study's run " + std::to_string(run), start);
     StudyRow row = parse_row(std::string_view(line).substr(start.size()), r.measures.size(), file, number);
     r.ends[run - 1] = row.end;
     r.values[run - 1] = std::move(row.values);
     r.finished[run - 1] = 1;
   }
+}
+
+std::vector<std::vector<double>> read_number_table(const std::filesystem::path& file, const std::string& header) {
+  std::istringstream in(file_text(file));
+  std::string line;
+  std::getline(in, line);
+  if (line != header) resume_error(file, 1, "header '" + line + "'", "'" + header + "'");
+  std::vector<std::vector<double>> rows;
+  for (int number = 2; std::getline(in, line); ++number) {
+    std::vector<double> row;
+    std::istringstream cells(line + ",");  // a last empty cell is read too
+    for (std::string cell; std::getline(cells, cell, ',');) {
+      double x = std::nan("");
+      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
+      if (!cell.empty() && (ec != std::errc{} || end != cell.data() + cell.size()))
+        resume_error(file, number, "cell '" + cell + "'", "a number or an empty cell");
+      row.push_back(x);
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 std::string runs_csv(const StudySpec& spec, const StudyResults& r) {

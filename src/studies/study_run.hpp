@@ -91,6 +91,11 @@ void check_resumed_study(const std::filesystem::path& dir, const StudySpec& spec
 // … marks the rows of the runs table `file` finished, each row's inputs
 // checked against those `r` holds for its run number.
 void read_runs_table(const std::filesystem::path& file, const StudySpec& spec, StudyResults& r);
+// The rows of a table of numbers a search wrote (empty cells NaN), once its
+// header is `header`. Throws io::InputError naming file, line and cell.
+std::vector<std::vector<double>> read_number_table(const std::filesystem::path& file, const std::string& header);
+// Throws the io::InputError of a resumed directory's file at `line` (from 1; 0: the file).
+[[noreturn]] void resume_error(const std::filesystem::path& file, int line, std::string problem, std::string expected);
 
 // A varied value as a cell: strings without their TOML quotes ("60 mph").
 std::string input_text(const io::Node& n);
