@@ -51,7 +51,7 @@ struct PolachScale {
 PolachScale polach_scale(const ContactGeometry& g, double shear_modulus, double normal_load) noexcept;
 
 // How the kernel evaluates the e^(−Bw) of eq. (8) and the atan of eq. (9):
-// `reference` calls the C library; `fast` (what runs use) inlines the bounded
+// `reference` (what runs use) calls the C library; `fast` inlines the bounded
 // forms of wheelset/bounded_math.hpp, relative error < 2.3e-16 each, which
 // moves a stop no more than rounding does (docs/model.md §Numerics, "Fast
 // kernel"; tests/simulation/kernel_guard_test.cpp).
@@ -68,9 +68,9 @@ CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, 
 CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
                               double normal_load, double creepage, double reference_speed) noexcept;
 
-// The adhesion the rail can give: the peak of F_x over creepage s ∈ (0, 1] at
-// reference speed V, with the creepage at which it occurs (golden-section
-// search on the unimodal Polach curve, to 1e-9 in s).
+// The adhesion the rail can give: the highest peak of F_x over creepage
+// s ∈ [1e-6, 1] at reference speed V, with the creepage at which it occurs
+// (to 1e-9 relative in s); zero for an unloaded wheel.
 struct PeakCreepForce {
   double force = 0.0;     // [N]
   double creepage = 0.0;  // [1]
