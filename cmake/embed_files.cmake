@@ -1,5 +1,6 @@
 # Writes a C++ source holding files as (relative path, bytes):
-#   default         every *.toml under ROOT (scenarios/) → io::embedded_files()
+#   default         every *.toml under ROOT (scenarios/), and the measured runs
+#                   of its studies (studies/*.csv) → io::embedded_files()
 #   -DKIND=web      the page's files under ROOT (web/, cmake/web_assets.cmake)
 #                   → server::web_files()
 if(KIND STREQUAL "web")
@@ -10,7 +11,7 @@ if(KIND STREQUAL "web")
   set(function "web_files")
   set(type "io::EmbeddedFile")
 else()
-  file(GLOB_RECURSE files RELATIVE ${ROOT} ${ROOT}/*.toml)
+  file(GLOB_RECURSE files RELATIVE ${ROOT} ${ROOT}/*.toml ${ROOT}/studies/*.csv)
   list(SORT files)
   set(header "io/embedded_files.hpp")
   set(ns "labrador::io")

@@ -35,7 +35,8 @@ labrador_layer(labrador_simulation simulation DEPS labrador_modules)
 
 # Scenario library files are compiled into the binary so the built-in default
 # scenario and presets need no installed data (io/embedded_files.cpp).
-file(GLOB_RECURSE scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml)
+file(GLOB_RECURSE scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml
+     ${PROJECT_SOURCE_DIR}/scenarios/studies/*.csv)
 set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp)
 add_custom_command(
   OUTPUT ${embedded_cpp}

@@ -29,6 +29,7 @@
 #include <fmt/format.h>
 
 #include "io/document_edit.hpp"
+#include "io/embedded_files.hpp"
 #include "io/input_error.hpp"
 #include "io/param_reference.hpp"
 #include "io/progress_line.hpp"
@@ -438,8 +439,14 @@ int study_command(StudyOptions o) {
       studies::write_optimisation(o.output, o.force || o.resume, spec, base, r, resume);
       return search_ended(o, r.complete, r.x.size(), resume, [&] { return studies::optimisation_summary(spec, r); });
     }
+    // A built-in study's measured run is built in beside it, under scenarios/.
     const fs::path measured_file = (entry ? fs::path() : fs::path(o.file).parent_path()) / spec.calibration.measured;
-    const studies::MeasuredRun measured = studies::read_measured_run(measured_file, spec.calibration);
+    const fs::path builtin_file = entry ? (fs::path(entry->path).parent_path() / measured_file).lexically_normal() : "";
+    const std::optional<std::string_view> builtin_text =
+        entry ? io::find_embedded_file(builtin_file.generic_string()) : std::nullopt;
+    const studies::MeasuredRun measured =
+        builtin_text ? studies::parse_measured_run(*builtin_text, "scenarios" / builtin_file, spec.calibration)
+                     : studies::read_measured_run(measured_file, spec.calibration);
     const studies::SavedTraces saved =
         o.resume ? studies::read_saved_traces(o.output, spec, base, measured) : studies::SavedTraces{};
     const StudyProgress progress(o.quiet, budget, saved.size());

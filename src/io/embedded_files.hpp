@@ -1,8 +1,9 @@
 // io/embedded_files.hpp — the scenario library compiled into the binary.
 //
-// Every file under scenarios/ (the built-in default scenario and the train
-// presets) is embedded at build time by cmake/embed_files.cmake, so the
-// executable needs no installed data files.
+// Every scenario file under scenarios/ (the built-in default scenario, the
+// train presets, the library and its studies, with the measured runs those
+// calibrate against) is embedded at build time by cmake/embed_files.cmake, so
+// the executable needs no installed data files.
 #pragma once
 
 #include <optional>

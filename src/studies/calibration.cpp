@@ -220,6 +220,14 @@ std::vector<std::vector<double>> normal_matrix(const std::vector<std::vector<dou
 MeasuredRun read_measured_run(const std::filesystem::path& file, const CalibrationSettings& settings) {
   std::ifstream in(file, std::ios::binary);
   if (!in) measured_error(file, 0, "measured", "\"" + file.string() + "\"", "a readable CSV file of the measured run");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_measured_run(text.str(), file, settings);
+}
+
+MeasuredRun parse_measured_run(std::string_view text, const std::filesystem::path& file,
+                               const CalibrationSettings& settings) {
+  std::istringstream in{std::string(text)};
   std::string line;
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();

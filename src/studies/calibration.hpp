@@ -15,6 +15,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "studies/optimisation_resume.hpp"
@@ -29,6 +30,9 @@ struct MeasuredRun {
 
 // Reads the columns the settings name. Throws io::InputError naming file, line and column.
 MeasuredRun read_measured_run(const std::filesystem::path& file, const CalibrationSettings& settings);
+// The same from the file's text (a built-in study's measured run), `file` naming it in errors.
+MeasuredRun parse_measured_run(std::string_view text, const std::filesystem::path& file,
+                               const CalibrationSettings& settings);
 
 struct CalibrationResult {
   MeasuredRun measured;

@@ -281,9 +281,10 @@ TEST_F(Study, ShippedCalibrationRecoversTheMu0OfItsMeasuredRun) {
   const std::string traces = read_text(work() / "c" / "traces.csv");
   EXPECT_EQ(traces.substr(0, traces.find('\n')),
             "time,measured.speed_mps,simulated.speed_mps,measured.distance_m,simulated.distance_m");
-  const CommandResult missing = labrador("study studies/calibration-mu0 -o d");
-  EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.err.find("measured-run.csv"), std::string::npos) << missing.err;
+  // By name, as `labrador list` offers it: the measured run is built in beside the study.
+  const CommandResult by_name = labrador("study studies/calibration-mu0 -o d -j 2");
+  ASSERT_EQ(by_name.exit_code, 0) << by_name.err;
+  EXPECT_EQ(read_text(work() / "d" / "fit.csv"), read_text(work() / "c" / "fit.csv"));
 }
 
 }  // namespace

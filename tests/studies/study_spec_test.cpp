@@ -204,7 +204,7 @@ values = ["400 m"]
 TEST(StudySpec, ShippedStudiesReadAndFindTheirBaseScenarios) {
   int studies = 0;
   for (const io::EmbeddedFile& f : io::embedded_files()) {
-    if (!f.path.starts_with("studies/")) continue;
+    if (!f.path.starts_with("studies/") || !f.path.ends_with(".toml")) continue;  // not the measured runs
     SCOPED_TRACE(std::string(f.path));
     const StudySpec s = read_study_text(f.text, std::string(f.path));
     EXPECT_FALSE(find_base_scenario(s.base, ".").document.members.empty());
