@@ -439,13 +439,14 @@ int study_command(StudyOptions o) {
       studies::write_optimisation(o.output, o.force || o.resume, spec, base, r, resume);
       return search_ended(o, r.complete, r.x.size(), resume, [&] { return studies::optimisation_summary(spec, r); });
     }
-    // A built-in study's measured run is built in beside it, under scenarios/.
-    const fs::path measured_file = (entry ? fs::path() : fs::path(o.file).parent_path()) / spec.calibration.measured;
-    const fs::path builtin_file = entry ? (fs::path(entry->path).parent_path() / measured_file).lexically_normal() : "";
+    // Beside the study file; a built-in study's is built in beside it, under scenarios/.
+    const fs::path measured_file =
+        ((entry ? fs::path(entry->path) : fs::path(o.file)).parent_path() / spec.calibration.measured)
+            .lexically_normal();
     const std::optional<std::string_view> builtin_text =
-        entry ? io::find_embedded_file(builtin_file.generic_string()) : std::nullopt;
+        entry ? io::find_embedded_file(measured_file.generic_string()) : std::nullopt;
     const studies::MeasuredRun measured =
-        builtin_text ? studies::parse_measured_run(*builtin_text, "scenarios" / builtin_file, spec.calibration)
+        builtin_text ? studies::parse_measured_run(*builtin_text, "scenarios" / measured_file, spec.calibration)
                      : studies::read_measured_run(measured_file, spec.calibration);
     const studies::SavedTraces saved =
         o.resume ? studies::read_saved_traces(o.output, spec, base, measured) : studies::SavedTraces{};

@@ -92,8 +92,11 @@ class Search {
     }
     StudyResults runs = unfinished_results(batch);
     for (std::size_t i = 0; i < xs.size(); ++i) {
-      if (const StudyRow* row = saved_.find(xs[i]))
-        runs.ends[i] = row->end, runs.values[i] = row->values, runs.finished[i] = 1;
+      if (const StudyRow* row = saved_.find(xs[i])) {
+        runs.ends[i] = row->end;
+        runs.values[i] = row->values;
+        runs.finished[i] = 1;
+      }
     }
     const std::size_t before = result.x.size();
     run_study(batch, base_, threads_, runs, control_.stop, [&](std::size_t finished) {

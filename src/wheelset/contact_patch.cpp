@@ -101,17 +101,17 @@ CurvePoint refine_peak(const Curve& at, CurvePoint a, CurvePoint b) noexcept {
 
 PeakCreepForce polach_peak_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
                                  double normal_load, double reference_speed) noexcept {
+  if (!(normal_load > 0.0)) return {};
   const PolachScale k = polach_scale(g, shear_modulus, normal_load);
   const auto at = [&](double s) {
     const CreepForce f = polach_creep_force(c, k, s, reference_speed);
     return CurvePoint{s, f.force, f.dforce_dcreepage, f.friction_coefficient};
   };
-  if (!(normal_load > 0.0)) return {};
   // The curve rises from s = 0 and may have more than one maximum on (0, 1]:
   // after the first it can rise again towards s = 1 as μ levels out at Aμ0
   // while the atan of eq. (9) still grows (kS < kA). So walk up in steps of
-  // 2 from well inside the linear range (an eighth of the creepage at which
-  // the linear force reaches Qμ0) and refine each maximum the walk brackets.
+  // 2 from well inside the linear range (an eighth of μ0/(C(kA + kS)), where
+  // the linear force is (2/π)Qμ0) and refine each maximum the walk brackets.
   // A maximum beyond s exceeds none found so far once (2Q/π)·μ(s)·sup h does
   // not: μ falls with s and h = kA ε/(1 + (kA ε)²) + atan(kS ε) < 1/2 + π/2.
   constexpr double h_bound = 0.5 + 0.5 * pi;
