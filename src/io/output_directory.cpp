@@ -68,8 +68,13 @@ std::optional<std::vector<ManifestEntry>> read_manifest(const fs::path& dir) {
   return entries;
 }
 
+// Written under another name and renamed into place, so that a manifest is
+// whole wherever one exists: a process killed while writing it leaves a
+// temporary without one, which clean_leftovers() removes whole, rather than
+// one whose files a half-written list does not name, which it would keep aside.
 void write_manifest(const fs::path& dir, const std::vector<OutputFile>& files) {
-  std::ofstream out(dir / manifest_name, std::ios::binary);
+  const fs::path partial = dir / (std::string(manifest_name) + ".partial");
+  std::ofstream out(partial, std::ios::binary);
   out << "# Written by labrador: the files of this directory that it wrote (size in bytes, modification\n"
          "# time, name). `--force` replaces this directory only while it holds these files, unchanged.\n";
   for (const OutputFile& f : files) {
@@ -79,8 +84,11 @@ void write_manifest(const fs::path& dir, const std::vector<OutputFile>& files) {
     if (ec) throw OutputError("cannot read back " + f.name + ": " + ec.message());
     out << size << ' ' << mtime << ' ' << f.name << '\n';
   }
-  out.flush();
+  out.close();
   if (!out) throw OutputError(std::string("cannot write the manifest: ") + errno_text(errno));
+  std::error_code ec;
+  fs::rename(partial, dir / manifest_name, ec);
+  if (ec) throw OutputError("cannot write the manifest: " + ec.message());
 }
 
 // A regular file (not a link), with the size and time the manifest gives.
