@@ -53,6 +53,9 @@ if(LABRADOR_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   add_compile_options(-fno-semantic-interposition)
 endif()
+# labrador never reads errno after a math function. Without the errno path
+# sqrt is one instruction, and the compiler may move it out of the wheelset loop.
+add_compile_options(-fno-math-errno)
 
 add_library(labrador_warnings INTERFACE)
 target_compile_options(labrador_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion

@@ -137,30 +137,36 @@ struct RailConditioning {
   return left;
 }
 
-// The cells of a run's map (in its State), over [origin, origin + n·cell).
+// The cells of a run's map (in its State), over [origin, origin + n/cells_per_metre).
 struct AdhesionMapState {
   double origin = 0.0;
-  double cell = 0.5;
+  double cells_per_metre = 2.0;  // 1/resolution: a product, not a quotient, on every lookup
   std::vector<RailConditioning> cells;
 
   // The cell holding x, −1 before the map, cells.size() beyond it. Clamped
   // before the cast, which is undefined for a value no integer can hold: a
   // position that went non-finite is written once before the run ends.
   [[nodiscard]] std::ptrdiff_t index(double x) const noexcept {
-    const double i = std::floor((x - origin) / cell);
+    const double i = std::floor((x - origin) * cells_per_metre);
     if (!(i >= 0.0)) return -1;
     return static_cast<std::ptrdiff_t>(std::min(i, static_cast<double>(cells.size())));
   }
-  [[nodiscard]] RailConditioning read(double x) const noexcept {
-    const std::ptrdiff_t i = index(x);
+  [[nodiscard]] RailConditioning read(double x) const noexcept { return read_cell(index(x)); }
+  // What cell i (an index as above) holds: nothing before or beyond the map.
+  [[nodiscard]] RailConditioning read_cell(std::ptrdiff_t i) const noexcept {
     return i >= 0 && i < static_cast<std::ptrdiff_t>(cells.size()) ? cells[static_cast<std::size_t>(i)]
                                                                    : RailConditioning{};
   }
   // Writes `left` into the cells a wheelset left while moving from `from` to
   // `to` (those wholly behind it now), never the cell it is in.
   void write_behind(double from, double to, RailConditioning left) noexcept {
+    write_cells(index(from), index(to), left);
+  }
+  // The same from cell index(from), which the step has found already, to
+  // cell index(to): the cells [from, to) within the map.
+  void write_cells(std::ptrdiff_t from, std::ptrdiff_t to, RailConditioning left) noexcept {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(cells.size());
-    for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(index(from), 0); i < std::min(index(to), n); ++i) {
+    for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(from, 0); i < std::min(to, n); ++i) {
       cells[static_cast<std::size_t>(i)] = left;
     }
   }

@@ -16,7 +16,7 @@ State initial_state(const Model& m) {
   s.sampled_wheel_speed.assign(m.wheelsets.size(), m.initial_speed);
   s.sanders.assign(m.sanders.size(), SanderState{});
   s.adhesion_map.origin = m.map_origin;
-  s.adhesion_map.cell = m.conditioning.resolution;
+  s.adhesion_map.cells_per_metre = 1.0 / m.conditioning.resolution;
   s.adhesion_map.cells.assign(m.map_cells, RailConditioning{});
   return s;
 }
@@ -28,6 +28,7 @@ StepOutputs make_step_outputs(const Model& m) {
   o.friction_force_demand.assign(n, 0.0);
   o.dynamic_force_demand.assign(n, 0.0);
   o.adhesion_segment.assign(n, 0);
+  o.map_cell.assign(n, 0);
   o.rail_found.assign(n, RailConditioning{});
   o.rail_under.assign(n, RailConditioning{});
   o.adhesion_in.assign(n, 0.0);

@@ -42,6 +42,7 @@ struct StepOutputs {
   std::vector<double> friction_force_demand;  // per wheelset, at the rail [N]
   std::vector<double> dynamic_force_demand;   // per wheelset, at the rail [N]
   std::vector<std::size_t> adhesion_segment;  // incoming adhesion: segment of m.adhesion per wheelset
+  std::vector<std::ptrdiff_t> map_cell;       // the adhesion map's cell at each wheelset (index(x))
   std::vector<RailConditioning> rail_found;   // map increments found at each wheelset
   std::vector<RailConditioning> rail_under;   // … with its own sander's sand (§2.8)
   std::vector<double> adhesion_in;            // μ0 of the incoming adhesion, sand and cleaning included [1]

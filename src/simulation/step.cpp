@@ -144,11 +144,12 @@ void blending_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
     train_available += vehicle_available;
     if (scope == BlendingScope::train) continue;
     const double vehicle_dynamic = std::min(fraction * vehicle_demand, vehicle_available);
+    const double wheelset_demand = vehicle_demand / n;
     for (std::size_t j = vm.first_wheelset; j < vm.first_wheelset + vm.wheelset_count; ++j) {
       double& dynamic = out.dynamic_force_demand[j];
       if (scope == BlendingScope::wheelset) {
-        dynamic = std::min(fraction * vehicle_demand / n, dynamic);
-        out.friction_force_demand[j] = vehicle_demand / n - dynamic;
+        dynamic = std::min(fraction * wheelset_demand, dynamic);
+        out.friction_force_demand[j] = wheelset_demand - dynamic;
       } else {
         dynamic = vehicle_available > 0.0 ? vehicle_dynamic * dynamic / vehicle_available : 0.0;
         out.friction_force_demand[j] = (vehicle_demand - vehicle_dynamic) / n;
@@ -183,7 +184,8 @@ void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcep
     // condition and what the wheelsets ahead left on the rail head.
     const double x = s.position - m.wheelsets[j].offset;
     out.adhesion_segment[j] = m.adhesion.index_at(x, out.adhesion_segment[j]);
-    out.rail_found[j] = s.adhesion_map.read(x);
+    out.map_cell[j] = s.adhesion_map.index(x);
+    out.rail_found[j] = s.adhesion_map.read_cell(out.map_cell[j]);
     out.adhesion_in[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + out.rail_found[j].sand +
                          out.rail_found[j].cleaning + sand_layer_boost(m.conditioning, out.rail_found[j].sand_mass);
   }
@@ -199,7 +201,6 @@ void initial_outputs(const Model& m, const State& s, StepOutputs& out) noexcept 
 StepResult step(const Model& m, const ExternalInputs& external, State& s, StepOutputs& out) noexcept {
   const double dt = m.time_step;
   const double v = s.speed;
-  const double x = s.position;
 
   // §2.1 environment layer; §3.6 the WSP's view of speed and slide; §2.3 loads.
   environment_stage(m, s, out);
@@ -273,15 +274,17 @@ StepResult step(const Model& m, const ExternalInputs& external, State& s, StepOu
   ++s.step_count;
 
   // §2.1 item 4: each contact patch leaves its conditioning on the cells it has passed.
+  const bool cleaning = m.conditioning.law == ConditioningLaw::cleaning;
   for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
     const WheelsetModel& wm = m.wheelsets[j];
     const WheelsetOutputs& w = out.wheelsets[j];
+    // Only the cleaning law uses the slip energy: no division for the others.
     const double slip_speed = std::abs(v - s.wheelsets[j].angular_speed * wm.wheel.radius);
-    const double slip_energy_per_metre = v > 0.0 ? std::abs(w.wheel_rail_force) * slip_speed / v : 0.0;
+    const double slip_energy_per_metre = cleaning && v > 0.0 ? std::abs(w.wheel_rail_force) * slip_speed / v : 0.0;
     const RailConditioning left = conditioning_left_behind(m.conditioning, out.rail_under[j], slip_energy_per_metre);
     out.adhesion_out[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + left.sand + left.cleaning +
                           sand_layer_boost(m.conditioning, left.sand_mass);
-    s.adhesion_map.write_behind(x - wm.offset, s.position - wm.offset, left);
+    s.adhesion_map.write_cells(out.map_cell[j], s.adhesion_map.index(s.position - wm.offset), left);
   }
 
   // A run never goes on with NaN: name what went wrong and where.

@@ -138,16 +138,14 @@ double max_contact_pressure(double normal_load, double a, double b) noexcept {
   return 3.0 * normal_load / (2.0 * pi * a * b);
 }
 
+double contact_temperature_scale(const ContactThermalParams& p, double max_pressure, double a) noexcept {
+  return 2.26 * max_pressure / p.conductivity * std::sqrt(a * p.diffusivity / pi);
+}
+
 double contact_temperature(const ContactThermalParams& p, double max_pressure, double friction_coefficient, double a,
                            double speed, double slip_ratio) noexcept {
-  // Slip ratio 1 is a locked wheel; beyond that (or for a negative ratio of
-  // the other sign) the square root of eq. (14) would be undefined.
-  const double s = std::min(std::fabs(slip_ratio), 1.0);
-  const double V = std::max(speed, 0.0);
-  // eq. (14)
-  const double theta = 2.26 * max_pressure * friction_coefficient / p.conductivity *
-                       std::sqrt(a * p.diffusivity * V / pi) * (1.0 - std::sqrt(1.0 - s));
-  return std::min(theta, p.cap);
+  return contact_temperature(contact_temperature_scale(p, max_pressure, a), p.cap, friction_coefficient, speed,
+                             slip_ratio);
 }
 
 }  // namespace labrador

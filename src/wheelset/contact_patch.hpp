@@ -95,6 +95,19 @@ double max_contact_pressure(double normal_load, double a, double b) noexcept;
 double contact_temperature(const ContactThermalParams& p, double max_pressure, double friction_coefficient, double a,
                            double speed, double slip_ratio) noexcept;
 
+// eq. (14) in two factors: 2.26·P_m/K·(a·α/π)^½, fixed by the contact and its
+// load [K·(s/m)^½], and the rest, evaluated on every wheelset-step.
+double contact_temperature_scale(const ContactThermalParams& p, double max_pressure, double a) noexcept;
+
+[[nodiscard]] inline double contact_temperature(double scale, double cap, double friction_coefficient, double speed,
+                                                double slip_ratio) noexcept {
+  // Slip ratio 1 is a locked wheel; beyond that (or for a negative ratio of
+  // the other sign) the square root of eq. (14) would be undefined.
+  const double s = std::min(std::fabs(slip_ratio), 1.0);
+  const double V = std::max(speed, 0.0);
+  return std::min(scale * friction_coefficient * std::sqrt(V) * (1.0 - std::sqrt(1.0 - s)), cap);
+}
+
 // The force is evaluated for u = |s| and given the sign of s afterwards, so
 // F(−s) = −F(s) and ∂F/∂s(−s) = ∂F/∂s(s) hold bit for bit whatever the
 // symmetry of the library's atan. With F = (2Q/π)·μ·h(ε), ε = C·u/μ and
@@ -120,19 +133,23 @@ inline CreepForce polach_creep_force(const AdhesionCondition& c, const PolachSca
   // Written so that NaN inputs propagate: a run must see them, not a 0.
   if (Q <= 0.0 || mu <= 0.0) return CreepForce{0.0, 0.0, mu};
 
-  // eq. (10): ε = Gπab·c11·s/(4Qμ). At ε = 1e150 the bracket of eq. (9) is
-  // π/2 to the last bit and h' ≈ 1e-300, so capping ε there changes nothing
-  // but keeps absurd inputs (|s| ~ 1e300) from giving inf·0 = NaN below.
+  // eq. (10): ε = Gπab·c11·s/(4Qμ). At ε = 1e60 the bracket of eq. (9) is
+  // π/2 to the last bit and h' < 1e-119, so capping ε there changes nothing
+  // but keeps absurd inputs (|s| ~ 1e300) from overflowing below.
   const double C = k.C;
-  const double eps = std::min(C * u / mu, 1e150);
+  const double eps = std::min(C * u / mu, 1e60);
 
-  // eq. (9). (1 − x²)/(1 + x²)² is written (2/d − 1)/d, d = 1 + x², which
-  // stays finite (→ −0) where x² or d² would overflow.
+  // eq. (9). (1 − x²)/(1 + x²)² is written (2/d − 1)/d, d = 1 + x². Both
+  // reciprocals, 1/d and 1/(1 + y²), come from one division: divisions are
+  // what the wheel solver's chain waits on (README "Performance").
   const double x = c.kA * eps;
   const double y = c.kS * eps;
-  const double inv_d = 1.0 / (1.0 + x * x);
+  const double d = 1.0 + x * x;
+  const double e = 1.0 + y * y;
+  const double inv_de = 1.0 / (d * e);
+  const double inv_d = e * inv_de;
   const double h = x * inv_d + (fast ? bounded::atan_nonnegative(y) : std::atan(y));
-  const double dh = c.kA * (2.0 * inv_d - 1.0) * inv_d + c.kS / (1.0 + y * y);
+  const double dh = c.kA * (2.0 * inv_d - 1.0) * inv_d + c.kS * (d * inv_de);
 
   const double scale = k.force;
   const double force = scale * mu * h;

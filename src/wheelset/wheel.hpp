@@ -88,15 +88,17 @@ inline WheelStep wheel_update(const WheelParams& p, const WheelContact& c, doubl
   const double R = p.radius;
   const double n = static_cast<double>(c.contacts);
   const double v_ref = std::max(train_speed, c.min_reference_speed);
+  // One division for the step: the creepage and its derivatives are products with it.
+  const double per_v_ref = 1.0 / v_ref;
   const double inertia_rate = p.inertia / dt;
 
   const auto residual = [&](double omega) {
     WheelResidual r;
-    r.creepage = (train_speed - omega * R) / v_ref;
+    r.creepage = (train_speed - omega * R) * per_v_ref;
     r.creep = polach_creep_force(*c.condition, c.scale, r.creepage, v_ref, c.kernel);
     r.g = inertia_rate * (omega - angular_speed) + brake_torque - n * r.creep.force * R;
     // ∂s/∂ω = −R/V_ref, so −n·R·∂F/∂ω = n·R²/V_ref·∂F/∂s.
-    r.dg = inertia_rate + n * R * R / v_ref * r.creep.dforce_dcreepage;
+    r.dg = inertia_rate + n * R * R * per_v_ref * r.creep.dforce_dcreepage;
     return r;
   };
 
@@ -118,13 +120,17 @@ inline WheelStep wheel_update(const WheelParams& p, const WheelContact& c, doubl
 
   // g(0) < 0 ≤ g(hi): at hi the wheel rolls at least freely, F ≤ 0.
   double lo = 0.0;
-  double hi = std::max(angular_speed, train_speed / R);
-  double omega = std::clamp((train_speed - creepage_guess * v_ref) / R, lo, hi);
+  const double per_R = 1.0 / R;
+  double hi = std::max(angular_speed, train_speed * per_R);
+  double omega = std::clamp((train_speed - creepage_guess * v_ref) * per_R, lo, hi);
   WheelResidual r = residual(omega);
   double creepage = r.creepage;
   double force = r.creep.force;
   for (int iteration = 0; iteration < 100 && r.g != 0.0; ++iteration) {
-    (r.g < 0.0 ? lo : hi) = omega;
+    // Selects, not a branch: the sign of g is as likely as not and known late.
+    const bool below = r.g < 0.0;
+    lo = below ? omega : lo;
+    hi = below ? hi : omega;
     const double newton_step = r.dg > 0.0 ? -r.g / r.dg : 0.0;
     const double newton = omega + newton_step;
     const bool in_bracket = r.dg > 0.0 && newton > lo && newton < hi;
@@ -132,7 +138,7 @@ inline WheelStep wheel_update(const WheelParams& p, const WheelContact& c, doubl
     // 1e-4: take it, with F corrected to first order — its error ½F''Δs² is
     // below 1 N (F'' ≲ 2e8 N below the peak) — and the torque balance holds
     // to that order too. From the predictor one evaluation usually suffices.
-    const double creepage_step = -R / v_ref * newton_step;
+    const double creepage_step = -R * per_v_ref * newton_step;
     if (in_bracket && std::abs(creepage_step) <= 1e-4) {
       omega = newton;
       creepage += creepage_step;

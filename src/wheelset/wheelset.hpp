@@ -106,6 +106,7 @@ struct WheelsetModel {
   double wheel_load = 0.0;           // Q of one wheel [N] (static: half the wheelset load)
   PolachScale polach;                // of `geometry` at the static `wheel_load`, eqs. (9)–(10)
   double max_pressure = 0.0;         // P_m, eq. (15) [Pa]
+  double temperature_scale = 0.0;    // 2.26·P_m/K·(aα/π)^½ of eq. (14) at `wheel_load` [K·(s/m)^½]
   int vehicle = 0;                   // index of its vehicle
   double offset = 0.0;               // distance behind the leading wheelset of the train [m]
   double dynamic_brake_share = 0.0;  // its share of the vehicle's F_max,dynamic [1] (0: not motored)
@@ -164,16 +165,17 @@ inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInput
   const double total_torque = s.friction_torque + dynamic_torque;
 
   // §2.9 with §2.5: backward-Euler wheel update through the Polach contact.
-  // Hertz: with the load the semi-axes grow as Q^(1/3), a/b (so c11) stays.
-  ContactGeometry geometry = m.geometry;
-  double max_pressure = m.max_pressure;
+  // Hertz: with the load the semi-axes grow as Q^(1/3), a/b (so c11) stays;
+  // P_m and a with them, so eq. (14)'s factor P_m·a^½ as Q^(1/2).
   const double wheel_load = m.wheel_load * in.load_ratio;
+  double temperature_scale = m.temperature_scale;
   WheelContact contact{in.adhesion, m.polach, 2, m.min_reference_speed, m.polach_kernel};
   if (in.load_ratio != 1.0) {
     const double scale = std::cbrt(in.load_ratio);
+    ContactGeometry geometry = m.geometry;
     geometry.a *= scale;
     geometry.b *= scale;
-    max_pressure *= scale;
+    temperature_scale *= scale * std::sqrt(scale);
     contact.scale = polach_scale(geometry, m.shear_modulus, wheel_load);
   }
   // Start the solver from the creepage extrapolated from the last two steps.
@@ -191,12 +193,13 @@ inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInput
   out.friction_coefficient = w.friction_coefficient;
   out.locked = w.locked;
   // When the wheel is held, the transmitted torque is shared in proportion to demand.
-  const double transmitted_fraction = total_torque > 0.0 ? w.brake_torque / total_torque : 0.0;
+  // Turning, it transmits the whole demand (w.brake_torque is total_torque).
+  const double transmitted_fraction = !(total_torque > 0.0) ? 0.0 : w.locked ? w.brake_torque / total_torque : 1.0;
   out.friction_torque = s.friction_torque * transmitted_fraction;
   out.dynamic_torque = dynamic_torque * transmitted_fraction;
   // §3.9, eq. (14): heating by the adhesion actually transmitted (docs/model.md).
   out.temperature_rise =
-      contact_temperature(m.thermal, max_pressure, std::abs(out.adhesion), geometry.a, in.train_speed, w.creepage);
+      contact_temperature(temperature_scale, m.thermal.cap, std::abs(out.adhesion), in.train_speed, w.creepage);
   return out;
 }
 

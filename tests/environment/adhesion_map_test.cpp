@@ -167,7 +167,7 @@ TEST(SandLayer, OwnSanderBoostIsWhatItsSandAddsToTheLayer) {
 AdhesionMapState map() {
   AdhesionMapState m;
   m.origin = 10.0;
-  m.cell = 0.5;
+  m.cells_per_metre = 2.0;
   m.cells.assign(8, RailConditioning{});
   for (std::size_t i = 0; i < m.cells.size(); ++i) m.cells[i] = {0.001 * static_cast<double>(i + 1), 0.0};
   return m;

@@ -42,7 +42,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 double sand_on_rail(const State& s) {
   double mass = 0.0;
-  for (const RailConditioning& c : s.adhesion_map.cells) mass += c.sand_mass * s.adhesion_map.cell;
+  for (const RailConditioning& c : s.adhesion_map.cells) mass += c.sand_mass / s.adhesion_map.cells_per_metre;
   return mass;
 }
 

@@ -116,6 +116,7 @@ WheelsetModel wheelset_model() {
   m.min_reference_speed = contact.min_reference_speed;
   m.wheel_load = Q;
   m.max_pressure = max_contact_pressure(Q, geometry.a, geometry.b);
+  m.temperature_scale = contact_temperature_scale(m.thermal, m.max_pressure, geometry.a);
   return m;
 }
 
@@ -159,6 +160,28 @@ TEST(WheelsetStep, ReleasingTheBrakeUnlocksTheWheelsetAndItRollsAgain) {
   EXPECT_FALSE(out.locked);
   EXPECT_LT(out.creepage, 1e-3) << "rolling again";
   EXPECT_NEAR(s.angular_speed, V / wheel.radius, 1e-2);
+}
+
+// The step scales eq. (14)'s factor with the load (P_m and a as Q^(1/3)),
+// rather than recomputing it: it must agree with eq. (14) for the Hertz
+// contact at the transferred load, sliding or not.
+TEST(WheelsetStep, ItsContactTemperatureIsEquation14AtTheTransferredLoad) {
+  const WheelsetModel m = wheelset_model();
+  for (const double ratio : {1.0, 0.7, 1.35}) {
+    for (const double torque : {0.5 * peak_torque(), 10.0 * peak_torque()}) {
+      WheelsetState s;
+      s.angular_speed = V / wheel.radius;
+      s.friction_torque = torque;
+      const WheelsetOutputs out = wheelset_step(m, {V, torque, 0.0, &low, ratio}, dt, s);
+      const double scale = std::cbrt(ratio);
+      const double Pm = max_contact_pressure(Q * ratio, geometry.a * scale, geometry.b * scale);
+      const double expected =
+          contact_temperature(m.thermal, Pm, std::abs(out.adhesion), geometry.a * scale, V, out.creepage);
+      SCOPED_TRACE("load ratio " + std::to_string(ratio) + ", torque " + std::to_string(torque));
+      ASSERT_GT(expected, 0.0);
+      EXPECT_NEAR(out.temperature_rise, expected, 1e-12 * expected);
+    }
+  }
 }
 
 }  // namespace
