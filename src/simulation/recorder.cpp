@@ -8,6 +8,13 @@ Recorder::Recorder(const Model& m) : columns_(m.outputs) {
   constexpr std::size_t block_values = 64 * 1024 / sizeof(double);
   row_length_ = columns_.size() + 1;
   rows_per_block_ = std::max<std::size_t>(1, block_values / row_length_);
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    if (columns_[c].signal->field != nullptr) {
+      direct_.push_back({nullptr, c});
+    } else {
+      computed_.push_back(c);
+    }
+  }
 }
 
 std::optional<std::size_t> Recorder::find_column(std::string_view name) const noexcept {
@@ -17,12 +24,26 @@ std::optional<std::size_t> Recorder::find_column(std::string_view name) const no
   return std::nullopt;
 }
 
+void Recorder::bind(const State& s, const StepOutputs& o) noexcept {
+  for (DirectRead& d : direct_) {
+    const Column& c = columns_[d.column];
+    d.source = c.signal->field(s, o).at(c.index);
+  }
+  bound_state_ = &s;
+  bound_outputs_ = &o;
+}
+
 void Recorder::sample(const Model& m, const State& s, const StepOutputs& o) {
-  if (rows_ % rows_per_block_ == 0)
+  if (free_rows_ == 0) {
     blocks_.push_back(std::make_unique_for_overwrite<double[]>(rows_per_block_ * row_length_));
-  double* row = blocks_.back().get() + (rows_ % rows_per_block_) * row_length_;
+    free_rows_ = rows_per_block_;
+  }
+  if (&s != bound_state_ || &o != bound_outputs_) bind(s, o);
+  double* row = blocks_.back().get() + (rows_per_block_ - free_rows_) * row_length_;
   *row++ = s.time;
-  for (const Column& c : columns_) *row++ = c.signal->value(m, s, o, c.index);
+  for (const DirectRead& d : direct_) row[d.column] = *d.source;
+  for (const std::size_t c : computed_) row[c] = columns_[c].signal->value(m, s, o, columns_[c].index);
+  --free_rows_;
   ++rows_;
 }
 

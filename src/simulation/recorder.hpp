@@ -1,10 +1,13 @@
 // simulation/recorder.hpp — the time series of a run, in memory.
 //
 // Columns are the model's `outputs`, resolved once by compile()
-// (output_selection.hpp); a sample appends one row. Rows are stored row-major
-// in fixed blocks of 64 KiB: memory grows with the run and nothing is copied
-// when it does. The blocks come from the heap (below glibc's mmap threshold),
-// so a process that runs many stops can reuse them (studies::keep_freed_memory) instead of
+// (output_selection.hpp); a sample appends one row. A column whose signal is a
+// plain field (signals.hpp, SignalField) is read through a pointer into the
+// State or StepOutputs, found at the first sample; only computed signals cost
+// a call per column and sample. Rows are stored row-major in fixed blocks of
+// 64 KiB: memory grows with the run and nothing is copied when it does. The
+// blocks come from the heap (below glibc's mmap threshold), so a process that
+// runs many stops can reuse them (studies::keep_freed_memory) instead of
 // page-faulting a fresh buffer in for every run — half the wall time of a
 // 4-car stop on this machine (bench/).
 #pragma once
@@ -25,6 +28,9 @@ class Recorder {
  public:
   explicit Recorder(const Model& m);
 
+  // Appends a row. Pass the same `s` and `o`, sized once, at every sample, as
+  // Simulation does: the column pointers are found again only when the
+  // address of `s` or `o` changes, not when their vectors are resized.
   void sample(const Model& m, const State& s, const StepOutputs& o);
 
   [[nodiscard]] const std::vector<Column>& columns() const noexcept { return columns_; }
@@ -42,7 +48,22 @@ class Recorder {
     return blocks_[row / rows_per_block_].get() + (row % rows_per_block_) * row_length_;
   }
 
+  // Points each direct read at its value in `s` and `o`.
+  void bind(const State& s, const StepOutputs& o) noexcept;
+
+  // A plain-field column: where its value lies, and where it goes in the row.
+  struct DirectRead {
+    const double* source = nullptr;
+    std::size_t column = 0;
+  };
+
   std::vector<Column> columns_;
+  // Every column is one or the other; two loops, so that the direct one has no call in it.
+  std::vector<DirectRead> direct_;
+  std::vector<std::size_t> computed_;
+  const State* bound_state_ = nullptr;
+  const StepOutputs* bound_outputs_ = nullptr;
+  std::size_t free_rows_ = 0;   // left in the last block
   std::size_t row_length_ = 1;  // time, then each column
   std::size_t rows_per_block_ = 1;
   std::size_t rows_ = 0;

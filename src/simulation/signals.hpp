@@ -21,12 +21,28 @@ namespace labrador {
 
 enum class SignalScope { train, vehicle, wheelset };
 
+// Where a signal that is a plain field of State or StepOutputs lies: its
+// value at place 0 and the distance to the next place [bytes] (0 for a train
+// signal). A recorder resolves each of its columns to a pointer once, where
+// value() would cost a call per column and sample.
+struct SignalField {
+  const std::byte* first = nullptr;
+  std::size_t stride = 0;
+
+  // The double of place `index`, inside the array of structs (or doubles) that holds it.
+  [[nodiscard]] const double* at(std::size_t index) const noexcept {
+    return reinterpret_cast<const double*>(first + index * stride);
+  }
+};
+
 struct Signal {
   std::string_view name;
   std::string_view unit;
   SignalScope scope;
   std::string_view meaning;
   double (*value)(const Model&, const State&, const StepOutputs&, std::size_t index);
+  // Plain fields only (null where the value is computed): value() is read through it.
+  SignalField (*field)(const State&, const StepOutputs&) = nullptr;
 };
 
 std::span<const Signal> signals() noexcept;

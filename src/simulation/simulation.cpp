@@ -27,6 +27,8 @@ Simulation::Simulation(const Model& m, const RunOptions& options)
       inputs_(make_external_inputs(m)),
       events_(m, r_.final_state),
       steps_per_sample_(static_cast<std::uint64_t>(std::llround(m.output_interval / m.time_step))),
+      steps_to_sample_(steps_per_sample_),
+      time_end_(m.time_limit - 0.5 * m.time_step),
       distance_end_(m.initial_position + m.distance_limit) {
   if (options_.record) {
     r_.recording.emplace(m);
@@ -60,9 +62,11 @@ bool Simulation::step() {
   statistics_update(m_, s, out_, result.step_fraction * m_.time_step, r_.statistics);
   const bool stopped = result.status == StepStatus::standstill;
   events_.update(m_, s, out_, stopped, r_.events);
-  const bool out_of_time = s.time >= m_.time_limit - 0.5 * m_.time_step;
+  const bool out_of_time = s.time >= time_end_;
   const bool out_of_track = s.position >= distance_end_;
-  if (stopped || out_of_time || out_of_track || s.step_count % steps_per_sample_ == 0) sample();
+  const bool on_sample = --steps_to_sample_ == 0;
+  if (on_sample) steps_to_sample_ = steps_per_sample_;
+  if (stopped || out_of_time || out_of_track || on_sample) sample();
   if (stopped) {
     r_.reason = EndReason::standstill;
   } else if (out_of_time || out_of_track) {

@@ -50,8 +50,11 @@ class Simulation {
   ExternalInputs inputs_;
   EventDetector events_;
   // Samples fall on multiples of the output interval, counted in steps so
-  // that no rounding drift accumulates.
+  // that no rounding drift accumulates, and counted down so that a step
+  // costs no division.
   std::uint64_t steps_per_sample_;
+  std::uint64_t steps_to_sample_;
+  double time_end_;  // the time limit, less half a step
   double distance_end_;
   bool finished_ = false;
 };
