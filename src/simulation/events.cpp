@@ -1,5 +1,7 @@
 #include "simulation/events.hpp"
 
+#include <span>
+
 namespace labrador {
 
 std::string_view event_name(EventKind k) noexcept {
@@ -71,33 +73,33 @@ EventDetector::EventDetector(const Model& m, const State& initial)
 void EventDetector::update(const Model& m, const State& s, const StepOutputs& o, bool standstill,
                            std::vector<RunEvent>& events) {
   // Each loop only compares; what changed is logged out of line, so that the
-  // common step, where nothing changes, stays a short run of loads.
-  for (std::size_t c = 0; c < m.channel_count; ++c) {
-    const WspState& w = s.wsp[c];
-    if (w.releases != releases_[c] || w.reapplications != reapplications_[c] ||
-        w.dynamic_brake_isolated != static_cast<bool>(isolated_[c])) {
+  // common step, where nothing changes, stays a short run of loads. The
+  // arrays are taken into locals once: the logging calls could otherwise
+  // change them, as far as the compiler knows, and it would reload each
+  // vector's bounds at every iteration.
+  const std::span<const WspState> wsp = s.wsp;
+  const int* releases = releases_.data();
+  const int* reapplications = reapplications_.data();
+  const char* isolated = isolated_.data();
+  for (std::size_t c = 0; c < wsp.size(); ++c) {
+    if (wsp[c].releases != releases[c] || wsp[c].reapplications != reapplications[c] ||
+        wsp[c].dynamic_brake_isolated != static_cast<bool>(isolated[c])) {
       channel_changed(m, s, c, events);
     }
   }
-  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+  const std::span<const WheelsetOutputs> wheelsets = o.wheelsets;
+  const char* was_locked = locked_.data();
+  for (std::size_t j = 0; j < wheelsets.size(); ++j) {
     // §2.9: once the train is at rest every braked wheel is held at ω = 0,
     // which is no lock: the stop ends the locks in progress.
-    const bool locked = o.wheelsets[j].locked && !standstill;
-    if (locked != static_cast<bool>(locked_[j])) {
-      events.push_back({s.time, s.position, locked ? EventKind::lock_start : EventKind::lock_end, j,
-                        static_cast<std::size_t>(m.wheelsets[j].vehicle)});
-      locked_[j] = locked;
-    }
+    const bool locked = wheelsets[j].locked && !standstill;
+    if (locked != static_cast<bool>(was_locked[j])) lock_changed(m, s, j, locked, events);
   }
   // §3.7: sanders, named by the wheelset they sand.
-  for (std::size_t k = 0; k < m.sanders.size(); ++k) {
-    const bool laying = s.sanders[k].laying;
-    if (laying != static_cast<bool>(laying_[k])) {
-      const std::size_t j = m.sanders[k].wheelset;
-      events.push_back({s.time, s.position, laying ? EventKind::sander_on : EventKind::sander_off, j,
-                        static_cast<std::size_t>(m.wheelsets[j].vehicle)});
-      laying_[k] = laying;
-    }
+  const std::span<const SanderState> sanders = s.sanders;
+  const char* was_laying = laying_.data();
+  for (std::size_t k = 0; k < sanders.size(); ++k) {
+    if (sanders[k].laying != static_cast<bool>(was_laying[k])) sander_changed(m, s, k, events);
   }
   // §2.1: segment boundaries under the leading wheelset.
   const std::size_t adhesion = m.adhesion.index_at(s.position, adhesion_segment_);
@@ -110,6 +112,21 @@ void EventDetector::update(const Model& m, const State& s, const StepOutputs& o,
     events.push_back({s.time, s.position, EventKind::gradient_segment, gradient, 0});
     gradient_segment_ = gradient;
   }
+}
+
+void EventDetector::lock_changed(const Model& m, const State& s, std::size_t j, bool locked,
+                                 std::vector<RunEvent>& events) {
+  events.push_back({s.time, s.position, locked ? EventKind::lock_start : EventKind::lock_end, j,
+                    static_cast<std::size_t>(m.wheelsets[j].vehicle)});
+  locked_[j] = locked;
+}
+
+void EventDetector::sander_changed(const Model& m, const State& s, std::size_t k, std::vector<RunEvent>& events) {
+  const bool laying = s.sanders[k].laying;
+  const std::size_t j = m.sanders[k].wheelset;
+  events.push_back({s.time, s.position, laying ? EventKind::sander_on : EventKind::sander_off, j,
+                    static_cast<std::size_t>(m.wheelsets[j].vehicle)});
+  laying_[k] = laying;
 }
 
 void EventDetector::channel_changed(const Model& m, const State& s, std::size_t c, std::vector<RunEvent>& events) {

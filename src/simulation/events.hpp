@@ -56,8 +56,10 @@ class EventDetector {
   void update(const Model& m, const State& s, const StepOutputs& o, bool standstill, std::vector<RunEvent>& events);
 
  private:
-  // Logs what changed on WSP channel `c` since the last step.
+  // Log what changed since the last step: on WSP channel `c`, wheelset `j`, sander `k`.
   void channel_changed(const Model& m, const State& s, std::size_t c, std::vector<RunEvent>& events);
+  void lock_changed(const Model& m, const State& s, std::size_t j, bool locked, std::vector<RunEvent>& events);
+  void sander_changed(const Model& m, const State& s, std::size_t k, std::vector<RunEvent>& events);
 
   std::vector<std::size_t> channel_vehicle_;  // per channel
   std::vector<int> releases_;                 // per channel
