@@ -1,7 +1,5 @@
 #include "simulation/events.hpp"
 
-#include <span>
-
 namespace labrador {
 
 std::string_view event_name(EventKind k) noexcept {
@@ -60,9 +58,7 @@ std::string_view subject_name(EventSubject s) noexcept {
 
 EventDetector::EventDetector(const Model& m, const State& initial)
     : channel_vehicle_(m.channel_count),
-      releases_(m.channel_count, 0),
-      reapplications_(m.channel_count, 0),
-      isolated_(m.channel_count, 0),
+      channels_(m.channel_count),
       locked_(m.wheelsets.size(), 0),
       laying_(m.sanders.size(), 0),
       adhesion_segment_(m.adhesion.index_at(initial.position)),
@@ -73,33 +69,34 @@ EventDetector::EventDetector(const Model& m, const State& initial)
 void EventDetector::update(const Model& m, const State& s, const StepOutputs& o, bool standstill,
                            std::vector<RunEvent>& events) {
   // Each loop only compares; what changed is logged out of line, so that the
-  // common step, where nothing changes, stays a short run of loads. The
-  // arrays are taken into locals once: the logging calls could otherwise
-  // change them, as far as the compiler knows, and it would reload each
-  // vector's bounds at every iteration.
-  const std::span<const WspState> wsp = s.wsp;
-  const int* releases = releases_.data();
-  const int* reapplications = reapplications_.data();
-  const char* isolated = isolated_.data();
-  for (std::size_t c = 0; c < wsp.size(); ++c) {
-    if (wsp[c].releases != releases[c] || wsp[c].reapplications != reapplications[c] ||
-        wsp[c].dynamic_brake_isolated != static_cast<bool>(isolated[c])) {
+  // common step, where nothing changes, stays a short run of loads. Range-for
+  // and pointers taken once keep the arrays' bounds in registers: the logging
+  // calls could change the vectors, as far as the compiler knows, and indexing
+  // them would reload their bounds at every iteration.
+  const ChannelSeen* seen = channels_.data();
+  std::size_t c = 0;
+  for (const WspState& w : s.wsp) {
+    if (w.releases != seen[c].releases || w.reapplications != seen[c].reapplications ||
+        w.dynamic_brake_isolated != seen[c].isolated) {
       channel_changed(m, s, c, events);
     }
+    ++c;
   }
-  const std::span<const WheelsetOutputs> wheelsets = o.wheelsets;
   const char* was_locked = locked_.data();
-  for (std::size_t j = 0; j < wheelsets.size(); ++j) {
+  std::size_t j = 0;
+  for (const WheelsetOutputs& w : o.wheelsets) {
     // §2.9: once the train is at rest every braked wheel is held at ω = 0,
     // which is no lock: the stop ends the locks in progress.
-    const bool locked = wheelsets[j].locked && !standstill;
+    const bool locked = w.locked && !standstill;
     if (locked != static_cast<bool>(was_locked[j])) lock_changed(m, s, j, locked, events);
+    ++j;
   }
   // §3.7: sanders, named by the wheelset they sand.
-  const std::span<const SanderState> sanders = s.sanders;
   const char* was_laying = laying_.data();
-  for (std::size_t k = 0; k < sanders.size(); ++k) {
-    if (sanders[k].laying != static_cast<bool>(was_laying[k])) sander_changed(m, s, k, events);
+  std::size_t k = 0;
+  for (const SanderState& sander : s.sanders) {
+    if (sander.laying != static_cast<bool>(was_laying[k])) sander_changed(m, s, k, events);
+    ++k;
   }
   // §2.1: segment boundaries under the leading wheelset.
   const std::size_t adhesion = m.adhesion.index_at(s.position, adhesion_segment_);
@@ -135,12 +132,13 @@ void EventDetector::channel_changed(const Model& m, const State& s, std::size_t 
   const auto add = [&](EventKind kind) { events.push_back({s.time, s.position, kind, c, vehicle}); };
   // §3.6: the controller counts its cycles; one event per count, so the log
   // and the summary's counters agree by construction.
-  for (; releases_[c] < w.releases; ++releases_[c]) add(EventKind::wsp_release);
-  for (; reapplications_[c] < w.reapplications; ++reapplications_[c]) add(EventKind::wsp_reapply);
+  ChannelSeen& seen = channels_[c];
+  for (; seen.releases < w.releases; ++seen.releases) add(EventKind::wsp_release);
+  for (; seen.reapplications < w.reapplications; ++seen.reapplications) add(EventKind::wsp_reapply);
   // §2.6: isolation is latched; it matters only where a dynamic brake is fitted.
-  if (w.dynamic_brake_isolated && !isolated_[c] && channel_has_dynamic_brake(m, c))
+  if (w.dynamic_brake_isolated && !seen.isolated && channel_has_dynamic_brake(m, c))
     add(EventKind::dynamic_brake_isolated);
-  isolated_[c] = w.dynamic_brake_isolated;
+  seen.isolated = w.dynamic_brake_isolated;
 }
 
 std::size_t expected_event_count(const Model& m) noexcept {

@@ -61,10 +61,15 @@ class EventDetector {
   void lock_changed(const Model& m, const State& s, std::size_t j, bool locked, std::vector<RunEvent>& events);
   void sander_changed(const Model& m, const State& s, std::size_t k, std::vector<RunEvent>& events);
 
+  // What a WSP channel's counters and latch were at the last step.
+  struct ChannelSeen {
+    int releases = 0;
+    int reapplications = 0;
+    bool isolated = false;
+  };
+
   std::vector<std::size_t> channel_vehicle_;  // per channel
-  std::vector<int> releases_;                 // per channel
-  std::vector<int> reapplications_;           // per channel
-  std::vector<char> isolated_;                // per channel
+  std::vector<ChannelSeen> channels_;         // per channel
   std::vector<char> locked_;                  // per wheelset
   std::vector<char> laying_;                  // per sander
   std::size_t adhesion_segment_ = 0;
