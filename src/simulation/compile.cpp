@@ -251,8 +251,7 @@ void compile_vehicles(const Scenario& sc, Model& m) {
       wm.min_reference_speed = vp.wheelset.contact.min_reference_speed;
       wm.wheel_load = wheel_load;
       wm.polach = polach_scale(geometry, wm.shear_modulus, wheel_load);
-      wm.max_pressure = max_contact_pressure(wheel_load, geometry.a, geometry.b);
-      wm.temperature_scale = contact_temperature_scale(wm.thermal, wm.max_pressure, geometry.a);
+      wm.temperature_scale = contact_temperature_scale(wm.thermal, geometry, wheel_load);
       wm.vehicle = static_cast<int>(vi);
       wm.offset = vehicle_offsets_m[vi] + offsets[k];
       const bool is_motored = motored.empty() || motored.count(number) > 0;

@@ -138,14 +138,19 @@ double max_contact_pressure(double normal_load, double a, double b) noexcept {
   return 3.0 * normal_load / (2.0 * pi * a * b);
 }
 
-double contact_temperature_scale(const ContactThermalParams& p, double max_pressure, double a) noexcept {
+namespace {
+double temperature_scale(const ContactThermalParams& p, double max_pressure, double a) noexcept {
   return 2.26 * max_pressure / p.conductivity * std::sqrt(a * p.diffusivity / pi);
+}
+}  // namespace
+
+double contact_temperature_scale(const ContactThermalParams& p, const ContactGeometry& g, double normal_load) noexcept {
+  return temperature_scale(p, max_contact_pressure(normal_load, g.a, g.b), g.a);
 }
 
 double contact_temperature(const ContactThermalParams& p, double max_pressure, double friction_coefficient, double a,
                            double speed, double slip_ratio) noexcept {
-  return contact_temperature(contact_temperature_scale(p, max_pressure, a), p.cap, friction_coefficient, speed,
-                             slip_ratio);
+  return contact_temperature(temperature_scale(p, max_pressure, a), p.cap, friction_coefficient, speed, slip_ratio);
 }
 
 }  // namespace labrador

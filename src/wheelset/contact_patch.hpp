@@ -96,8 +96,8 @@ double contact_temperature(const ContactThermalParams& p, double max_pressure, d
                            double speed, double slip_ratio) noexcept;
 
 // eq. (14) in two factors: 2.26·P_m/K·(a·α/π)^½, fixed by the contact and its
-// load [K·(s/m)^½], and the rest, evaluated on every wheelset-step.
-double contact_temperature_scale(const ContactThermalParams& p, double max_pressure, double a) noexcept;
+// load Q (P_m of eq. 15) [K·(s/m)^½], and the rest, evaluated on every wheelset-step.
+double contact_temperature_scale(const ContactThermalParams& p, const ContactGeometry& g, double normal_load) noexcept;
 
 [[nodiscard]] inline double contact_temperature(double scale, double cap, double friction_coefficient, double speed,
                                                 double slip_ratio) noexcept {

@@ -105,7 +105,6 @@ struct WheelsetModel {
   double min_reference_speed = 0.01;
   double wheel_load = 0.0;           // Q of one wheel [N] (static: half the wheelset load)
   PolachScale polach;                // of `geometry` at the static `wheel_load`, eqs. (9)–(10)
-  double max_pressure = 0.0;         // P_m, eq. (15) [Pa]
   double temperature_scale = 0.0;    // 2.26·P_m/K·(aα/π)^½ of eq. (14) at `wheel_load` [K·(s/m)^½]
   int vehicle = 0;                   // index of its vehicle
   double offset = 0.0;               // distance behind the leading wheelset of the train [m]
@@ -165,8 +164,7 @@ inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInput
   const double total_torque = s.friction_torque + dynamic_torque;
 
   // §2.9 with §2.5: backward-Euler wheel update through the Polach contact.
-  // Hertz: with the load the semi-axes grow as Q^(1/3), a/b (so c11) stays;
-  // P_m and a with them, so eq. (14)'s factor P_m·a^½ as Q^(1/2).
+  // Hertz: with the load the semi-axes grow as Q^(1/3), a/b (so c11) stays.
   const double wheel_load = m.wheel_load * in.load_ratio;
   double temperature_scale = m.temperature_scale;
   WheelContact contact{in.adhesion, m.polach, 2, m.min_reference_speed, m.polach_kernel};
@@ -175,8 +173,8 @@ inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInput
     ContactGeometry geometry = m.geometry;
     geometry.a *= scale;
     geometry.b *= scale;
-    temperature_scale *= scale * std::sqrt(scale);
     contact.scale = polach_scale(geometry, m.shear_modulus, wheel_load);
+    temperature_scale = contact_temperature_scale(m.thermal, geometry, wheel_load);
   }
   // Start the solver from the creepage extrapolated from the last two steps.
   const double predicted = 2.0 * s.creepage - s.creepage_before;

@@ -115,8 +115,7 @@ WheelsetModel wheelset_model() {
   m.polach = polach_scale(geometry, G, Q);
   m.min_reference_speed = contact.min_reference_speed;
   m.wheel_load = Q;
-  m.max_pressure = max_contact_pressure(Q, geometry.a, geometry.b);
-  m.temperature_scale = contact_temperature_scale(m.thermal, m.max_pressure, geometry.a);
+  m.temperature_scale = contact_temperature_scale(m.thermal, geometry, Q);
   return m;
 }
 
@@ -162,9 +161,9 @@ TEST(WheelsetStep, ReleasingTheBrakeUnlocksTheWheelsetAndItRollsAgain) {
   EXPECT_NEAR(s.angular_speed, V / wheel.radius, 1e-2);
 }
 
-// The step scales eq. (14)'s factor with the load (P_m and a as Q^(1/3)),
-// rather than recomputing it: it must agree with eq. (14) for the Hertz
-// contact at the transferred load, sliding or not.
+// Eq. (14)'s factor is compiled once at the static load; under load transfer
+// the step must use the Hertz contact at the transferred load (P_m and a as
+// Q^(1/3)), sliding or not.
 TEST(WheelsetStep, ItsContactTemperatureIsEquation14AtTheTransferredLoad) {
   const WheelsetModel m = wheelset_model();
   for (const double ratio : {1.0, 0.7, 1.35}) {
