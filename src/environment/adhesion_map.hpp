@@ -137,22 +137,29 @@ struct RailConditioning {
   return left;
 }
 
-// The cells of a run's map (in its State), over [origin, origin + n/cells_per_metre).
+// The cells of a run's map (in its State), over [origin, origin + length/cells_per_metre).
+// `cells` holds the cells from the origin to the last one written; those
+// beyond it are clean rail. A run reserves all `length` of them but touches
+// only the ones its wheelsets pass: a 20 km map is 960 kB, a stop 1–2 km.
 struct AdhesionMapState {
   double origin = 0.0;
   double cells_per_metre = 2.0;  // 1/resolution: a product, not a quotient, on every lookup
+  std::size_t length = 0;        // cells in the map
   std::vector<RailConditioning> cells;
 
-  // The cell holding x, −1 before the map, cells.size() beyond it. Clamped
+  // The cell holding x, −1 before the map, `length` beyond it. Clamped
   // before the cast, which is undefined for a value no integer can hold: a
-  // position that went non-finite is written once before the run ends.
+  // position that went non-finite is written once before the run ends. For
+  // t ≥ 0 the cast's truncation is floor(t); std::floor would be a call on
+  // baseline x86-64 (no SSE4.1 roundsd), twice in every wheelset-step.
   [[nodiscard]] std::ptrdiff_t index(double x) const noexcept {
-    const double i = std::floor((x - origin) * cells_per_metre);
-    if (!(i >= 0.0)) return -1;
-    return static_cast<std::ptrdiff_t>(std::min(i, static_cast<double>(cells.size())));
+    const double t = (x - origin) * cells_per_metre;
+    if (!(t >= 0.0)) return -1;
+    return static_cast<std::ptrdiff_t>(std::min(t, static_cast<double>(length)));
   }
   [[nodiscard]] RailConditioning read(double x) const noexcept { return read_cell(index(x)); }
-  // What cell i (an index as above) holds: nothing before or beyond the map.
+  // What cell i (an index as above) holds: nothing before or beyond the map,
+  // or where no wheelset has written yet.
   [[nodiscard]] RailConditioning read_cell(std::ptrdiff_t i) const noexcept {
     return i >= 0 && i < static_cast<std::ptrdiff_t>(cells.size()) ? cells[static_cast<std::size_t>(i)]
                                                                    : RailConditioning{};
@@ -163,12 +170,14 @@ struct AdhesionMapState {
     write_cells(index(from), index(to), left);
   }
   // The same from cell index(from), which the step has found already, to
-  // cell index(to): the cells [from, to) within the map.
+  // cell index(to): the cells [from, to) within the map. With `length` cells
+  // reserved (initial_state) the written part grows without allocating.
   void write_cells(std::ptrdiff_t from, std::ptrdiff_t to, RailConditioning left) noexcept {
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(cells.size());
-    for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(from, 0); i < std::min(to, n); ++i) {
-      cells[static_cast<std::size_t>(i)] = left;
-    }
+    const std::ptrdiff_t begin = std::max<std::ptrdiff_t>(from, 0);
+    if (to <= begin) return;  // moved within its cell (most steps), or before the map
+    const auto end = static_cast<std::size_t>(to);
+    if (end > cells.size()) cells.resize(end);
+    std::fill(cells.begin() + begin, cells.begin() + to, left);
   }
 };
 

@@ -17,7 +17,8 @@ State initial_state(const Model& m) {
   s.sanders.assign(m.sanders.size(), SanderState{});
   s.adhesion_map.origin = m.map_origin;
   s.adhesion_map.cells_per_metre = 1.0 / m.conditioning.resolution;
-  s.adhesion_map.cells.assign(m.map_cells, RailConditioning{});
+  s.adhesion_map.length = m.map_cells;
+  s.adhesion_map.cells.reserve(m.map_cells);  // untouched until a wheelset writes there
   return s;
 }
 

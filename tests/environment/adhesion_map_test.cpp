@@ -168,6 +168,7 @@ AdhesionMapState map() {
   AdhesionMapState m;
   m.origin = 10.0;
   m.cells_per_metre = 2.0;
+  m.length = 8;
   m.cells.assign(8, RailConditioning{});
   for (std::size_t i = 0; i < m.cells.size(); ++i) m.cells[i] = {0.001 * static_cast<double>(i + 1), 0.0};
   return m;
@@ -240,6 +241,27 @@ TEST(AdhesionMap, SuccessiveStepsWriteEachCellPassed) {
   }
   // Last position 13.61 m, in cell 7: cells 0–6 written.
   for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(written(m, i), i < 7) << "cell " << i;
+}
+
+// The written part grows as wheelsets write; the cells beyond it, and those it
+// skipped, read as clean rail.
+TEST(AdhesionMap, WritingBeyondTheWrittenPartLeavesTheCellsSkippedClean) {
+  AdhesionMapState m;
+  m.origin = 10.0;
+  m.cells_per_metre = 2.0;
+  m.length = 8;
+  m.cells.reserve(m.length);
+  EXPECT_EQ(m.read(12.0).sand, 0.0);
+  m.write_behind(11.2, 12.7, mark);  // cells 2, 3, 4
+  EXPECT_EQ(m.cells.size(), 5u);
+  for (std::size_t i = 0; i < 8; ++i) {
+    const double x = 10.25 + 0.5 * static_cast<double>(i);
+    EXPECT_EQ(m.read(x).cleaning, i >= 2 && i <= 4 ? 0.5 : 0.0) << "cell " << i;
+  }
+  m.write_behind(12.7, 30.0, mark);  // cells 5, 6, 7: clamped at the map's end
+  EXPECT_EQ(m.cells.size(), 8u);
+  EXPECT_EQ(m.read(13.9).cleaning, 0.5);
+  EXPECT_EQ(m.read(14.1).cleaning, 0.0);
 }
 
 }  // namespace

@@ -105,5 +105,21 @@ TEST(Sanding, ResultsConvergeAsTheMapIsRefined) {
   }
 }
 
+// The map is reserved for the whole distance limit (20 km: 40,000 cells) but
+// written, and so touched, only where the train has been; it grows in place.
+TEST(Sanding, TheAdhesionMapIsWrittenOnlyWhereTheTrainHasBeen) {
+  const auto s = testing::load(fig7(""));
+  const RunResult r = run(s.model, {false});
+  const AdhesionMapState& map = r.final_state.adhesion_map;
+  ASSERT_EQ(map.length, s.model.map_cells);
+  EXPECT_GT(map.cells.size(), 0u);
+  EXPECT_LE(static_cast<double>(map.cells.size()), (r.final_state.position - map.origin) * map.cells_per_metre + 1.0);
+  EXPECT_LT(map.cells.size(), map.length / 4);
+  EXPECT_GE(map.cells.capacity(), map.length);
+  // Sand was left behind the sanded wheelset, and what lies past the written part reads clean.
+  EXPECT_TRUE(std::any_of(map.cells.begin(), map.cells.end(), [](const RailConditioning& c) { return c.sand > 0.0; }));
+  EXPECT_EQ(map.read_cell(static_cast<std::ptrdiff_t>(map.cells.size())).sand, 0.0);
+}
+
 }  // namespace
 }  // namespace labrador
