@@ -8,8 +8,10 @@
 # the 4-car EMU (scenarios/benchmark/; each case in its own process so the peak
 # memory is the case's own, pinned to one core with taskset where available),
 # what writing the 4-car stop's time series costs (labrador_bench_outputs, and
-# whole `labrador run` processes writing CSV and HDF5), then the Google
-# Benchmark micro-benchmarks, and prints Markdown tables and the issue's
+# whole `labrador run` processes writing CSV and HDF5), start-up and whole
+# processes of the default scenario (labrador_bench_process: CPU time of each
+# process, against the floor of a static process that only exits), then the
+# Google Benchmark micro-benchmarks, and prints Markdown tables and the issue's
 # targets, each PASS or MISS with the measured value. Nothing is
 # written to the source tree; timings are not part of the tests (noisy machines).
 #
@@ -33,7 +35,7 @@ else
   fi
 fi
 cmake --build "$build_dir" -j"$(nproc)" --target labrador_bench_stop labrador_bench_micro labrador_bench_outputs \
-  labrador_cli >&2
+  labrador_bench_process labrador_cli >&2
 
 pin=()
 if command -v taskset >/dev/null 2>&1; then pin=(taskset -c 0); fi
@@ -64,6 +66,13 @@ whole_run() {
 }
 whole_csv=$(whole_run csv)
 whole_hdf5=$(whole_run hdf5)
+
+echo "bench.sh: start-up and whole processes ..." >&2
+process() { "${pin[@]}" "$build_dir/labrador_bench_process" "$@"; }
+floor=$(process --runs 50 -- "$build_dir/labrador_bench_process" --exit)
+startup=$(process --runs 50 -- "$build_dir/labrador" check scenarios/default.toml)
+whole_speed=$(process --runs 20 -- "$build_dir/labrador" run --set 'simulation.outputs=["speed"]' -q --force \
+  -o "$tmp/speed")
 
 echo "bench.sh: micro-benchmarks ..." >&2
 micro=$("${pin[@]}" "$build_dir/labrador_bench_micro" --benchmark_min_time="$micro_min_time" 2>&1)
@@ -133,6 +142,28 @@ check "writing every signal as HDF5 ≤ 25 % of the simulation (CPU)" "$(awk -v 
   "$(awk -v r="$h5_ratio" 'BEGIN { printf "%.0f %%", r * 100 }')"
 
 echo
+echo "## Start-up and whole process: the default scenario (2 cars, 90 mph, wet patch)"
+echo
+echo "labrador_bench_process: medians over the runs of each process's CPU time (user + system), wall time and minor page faults."
+echo
+echo "| process | runs | CPU ms | wall ms | page faults |"
+echo "|---|---|---|---|---|"
+process_row() {
+  awk -v what="$1" -v n="$(json_field "$2" runs)" -v cpu="$(json_field "$2" cpu_ms)" -v wall="$(json_field "$2" wall_ms)" \
+      -v faults="$(json_field "$2" page_faults)" 'BEGIN { printf "| %s | %d | %.2f | %.2f | %d |\n", what, n, cpu, wall, faults }'
+}
+process_row "a static process that only exits (the floor)" "$floor"
+process_row "\`labrador check scenarios/default.toml\`: all before the first step but the output directory" "$startup"
+process_row "\`labrador run\` of the default, only \`speed\` recorded" "$whole_speed"
+echo
+startup_ms=$(json_field "$startup" cpu_ms)
+whole_ms=$(json_field "$whole_speed" cpu_ms)
+check "issue 12: start-up ≤ 3 ms (CPU)" "$(awk -v t="$startup_ms" 'BEGIN { print (t <= 3) }')" \
+  "$(awk -v t="$startup_ms" -v f="$(json_field "$floor" cpu_ms)" 'BEGIN { printf "%.2f ms, %.2f ms above the floor", t, t - f }')"
+check "issue 12: whole process, default with only speed recorded, ≤ 10 ms (CPU)" "$(awk -v t="$whole_ms" 'BEGIN { print (t <= 10) }')" \
+  "$(awk -v t="$whole_ms" 'BEGIN { printf "%.1f ms", t }')"
+
+echo
 echo "## Micro-benchmarks"
 echo
 echo '```'
@@ -144,4 +175,7 @@ echo
 echo '```'
 for c in "${cases[@]}"; do echo "${result[$c]}"; done
 echo "$outputs"
+echo "$floor"
+echo "$startup"
+echo "$whole_speed"
 echo '```'
