@@ -3,43 +3,77 @@
 //
 // Why: the library's exp and atan are out-of-line calls that handle every
 // input (signs, subnormals, errno); the creep force of eq. (8)–(9) needs only
-// z ≥ 0 and y ≥ 0, on every Newton iteration of every wheelset-step. Both
-// functions are the classic fdlibm/Cephes reductions and rational forms (as
-// in Go's math package): relative error within 2.3e-16 of the C library's
+// z ≥ 0 and y ≥ 0, on every Newton iteration of every wheelset-step. The exp
+// is Tang's table-driven method, which needs no division (divisions are what
+// the wheel solver waits on, README "Performance"); the atan is Cephes'
+// reduction and rational form (as in Go's math package). Both have a relative
+// error within 2.3e-16 of the C library's
 // over their whole domain (e^(−z) is 0 beyond z = 708, where the true value is
 // subnormal); tests/wheelset/polach_kernel_test.cpp checks that bound on
 // dense grids. NaN propagates.
 #pragma once
 
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <numbers>
 
 namespace labrador::bounded {
 
-// e^(−z) for z ≥ 0 (fdlibm's exp): z = k·ln2 − r with |r| ≤ ln2/2, e^(−r) by
-// the rational form R(r) of fdlibm (error < 1 ulp), scaled by 2^(−k).
+namespace detail {
+
+// 2^(j/128) for j = 0…127 as hi + lo: hi a double, lo the rest to about 2^-59
+// of the value. From the Taylor series of e^(j·ln2/128) in long double (64-bit
+// significand) at compile time: a table, not 128 calls at start-up.
+struct TwoPowers {
+  double hi[128];
+  double lo[128];
+};
+consteval TwoPowers two_powers() {
+  TwoPowers t{};
+  constexpr long double ln2 = 0.693147180559945309417232121458176568L;
+  for (int j = 0; j < 128; ++j) {
+    const long double x = ln2 * j / 128;
+    long double term = 1.0L;
+    long double sum = 1.0L;
+    for (int n = 1; n < 30; ++n) {
+      term *= x / n;
+      sum += term;
+    }
+    t.hi[j] = static_cast<double>(sum);
+    t.lo[j] = static_cast<double>(sum - t.hi[j]);
+  }
+  return t;
+}
+inline constexpr TwoPowers two_power_table = two_powers();
+
+}  // namespace detail
+
+// e^(−z) for z ≥ 0, without a division (Tang's table method): −z = (128m + j)·ln2/128 + r,
+// |r| ≤ ln2/256, so e^(−z) = 2^m · 2^(j/128) · e^r, with e^r − 1 by its Taylor
+// polynomial of degree 5 (truncation below 6e-19) and 2^(j/128) from the table
+// as hi + lo. Error: about half an ulp beyond the rounding of the last sum.
 inline double exp_negative(double z) noexcept {
   if (!(z < 708.0)) return z == z ? 0.0 : z;  // e^(−708) is the smallest normal; NaN stays NaN
-  constexpr double ln2_hi = 6.93147180369123816490e-01;
-  constexpr double ln2_lo = 1.90821492927058770002e-10;
-  constexpr double P1 = 1.66666666666666657415e-01;
-  constexpr double P2 = -2.77777777770155933842e-03;
-  constexpr double P3 = 6.61375632143793436117e-05;
-  constexpr double P4 = -1.65339022054652515390e-06;
-  constexpr double P5 = 4.13813679705723846039e-08;
-  // k = round(−z/ln2) by the 1.5·2^52 shifter (round to nearest, |k| < 2^51).
+  // ln2/128 in two parts; hi has 32 significant bits, so kd·hi is exact for |kd| < 2^21.
+  constexpr double ln2_hi = 6.93147180369123816490e-01 / 128.0;
+  constexpr double ln2_lo = 1.90821492927058770002e-10 / 128.0;
+  constexpr double per_ln2 = 128.0 * std::numbers::log2e;
+  // k = round(−z·128/ln2) by the 1.5·2^52 shifter (round to nearest, |k| < 2^51).
   constexpr double shifter = 0x1.8p52;
-  const double kd = (-z * std::numbers::log2e + shifter) - shifter;
-  const double hi = -z - kd * ln2_hi;
-  const double lo = kd * ln2_lo;
-  const double r = hi - lo;
-  const double t = r * r;
-  const double c = r - t * (P1 + t * (P2 + t * (P3 + t * (P4 + t * P5))));
-  const double y = 1.0 - ((lo - (r * c) / (2.0 - c)) - hi);
-  // 2^k, k ∈ [−1022, 0]: a normal number built from its exponent bits.
+  const double kd = (-z * per_ln2 + shifter) - shifter;
+  const double r = (-z - kd * ln2_hi) - kd * ln2_lo;
+  // Estrin's scheme, not Horner's: the exp is on the wheel solver's critical
+  // path, and the two halves of the polynomial are evaluated side by side.
+  const double r2 = r * r;
+  const double p = (r + r2 * (0.5 + r * (1.0 / 6.0))) + (r2 * r2) * (1.0 / 24.0 + r * (1.0 / 120.0));
   const auto k = static_cast<std::int64_t>(kd);
-  return y * std::bit_cast<double>(static_cast<std::uint64_t>(1023 + k) << 52);
+  const auto j = static_cast<std::size_t>(k & 127);
+  const std::int64_t m = k >> 7;  // floor(k/128) ∈ [−1022, 0]
+  const double two_j = detail::two_power_table.hi[j];
+  const double y = two_j + (detail::two_power_table.lo[j] + two_j * p);
+  // 2^m: a normal number built from its exponent bits.
+  return y * std::bit_cast<double>(static_cast<std::uint64_t>(1023 + m) << 52);
 }
 
 // atan(y) for y ≥ 0 (Cephes atan): reduced to |x| ≤ 0.66 by atan(y) =

@@ -114,8 +114,8 @@ struct WheelsetModel {
   std::size_t delay_begin = 0;       // its slots in the run's dead-time delay line
   std::size_t delay_length = 0;
   // The C library's exp and atan in the wheel solver (`reference`), or the
-  // inlined ones of wheelset/bounded_math.hpp (`fast`: 6 % fewer instructions
-  // but 7 % slower a stop on this machine, README "Performance"); both within
+  // inlined ones of wheelset/bounded_math.hpp (`fast`: 9 % fewer instructions
+  // a stop, but no faster on this machine, README "Performance"); both within
   // the accuracy guard of tests/simulation/kernel_guard_test.cpp.
   PolachKernel polach_kernel = PolachKernel::reference;
 };
