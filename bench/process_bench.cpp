@@ -13,7 +13,7 @@
 // A run that fails (non-zero exit) stops the benchmark with its status, so a
 // broken command is never timed. `--exit` returns at once: this executable is
 // static like `labrador`, so timing `labrador_bench_process --exit` gives what
-// fork and exec of a static process cost on this machine, the floor under any
+// starting any static process costs on this machine, the floor under any
 // start-up (README "Performance").
 #include <fcntl.h>
 #include <spawn.h>

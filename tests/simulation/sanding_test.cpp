@@ -106,7 +106,8 @@ TEST(Sanding, ResultsConvergeAsTheMapIsRefined) {
 }
 
 // The map is reserved for the whole distance limit (20 km: 40,000 cells) but
-// written, and so touched, only where the train has been; it grows in place.
+// written, and so touched, only where the train has been (that it grows
+// without allocating is the NoAllocation tests' check).
 TEST(Sanding, TheAdhesionMapIsWrittenOnlyWhereTheTrainHasBeen) {
   const auto s = testing::load(fig7(""));
   const RunResult r = run(s.model, {false});
