@@ -15,13 +15,20 @@
 # targets, each PASS or MISS with the measured value. Nothing is
 # written to the source tree; timings are not part of the tests (noisy machines).
 #
+# The stop cases run in rounds (each round every case once) and each case's
+# row is its median round: where a virtual machine's speed changes between
+# minutes, every case then sees the same mix of fast and slow minutes, and the
+# targets comparing cases (linear, flat) compare like with like.
+#
 # Environment: BUILD_DIR (build directory), BENCH_MIN_TIME (seconds of repeats
-# per stop case, default 2), MICRO_MIN_TIME (per micro-benchmark, default 0.2).
+# per stop case and round, default 1), BENCH_ROUNDS (default 3),
+# MICRO_MIN_TIME (per micro-benchmark, default 0.2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 build_dir=${BUILD_DIR:-build-bench}
-stop_min_time=${BENCH_MIN_TIME:-2}
+stop_min_time=${BENCH_MIN_TIME:-1}
+rounds=${BENCH_ROUNDS:-3}
 micro_min_time=${MICRO_MIN_TIME:-0.2}
 
 # Build (Release) if needed: configure a fresh directory, else check its type.
@@ -44,10 +51,18 @@ if command -v taskset >/dev/null 2>&1; then pin=(taskset -c 0); fi
 json_field() { sed -n "s/.*\"$2\":\([^,}]*\).*/\1/p" <<<"$1" | tr -d '"'; }
 
 cases=(1 2 4 8 12 emu4-4car)
-declare -A result
+declare -A rounds_of result
+for ((r = 1; r <= rounds; r++)); do
+  for c in "${cases[@]}"; do
+    echo "bench.sh: whole stop, round $r of $rounds, case $c ..." >&2
+    rounds_of[$c]+="$("${pin[@]}" "$build_dir/labrador_bench_stop" "$c" --min-time "$stop_min_time")"$'\n'
+  done
+done
+# A case's median round by ns per wheelset-step (the lower middle of an even count).
 for c in "${cases[@]}"; do
-  echo "bench.sh: whole stop, case $c ..." >&2
-  result[$c]=$("${pin[@]}" "$build_dir/labrador_bench_stop" "$c" --min-time "$stop_min_time")
+  result[$c]=$(while IFS= read -r line; do
+    if [[ -n "$line" ]]; then printf '%s %s\n' "$(json_field "$line" ns_per_wheelset_step)" "$line"; fi
+  done <<<"${rounds_of[$c]}" | sort -g | sed -n "$(((rounds + 1) / 2))p" | cut -d' ' -f2-)
 done
 
 echo "bench.sh: writing the time series ..." >&2
