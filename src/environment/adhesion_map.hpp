@@ -147,6 +147,21 @@ struct AdhesionMapState {
   std::size_t length = 0;        // cells in the map
   std::vector<RailConditioning> cells;
 
+  AdhesionMapState() = default;
+  // A copy reserves the whole map, as the original does, so that stepping a
+  // copied State (a benchmark's restart, a snapshot) allocates nothing either.
+  AdhesionMapState(const AdhesionMapState& other) { *this = other; }
+  AdhesionMapState& operator=(const AdhesionMapState& other) {
+    origin = other.origin;
+    cells_per_metre = other.cells_per_metre;
+    length = other.length;
+    cells.reserve(length);
+    cells.assign(other.cells.begin(), other.cells.end());
+    return *this;
+  }
+  AdhesionMapState(AdhesionMapState&&) noexcept = default;
+  AdhesionMapState& operator=(AdhesionMapState&&) noexcept = default;
+
   // The cell holding x, −1 before the map, `length` beyond it. Clamped
   // before the cast, which is undefined for a value no integer can hold: a
   // position that went non-finite is written once before the run ends. For

@@ -264,5 +264,27 @@ TEST(AdhesionMap, WritingBeyondTheWrittenPartLeavesTheCellsSkippedClean) {
   EXPECT_EQ(m.read(14.1).cleaning, 0.0);
 }
 
+// A copy keeps the whole map reserved: writing every cell of it moves nothing.
+TEST(AdhesionMap, ACopyGrowsInPlaceAsTheOriginalDoes) {
+  AdhesionMapState original;
+  original.origin = 10.0;
+  original.cells_per_metre = 2.0;
+  original.length = 8;
+  original.cells.reserve(original.length);
+  original.write_behind(10.2, 11.7, mark);  // cells 0, 1, 2
+  AdhesionMapState copy = original;
+  AdhesionMapState assigned;
+  assigned = original;
+  for (AdhesionMapState* m : {&copy, &assigned}) {
+    ASSERT_EQ(m->cells.size(), 3u);
+    EXPECT_GE(m->cells.capacity(), 8u);
+    const RailConditioning* storage = m->cells.data();
+    m->write_behind(11.7, 20.0, mark);
+    EXPECT_EQ(m->cells.size(), 8u);
+    EXPECT_EQ(m->cells.data(), storage);
+    for (std::size_t i = 0; i < 8; ++i) EXPECT_TRUE(written(*m, i)) << "cell " << i;
+  }
+}
+
 }  // namespace
 }  // namespace labrador
