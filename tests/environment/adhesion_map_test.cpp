@@ -163,14 +163,20 @@ TEST(SandLayer, OwnSanderBoostIsWhatItsSandAddsToTheLayer) {
 
 // ---- map cells ----------------------------------------------------------------
 
-// 8 cells of 0.5 m over [10, 14) m.
-AdhesionMapState map() {
+// 8 cells of 0.5 m over [10, 14) m, reserved as a run's map is and none written.
+AdhesionMapState clean_map() {
   AdhesionMapState m;
   m.origin = 10.0;
   m.cells_per_metre = 2.0;
   m.length = 8;
-  m.cells.assign(8, RailConditioning{});
-  for (std::size_t i = 0; i < m.cells.size(); ++i) m.cells[i] = {0.001 * static_cast<double>(i + 1), 0.0};
+  m.cells.reserve(m.length);
+  return m;
+}
+
+// The same with every cell written: sand 0.001, 0.002, … 0.008.
+AdhesionMapState map() {
+  AdhesionMapState m = clean_map();
+  for (std::size_t i = 0; i < m.length; ++i) m.cells.push_back({0.001 * static_cast<double>(i + 1), 0.0});
   return m;
 }
 
@@ -246,11 +252,7 @@ TEST(AdhesionMap, SuccessiveStepsWriteEachCellPassed) {
 // The written part grows as wheelsets write; the cells beyond it, and those it
 // skipped, read as clean rail.
 TEST(AdhesionMap, WritingBeyondTheWrittenPartLeavesTheCellsSkippedClean) {
-  AdhesionMapState m;
-  m.origin = 10.0;
-  m.cells_per_metre = 2.0;
-  m.length = 8;
-  m.cells.reserve(m.length);
+  AdhesionMapState m = clean_map();
   EXPECT_EQ(m.read(12.0).sand, 0.0);
   m.write_behind(11.2, 12.7, mark);  // cells 2, 3, 4
   EXPECT_EQ(m.cells.size(), 5u);
@@ -266,11 +268,7 @@ TEST(AdhesionMap, WritingBeyondTheWrittenPartLeavesTheCellsSkippedClean) {
 
 // A copy keeps the whole map reserved: writing every cell of it moves nothing.
 TEST(AdhesionMap, ACopyGrowsInPlaceAsTheOriginalDoes) {
-  AdhesionMapState original;
-  original.origin = 10.0;
-  original.cells_per_metre = 2.0;
-  original.length = 8;
-  original.cells.reserve(original.length);
+  AdhesionMapState original = clean_map();
   original.write_behind(10.2, 11.7, mark);  // cells 0, 1, 2
   AdhesionMapState copy = original;
   AdhesionMapState assigned;
