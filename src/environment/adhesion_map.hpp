@@ -190,8 +190,7 @@ struct AdhesionMapState {
   void write_cells(std::ptrdiff_t from, std::ptrdiff_t to, RailConditioning left) noexcept {
     const std::ptrdiff_t begin = std::max<std::ptrdiff_t>(from, 0);
     if (to <= begin) return;  // moved within its cell (most steps), or before the map
-    const auto end = static_cast<std::size_t>(to);
-    if (end > cells.size()) cells.resize(end);
+    if (to > static_cast<std::ptrdiff_t>(cells.size())) cells.resize(static_cast<std::size_t>(to));
     std::fill(cells.begin() + begin, cells.begin() + to, left);
   }
 };
