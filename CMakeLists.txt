@@ -56,12 +56,20 @@ endif()
 # labrador never reads errno after a math function. Without the errno path
 # sqrt is one instruction, and the compiler may move it out of the wheelset loop.
 add_compile_options(-fno-math-errno)
+# No a·b + c is fused into one FMA, whatever the target (-march=native, or the
+# AVX2 wheelset kernel), so that wheelsets side by side (wheelset/lanes.hpp)
+# give what one alone gives, to the last bit. GCC fuses by default in C++
+# where the target has FMA.
+add_compile_options(-ffp-contract=off)
 
 add_library(labrador_warnings INTERFACE)
 target_compile_options(labrador_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   # g++ 12 reports false -Wrestrict errors inside std::string's operator+ (GCC bug 105329);
   # clang has no such option.
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+  # The wheelset kernel's lanes (wheelset/lanes.hpp) are 32-byte vectors passed
+  # between inline functions of one build, never across a library's ABI.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 if(LABRADOR_WERROR)
   target_compile_options(labrador_warnings INTERFACE -Werror)
 endif()

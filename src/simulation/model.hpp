@@ -85,6 +85,13 @@ struct Model {
   double slide_creepage = 0.0;
   std::vector<Column> outputs;      // simulation.outputs resolved (simulation/output_selection.hpp)
   std::size_t delay_line_size = 0;  // total dead-time slots over all wheelsets
+  // exp and atan of eqs. (8)–(9) in every contact (wheelset/contact_patch.hpp):
+  // the bounded forms, within the accuracy guard of
+  // tests/simulation/kernel_guard_test.cpp and faster side by side.
+  PolachKernel polach_kernel = PolachKernel::fast;
+  // Wheelsets stepped side by side (wheelset/lanes.hpp): 2 (SSE2) or, where
+  // the processor has AVX2, 4. The results are the same to the last bit.
+  std::size_t lane_width = 2;
 };
 
 // The vehicle a WSP channel belongs to.

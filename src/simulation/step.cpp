@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "core/constants.hpp"
 #include "train/train.hpp"
 #include "vehicle/blending.hpp"
 #include "vehicle/load_transfer.hpp"
+#include "wheelset/lanes.hpp"
 #include "wheelset/sander.hpp"
 #include "wheelset/wsp.hpp"
 
@@ -191,6 +193,79 @@ void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcep
   }
 }
 
+// Per wheelset, what its step takes (§2.4): §2.8 the sander, on request of
+// the WSP & FB module, lays sand just ahead of its wheelset (Lawton's boost,
+// or rate/V kg per metre of track); §2.7 the demand's dead time, then the WSP
+// release at the cylinder.
+[[gnu::always_inline]] inline WheelsetLanes<double> wheelset_inputs(const Model& m, const ExternalInputs& external,
+                                                                    std::size_t j, State& s,
+                                                                    StepOutputs& out) noexcept {
+  const double dt = m.time_step;
+  const double v = s.speed;
+  const WheelsetModel& wm = m.wheelsets[j];
+  const WspState& wsp = s.wsp[wm.wsp_channel];
+  SanderOutputs sand;
+  if (wm.sander >= 0) {
+    const auto k = static_cast<std::size_t>(wm.sander);
+    const bool request = external_input(external.sanding_request, k).value_or(wsp.sanding_request);
+    sand = sander_update(m.sanders[k].params, {request, out.brake_demand, v}, dt, s.sanders[k]);
+  }
+  const RailConditioning& found = out.rail_found[j];
+  out.rail_under[j] = with_own_sand(m.conditioning, found, sand.boost, v > 0.0 ? sand.rate / v : 0.0);
+  const double boost = own_sand_boost(m.conditioning, found, out.rail_under[j], sand.boost);
+  out.sand_boost[j] = boost;
+  AdhesionCondition adhesion = m.adhesion.value(out.adhesion_segment[j]);
+  adhesion.mu0 = out.adhesion_in[j] + boost;
+  out.adhesion_in[j] = adhesion.mu0;
+
+  const double R = wm.wheel.radius;
+  const double delayed = delayed_demand(wm, out.friction_force_demand[j] * R, s.wheelsets[j], s);
+  const bool releasing = external_input(external.wsp_release, j).value_or(wsp.releasing);
+  const WheelsetInputs in{v, releasing ? 0.0 : delayed, out.dynamic_force_demand[j] * R, &adhesion,
+                          out.wheel_load[j] / (2.0 * wm.wheel_load)};
+  return wheelset_lanes(wm, in, s.wheelsets[j]);
+}
+
+// §2.4 for every wheelset, W at a time side by side (wheelset/lanes.hpp); a
+// last batch that is not full repeats its last wheelset in the lanes left
+// over. Returns Σ n·F, the train's braking force from the rails [N].
+template <std::size_t W>
+[[gnu::always_inline]] inline double wheelsets_stage(const Model& m, const ExternalInputs& external, State& s,
+                                                     StepOutputs& out) noexcept {
+  using L = lanes::Lanes<W>;
+  double wheel_rail_force = 0.0;
+  const std::size_t n = m.wheelsets.size();
+  for (std::size_t first = 0; first < n; first += W) {
+    const std::size_t count = std::min(W, n - first);
+    WheelsetLanes<L> batch;
+    WheelsetLanes<double> one;
+    for (std::size_t i = 0; i < W; ++i) {
+      if (i < count) one = wheelset_inputs(m, external, first + i, s, out);
+      zip_fields(batch, one, [i](L& lane, double x) { lane[i] = x; });
+    }
+    const BasicWheelsetOutputs<L> results = wheelset_step(batch, m.polach_kernel, m.time_step);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t j = first + i;
+      WheelsetState& w = s.wheelsets[j];
+      w.angular_speed = batch.angular_speed[i];
+      w.friction_torque = batch.friction_torque[i];
+      w.creepage = batch.creepage[i];
+      w.creepage_before = batch.creepage_before[i];
+      w.wheel_rail_force = batch.wheel_rail_force[i];
+      zip_fields(out.wheelsets[j], results,
+                 [i](auto& x, const auto& lane) { x = static_cast<std::remove_reference_t<decltype(x)>>(lane[i]); });
+      wheel_rail_force += out.wheelsets[j].wheel_rail_force;
+    }
+  }
+  return wheel_rail_force;
+}
+
+// The same, four at a time, on a processor with AVX2 (Model::lane_width).
+__attribute__((target("avx2"))) double wheelsets_avx2(const Model& m, const ExternalInputs& external, State& s,
+                                                      StepOutputs& out) noexcept {
+  return wheelsets_stage<4>(m, external, s, out);
+}
+
 }  // namespace
 
 void initial_outputs(const Model& m, const State& s, StepOutputs& out) noexcept {
@@ -215,41 +290,13 @@ StepResult step(const Model& m, const ExternalInputs& external, State& s, StepOu
     if (external.friction_force_demand[j]) out.friction_force_demand[j] = *external.friction_force_demand[j];
   }
 
-  double wheel_rail_force = 0.0;
   double gradient_force_sum = 0.0;
   for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
     gradient_force_sum += gradient_force(m.vehicles[vi].mass, out.vehicle_gradient[vi]);  // eq. (13)
   }
-  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
-    const WheelsetModel& wm = m.wheelsets[j];
-    const WspState& wsp = s.wsp[wm.wsp_channel];
-
-    // §2.8: the sander, on request of the WSP & FB module, lays sand just
-    // ahead of its wheelset: Lawton's boost, or rate/V kg per metre of track.
-    SanderOutputs sand;
-    if (wm.sander >= 0) {
-      const auto k = static_cast<std::size_t>(wm.sander);
-      const bool request = external_input(external.sanding_request, k).value_or(wsp.sanding_request);
-      sand = sander_update(m.sanders[k].params, {request, out.brake_demand, v}, dt, s.sanders[k]);
-    }
-    const RailConditioning& found = out.rail_found[j];
-    out.rail_under[j] = with_own_sand(m.conditioning, found, sand.boost, v > 0.0 ? sand.rate / v : 0.0);
-    const double boost = own_sand_boost(m.conditioning, found, out.rail_under[j], sand.boost);
-    out.sand_boost[j] = boost;
-    AdhesionCondition adhesion = m.adhesion.value(out.adhesion_segment[j]);
-    adhesion.mu0 = out.adhesion_in[j] + boost;
-    out.adhesion_in[j] = adhesion.mu0;
-
-    // §2.7: dead time of the demand, then WSP release at the cylinder.
-    const double R = wm.wheel.radius;
-    const double delayed = delayed_demand(wm, out.friction_force_demand[j] * R, s.wheelsets[j], s);
-    const bool releasing = external_input(external.wsp_release, j).value_or(wsp.releasing);
-    const WheelsetInputs in{v, releasing ? 0.0 : delayed, out.dynamic_force_demand[j] * R, &adhesion,
-                            out.wheel_load[j] / (2.0 * wm.wheel_load)};
-    // §2.4: the wheelset with its brakes, wheel and contact patch.
-    out.wheelsets[j] = wheelset_step(wm, in, dt, s.wheelsets[j]);
-    wheel_rail_force += out.wheelsets[j].wheel_rail_force;
-  }
+  // §2.4: the wheelsets with their brakes, wheels and contact patches.
+  const double wheel_rail_force =
+      m.lane_width == 4 ? wheelsets_avx2(m, external, s, out) : wheelsets_stage<2>(m, external, s, out);
 
   // eq. (12) and eq. (5): the train's acceleration.
   out.drag = davis_drag(m.davis, v);

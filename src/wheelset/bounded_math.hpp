@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "wheelset/lanes.hpp"
+
 namespace labrador::bounded {
 
 namespace detail {
@@ -53,33 +55,49 @@ inline constexpr TwoPowers two_power_table = two_powers();
 // |r| ≤ ln2/256, so e^(−z) = 2^m · 2^(j/128) · e^r, with e^r − 1 by its Taylor
 // polynomial of degree 5 (truncation below 6e-19) and 2^(j/128) from the table
 // as hi + lo. Error: about half an ulp beyond the rounding of the last sum.
-inline double exp_negative(double z) noexcept {
-  if (!(z < 708.0)) return z == z ? 0.0 : z;  // e^(−708) is the smallest normal; NaN stays NaN
+// D is double or lanes::Lanes<W> (wheelset/lanes.hpp): no branch, the same
+// operations in every lane.
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D exp_negative(D z) noexcept {
+  using lanes::broadcast;
+  using lanes::select;
+  // e^(−708) is the smallest normal: beyond it 0, and NaN stays NaN. Such a
+  // lane computes e^0 and discards it.
+  const auto in_range = z < 708.0;
+  const D w = select(in_range, z, broadcast<D>(0.0));
   // ln2/128 in two parts; hi has 32 significant bits, so kd·hi is exact for |kd| < 2^21.
   constexpr double ln2_hi = 6.93147180369123816490e-01 / 128.0;
   constexpr double ln2_lo = 1.90821492927058770002e-10 / 128.0;
   constexpr double per_ln2 = 128.0 * std::numbers::log2e;
-  // k = round(−z·128/ln2) by the 1.5·2^52 shifter (round to nearest, |k| < 2^51).
+  // k = round(−z·128/ln2) by the 1.5·2^52 shifter (round to nearest, |k| < 2^51):
+  // t = shifter + k exactly, so k is also the difference of their bits.
   constexpr double shifter = 0x1.8p52;
-  const double kd = (-z * per_ln2 + shifter) - shifter;
-  const double r = (-z - kd * ln2_hi) - kd * ln2_lo;
+  const D t = -w * per_ln2 + shifter;
+  const D kd = t - shifter;
+  const auto k = lanes::to_bits(t) - std::bit_cast<std::int64_t>(shifter);
+  const D r = (-w - kd * ln2_hi) - kd * ln2_lo;
   // Estrin's scheme, not Horner's: the exp is on the wheel solver's critical
   // path, and the two halves of the polynomial are evaluated side by side.
-  const double r2 = r * r;
-  const double p = (r + r2 * (0.5 + r * (1.0 / 6.0))) + (r2 * r2) * (1.0 / 24.0 + r * (1.0 / 120.0));
-  const auto k = static_cast<std::int64_t>(kd);
-  const auto j = static_cast<std::size_t>(k & 127);
-  const std::int64_t m = k >> 7;  // floor(k/128) ∈ [−1022, 0]
-  const double two_j = detail::two_power_table.hi[j];
-  const double y = two_j + (detail::two_power_table.lo[j] + two_j * p);
-  // 2^m: a normal number built from its exponent bits.
-  return y * std::bit_cast<double>(static_cast<std::uint64_t>(1023 + m) << 52);
+  const D r2 = r * r;
+  const D p = (r + r2 * (0.5 + r * (1.0 / 6.0))) + (r2 * r2) * (1.0 / 24.0 + r * (1.0 / 120.0));
+  const auto j = k & 127;
+  const D two_j = lanes::gather<D>(detail::two_power_table.hi, j);
+  const D y = two_j + (lanes::gather<D>(detail::two_power_table.lo, j) + two_j * p);
+  // 2^m, m = (k − j)/128 ∈ [−1022, 0]: a normal number built from its exponent
+  // bits 1023 + m, shifted as (k − j + 1023·128)·2^45 > 0.
+  const D two_m = lanes::from_bits<D>((k - j + 1023 * 128) << 45);
+  return select(in_range, y * two_m, select(z == z, broadcast<D>(0.0), z));
 }
 
 // atan(y) for y ≥ 0 (Cephes atan): reduced to |x| ≤ 0.66 by atan(y) =
 // π/4 + atan((y−1)/(y+1)) or π/2 − atan(1/y), then atan(x) = x + x·z·P(z)/Q(z),
 // z = x². The low part of π/2 (6.12e-17) is added back after the reduction.
-inline double atan_nonnegative(double y) noexcept {
+// D as for exp_negative; the three reductions are one division, x = y/1
+// below 0.66.
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D atan_nonnegative(D y) noexcept {
+  using lanes::broadcast;
+  using lanes::select;
   constexpr double P0 = -8.750608600031904122785e-01;
   constexpr double P1 = -1.615753718733365076637e+01;
   constexpr double P2 = -7.500855792314704667340e+01;
@@ -92,21 +110,16 @@ inline double atan_nonnegative(double y) noexcept {
   constexpr double Q4 = +1.945506571482613964425e+02;
   constexpr double more_bits = 6.123233995736765886130e-17;  // π/2 − fl(π/2)
   constexpr double tan_3pi_8 = 2.41421356237309504880;
-  double base = 0.0;
-  double low = 0.0;
-  double x = y;
-  if (y > tan_3pi_8) {
-    base = std::numbers::pi / 2.0;
-    low = more_bits;
-    x = -1.0 / y;
-  } else if (y > 0.66) {
-    base = std::numbers::pi / 4.0;
-    low = 0.5 * more_bits;
-    x = (y - 1.0) / (y + 1.0);
-  }
-  const double z = x * x;
-  const double p =
-      z * ((((P0 * z + P1) * z + P2) * z + P3) * z + P4) / (((((z + Q0) * z + Q1) * z + Q2) * z + Q3) * z + Q4);
+  const auto large = y > tan_3pi_8;
+  const auto middle = y > 0.66;
+  const D x = select(large, broadcast<D>(-1.0), select(middle, y - 1.0, y)) /
+              select(large, y, select(middle, y + 1.0, broadcast<D>(1.0)));
+  const D base = select(large, broadcast<D>(std::numbers::pi / 2.0),
+                        select(middle, broadcast<D>(std::numbers::pi / 4.0), broadcast<D>(0.0)));
+  const D low =
+      select(large, broadcast<D>(more_bits), select(middle, broadcast<D>(0.5 * more_bits), broadcast<D>(0.0)));
+  const D z = x * x;
+  const D p = z * ((((P0 * z + P1) * z + P2) * z + P3) * z + P4) / (((((z + Q0) * z + Q1) * z + Q2) * z + Q3) * z + Q4);
   return base + ((x * p + x) + low);
 }
 

@@ -17,6 +17,7 @@
 
 #include "environment/adhesion_condition.hpp"
 #include "wheelset/bounded_math.hpp"
+#include "wheelset/lanes.hpp"
 
 namespace labrador {
 
@@ -28,11 +29,15 @@ struct ContactGeometry {
   double c11 = 0.0;  // Kalker's linear-theory coefficient [1]
 };
 
-struct CreepForce {
-  double force = 0.0;                 // F_x [N], eq. (9)
-  double dforce_dcreepage = 0.0;      // ∂F_x/∂s [N], including the μ(w) term
-  double friction_coefficient = 0.0;  // μ(w), eq. (8)
+// D is double for one contact, lanes::Lanes<W> for several side by side
+// (wheelset/lanes.hpp).
+template <class D>
+struct BasicCreepForce {
+  D force{};                 // F_x [N], eq. (9)
+  D dforce_dcreepage{};      // ∂F_x/∂s [N], including the μ(w) term
+  D friction_coefficient{};  // μ(w), eq. (8)
 };
+using CreepForce = BasicCreepForce<double>;
 
 // eq. (8): μ = μ0[(1−A)e^(−B·w) + A], w ≥ 0 the slip velocity [m/s].
 double polach_friction_coefficient(const AdhesionCondition& c, double slip_velocity) noexcept;
@@ -51,11 +56,20 @@ struct PolachScale {
 PolachScale polach_scale(const ContactGeometry& g, double shear_modulus, double normal_load) noexcept;
 
 // How the kernel evaluates the e^(−Bw) of eq. (8) and the atan of eq. (9):
-// `reference` (what runs use) calls the C library; `fast` inlines the bounded
-// forms of wheelset/bounded_math.hpp, relative error < 2.3e-16 each, which
-// moves a stop no more than rounding does (docs/model.md §Numerics, "Fast
-// kernel"; tests/simulation/kernel_guard_test.cpp).
+// `reference` calls the C library (lane by lane); `fast`, what runs use
+// (Model::polach_kernel), inlines the branch-free bounded forms of
+// wheelset/bounded_math.hpp, relative error < 2.3e-16 each, which moves a
+// stop no more than rounding does (docs/model.md §Numerics, "Fast kernel";
+// tests/simulation/kernel_guard_test.cpp).
 enum class PolachKernel : unsigned char { reference, fast };
+
+// What eqs. (8)–(10) take from the rail and the contact: the condition and
+// the load-fixed factors, for one contact or lanes of them.
+template <class D>
+struct PolachTerms {
+  D mu0, A, B, kA, kS;      // AdhesionCondition
+  D normal_load, C, force;  // PolachScale
+};
 
 // eqs. (8)–(10): F_x and ∂F_x/∂s for creepage s at reference speed V ≥ 0.
 // Q > 0; Q ≤ 0 (an unloaded wheel) gives F = 0 rather than NaN; a NaN input
@@ -63,6 +77,12 @@ enum class PolachKernel : unsigned char { reference, fast };
 // V = 0; F(−s) = −F(s) bit for bit. Inline (below): the wheel solver's inner loop.
 CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, double creepage, double reference_speed,
                               PolachKernel kernel = PolachKernel::reference) noexcept;
+
+// The same for lanes of contacts (or one, D = double), each lane what the
+// scalar form gives it, to the last bit.
+template <class D>
+BasicCreepForce<D> polach_creep_force(const PolachTerms<D>& c, D creepage, D reference_speed,
+                                      PolachKernel kernel) noexcept;
 
 // The same for a contact given by its geometry and load.
 CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
@@ -99,13 +119,15 @@ double contact_temperature(const ContactThermalParams& p, double max_pressure, d
 // load Q (P_m of eq. 15) [K·(s/m)^½], and the rest, evaluated on every wheelset-step.
 double contact_temperature_scale(const ContactThermalParams& p, const ContactGeometry& g, double normal_load) noexcept;
 
-[[nodiscard]] inline double contact_temperature(double scale, double cap, double friction_coefficient, double speed,
-                                                double slip_ratio) noexcept {
+// D is double, or lanes::Lanes<W> for several contacts (wheelset/lanes.hpp).
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D contact_temperature(D scale, D cap, D friction_coefficient, D speed,
+                                                               D slip_ratio) noexcept {
   // Slip ratio 1 is a locked wheel; beyond that (or for a negative ratio of
   // the other sign) the square root of eq. (14) would be undefined.
-  const double s = std::min(std::fabs(slip_ratio), 1.0);
-  const double V = std::max(speed, 0.0);
-  return std::min(scale * friction_coefficient * std::sqrt(V) * (1.0 - std::sqrt(1.0 - s)), cap);
+  const D s = lanes::min(lanes::abs(slip_ratio), lanes::broadcast<D>(1.0));
+  const D V = lanes::max(speed, lanes::broadcast<D>(0.0));
+  return lanes::min(scale * friction_coefficient * lanes::sqrt(V) * (1.0 - lanes::sqrt(1.0 - s)), cap);
 }
 
 // The force is evaluated for u = |s| and given the sign of s afterwards, so
@@ -117,44 +139,56 @@ double contact_temperature_scale(const ContactThermalParams& p, const ContactGeo
 //   dF/du = (2Q/π)·[C·h'(ε) + μ'(u)·(h − ε h')],  μ'(u) = −B·V·μ0(1−A)e^(−B·u·V).
 // At u = 0, h = ε·h' = 0, so the μ' term vanishes and the slope is the
 // linear-theory value (kA+kS)·G·a·b·c11/2 of docs/sources.md §2.1 — no special case.
-inline CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, double creepage,
-                                     double reference_speed, PolachKernel kernel) noexcept {
+template <class D>
+[[gnu::always_inline]] inline BasicCreepForce<D> polach_creep_force(const PolachTerms<D>& c, D creepage,
+                                                                    D reference_speed, PolachKernel kernel) noexcept {
+  using lanes::broadcast;
+  using lanes::select;
   const bool fast = kernel == PolachKernel::fast;
-  const double u = std::fabs(creepage);
-  const double V = std::max(reference_speed, 0.0);
-  const double Q = k.normal_load;
+  const D u = lanes::abs(creepage);
+  const D V = lanes::max(reference_speed, broadcast<D>(0.0));
+  const D Q = c.normal_load;
 
   // eq. (8) with w = |s|·V; one exp serves μ and μ'.
-  const double decay = fast ? bounded::exp_negative(c.B * u * V) : std::exp(-c.B * u * V);
-  const double mu = c.mu0 * ((1.0 - c.A) * decay + c.A);
-  const double dmu_du = -c.B * V * c.mu0 * (1.0 - c.A) * decay;
+  const D Bw = c.B * u * V;
+  const D decay = fast ? bounded::exp_negative(Bw) : lanes::each_lane([](double z) { return std::exp(-z); }, Bw);
+  const D mu = c.mu0 * ((1.0 - c.A) * decay + c.A);
+  const D dmu_du = -c.B * V * c.mu0 * (1.0 - c.A) * decay;
 
   // No load or no friction: no tangential force (and no 0/0 in eq. 10).
   // Written so that NaN inputs propagate: a run must see them, not a 0.
-  if (Q <= 0.0 || mu <= 0.0) return CreepForce{0.0, 0.0, mu};
+  const lanes::MaskOf<D> unloaded = (Q <= 0.0) | (mu <= 0.0);
 
   // eq. (10): ε = Gπab·c11·s/(4Qμ). At ε = 1e60 the bracket of eq. (9) is
   // π/2 to the last bit and h' < 1e-119, so capping ε there changes nothing
   // but keeps absurd inputs (|s| ~ 1e300) from overflowing below.
-  const double C = k.C;
-  const double eps = std::min(C * u / mu, 1e60);
+  const D C = c.C;
+  const D eps = lanes::min(C * u / select(unloaded, broadcast<D>(1.0), mu), broadcast<D>(1e60));
 
   // eq. (9). (1 − x²)/(1 + x²)² is written (2/d − 1)/d, d = 1 + x². Both
   // reciprocals, 1/d and 1/(1 + y²), come from one division: divisions are
   // what the wheel solver's chain waits on (README "Performance").
-  const double x = c.kA * eps;
-  const double y = c.kS * eps;
-  const double d = 1.0 + x * x;
-  const double e = 1.0 + y * y;
-  const double inv_de = 1.0 / (d * e);
-  const double inv_d = e * inv_de;
-  const double h = x * inv_d + (fast ? bounded::atan_nonnegative(y) : std::atan(y));
-  const double dh = c.kA * (2.0 * inv_d - 1.0) * inv_d + c.kS * (d * inv_de);
+  const D x = c.kA * eps;
+  const D y = c.kS * eps;
+  const D d = 1.0 + x * x;
+  const D e = 1.0 + y * y;
+  const D inv_de = 1.0 / (d * e);
+  const D inv_d = e * inv_de;
+  const D h =
+      x * inv_d + (fast ? bounded::atan_nonnegative(y) : lanes::each_lane([](double t) { return std::atan(t); }, y));
+  const D dh = c.kA * (2.0 * inv_d - 1.0) * inv_d + c.kS * (d * inv_de);
 
-  const double scale = k.force;
-  const double force = scale * mu * h;
-  const double dforce = scale * (C * dh + dmu_du * (h - eps * dh));
-  return CreepForce{std::copysign(force, creepage), dforce, mu};
+  const D scale = c.force;
+  const D force = scale * mu * h;
+  const D dforce = scale * (C * dh + dmu_du * (h - eps * dh));
+  const D zero = broadcast<D>(0.0);
+  return {select(unloaded, zero, lanes::copysign(force, creepage)), select(unloaded, zero, dforce), mu};
+}
+
+inline CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, double creepage,
+                                     double reference_speed, PolachKernel kernel) noexcept {
+  const PolachTerms<double> terms{c.mu0, c.A, c.B, c.kA, c.kS, k.normal_load, k.C, k.force};
+  return polach_creep_force(terms, creepage, reference_speed, kernel);
 }
 
 }  // namespace labrador

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "core/fields.hpp"
+#include "wheelset/lanes.hpp"
 
 namespace labrador {
 
@@ -50,8 +51,14 @@ struct FrictionBrakeDecay {
 
 // The lag's response over one step to a target held constant: exact
 // solution of τ·Ṫ = T_target − T (τ = 0: instantaneous).
+// D is double, or lanes::Lanes<W> for several wheelsets (wheelset/lanes.hpp).
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D friction_brake_lag(D apply, D release, D torque, D target) noexcept {
+  return target + (torque - target) * lanes::select(target >= torque, apply, release);
+}
+
 [[nodiscard]] inline double friction_brake_lag(const FrictionBrakeDecay& d, double torque, double target) noexcept {
-  return target + (torque - target) * (target >= torque ? d.apply : d.release);
+  return friction_brake_lag(d.apply, d.release, torque, target);
 }
 
 [[nodiscard]] inline double friction_brake_lag(const FrictionBrakeParams& p, double torque, double target,

@@ -57,13 +57,30 @@ struct WheelContact {
   PolachKernel kernel = PolachKernel::reference;  // exp and atan of eqs. (8)–(9): bounded or the C library's
 };
 
-struct WheelStep {
-  double angular_speed = 0.0;         // ω at the end of the step [rad/s]
-  double creepage = 0.0;              // s = (V − ωR)/max(V, V_min) [1]
-  double wheel_rail_force = 0.0;      // n·F, the wheelset's braking force on the train [N]
-  double friction_coefficient = 0.0;  // μ(w) of eq. (8)
-  double brake_torque = 0.0;          // torque actually transmitted by the brakes [N·m]
-  bool locked = false;
+// D is double for one wheelset, lanes::Lanes<W> for several side by side
+// (wheelset/lanes.hpp); `locked` is then a lane mask.
+template <class D>
+struct BasicWheelStep {
+  D angular_speed{};         // ω at the end of the step [rad/s]
+  D creepage{};              // s = (V − ωR)/max(V, V_min) [1]
+  D wheel_rail_force{};      // n·F, the wheelset's braking force on the train [N]
+  D friction_coefficient{};  // μ(w) of eq. (8)
+  D brake_torque{};          // torque actually transmitted by the brakes [N·m]
+  lanes::MaskOf<D> locked{};
+};
+using WheelStep = BasicWheelStep<double>;
+
+// Everything wheel_update needs of one wheelset (or lanes of them) and its step.
+template <class D>
+struct WheelLanes {
+  D radius{};               // R [m]
+  D inertia{};              // J [kg·m²]
+  D min_reference_speed{};  // V_min [m/s]
+  PolachTerms<D> polach;    // of its contact at the wheel load Q
+  D train_speed{};          // V, held over the step [m/s]
+  D angular_speed{};        // ω at the start of the step [rad/s]
+  D brake_torque{};         // T_b ≥ 0 [N·m]
+  D creepage_guess{};       // the predictor's creepage [1]
 };
 
 // Advances ω over dt with backward Euler at train speed V (held over the
@@ -75,90 +92,139 @@ struct WheelStep {
                                      double angular_speed, double brake_torque, double dt,
                                      double creepage_guess) noexcept;
 
+// The same for lanes of wheelsets in lockstep (or one, D = double): the
+// iteration goes on while any lane needs it, and a lane that has converged
+// keeps its values, so each lane ends where the scalar form does, to the
+// last bit. `contacts` wheel–rail contacts per wheelset, the same in every lane.
+template <class D>
+[[nodiscard]] BasicWheelStep<D> wheel_update(const WheelLanes<D>& w, int contacts, PolachKernel kernel,
+                                             double dt) noexcept;
+
 // The residual of the backward-Euler equation and its slope at one ω.
+template <class D>
 struct WheelResidual {
-  double g = 0.0;   // g(ω)
-  double dg = 0.0;  // ∂g/∂ω
-  double creepage = 0.0;
-  CreepForce creep;
+  D g{};   // g(ω)
+  D dg{};  // ∂g/∂ω
+  D creepage{};
+  BasicCreepForce<D> creep;
 };
 
-inline WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train_speed, double angular_speed,
-                              double brake_torque, double dt, double creepage_guess) noexcept {
-  const double R = p.radius;
-  const double n = static_cast<double>(c.contacts);
-  const double v_ref = std::max(train_speed, c.min_reference_speed);
-  // One division for the step: the creepage and its derivatives are products with it.
-  const double per_v_ref = 1.0 / v_ref;
-  const double inertia_rate = p.inertia / dt;
+template <class D>
+[[nodiscard, gnu::always_inline]] inline WheelResidual<D> select(lanes::MaskOf<D> m, const WheelResidual<D>& a,
+                                                                 const WheelResidual<D>& b) noexcept {
+  using lanes::select;
+  return {select(m, a.g, b.g),
+          select(m, a.dg, b.dg),
+          select(m, a.creepage, b.creepage),
+          {select(m, a.creep.force, b.creep.force), select(m, a.creep.dforce_dcreepage, b.creep.dforce_dcreepage),
+           select(m, a.creep.friction_coefficient, b.creep.friction_coefficient)}};
+}
 
-  const auto residual = [&](double omega) {
-    WheelResidual r;
+template <class D>
+[[gnu::always_inline]] inline BasicWheelStep<D> wheel_update(const WheelLanes<D>& w, int contacts, PolachKernel kernel,
+                                                             double dt) noexcept {
+  using lanes::any;
+  using lanes::broadcast;
+  using lanes::invert;
+  using lanes::select;
+  using M = lanes::MaskOf<D>;
+  const D R = w.radius;
+  const D train_speed = w.train_speed;
+  const D angular_speed = w.angular_speed;
+  const D brake_torque = w.brake_torque;
+  const double n = static_cast<double>(contacts);
+  const D v_ref = lanes::max(train_speed, w.min_reference_speed);
+  // One division for the step: the creepage and its derivatives are products with it.
+  const D per_v_ref = 1.0 / v_ref;
+  const D inertia_rate = w.inertia / dt;
+
+  const auto residual = [&](D omega) __attribute__((always_inline)) {
+    WheelResidual<D> r;
     r.creepage = (train_speed - omega * R) * per_v_ref;
-    r.creep = polach_creep_force(*c.condition, c.scale, r.creepage, v_ref, c.kernel);
+    r.creep = polach_creep_force(w.polach, r.creepage, v_ref, kernel);
     r.g = inertia_rate * (omega - angular_speed) + brake_torque - n * r.creep.force * R;
     // ∂s/∂ω = −R/V_ref, so −n·R·∂F/∂ω = n·R²/V_ref·∂F/∂s.
     r.dg = inertia_rate + n * R * R * per_v_ref * r.creep.dforce_dcreepage;
     return r;
   };
 
-  WheelStep out;
   // The brake holds the wheel if it can absorb the creep torque and the
   // remaining angular momentum at ω = 0, i.e. g(0) ≥ 0. Since F(s(0)) ≥ 0,
   // that needs T_b > J·ω₀/Δt: only then is g(0) worth evaluating.
-  const WheelResidual at_rest =
-      brake_torque > inertia_rate * angular_speed ? residual(0.0) : WheelResidual{-1.0, 0.0, 0.0, {}};
-  if (at_rest.g >= 0.0) {
-    out.locked = true;
-    out.angular_speed = 0.0;
-    out.creepage = at_rest.creepage;
-    out.wheel_rail_force = n * at_rest.creep.force;
-    out.friction_coefficient = at_rest.creep.friction_coefficient;
-    out.brake_torque = n * at_rest.creep.force * R + inertia_rate * angular_speed;
-    return out;
+  const D zero = broadcast<D>(0.0);
+  const M may_hold = brake_torque > inertia_rate * angular_speed;
+  M locked{};
+  WheelResidual<D> at_rest;
+  if (any(may_hold)) {
+    at_rest = residual(zero);
+    locked = may_hold & (at_rest.g >= 0.0);
   }
 
   // g(0) < 0 ≤ g(hi): at hi the wheel rolls at least freely, F ≤ 0.
-  double lo = 0.0;
-  const double per_R = 1.0 / R;
-  double hi = std::max(angular_speed, train_speed * per_R);
-  double omega = std::clamp((train_speed - creepage_guess * v_ref) * per_R, lo, hi);
-  WheelResidual r = residual(omega);
-  double creepage = r.creepage;
-  double force = r.creep.force;
-  for (int iteration = 0; iteration < 100 && r.g != 0.0; ++iteration) {
-    // Selects, not a branch: the sign of g is as likely as not and known late.
-    const bool below = r.g < 0.0;
-    lo = below ? omega : lo;
-    hi = below ? hi : omega;
-    const double newton_step = r.dg > 0.0 ? -r.g / r.dg : 0.0;
-    const double newton = omega + newton_step;
-    const bool in_bracket = r.dg > 0.0 && newton > lo && newton < hi;
-    // Converged when the last Newton step moves the creepage by less than
-    // 1e-4: take it, with F corrected to first order — its error ½F''Δs² is
-    // below 1 N (F'' ≲ 2e8 N below the peak) — and the torque balance holds
-    // to that order too. From the predictor one evaluation usually suffices.
-    const double creepage_step = -R * per_v_ref * newton_step;
-    if (in_bracket && std::abs(creepage_step) <= 1e-4) {
-      omega = newton;
-      creepage += creepage_step;
-      force += r.creep.dforce_dcreepage * creepage_step;
-      break;
-    }
-    // Newton where it stays inside the bracket; otherwise bisect.
-    omega = in_bracket ? newton : 0.5 * (lo + hi);
+  D omega = zero;
+  D creepage = zero;
+  D force = zero;
+  WheelResidual<D> r;
+  if (any(invert(locked))) {
+    D lo = zero;
+    const D per_R = 1.0 / R;
+    D hi = lanes::max(angular_speed, train_speed * per_R);
+    omega = lanes::clamp((train_speed - w.creepage_guess * v_ref) * per_R, lo, hi);
     r = residual(omega);
     creepage = r.creepage;
     force = r.creep.force;
-    if (hi - lo <= 1e-12 * std::max(hi, 1.0)) break;
+    M active = invert(locked) & (r.g != 0.0);
+    for (int iteration = 0; iteration < 100 && any(active); ++iteration) {
+      // Selects, not a branch: the sign of g is as likely as not and known late.
+      const M below = r.g < 0.0;
+      lo = select(active & below, omega, lo);
+      hi = select(active & invert(below), omega, hi);
+      const M rising = r.dg > 0.0;
+      const D newton_step = select(rising, -r.g / select(rising, r.dg, broadcast<D>(1.0)), zero);
+      const D newton = omega + newton_step;
+      const M in_bracket = rising & (newton > lo) & (newton < hi);
+      // Converged when the last Newton step moves the creepage by less than
+      // 1e-4: take it, with F corrected to first order — its error ½F''Δs² is
+      // below 1 N (F'' ≲ 2e8 N below the peak) — and the torque balance holds
+      // to that order too. From the predictor one evaluation usually suffices.
+      const D creepage_step = -R * per_v_ref * newton_step;
+      const M converged = active & in_bracket & (lanes::abs(creepage_step) <= 1e-4);
+      omega = select(converged, newton, omega);
+      creepage = select(converged, creepage + creepage_step, creepage);
+      force = select(converged, force + r.creep.dforce_dcreepage * creepage_step, force);
+      active = active & invert(converged);
+      if (!any(active)) break;
+      // Newton where it stays inside the bracket; otherwise bisect.
+      omega = select(active, select(in_bracket, newton, 0.5 * (lo + hi)), omega);
+      r = select(active, residual(omega), r);
+      creepage = select(active, r.creepage, creepage);
+      force = select(active, r.creep.force, force);
+      active = active & invert(hi - lo <= 1e-12 * lanes::max(hi, broadcast<D>(1.0))) & (r.g != 0.0);
+    }
   }
 
-  out.angular_speed = omega;
-  out.creepage = creepage;
-  out.wheel_rail_force = n * force;
-  out.friction_coefficient = r.creep.friction_coefficient;
-  out.brake_torque = brake_torque;
+  BasicWheelStep<D> out;
+  out.locked = locked;
+  out.angular_speed = select(locked, zero, omega);
+  out.creepage = select(locked, at_rest.creepage, creepage);
+  out.wheel_rail_force = select(locked, n * at_rest.creep.force, n * force);
+  out.friction_coefficient = select(locked, at_rest.creep.friction_coefficient, r.creep.friction_coefficient);
+  out.brake_torque = select(locked, n * at_rest.creep.force * R + inertia_rate * angular_speed, brake_torque);
   return out;
+}
+
+inline WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train_speed, double angular_speed,
+                              double brake_torque, double dt, double creepage_guess) noexcept {
+  const AdhesionCondition& a = *c.condition;
+  const WheelLanes<double> w{p.radius,
+                             p.inertia,
+                             c.min_reference_speed,
+                             {a.mu0, a.A, a.B, a.kA, a.kS, c.scale.normal_load, c.scale.C, c.scale.force},
+                             train_speed,
+                             angular_speed,
+                             brake_torque,
+                             creepage_guess};
+  return wheel_update(w, c.contacts, c.kernel, dt);
 }
 
 }  // namespace labrador

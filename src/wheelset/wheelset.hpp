@@ -113,11 +113,6 @@ struct WheelsetModel {
   int sander = -1;                   // index of its sander in Model::sanders, or −1
   std::size_t delay_begin = 0;       // its slots in the run's dead-time delay line
   std::size_t delay_length = 0;
-  // The C library's exp and atan in the wheel solver (`reference`), or the
-  // inlined ones of wheelset/bounded_math.hpp (`fast`: 9 % fewer instructions
-  // a stop, but no faster on this machine, README "Performance"); both within
-  // the accuracy guard of tests/simulation/kernel_guard_test.cpp.
-  PolachKernel polach_kernel = PolachKernel::reference;
 };
 
 // Continuous and discrete state of one wheelset.
@@ -138,66 +133,192 @@ struct WheelsetInputs {
   double load_ratio = 1.0;                      // wheel load / static wheel load (load transfer)
 };
 
-struct WheelsetOutputs {
-  double wheel_rail_force = 0.0;      // braking force on the train, both wheels [N]
-  double creepage = 0.0;              // [1]
-  double adhesion = 0.0;              // utilised adhesion F/(n·Q), eq. (11) [1]
-  double friction_coefficient = 0.0;  // μ(w), eq. (8)
-  double temperature_rise = 0.0;      // flash temperature rise θ_w above the rail, eq. (14) [K]
-  double friction_torque = 0.0;       // transmitted by the friction brake [N·m]
-  double dynamic_torque = 0.0;        // transmitted by the dynamic brake [N·m]
-  bool locked = false;
+// D is double for one wheelset, lanes::Lanes<W> for several side by side
+// (wheelset/lanes.hpp); `locked` is then a lane mask.
+template <class D>
+struct BasicWheelsetOutputs {
+  D wheel_rail_force{};      // braking force on the train, both wheels [N]
+  D creepage{};              // [1]
+  D adhesion{};              // utilised adhesion F/(n·Q), eq. (11) [1]
+  D friction_coefficient{};  // μ(w), eq. (8)
+  D temperature_rise{};      // flash temperature rise θ_w above the rail, eq. (14) [K]
+  D friction_torque{};       // transmitted by the friction brake [N·m]
+  D dynamic_torque{};        // transmitted by the dynamic brake [N·m]
+  lanes::MaskOf<D> locked{};
 };
+using WheelsetOutputs = BasicWheelsetOutputs<double>;
+
+// One wheelset-step as the kernel sees it, for one wheelset or lanes of them:
+// the model's constants at this step's wheel load, the step's inputs, and the
+// state it advances (`angular_speed` … `wheel_rail_force`). Not initialised:
+// wheelset_lanes fills every field, and the step fills every lane.
+template <class D>
+struct WheelsetLanes {
+  D radius;               // R [m]
+  D inertia;              // J [kg·m²]
+  D min_reference_speed;  // V_min [m/s]
+  PolachTerms<D> polach;  // eqs. (8)–(10) at this step's wheel load
+  D wheel_load;           // Q of one wheel [N]
+  D temperature_scale;    // of eq. (14) at that load [K·(s/m)^½]
+  D temperature_cap;      // [K]
+  D apply_decay;          // FrictionBrakeDecay
+  D release_decay;
+  D train_speed;             // V [m/s]
+  D friction_torque_demand;  // [N·m]
+  D dynamic_torque_demand;   // [N·m]
+  D angular_speed;
+  D friction_torque;
+  D creepage;
+  D creepage_before;
+  D wheel_rail_force;  // the state's, of the step just taken [N]
+};
+
+// f(a.x, b.x) for every field x of two WheelsetLanes (of any D): how lanes are
+// filled from single wheelsets and read back.
+template <class A, class B, class F>
+void zip_fields(A& a, B& b, F f) {
+  f(a.radius, b.radius);
+  f(a.inertia, b.inertia);
+  f(a.min_reference_speed, b.min_reference_speed);
+  f(a.polach.mu0, b.polach.mu0);
+  f(a.polach.A, b.polach.A);
+  f(a.polach.B, b.polach.B);
+  f(a.polach.kA, b.polach.kA);
+  f(a.polach.kS, b.polach.kS);
+  f(a.polach.normal_load, b.polach.normal_load);
+  f(a.polach.C, b.polach.C);
+  f(a.polach.force, b.polach.force);
+  f(a.wheel_load, b.wheel_load);
+  f(a.temperature_scale, b.temperature_scale);
+  f(a.temperature_cap, b.temperature_cap);
+  f(a.apply_decay, b.apply_decay);
+  f(a.release_decay, b.release_decay);
+  f(a.train_speed, b.train_speed);
+  f(a.friction_torque_demand, b.friction_torque_demand);
+  f(a.dynamic_torque_demand, b.dynamic_torque_demand);
+  f(a.angular_speed, b.angular_speed);
+  f(a.friction_torque, b.friction_torque);
+  f(a.creepage, b.creepage);
+  f(a.creepage_before, b.creepage_before);
+  f(a.wheel_rail_force, b.wheel_rail_force);
+}
+
+// The same for two BasicWheelsetOutputs, `locked` included.
+template <class A, class B, class F>
+void zip_fields(A& a, B& b, F f) requires requires {
+  a.temperature_rise;
+}
+{
+  f(a.wheel_rail_force, b.wheel_rail_force);
+  f(a.creepage, b.creepage);
+  f(a.adhesion, b.adhesion);
+  f(a.friction_coefficient, b.friction_coefficient);
+  f(a.temperature_rise, b.temperature_rise);
+  f(a.friction_torque, b.friction_torque);
+  f(a.dynamic_torque, b.dynamic_torque);
+  f(a.locked, b.locked);
+}
+
+// The kernel's view of wheelset m with inputs `in` and state s. Hertz: with
+// the load transfer's wheel load the semi-axes grow as Q^(1/3), a/b (so c11) stays.
+[[nodiscard]] WheelsetLanes<double> wheelset_lanes(const WheelsetModel& m, const WheelsetInputs& in,
+                                                   const WheelsetState& s) noexcept;
 
 // One step of the wheelset: §2.7 friction brake lag → §2.6 dynamic brake →
 // §2.9 wheel with §2.5 contact patch → §3.9 temperature rise. Inline, with the
-// wheel's solver and the Polach force: the inner loop of every step.
+// wheel's solver and the Polach force: the inner loop of every step. D as
+// above: each lane gets what the scalar form gives it, to the last bit.
+template <class D>
+[[nodiscard]] BasicWheelsetOutputs<D> wheelset_step(WheelsetLanes<D>& w, PolachKernel kernel, double dt) noexcept;
+
+// The same for one wheelset and its state.
 [[nodiscard]] WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt,
-                                            WheelsetState& s) noexcept;
+                                            WheelsetState& s, PolachKernel kernel = PolachKernel::reference) noexcept;
 
-inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt,
-                                     WheelsetState& s) noexcept {
-  // §2.7: brake-cylinder torque follows the (already delayed) demand through the lag.
-  s.friction_torque = friction_brake_lag(m.friction_brake_decay, s.friction_torque, in.friction_torque_demand);
-  // §2.6: the dynamic brake follows its demand without delay.
-  const double dynamic_torque = in.dynamic_torque_demand;
-  const double total_torque = s.friction_torque + dynamic_torque;
-
-  // §2.9 with §2.5: backward-Euler wheel update through the Polach contact.
-  // Hertz: with the load the semi-axes grow as Q^(1/3), a/b (so c11) stays.
+inline WheelsetLanes<double> wheelset_lanes(const WheelsetModel& m, const WheelsetInputs& in,
+                                            const WheelsetState& s) noexcept {
   const double wheel_load = m.wheel_load * in.load_ratio;
+  PolachScale scale = m.polach;
   double temperature_scale = m.temperature_scale;
-  WheelContact contact{in.adhesion, m.polach, 2, m.min_reference_speed, m.polach_kernel};
   if (in.load_ratio != 1.0) {
-    const double scale = std::cbrt(in.load_ratio);
+    const double factor = std::cbrt(in.load_ratio);
     ContactGeometry geometry = m.geometry;
-    geometry.a *= scale;
-    geometry.b *= scale;
-    contact.scale = polach_scale(geometry, m.shear_modulus, wheel_load);
+    geometry.a *= factor;
+    geometry.b *= factor;
+    scale = polach_scale(geometry, m.shear_modulus, wheel_load);
     temperature_scale = contact_temperature_scale(m.thermal, geometry, wheel_load);
   }
-  // Start the solver from the creepage extrapolated from the last two steps.
-  const double predicted = 2.0 * s.creepage - s.creepage_before;
-  const WheelStep w = wheel_update(m.wheel, contact, in.train_speed, s.angular_speed, total_torque, dt, predicted);
-  s.angular_speed = w.angular_speed;
-  s.creepage_before = s.creepage;
-  s.creepage = w.creepage;
-  s.wheel_rail_force = w.wheel_rail_force;
+  const AdhesionCondition& a = *in.adhesion;
+  return {m.wheel.radius,
+          m.wheel.inertia,
+          m.min_reference_speed,
+          {a.mu0, a.A, a.B, a.kA, a.kS, scale.normal_load, scale.C, scale.force},
+          wheel_load,
+          temperature_scale,
+          m.thermal.cap,
+          m.friction_brake_decay.apply,
+          m.friction_brake_decay.release,
+          in.train_speed,
+          in.friction_torque_demand,
+          in.dynamic_torque_demand,
+          s.angular_speed,
+          s.friction_torque,
+          s.creepage,
+          s.creepage_before,
+          s.wheel_rail_force};
+}
 
-  WheelsetOutputs out;
-  out.wheel_rail_force = w.wheel_rail_force;
-  out.creepage = w.creepage;
-  out.adhesion = w.wheel_rail_force / (2.0 * wheel_load);
-  out.friction_coefficient = w.friction_coefficient;
-  out.locked = w.locked;
+template <class D>
+[[gnu::always_inline]] inline BasicWheelsetOutputs<D> wheelset_step(WheelsetLanes<D>& w, PolachKernel kernel,
+                                                                    double dt) noexcept {
+  using lanes::select;
+  // §2.7: brake-cylinder torque follows the (already delayed) demand through the lag.
+  w.friction_torque = friction_brake_lag(w.apply_decay, w.release_decay, w.friction_torque, w.friction_torque_demand);
+  // §2.6: the dynamic brake follows its demand without delay.
+  const D dynamic_torque = w.dynamic_torque_demand;
+  const D total_torque = w.friction_torque + dynamic_torque;
+
+  // §2.9 with §2.5: backward-Euler wheel update through the Polach contact,
+  // started from the creepage extrapolated from the last two steps.
+  const D predicted = 2.0 * w.creepage - w.creepage_before;
+  const WheelLanes<D> wheel{w.radius,      w.inertia,       w.min_reference_speed, w.polach,
+                            w.train_speed, w.angular_speed, total_torque,          predicted};
+  const BasicWheelStep<D> step = wheel_update(wheel, 2, kernel, dt);
+  w.angular_speed = step.angular_speed;
+  w.creepage_before = w.creepage;
+  w.creepage = step.creepage;
+  w.wheel_rail_force = step.wheel_rail_force;
+
+  BasicWheelsetOutputs<D> out;
+  out.wheel_rail_force = step.wheel_rail_force;
+  out.creepage = step.creepage;
+  out.adhesion = step.wheel_rail_force / (2.0 * w.wheel_load);
+  out.friction_coefficient = step.friction_coefficient;
+  out.locked = step.locked;
   // When the wheel is held, the transmitted torque is shared in proportion to demand.
-  // Turning, it transmits the whole demand (w.brake_torque is total_torque).
-  const double transmitted_fraction = !(total_torque > 0.0) ? 0.0 : w.locked ? w.brake_torque / total_torque : 1.0;
-  out.friction_torque = s.friction_torque * transmitted_fraction;
+  // Turning, it transmits the whole demand (step.brake_torque is total_torque).
+  const D zero = lanes::broadcast<D>(0.0);
+  const D one = lanes::broadcast<D>(1.0);
+  const auto braked = total_torque > 0.0;
+  const D transmitted_fraction =
+      select(braked, select(step.locked, step.brake_torque / select(braked, total_torque, one), one), zero);
+  out.friction_torque = w.friction_torque * transmitted_fraction;
   out.dynamic_torque = dynamic_torque * transmitted_fraction;
   // §3.9, eq. (14): heating by the adhesion actually transmitted (docs/model.md).
-  out.temperature_rise =
-      contact_temperature(temperature_scale, m.thermal.cap, std::abs(out.adhesion), in.train_speed, w.creepage);
+  out.temperature_rise = contact_temperature(w.temperature_scale, w.temperature_cap, lanes::abs(out.adhesion),
+                                             w.train_speed, step.creepage);
+  return out;
+}
+
+inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt, WheelsetState& s,
+                                     PolachKernel kernel) noexcept {
+  WheelsetLanes<double> w = wheelset_lanes(m, in, s);
+  const WheelsetOutputs out = wheelset_step(w, kernel, dt);
+  s.angular_speed = w.angular_speed;
+  s.friction_torque = w.friction_torque;
+  s.creepage = w.creepage;
+  s.creepage_before = w.creepage_before;
+  s.wheel_rail_force = w.wheel_rail_force;
   return out;
 }
 

@@ -1,0 +1,185 @@
+// wheelset/lanes.hpp — several wheelsets at once, for the §2.4 kernel.
+//
+// The wheel solver (wheel.hpp) and the Polach force (contact_patch.hpp) are
+// written once, as templates over their number type D: `double` for one
+// wheelset, Lanes<W> for W wheelsets side by side. Lanes<W> is GCC's vector
+// extension (also clang's), whose +, −, ×, ÷, comparisons, & and | and ?:
+// work lane by lane as they do on double; so one text serves both and each
+// lane performs exactly the operations the scalar code would, in the same
+// order. No FMA is enabled (baseline x86-64, and the AVX2 kernel of
+// simulation/step.cpp asks for AVX2 alone), so nothing is contracted and a
+// lane's result is the scalar result to the last bit, whatever W.
+//
+// Why: one wheelset's step is a chain of dependent divisions and
+// polynomials; side by side, those of W wheelsets run in the same vector
+// instructions (README "Performance").
+//
+// Every function here, and every function of the kernel that takes or
+// returns lanes, is always inlined: a Lanes<4> passed to a function compiled
+// without AVX would change the calling convention.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <utility>
+
+namespace labrador::lanes {
+
+template <std::size_t W>
+struct LaneTypes;
+template <>
+struct LaneTypes<2> {  // SSE2, every x86-64
+  using lanes = double __attribute__((vector_size(16)));
+  using mask = std::int64_t __attribute__((vector_size(16)));
+};
+template <>
+struct LaneTypes<4> {  // AVX2
+  using lanes = double __attribute__((vector_size(32)));
+  using mask = std::int64_t __attribute__((vector_size(32)));
+};
+
+// W doubles side by side.
+template <std::size_t W>
+using Lanes = typename LaneTypes<W>::lanes;
+
+// The type of a comparison of D: bool for double, for lanes a mask whose
+// lanes are all ones where true.
+template <class D>
+using MaskOf = decltype(std::declval<D>() < std::declval<D>());
+
+template <class D>
+inline constexpr bool is_lanes = !std::is_same_v<D, double>;
+
+// The number of lanes of D.
+template <class D>
+inline constexpr std::size_t width = sizeof(D) / sizeof(double);
+
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D broadcast(double x) noexcept {
+  if constexpr (is_lanes<D>) {
+    D v;
+    for (std::size_t i = 0; i < width<D>; ++i) v[i] = x;
+    return v;
+  } else {
+    return x;
+  }
+}
+
+// m ? a : b, lane by lane.
+template <class M, class D>
+[[nodiscard, gnu::always_inline]] inline D select(M m, D a, D b) noexcept {
+  return m ? a : b;
+}
+
+// Masks combine with & and | (for bool too: && and || on lanes would compare
+// 64-bit integers, which SSE2 lacks); invert is their !.
+template <class M>
+[[nodiscard, gnu::always_inline]] inline M invert(M m) noexcept {
+  if constexpr (std::is_same_v<M, bool>) {
+    return !m;
+  } else {
+    return ~m;
+  }
+}
+
+// Whether any lane is true: what a scalar `if` or loop condition becomes.
+template <class M>
+[[nodiscard, gnu::always_inline]] inline bool any(M m) noexcept {
+  if constexpr (std::is_same_v<M, bool>) {
+    return m;
+  } else {
+    std::int64_t r = 0;
+    for (std::size_t i = 0; i < sizeof(M) / sizeof(std::int64_t); ++i) r |= m[i];
+    return r != 0;
+  }
+}
+
+// std::min and std::max as the standard defines them (the first argument
+// where they compare false, so a NaN there is returned), lane by lane.
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D min(D a, D b) noexcept {
+  return select(b < a, b, a);
+}
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D max(D a, D b) noexcept {
+  return select(a < b, b, a);
+}
+// std::clamp: lo if v < lo, else hi if hi < v, else v.
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D clamp(D v, D lo, D hi) noexcept {
+  return select(v < lo, lo, select(hi < v, hi, v));
+}
+
+// A double's bits as a signed integer, lane by lane, and back.
+template <class D>
+[[nodiscard, gnu::always_inline]] inline auto to_bits(D x) noexcept {
+  if constexpr (is_lanes<D>) {
+    return reinterpret_cast<MaskOf<D>>(x);
+  } else {
+    return std::bit_cast<std::int64_t>(x);
+  }
+}
+template <class D, class B>
+[[nodiscard, gnu::always_inline]] inline D from_bits(B b) noexcept {
+  if constexpr (is_lanes<D>) {
+    return reinterpret_cast<D>(b);
+  } else {
+    return std::bit_cast<double>(b);
+  }
+}
+
+inline constexpr std::int64_t magnitude_bits = std::numeric_limits<std::int64_t>::max();
+
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D abs(D x) noexcept {
+  if constexpr (is_lanes<D>) {
+    return from_bits<D>(to_bits(x) & magnitude_bits);
+  } else {
+    return std::fabs(x);
+  }
+}
+
+// The magnitude of x with the sign of y.
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D copysign(D x, D y) noexcept {
+  if constexpr (is_lanes<D>) {
+    return from_bits<D>((to_bits(x) & magnitude_bits) | (to_bits(y) & ~magnitude_bits));
+  } else {
+    return std::copysign(x, y);
+  }
+}
+
+// f applied to each lane: sqrt (which the vector extension lacks) and the C
+// library's exp and atan.
+template <class F, class D>
+[[nodiscard, gnu::always_inline]] inline D each_lane(F f, D x) noexcept {
+  if constexpr (is_lanes<D>) {
+    for (std::size_t i = 0; i < width<D>; ++i) x[i] = f(x[i]);
+    return x;
+  } else {
+    return f(x);
+  }
+}
+
+template <class D>
+[[nodiscard, gnu::always_inline]] inline D sqrt(D x) noexcept {
+  return each_lane([](double v) { return std::sqrt(v); }, x);
+}
+
+// table[j], lane by lane.
+template <class D, class J>
+[[nodiscard, gnu::always_inline]] inline D gather(const double* table, J j) noexcept {
+  if constexpr (is_lanes<D>) {
+    D v;
+    for (std::size_t i = 0; i < width<D>; ++i) v[i] = table[j[i]];
+    return v;
+  } else {
+    return table[j];
+  }
+}
+
+}  // namespace labrador::lanes
