@@ -89,9 +89,9 @@ struct Model {
   // the bounded forms, within the accuracy guard of
   // tests/simulation/kernel_guard_test.cpp and faster side by side.
   PolachKernel polach_kernel = PolachKernel::fast;
-  // Wheelsets stepped side by side (wheelset/lanes.hpp): 2 (SSE2) or, where
-  // the processor has AVX2, 4. The results are the same to the last bit.
-  std::size_t lane_width = 2;
+  // Wheelsets stepped side by side (wheelset/lanes.hpp): 1, or 4 where the
+  // processor has AVX2. The results are the same to the last bit.
+  std::size_t lane_width = 1;
 };
 
 // The vehicle a WSP channel belongs to.

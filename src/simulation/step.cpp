@@ -226,44 +226,46 @@ void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcep
   return wheelset_lanes(wm, in, s.wheelsets[j]);
 }
 
-// §2.4 for every wheelset, W at a time side by side (wheelset/lanes.hpp); a
-// last batch that is not full repeats its last wheelset in the lanes left
-// over. Returns Σ n·F, the train's braking force from the rails [N].
-template <std::size_t W>
-[[gnu::always_inline]] inline double wheelsets_stage(const Model& m, const ExternalInputs& external, State& s,
-                                                     StepOutputs& out) noexcept {
-  using L = lanes::Lanes<W>;
+// §2.4 for every wheelset, one at a time. Returns Σ n·F, the train's braking
+// force from the rails [N].
+double wheelsets_stage(const Model& m, const ExternalInputs& external, State& s, StepOutputs& out) noexcept {
+  double wheel_rail_force = 0.0;
+  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+    WheelsetLanes<double> w = wheelset_inputs(m, external, j, s, out);
+    out.wheelsets[j] = wheelset_step(w, m.polach_kernel, m.time_step);
+    store_state(w, 0, s.wheelsets[j]);
+    wheel_rail_force += out.wheelsets[j].wheel_rail_force;
+  }
+  return wheel_rail_force;
+}
+
+// The same, four side by side (wheelset/lanes.hpp), on a processor with AVX2
+// (Model::lane_width); a last batch that is not full repeats its last
+// wheelset in the lanes left over. Each lane gets what its wheelset alone
+// would, so the sum is the same too.
+__attribute__((target("avx2"))) double wheelsets_avx2(const Model& m, const ExternalInputs& external, State& s,
+                                                      StepOutputs& out) noexcept {
+  using L = lanes::Lanes<4>;
   double wheel_rail_force = 0.0;
   const std::size_t n = m.wheelsets.size();
-  for (std::size_t first = 0; first < n; first += W) {
-    const std::size_t count = std::min(W, n - first);
+  for (std::size_t first = 0; first < n; first += 4) {
+    const std::size_t count = std::min<std::size_t>(4, n - first);
     WheelsetLanes<L> batch;
     WheelsetLanes<double> one;
-    for (std::size_t i = 0; i < W; ++i) {
+    for (std::size_t i = 0; i < 4; ++i) {
       if (i < count) one = wheelset_inputs(m, external, first + i, s, out);
       zip_fields(batch, one, [i](L& lane, double x) { lane[i] = x; });
     }
     const BasicWheelsetOutputs<L> results = wheelset_step(batch, m.polach_kernel, m.time_step);
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t j = first + i;
-      WheelsetState& w = s.wheelsets[j];
-      w.angular_speed = batch.angular_speed[i];
-      w.friction_torque = batch.friction_torque[i];
-      w.creepage = batch.creepage[i];
-      w.creepage_before = batch.creepage_before[i];
-      w.wheel_rail_force = batch.wheel_rail_force[i];
+      store_state(batch, i, s.wheelsets[j]);
       zip_fields(out.wheelsets[j], results,
                  [i](auto& x, const auto& lane) { x = static_cast<std::remove_reference_t<decltype(x)>>(lane[i]); });
       wheel_rail_force += out.wheelsets[j].wheel_rail_force;
     }
   }
   return wheel_rail_force;
-}
-
-// The same, four at a time, on a processor with AVX2 (Model::lane_width).
-__attribute__((target("avx2"))) double wheelsets_avx2(const Model& m, const ExternalInputs& external, State& s,
-                                                      StepOutputs& out) noexcept {
-  return wheelsets_stage<4>(m, external, s, out);
 }
 
 }  // namespace
@@ -296,7 +298,7 @@ StepResult step(const Model& m, const ExternalInputs& external, State& s, StepOu
   }
   // §2.4: the wheelsets with their brakes, wheels and contact patches.
   const double wheel_rail_force =
-      m.lane_width == 4 ? wheelsets_avx2(m, external, s, out) : wheelsets_stage<2>(m, external, s, out);
+      m.lane_width == 4 ? wheelsets_avx2(m, external, s, out) : wheelsets_stage(m, external, s, out);
 
   // eq. (12) and eq. (5): the train's acceleration.
   out.drag = davis_drag(m.davis, v);

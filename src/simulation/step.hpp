@@ -10,7 +10,7 @@
 //   §3.8 blending: dynamic / friction demand per wheelset (blending.hpp)
 //   per wheelset: §2.8 sander (sander.hpp); §2.7 dead time and WSP release;
 //        §2.4 wheelset_step: brakes → wheel + contact patch (backward Euler
-//        on ω) → temperature rise, for 2 or 4 wheelsets side by side
+//        on ω) → temperature rise, one at a time or 4 side by side
 //        (wheelset/lanes.hpp)
 //   §2.2 train: drag (eq. 12), gradient force (eq. 13), eq. (5) for ẍ; ẋ and x
 //   §2.1 item 4: what each wheelset leaves behind, into the adhesion map

@@ -2,17 +2,17 @@
 //
 // The wheel solver (wheel.hpp) and the Polach force (contact_patch.hpp) are
 // written once, as templates over their number type D: `double` for one
-// wheelset, Lanes<W> for W wheelsets side by side. Lanes<W> is GCC's vector
+// wheelset, Lanes<4> for four side by side. Lanes<4> is GCC's vector
 // extension (also clang's), whose +, −, ×, ÷, comparisons, & and | and ?:
 // work lane by lane as they do on double; so one text serves both and each
 // lane performs exactly the operations the scalar code would, in the same
-// order. No FMA is enabled (baseline x86-64, and the AVX2 kernel of
-// simulation/step.cpp asks for AVX2 alone), so nothing is contracted and a
-// lane's result is the scalar result to the last bit, whatever W.
+// order. Nothing is contracted into an FMA (-ffp-contract=off), so a lane's
+// result is the scalar result to the last bit.
 //
 // Why: one wheelset's step is a chain of dependent divisions and
-// polynomials; side by side, those of W wheelsets run in the same vector
-// instructions (README "Performance").
+// polynomials; side by side, those of four wheelsets run in the same AVX2
+// instructions (README "Performance"). Two side by side in SSE2, which every
+// x86-64 has, were no faster than one at a time, so there is no Lanes<2>.
 //
 // Every function here, and every function of the kernel that takes or
 // returns lanes, is always inlined: a Lanes<4> passed to a function compiled
@@ -31,11 +31,6 @@ namespace labrador::lanes {
 
 template <std::size_t W>
 struct LaneTypes;
-template <>
-struct LaneTypes<2> {  // SSE2, every x86-64
-  using lanes = double __attribute__((vector_size(16)));
-  using mask = std::int64_t __attribute__((vector_size(16)));
-};
 template <>
 struct LaneTypes<4> {  // AVX2
   using lanes = double __attribute__((vector_size(32)));
@@ -69,6 +64,16 @@ template <class D>
   }
 }
 
+// Lane i of x (x itself for double).
+template <class D>
+[[nodiscard, gnu::always_inline]] inline auto get(D x, std::size_t i) noexcept {
+  if constexpr (std::is_same_v<D, double> || std::is_same_v<D, bool>) {
+    return x;
+  } else {
+    return x[i];
+  }
+}
+
 // m ? a : b, lane by lane.
 template <class M, class D>
 [[nodiscard, gnu::always_inline]] inline D select(M m, D a, D b) noexcept {
@@ -76,7 +81,7 @@ template <class M, class D>
 }
 
 // Masks combine with & and | (for bool too: && and || on lanes would compare
-// 64-bit integers, which SSE2 lacks); invert is their !.
+// them with 0 as 64-bit integers first); invert is their !.
 template <class M>
 [[nodiscard, gnu::always_inline]] inline M invert(M m) noexcept {
   if constexpr (std::is_same_v<M, bool>) {

@@ -310,15 +310,21 @@ template <class D>
   return out;
 }
 
+// What the step advanced, back into the state of the wheelset in lane i.
+template <class D>
+[[gnu::always_inline]] inline void store_state(const WheelsetLanes<D>& w, std::size_t i, WheelsetState& s) noexcept {
+  s.angular_speed = lanes::get(w.angular_speed, i);
+  s.friction_torque = lanes::get(w.friction_torque, i);
+  s.creepage = lanes::get(w.creepage, i);
+  s.creepage_before = lanes::get(w.creepage_before, i);
+  s.wheel_rail_force = lanes::get(w.wheel_rail_force, i);
+}
+
 inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt, WheelsetState& s,
                                      PolachKernel kernel) noexcept {
   WheelsetLanes<double> w = wheelset_lanes(m, in, s);
   const WheelsetOutputs out = wheelset_step(w, kernel, dt);
-  s.angular_speed = w.angular_speed;
-  s.friction_torque = w.friction_torque;
-  s.creepage = w.creepage;
-  s.creepage_before = w.creepage_before;
-  s.wheel_rail_force = w.wheel_rail_force;
+  store_state(w, 0, s);
   return out;
 }
 

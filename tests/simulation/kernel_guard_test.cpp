@@ -5,7 +5,8 @@
 // does to the stop), and with the fast kernel that runs use. A stop without
 // WSP releases must agree to 1e-9; a stop with them is discontinuous in its
 // inputs, so the fast kernel must stay within the ensemble's own spread.
-// And the lanes (wheelset/lanes.hpp): two or four side by side record the same.
+// And the lanes (wheelset/lanes.hpp): one wheelset at a time or four side by
+// side record the same.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,33 +87,34 @@ TEST(KernelGuard, EveryScenarioStopsWithinWhatRoundingAloneMoves) {
   EXPECT_GE(with_wsp, 5);
 }
 
-// Runs step their wheelsets two or four side by side (Model::lane_width, by
-// the processor); which must not show in any recorded value, to the last bit.
-TEST(KernelGuard, EveryScenarioRecordsTheSameWithTwoLanesOrFour) {
-  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: runs use two lanes";
+// Runs step their wheelsets one at a time or four side by side
+// (Model::lane_width, by the processor); which must not show in any recorded
+// value, to the last bit.
+TEST(KernelGuard, EveryScenarioRecordsTheSameOneAtATimeOrFourSideBySide) {
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: runs step one wheelset at a time";
   int scenarios = 0;
   for (const io::LibraryEntry& e : io::library_entries()) {
     if (e.kind == io::LibraryKind::preset || e.kind == io::LibraryKind::study) continue;
     SCOPED_TRACE(e.name);
     Model m =
         io::load_scenario_file(std::filesystem::path(LABRADOR_SOURCE_DIR) / "scenarios" / std::string(e.path)).model;
-    m.lane_width = 2;
-    const RunResult two = run(m);
+    m.lane_width = 1;
+    const RunResult one = run(m);
     m.lane_width = 4;
     const RunResult four = run(m);
-    ASSERT_TRUE(two.recording && four.recording);
-    ASSERT_EQ(two.recording->rows(), four.recording->rows());
+    ASSERT_TRUE(one.recording && four.recording);
+    ASSERT_EQ(one.recording->rows(), four.recording->rows());
     int differing = 0;
-    for (std::size_t r = 0; r < two.recording->rows(); ++r) {
-      const std::span<const double> a = two.recording->row(r);
+    for (std::size_t r = 0; r < one.recording->rows(); ++r) {
+      const std::span<const double> a = one.recording->row(r);
       const std::span<const double> b = four.recording->row(r);
       for (std::size_t c = 0; c < a.size(); ++c)
         differing += std::bit_cast<std::uint64_t>(a[c]) != std::bit_cast<std::uint64_t>(b[c]);
     }
     EXPECT_EQ(differing, 0);
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(two.final_state.position),
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(one.final_state.position),
               std::bit_cast<std::uint64_t>(four.final_state.position));
-    EXPECT_EQ(two.events.size(), four.events.size());
+    EXPECT_EQ(one.events.size(), four.events.size());
     ++scenarios;
   }
   EXPECT_GE(scenarios, 20);

@@ -66,10 +66,10 @@ std::vector<WheelsetLanes<double>> cases() {
 
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
-// Steps `all` one at a time and W at a time (a last batch padded with its last
-// case) and counts the fields that differ in any bit.
-template <std::size_t W>
-[[gnu::always_inline]] inline int differences(const std::vector<WheelsetLanes<double>>& all, PolachKernel kernel) {
+// Steps `all` one at a time and four at a time (a last batch padded with its
+// last case) and counts the fields that differ in any bit.
+__attribute__((target("avx2"))) int differences(const std::vector<WheelsetLanes<double>>& all, PolachKernel kernel) {
+  constexpr std::size_t W = 4;
   using L = lanes::Lanes<W>;
   int differing = 0;
   for (std::size_t first = 0; first < all.size(); first += W) {
@@ -95,11 +95,6 @@ template <std::size_t W>
   return differing;
 }
 
-__attribute__((target("avx2"))) int differences_avx2(const std::vector<WheelsetLanes<double>>& all,
-                                                     PolachKernel kernel) {
-  return differences<4>(all, kernel);
-}
-
 // The grid reaches every branch the lanes must reproduce.
 TEST(WheelLanes, TheGridLocksSlidesAndRolls) {
   int locked = 0;
@@ -117,17 +112,11 @@ TEST(WheelLanes, TheGridLocksSlidesAndRolls) {
   EXPECT_GT(sliding, 100);
 }
 
-TEST(WheelLanes, TwoSideBySideAreEachWhatOneAloneGives) {
-  const std::vector<WheelsetLanes<double>> all = cases();
-  EXPECT_EQ(differences<2>(all, PolachKernel::reference), 0);
-  EXPECT_EQ(differences<2>(all, PolachKernel::fast), 0);
-}
-
 TEST(WheelLanes, FourSideBySideWithAvx2AreEachWhatOneAloneGives) {
-  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: runs use two lanes";
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: runs step one wheelset at a time";
   const std::vector<WheelsetLanes<double>> all = cases();
-  EXPECT_EQ(differences_avx2(all, PolachKernel::reference), 0);
-  EXPECT_EQ(differences_avx2(all, PolachKernel::fast), 0);
+  EXPECT_EQ(differences(all, PolachKernel::reference), 0);
+  EXPECT_EQ(differences(all, PolachKernel::fast), 0);
 }
 
 }  // namespace
