@@ -68,8 +68,8 @@ target_compile_options(labrador_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
   # clang has no such option.
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
   # The wheelset kernel's lanes (wheelset/lanes.hpp) are 32-byte vectors passed
-  # between inline functions of one build, never across a library's ABI.
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
+  # only between always-inlined functions, never across a call or a library's ABI.
+  -Wno-psabi)
 if(LABRADOR_WERROR)
   target_compile_options(labrador_warnings INTERFACE -Werror)
 endif()

@@ -29,7 +29,7 @@ struct ContactGeometry {
   double c11 = 0.0;  // Kalker's linear-theory coefficient [1]
 };
 
-// D is double for one contact, lanes::Lanes<W> for several side by side
+// D is double for one contact, lanes::Lanes<4> for four side by side
 // (wheelset/lanes.hpp).
 template <class D>
 struct BasicCreepForce {
@@ -70,6 +70,11 @@ struct PolachTerms {
   D mu0, A, B, kA, kS;      // AdhesionCondition
   D normal_load, C, force;  // PolachScale
 };
+
+// The terms of one contact: its rail condition and its load-fixed factors.
+[[nodiscard]] inline PolachTerms<double> polach_terms(const AdhesionCondition& c, const PolachScale& k) noexcept {
+  return {c.mu0, c.A, c.B, c.kA, c.kS, k.normal_load, k.C, k.force};
+}
 
 // eqs. (8)–(10): F_x and ∂F_x/∂s for creepage s at reference speed V ≥ 0.
 // Q > 0; Q ≤ 0 (an unloaded wheel) gives F = 0 rather than NaN; a NaN input
@@ -119,7 +124,7 @@ double contact_temperature(const ContactThermalParams& p, double max_pressure, d
 // load Q (P_m of eq. 15) [K·(s/m)^½], and the rest, evaluated on every wheelset-step.
 double contact_temperature_scale(const ContactThermalParams& p, const ContactGeometry& g, double normal_load) noexcept;
 
-// D is double, or lanes::Lanes<W> for several contacts (wheelset/lanes.hpp).
+// D is double, or lanes::Lanes<4> for four contacts (wheelset/lanes.hpp).
 template <class D>
 [[nodiscard, gnu::always_inline]] inline D contact_temperature(D scale, D cap, D friction_coefficient, D speed,
                                                                D slip_ratio) noexcept {
@@ -187,8 +192,7 @@ template <class D>
 
 inline CreepForce polach_creep_force(const AdhesionCondition& c, const PolachScale& k, double creepage,
                                      double reference_speed, PolachKernel kernel) noexcept {
-  const PolachTerms<double> terms{c.mu0, c.A, c.B, c.kA, c.kS, k.normal_load, k.C, k.force};
-  return polach_creep_force(terms, creepage, reference_speed, kernel);
+  return polach_creep_force(polach_terms(c, k), creepage, reference_speed, kernel);
 }
 
 }  // namespace labrador

@@ -57,7 +57,7 @@ struct WheelContact {
   PolachKernel kernel = PolachKernel::reference;  // exp and atan of eqs. (8)–(9): bounded or the C library's
 };
 
-// D is double for one wheelset, lanes::Lanes<W> for several side by side
+// D is double for one wheelset, lanes::Lanes<4> for four side by side
 // (wheelset/lanes.hpp); `locked` is then a lane mask.
 template <class D>
 struct BasicWheelStep {
@@ -215,15 +215,8 @@ template <class D>
 
 inline WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train_speed, double angular_speed,
                               double brake_torque, double dt, double creepage_guess) noexcept {
-  const AdhesionCondition& a = *c.condition;
-  const WheelLanes<double> w{p.radius,
-                             p.inertia,
-                             c.min_reference_speed,
-                             {a.mu0, a.A, a.B, a.kA, a.kS, c.scale.normal_load, c.scale.C, c.scale.force},
-                             train_speed,
-                             angular_speed,
-                             brake_torque,
-                             creepage_guess};
+  const WheelLanes<double> w{p.radius,    p.inertia,     c.min_reference_speed, polach_terms(*c.condition, c.scale),
+                             train_speed, angular_speed, brake_torque,          creepage_guess};
   return wheel_update(w, c.contacts, c.kernel, dt);
 }
 

@@ -133,7 +133,7 @@ struct WheelsetInputs {
   double load_ratio = 1.0;                      // wheel load / static wheel load (load transfer)
 };
 
-// D is double for one wheelset, lanes::Lanes<W> for several side by side
+// D is double for one wheelset, lanes::Lanes<4> for four side by side
 // (wheelset/lanes.hpp); `locked` is then a lane mask.
 template <class D>
 struct BasicWheelsetOutputs {
@@ -248,11 +248,10 @@ inline WheelsetLanes<double> wheelset_lanes(const WheelsetModel& m, const Wheels
     scale = polach_scale(geometry, m.shear_modulus, wheel_load);
     temperature_scale = contact_temperature_scale(m.thermal, geometry, wheel_load);
   }
-  const AdhesionCondition& a = *in.adhesion;
   return {m.wheel.radius,
           m.wheel.inertia,
           m.min_reference_speed,
-          {a.mu0, a.A, a.B, a.kA, a.kS, scale.normal_load, scale.C, scale.force},
+          polach_terms(*in.adhesion, scale),
           wheel_load,
           temperature_scale,
           m.thermal.cap,

@@ -38,23 +38,8 @@ std::vector<WheelsetLanes<double>> cases() {
         for (const double roll : {1.0, 0.97, 0.5, 0.0}) {  // ω·R/V at the start of the step
           for (const double torque : {0.0, 2e3, 8e3, 3e4, 3e6}) {
             for (const double guess : {0.0, 0.02, 0.6}) {
-              all.push_back({R,
-                             90.0,
-                             0.01,
-                             {c.mu0, c.A, c.B, c.kA, c.kS, k.normal_load, k.C, k.force},
-                             Q,
-                             1.5,
-                             1000.0,
-                             0.99,
-                             0.995,
-                             V,
-                             torque,
-                             0.25 * torque,
-                             roll * V / R,
-                             0.5 * torque,
-                             guess,
-                             0.5 * guess,
-                             0.0});
+              all.push_back({R, 90.0, 0.01, polach_terms(c, k), Q, 1.5, 1000.0, 0.99, 0.995, V, torque, 0.25 * torque,
+                             roll * V / R, 0.5 * torque, guess, 0.5 * guess, 0.0});
             }
           }
         }
