@@ -34,7 +34,6 @@ struct LaneTypes;
 template <>
 struct LaneTypes<4> {  // AVX2
   using lanes = double __attribute__((vector_size(32)));
-  using mask = std::int64_t __attribute__((vector_size(32)));
 };
 
 // W doubles side by side.
@@ -67,7 +66,7 @@ template <class D>
 // Lane i of x (x itself for double).
 template <class D>
 [[nodiscard, gnu::always_inline]] inline auto get(D x, std::size_t i) noexcept {
-  if constexpr (std::is_same_v<D, double> || std::is_same_v<D, bool>) {
+  if constexpr (!is_lanes<D>) {
     return x;
   } else {
     return x[i];
