@@ -18,6 +18,7 @@
 #include "vehicle/vehicle.hpp"
 #include "wheelset/hertz.hpp"
 #include "wheelset/kalker.hpp"
+#include "wheelset/lanes.hpp"
 
 namespace labrador {
 namespace {
@@ -352,7 +353,7 @@ Model compile(const Scenario& sc) {
   m.map_origin = m.initial_position - m.wheelsets.back().offset - cell;
   m.map_cells = static_cast<std::size_t>(std::ceil((m.distance_limit + m.wheelsets.back().offset + 2.0 * cell) / cell));
   // Four wheelsets side by side where the processor has AVX2 (simulation/step.cpp).
-  m.lane_width = __builtin_cpu_supports("avx2") ? 4 : 1;
+  m.lane_width = __builtin_cpu_supports("avx2") ? lanes::lane_width : 1;
   check_resource_limits(m);
   return m;
 }

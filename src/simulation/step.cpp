@@ -233,7 +233,7 @@ double wheelsets_stage(const Model& m, const ExternalInputs& external, State& s,
   for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
     WheelsetLanes<double> w = wheelset_inputs(m, external, j, s, out);
     out.wheelsets[j] = wheelset_step(w, m.polach_kernel, m.time_step);
-    store_state(w, 0, s.wheelsets[j]);
+    store_state(w, out.wheelsets[j], 0, s.wheelsets[j]);
     wheel_rail_force += out.wheelsets[j].wheel_rail_force;
   }
   return wheel_rail_force;
@@ -245,21 +245,21 @@ double wheelsets_stage(const Model& m, const ExternalInputs& external, State& s,
 // would, so the sum is the same too.
 __attribute__((target("avx2"))) double wheelsets_avx2(const Model& m, const ExternalInputs& external, State& s,
                                                       StepOutputs& out) noexcept {
-  using L = lanes::Lanes<4>;
   double wheel_rail_force = 0.0;
   const std::size_t n = m.wheelsets.size();
-  for (std::size_t first = 0; first < n; first += 4) {
-    const std::size_t count = std::min<std::size_t>(4, n - first);
-    WheelsetLanes<L> batch;
+  constexpr std::size_t W = lanes::lane_width;
+  for (std::size_t first = 0; first < n; first += W) {
+    const std::size_t count = std::min(W, n - first);
+    WheelsetLanes<lanes::Lanes> batch;
     WheelsetLanes<double> one;
-    for (std::size_t i = 0; i < 4; ++i) {
+    for (std::size_t i = 0; i < W; ++i) {
       if (i < count) one = wheelset_inputs(m, external, first + i, s, out);
-      zip_fields(batch, one, [i](L& lane, double x) { lane[i] = x; });
+      zip_fields(batch, one, [i](lanes::Lanes& lane, double x) { lane[i] = x; });
     }
-    const BasicWheelsetOutputs<L> results = wheelset_step(batch, m.polach_kernel, m.time_step);
+    const BasicWheelsetOutputs<lanes::Lanes> results = wheelset_step(batch, m.polach_kernel, m.time_step);
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t j = first + i;
-      store_state(batch, i, s.wheelsets[j]);
+      store_state(batch, results, i, s.wheelsets[j]);
       zip_fields(out.wheelsets[j], results,
                  [i](auto& x, const auto& lane) { x = static_cast<std::remove_reference_t<decltype(x)>>(lane[i]); });
       wheel_rail_force += out.wheelsets[j].wheel_rail_force;
@@ -298,7 +298,7 @@ StepResult step(const Model& m, const ExternalInputs& external, State& s, StepOu
   }
   // §2.4: the wheelsets with their brakes, wheels and contact patches.
   const double wheel_rail_force =
-      m.lane_width == 4 ? wheelsets_avx2(m, external, s, out) : wheelsets_stage(m, external, s, out);
+      m.lane_width == lanes::lane_width ? wheelsets_avx2(m, external, s, out) : wheelsets_stage(m, external, s, out);
 
   // eq. (12) and eq. (5): the train's acceleration.
   out.drag = davis_drag(m.davis, v);

@@ -55,7 +55,7 @@ inline constexpr TwoPowers two_power_table = two_powers();
 // |r| ≤ ln2/256, so e^(−z) = 2^m · 2^(j/128) · e^r, with e^r − 1 by its Taylor
 // polynomial of degree 5 (truncation below 6e-19) and 2^(j/128) from the table
 // as hi + lo. Error: about half an ulp beyond the rounding of the last sum.
-// D is double or lanes::Lanes<4> (wheelset/lanes.hpp): no branch, the same
+// D is double or lanes::Lanes (wheelset/lanes.hpp): no branch, the same
 // operations in every lane.
 template <class D>
 [[nodiscard, gnu::always_inline]] inline D exp_negative(D z) noexcept {

@@ -29,7 +29,7 @@ struct ContactGeometry {
   double c11 = 0.0;  // Kalker's linear-theory coefficient [1]
 };
 
-// D is double for one contact, lanes::Lanes<4> for four side by side
+// D is double for one contact, lanes::Lanes for four side by side
 // (wheelset/lanes.hpp).
 template <class D>
 struct BasicCreepForce {
@@ -124,7 +124,7 @@ double contact_temperature(const ContactThermalParams& p, double max_pressure, d
 // load Q (P_m of eq. 15) [K·(s/m)^½], and the rest, evaluated on every wheelset-step.
 double contact_temperature_scale(const ContactThermalParams& p, const ContactGeometry& g, double normal_load) noexcept;
 
-// D is double, or lanes::Lanes<4> for four contacts (wheelset/lanes.hpp).
+// D is double, or lanes::Lanes for four contacts (wheelset/lanes.hpp).
 template <class D>
 [[nodiscard, gnu::always_inline]] inline D contact_temperature(D scale, D cap, D friction_coefficient, D speed,
                                                                D slip_ratio) noexcept {

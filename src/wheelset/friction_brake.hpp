@@ -51,7 +51,7 @@ struct FrictionBrakeDecay {
 
 // The lag's response over one step to a target held constant: exact
 // solution of τ·Ṫ = T_target − T (τ = 0: instantaneous).
-// D is double, or lanes::Lanes<4> for four wheelsets (wheelset/lanes.hpp).
+// D is double, or lanes::Lanes for four wheelsets (wheelset/lanes.hpp).
 template <class D>
 [[nodiscard, gnu::always_inline]] inline D friction_brake_lag(D apply, D release, D torque, D target) noexcept {
   return target + (torque - target) * lanes::select(target >= torque, apply, release);

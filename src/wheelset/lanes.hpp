@@ -2,7 +2,7 @@
 //
 // The wheel solver (wheel.hpp) and the Polach force (contact_patch.hpp) are
 // written once, as templates over their number type D: `double` for one
-// wheelset, Lanes<4> for four side by side. Lanes<4> is GCC's vector
+// wheelset, Lanes for four side by side. Lanes is GCC's vector
 // extension (also clang's), whose +, −, ×, ÷, comparisons, & and | and ?:
 // work lane by lane as they do on double; so one text serves both and each
 // lane performs exactly the operations the scalar code would, in the same
@@ -15,7 +15,7 @@
 // x86-64 has, were no faster than one at a time, so there is no Lanes<2>.
 //
 // Every function here, and every function of the kernel that takes or
-// returns lanes, is always inlined: a Lanes<4> passed to a function compiled
+// returns lanes, is always inlined: a Lanes passed to a function compiled
 // without AVX would change the calling convention.
 #pragma once
 
@@ -29,16 +29,9 @@
 
 namespace labrador::lanes {
 
-template <std::size_t W>
-struct LaneTypes;
-template <>
-struct LaneTypes<4> {  // AVX2
-  using lanes = double __attribute__((vector_size(32)));
-};
-
-// W doubles side by side.
-template <std::size_t W>
-using Lanes = typename LaneTypes<W>::lanes;
+// Four doubles side by side: one AVX2 register.
+inline constexpr std::size_t lane_width = 4;
+using Lanes = double __attribute__((vector_size(lane_width * sizeof(double))));
 
 // The type of a comparison of D: bool for double, for lanes a mask whose
 // lanes are all ones where true.

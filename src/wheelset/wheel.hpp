@@ -57,7 +57,7 @@ struct WheelContact {
   PolachKernel kernel = PolachKernel::reference;  // exp and atan of eqs. (8)–(9): bounded or the C library's
 };
 
-// D is double for one wheelset, lanes::Lanes<4> for four side by side
+// D is double for one wheelset, lanes::Lanes for four side by side
 // (wheelset/lanes.hpp); `locked` is then a lane mask.
 template <class D>
 struct BasicWheelStep {

@@ -133,7 +133,7 @@ struct WheelsetInputs {
   double load_ratio = 1.0;                      // wheel load / static wheel load (load transfer)
 };
 
-// D is double for one wheelset, lanes::Lanes<4> for four side by side
+// D is double for one wheelset, lanes::Lanes for four side by side
 // (wheelset/lanes.hpp); `locked` is then a lane mask.
 template <class D>
 struct BasicWheelsetOutputs {
@@ -150,7 +150,7 @@ using WheelsetOutputs = BasicWheelsetOutputs<double>;
 
 // One wheelset-step as the kernel sees it, for one wheelset or lanes of them:
 // the model's constants at this step's wheel load, the step's inputs, and the
-// state it advances (`angular_speed` … `wheel_rail_force`). Not initialised:
+// state it advances (`angular_speed` … `creepage_before`). Not initialised:
 // wheelset_lanes fills every field, and the step fills every lane.
 template <class D>
 struct WheelsetLanes {
@@ -170,7 +170,6 @@ struct WheelsetLanes {
   D friction_torque;
   D creepage;
   D creepage_before;
-  D wheel_rail_force;  // the state's, of the step just taken [N]
 };
 
 // f(a.x, b.x) for every field x of two WheelsetLanes (of any D): how lanes are
@@ -200,7 +199,6 @@ void zip_fields(A& a, B& b, F f) {
   f(a.friction_torque, b.friction_torque);
   f(a.creepage, b.creepage);
   f(a.creepage_before, b.creepage_before);
-  f(a.wheel_rail_force, b.wheel_rail_force);
 }
 
 // The same for two BasicWheelsetOutputs, `locked` included.
@@ -263,8 +261,7 @@ inline WheelsetLanes<double> wheelset_lanes(const WheelsetModel& m, const Wheels
           s.angular_speed,
           s.friction_torque,
           s.creepage,
-          s.creepage_before,
-          s.wheel_rail_force};
+          s.creepage_before};
 }
 
 template <class D>
@@ -286,7 +283,6 @@ template <class D>
   w.angular_speed = step.angular_speed;
   w.creepage_before = w.creepage;
   w.creepage = step.creepage;
-  w.wheel_rail_force = step.wheel_rail_force;
 
   BasicWheelsetOutputs<D> out;
   out.wheel_rail_force = step.wheel_rail_force;
@@ -309,21 +305,23 @@ template <class D>
   return out;
 }
 
-// What the step advanced, back into the state of the wheelset in lane i.
+// What the step advanced, and its force, back into the state of the
+// wheelset in lane i.
 template <class D>
-[[gnu::always_inline]] inline void store_state(const WheelsetLanes<D>& w, std::size_t i, WheelsetState& s) noexcept {
+[[gnu::always_inline]] inline void store_state(const WheelsetLanes<D>& w, const BasicWheelsetOutputs<D>& out,
+                                               std::size_t i, WheelsetState& s) noexcept {
   s.angular_speed = lanes::get(w.angular_speed, i);
   s.friction_torque = lanes::get(w.friction_torque, i);
   s.creepage = lanes::get(w.creepage, i);
   s.creepage_before = lanes::get(w.creepage_before, i);
-  s.wheel_rail_force = lanes::get(w.wheel_rail_force, i);
+  s.wheel_rail_force = lanes::get(out.wheel_rail_force, i);
 }
 
 inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt, WheelsetState& s,
                                      PolachKernel kernel) noexcept {
   WheelsetLanes<double> w = wheelset_lanes(m, in, s);
   const WheelsetOutputs out = wheelset_step(w, kernel, dt);
-  store_state(w, 0, s);
+  store_state(w, out, 0, s);
   return out;
 }
 

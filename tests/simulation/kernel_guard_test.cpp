@@ -20,6 +20,7 @@
 #include "io/scenario_library.hpp"
 #include "io/scenario_loader.hpp"
 #include "simulation/run.hpp"
+#include "wheelset/lanes.hpp"
 
 namespace labrador {
 namespace {
@@ -100,7 +101,7 @@ TEST(KernelGuard, EveryScenarioRecordsTheSameOneAtATimeOrFourSideBySide) {
         io::load_scenario_file(std::filesystem::path(LABRADOR_SOURCE_DIR) / "scenarios" / std::string(e.path)).model;
     m.lane_width = 1;
     const RunResult one = run(m);
-    m.lane_width = 4;
+    m.lane_width = lanes::lane_width;
     const RunResult four = run(m);
     ASSERT_TRUE(one.recording && four.recording);
     ASSERT_EQ(one.recording->rows(), four.recording->rows());

@@ -39,7 +39,7 @@ std::vector<WheelsetLanes<double>> cases() {
           for (const double torque : {0.0, 2e3, 8e3, 3e4, 3e6}) {
             for (const double guess : {0.0, 0.02, 0.6}) {
               all.push_back({R, 90.0, 0.01, polach_terms(c, k), Q, 1.5, 1000.0, 0.99, 0.995, V, torque, 0.25 * torque,
-                             roll * V / R, 0.5 * torque, guess, 0.5 * guess, 0.0});
+                             roll * V / R, 0.5 * torque, guess, 0.5 * guess});
             }
           }
         }
@@ -54,8 +54,8 @@ std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 // Steps `all` one at a time and four at a time (a last batch padded with its
 // last case) and counts the fields that differ in any bit.
 __attribute__((target("avx2"))) int differences(const std::vector<WheelsetLanes<double>>& all, PolachKernel kernel) {
-  constexpr std::size_t W = 4;
-  using L = lanes::Lanes<W>;
+  constexpr std::size_t W = lanes::lane_width;
+  using L = lanes::Lanes;
   int differing = 0;
   for (std::size_t first = 0; first < all.size(); first += W) {
     WheelsetLanes<L> batch;
