@@ -24,7 +24,6 @@ Simulation::Simulation(const Model& m, const RunOptions& options)
       options_(options),
       r_(start(m)),
       out_(make_step_outputs(m)),
-      inputs_(make_external_inputs(m)),
       events_(m, r_.final_state),
       steps_per_sample_(static_cast<std::uint64_t>(std::llround(m.output_interval / m.time_step))),
       steps_to_sample_(steps_per_sample_),
@@ -76,6 +75,11 @@ bool Simulation::step() {
   }
   finished_ = true;
   return false;
+}
+
+ExternalInputs& Simulation::inputs() {
+  if (inputs_.wsp_release.size() != m_.wheelsets.size()) inputs_ = make_external_inputs(m_);
+  return inputs_;
 }
 
 void Simulation::run_until(double time, double position) {

@@ -34,7 +34,9 @@ class Simulation {
   [[nodiscard]] const Model& model() const noexcept { return m_; }
   [[nodiscard]] const State& state() const noexcept { return r_.final_state; }
   [[nodiscard]] const StepOutputs& outputs() const noexcept { return out_; }
-  [[nodiscard]] ExternalInputs& inputs() noexcept { return inputs_; }
+  // Sized on first use (make_external_inputs): a run nobody steers keeps
+  // them empty, and step() then skips the per-wheelset checks of overrides.
+  [[nodiscard]] ExternalInputs& inputs();
   // The run so far: its final_state is the current state, and its reason
   // `cancelled` until the run ends.
   [[nodiscard]] const RunResult& progress() const noexcept { return r_; }
