@@ -34,7 +34,9 @@ StepOutputs make_step_outputs(const Model& m) {
   o.rail_under.assign(n, RailConditioning{});
   o.adhesion_in.assign(n, 0.0);
   o.adhesion_out.assign(n, 0.0);
-  o.wheel_load.assign(n, 0.0);
+  // Static loads (no load transfer) are these throughout: load_stage leaves them.
+  o.wheel_load.resize(n);
+  for (std::size_t j = 0; j < n; ++j) o.wheel_load[j] = 2.0 * m.wheelsets[j].wheel_load;
   o.wsp_slide.assign(n, 0.0);
   o.sand_boost.assign(n, 0.0);
   o.vehicle_demand.assign(m.vehicles.size(), 0.0);

@@ -54,11 +54,13 @@ void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
     }
     if (s.step_count % vm.wsp_sample_steps != 0) continue;
     const double period = static_cast<double>(vm.wsp_sample_steps) * m.time_step;
-    for (std::size_t c = vm.first_channel; c < vm.first_channel + vm.channel_count; ++c) {
+    // A channel's wheelsets follow one another (one per wheelset or per
+    // bogie, compile.cpp), and every channel has some: one pass over them.
+    for (std::size_t j = vm.first_wheelset; j < end;) {
+      const std::size_t c = m.wheelsets[j].wsp_channel;
       double slide = -1.0;
       double acceleration = -1e9;
-      for (std::size_t j = vm.first_wheelset; j < end; ++j) {
-        if (m.wheelsets[j].wsp_channel != c) continue;
+      for (; j < end && m.wheelsets[j].wsp_channel == c; ++j) {
         const double wheel_speed = s.wheelsets[j].angular_speed * m.wheelsets[j].wheel.radius;
         slide = std::max(slide, out.wsp_slide[j]);
         acceleration = std::max(acceleration, (wheel_speed - s.sampled_wheel_speed[j]) / period);
@@ -69,16 +71,13 @@ void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
   }
 }
 
-// §2.3: wheel loads, static or from the pitch balance of the last step.
+// §2.3: wheel loads from the pitch balance of the last step; static loads
+// stay as make_step_outputs set them.
 void load_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
   for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
     const VehicleModel& vm = m.vehicles[vi];
     const std::size_t first = vm.first_wheelset;
-    if (!vm.load_transfer.enabled) {
-      for (std::size_t j = first; j < first + vm.wheelset_count; ++j)
-        out.wheel_load[j] = 2.0 * m.wheelsets[j].wheel_load;
-      continue;
-    }
+    if (!vm.load_transfer.enabled) continue;
     const double i = out.vehicle_gradient[vi];
     LoadTransferInputs in;
     in.mass = vm.mass;
@@ -117,11 +116,12 @@ void allocation_stage(const Model& m, const State& s, StepOutputs& out) noexcept
   }
 }
 
-// Largest dynamic brake force wheelset j can give now [N].
-double dynamic_available(const Model& m, const State& s, std::size_t j, double speed) noexcept {
+// Largest dynamic brake force wheelset j, of a vehicle with dynamic brake
+// `db` fitted, can give now [N].
+double dynamic_available(const Model& m, const State& s, const DynamicBrakeParams& db, std::size_t j,
+                         double speed) noexcept {
   const WheelsetModel& wm = m.wheelsets[j];
-  const DynamicBrakeParams& db = m.vehicles[static_cast<std::size_t>(wm.vehicle)].dynamic_brake;
-  if (!db.enabled || wm.dynamic_brake_share == 0.0 || s.wsp[wm.wsp_channel].dynamic_brake_isolated) return 0.0;
+  if (wm.dynamic_brake_share == 0.0 || s.wsp[wm.wsp_channel].dynamic_brake_isolated) return 0.0;
   return wm.dynamic_brake_share * db.max_force * dynamic_brake_effort_fraction(db, speed);
 }
 
@@ -138,7 +138,7 @@ void blending_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
     const double vehicle_demand = out.vehicle_demand[vi];
     double vehicle_available = 0.0;
     for (std::size_t j = vm.first_wheelset; j < vm.first_wheelset + vm.wheelset_count; ++j) {
-      const double available = dynamic_available(m, s, j, speed);
+      const double available = vm.dynamic_brake.enabled ? dynamic_available(m, s, vm.dynamic_brake, j, speed) : 0.0;
       out.dynamic_force_demand[j] = available;  // provisional: what it could give
       vehicle_available += available;
     }
@@ -322,13 +322,19 @@ StepResult step(const Model& m, const ExternalInputs& external, State& s, StepOu
   s.time += h;
   ++s.step_count;
 
-  // §2.1 item 4: each contact patch leaves its conditioning on the cells it has passed.
+  // §2.1 item 4: each contact patch leaves its conditioning on the cells it
+  // has passed. On the way, `finite` gathers 0·ω and 0·F of every wheelset:
+  // 0 while they are finite, NaN once one is not.
   const bool cleaning = m.conditioning.law == ConditioningLaw::cleaning;
-  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+  const std::size_t n = m.wheelsets.size();
+  double finite = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
     const WheelsetModel& wm = m.wheelsets[j];
     const WheelsetOutputs& w = out.wheelsets[j];
+    const double omega = s.wheelsets[j].angular_speed;
+    finite += 0.0 * omega + 0.0 * w.wheel_rail_force;
     // Only the cleaning law uses the slip energy: no division for the others.
-    const double slip_speed = std::abs(v - s.wheelsets[j].angular_speed * wm.wheel.radius);
+    const double slip_speed = std::abs(v - omega * wm.wheel.radius);
     const double slip_energy_per_metre = cleaning && v > 0.0 ? std::abs(w.wheel_rail_force) * slip_speed / v : 0.0;
     const RailConditioning left = conditioning_left_behind(m.conditioning, out.rail_under[j], slip_energy_per_metre);
     out.adhesion_out[j] = m.adhesion.value(out.adhesion_segment[j]).mu0 + left.sand + left.cleaning +
@@ -341,7 +347,7 @@ StepResult step(const Model& m, const ExternalInputs& external, State& s, StepOu
     result.status = StepStatus::non_finite;
     result.quantity = !std::isfinite(wheel_rail_force) ? "wheel-rail force" : "train speed";
   }
-  for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
+  for (std::size_t j = 0; j < n && !(finite == 0.0); ++j) {
     if (!std::isfinite(s.wheelsets[j].angular_speed)) {
       result = {StepStatus::non_finite, result.step_fraction, "wheel angular speed", j};
       break;
