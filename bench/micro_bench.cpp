@@ -4,6 +4,8 @@
 //                         (as the wheel solver makes it), creepage swept over 0 … 0.3
 //   BM_WheelsetStep       one §2.4 wheelset step of a compiled Class 158 wheelset on
 //                         μ0 = 0.05, the brake applied and released as a WSP would
+//   BM_WheelsetLanes      the same for four such wheelsets side by side (AVX2), each a
+//                         quarter of the cycle apart; items = wheelset-steps
 //   BM_TrainStep/N        one step() of the N-car benchmark stop (scenarios/benchmark/),
 //                         averaged over whole stops; items = wheelset-steps
 //
@@ -21,6 +23,7 @@
 #include "io/scenario_loader.hpp"
 #include "simulation/step.hpp"
 #include "wheelset/contact_patch.hpp"
+#include "wheelset/lanes.hpp"
 #include "wheelset/wheelset.hpp"
 
 namespace labrador {
@@ -91,6 +94,48 @@ void BM_WheelsetStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_WheelsetStep);
+
+// The same four times over, side by side in lanes (wheelset/lanes.hpp), each
+// lane a quarter of the WSP cycle behind the one before; items = wheelset-steps.
+__attribute__((target("avx2"))) void wheelset_lanes_loop(benchmark::State& state) {
+  const io::LoadedScenario loaded = load_stop_scenario(2);
+  const Model& m = loaded.model;
+  const WheelsetModel& wm = m.wheelsets.front();
+  const AdhesionCondition& wet = m.adhesion.value(0);
+  const double speed = 30.0;
+  const VehicleModel& vm = m.vehicles.front();
+  const double apply_torque = 0.12 * 9.80665 * vm.mass / static_cast<double>(vm.wheelset_count) * wm.wheel.radius;
+  const auto apply_steps = static_cast<std::size_t>(std::llround(1.0 / m.time_step));
+  const auto cycle_steps = static_cast<std::size_t>(std::llround(1.5 / m.time_step));
+
+  constexpr std::size_t W = lanes::lane_width;
+  WheelsetLanes<lanes::Lanes> batch;
+  WheelsetState start;
+  start.angular_speed = speed / wm.wheel.radius;
+  const WheelsetInputs released{speed, 0.0, 0.0, &wet, 1.0};
+  const WheelsetLanes<double> one = wheelset_lanes(wm, released, start);
+  zip_fields(batch, one, [](lanes::Lanes& lane, double x) { lane = lanes::broadcast<lanes::Lanes>(x); });
+  std::array<std::size_t, W> k{};
+  for (std::size_t i = 0; i < W; ++i) k[i] = i * cycle_steps / W;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < W; ++i) {
+      batch.friction_torque_demand[i] = k[i] < apply_steps ? apply_torque : 0.0;
+      k[i] = k[i] + 1 == cycle_steps ? 0 : k[i] + 1;
+    }
+    const BasicWheelsetOutputs<lanes::Lanes> out = wheelset_step(batch, m.polach_kernel, m.time_step);
+    benchmark::DoNotOptimize(out);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<benchmark::IterationCount>(W));
+}
+
+void BM_WheelsetLanes(benchmark::State& state) {
+  if (!__builtin_cpu_supports("avx2")) {
+    state.SkipWithError("this processor has no AVX2: runs step one wheelset at a time");
+    return;
+  }
+  wheelset_lanes_loop(state);
+}
+BENCHMARK(BM_WheelsetLanes);
 
 void BM_TrainStep(benchmark::State& state) {
   const io::LoadedScenario loaded = load_stop_scenario(static_cast<int>(state.range(0)));
