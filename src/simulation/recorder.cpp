@@ -9,11 +9,18 @@ Recorder::Recorder(const Model& m) : columns_(m.outputs) {
   row_length_ = columns_.size() + 1;
   rows_per_block_ = std::max<std::size_t>(1, block_values / row_length_);
   for (std::size_t c = 0; c < columns_.size(); ++c) {
-    if (columns_[c].signal->field != nullptr) {
-      direct_.push_back({nullptr, c});
-    } else {
-      computed_.push_back(c);
+    if (columns_[c].signal->field != nullptr) direct_.push_back({nullptr, c});
+  }
+  // Each computed signal's columns together, in the order the signals first appear.
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    const Signal* signal = columns_[c].signal;
+    const auto grouped = [signal](const ComputedGroup& g) { return g.signal == signal; };
+    if (signal->field != nullptr || std::any_of(groups_.begin(), groups_.end(), grouped)) continue;
+    const std::size_t first = computed_.size();
+    for (std::size_t k = c; k < columns_.size(); ++k) {
+      if (columns_[k].signal == signal) computed_.push_back({columns_[k].index, k});
     }
+    groups_.push_back({signal, first, computed_.size() - first});
   }
 }
 
@@ -42,7 +49,7 @@ void Recorder::sample(const Model& m, const State& s, const StepOutputs& o) {
   double* row = blocks_.back().get() + (rows_per_block_ - free_rows_) * row_length_;
   *row++ = s.time;
   for (const DirectRead& d : direct_) row[d.column] = *d.source;
-  for (const std::size_t c : computed_) row[c] = columns_[c].signal->value(m, s, o, columns_[c].index);
+  for (const ComputedGroup& g : groups_) g.signal->values(m, s, o, {computed_.data() + g.first, g.count}, row);
   --free_rows_;
   ++rows_;
 }

@@ -3,8 +3,8 @@
 // Columns are the model's `outputs`, resolved once by compile()
 // (output_selection.hpp); a sample appends one row. A column whose signal is a
 // plain field (signals.hpp, SignalField) is read through a pointer into the
-// State or StepOutputs, found at the first sample; only computed signals cost
-// a call per column and sample. Rows are stored row-major in fixed blocks of
+// State or StepOutputs, found at the first sample; a computed signal costs a
+// call per sample for all its columns (Signal::values). Rows are stored row-major in fixed blocks of
 // 64 KiB: memory grows with the run and nothing is copied when it does. The
 // blocks come from the heap (below glibc's mmap threshold), so a process that
 // runs many stops can reuse them (studies::keep_freed_memory) instead of
@@ -57,10 +57,18 @@ class Recorder {
     std::size_t column = 0;
   };
 
+  // The computed columns of one signal: computed_[first, first + count).
+  struct ComputedGroup {
+    const Signal* signal = nullptr;
+    std::size_t first = 0;
+    std::size_t count = 0;
+  };
+
   std::vector<Column> columns_;
   // Every column is one or the other; two loops, so that the direct one has no call in it.
   std::vector<DirectRead> direct_;
-  std::vector<std::size_t> computed_;
+  std::vector<ComputedRead> computed_;  // grouped by signal
+  std::vector<ComputedGroup> groups_;
   const State* bound_state_ = nullptr;
   const StepOutputs* bound_outputs_ = nullptr;
   std::size_t free_rows_ = 0;   // left in the last block

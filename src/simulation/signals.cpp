@@ -57,6 +57,37 @@ constexpr Signal plain(std::string_view name, std::string_view unit, S scope, st
   return {name, unit, scope, meaning, read<locate>, locate};
 }
 
+// Signals computed from State and StepOutputs where they are read.
+double wsp_status(const M& m, const St& s, const O&, I j) {
+  return s.wsp[m.wheelsets[j].wsp_channel].releasing ? 1.0 : 0.0;
+}
+double sander_status(const M& m, const St& s, const O&, I j) {
+  return m.wheelsets[j].sander >= 0 && s.sanders[static_cast<I>(m.wheelsets[j].sander)].laying ? 1.0 : 0.0;
+}
+double dynamic_brake_enabled(const M& m, const St& s, const O&, I j) {
+  const auto& w = m.wheelsets[j];
+  return m.vehicles[static_cast<I>(w.vehicle)].dynamic_brake.enabled && w.dynamic_brake_share > 0.0 &&
+                 !s.wsp[w.wsp_channel].dynamic_brake_isolated
+             ? 1.0
+             : 0.0;
+}
+double friction_brake_on(const M&, const St& s, const O&, I j) {
+  return s.wheelsets[j].friction_torque > 1.0 ? 1.0 : 0.0;
+}
+double contact_temperature(const M& m, const St&, const O& o, I j) {
+  return m.rail_temperature + o.wheelsets[j].temperature_rise;
+}
+double locked(const M&, const St&, const O& o, I j) { return o.wheelsets[j].locked ? 1.0 : 0.0; }
+
+template <double (*value)(const M&, const St&, const O&, I)>
+void values(const M& m, const St& s, const O& o, std::span<const ComputedRead> reads, double* row) {
+  for (const ComputedRead& r : reads) row[r.column] = value(m, s, o, r.index);
+}
+template <double (*value)(const M&, const St&, const O&, I)>
+constexpr Signal computed(std::string_view name, std::string_view unit, S scope, std::string_view meaning) {
+  return {name, unit, scope, meaning, value, nullptr, values<value>};
+}
+
 // Per-step computation stays in step(); these only read what it produced.
 constexpr Signal table[] = {
     plain<train_field<&St::position>>("position", "m", S::train, "Position x of the leading wheelset"),
@@ -87,26 +118,17 @@ constexpr Signal table[] = {
     plain<wheelset_field<&WheelsetOutputs::creepage>>("creepage", "1", S::wheelset, "Creepage (wheel slide) s"),
     plain<place_field<&O::wsp_slide>>("wsp_slide", "1", S::wheelset,
                                       "Wheel slide measured by the WSP against its reference speed"),
-    {"wsp_status", "1", S::wheelset, "WSP channel releasing the brake (1) or applying (0)",
-     [](const M& m, const St& s, const O&, I j) { return s.wsp[m.wheelsets[j].wsp_channel].releasing ? 1.0 : 0.0; }},
-    {"sander_status", "1", S::wheelset, "Its sander laying sand (1) or not (0; also when none is fitted)",
-     [](const M& m, const St& s, const O&, I j) {
-       return m.wheelsets[j].sander >= 0 && s.sanders[static_cast<I>(m.wheelsets[j].sander)].laying ? 1.0 : 0.0;
-     }},
+    computed<wsp_status>("wsp_status", "1", S::wheelset, "WSP channel releasing the brake (1) or applying (0)"),
+    computed<sander_status>("sander_status", "1", S::wheelset,
+                            "Its sander laying sand (1) or not (0; also when none is fitted)"),
     plain<place_field<&O::sand_boost>>("sand_boost", "1", S::wheelset,
                                        "Adhesion increment from its own sander this step"),
-    {"dynamic_brake_enabled", "1", S::wheelset, "Dynamic brake fitted on it and not isolated (1)",
-     [](const M& m, const St& s, const O&, I j) {
-       const auto& w = m.wheelsets[j];
-       return m.vehicles[static_cast<I>(w.vehicle)].dynamic_brake.enabled && w.dynamic_brake_share > 0.0 &&
-                      !s.wsp[w.wsp_channel].dynamic_brake_isolated
-                  ? 1.0
-                  : 0.0;
-     }},
-    {"friction_brake_on", "1", S::wheelset, "Brake cylinder applying (torque above 1 N·m) (1)",
-     [](const M&, const St& s, const O&, I j) { return s.wheelsets[j].friction_torque > 1.0 ? 1.0 : 0.0; }},
-    {"contact_temperature", "K", S::wheelset, "Absolute contact patch temperature: rail temperature + the rise θ_w",
-     [](const M& m, const St&, const O& o, I j) { return m.rail_temperature + o.wheelsets[j].temperature_rise; }},
+    computed<dynamic_brake_enabled>("dynamic_brake_enabled", "1", S::wheelset,
+                                    "Dynamic brake fitted on it and not isolated (1)"),
+    computed<friction_brake_on>("friction_brake_on", "1", S::wheelset,
+                                "Brake cylinder applying (torque above 1 N·m) (1)"),
+    computed<contact_temperature>("contact_temperature", "K", S::wheelset,
+                                  "Absolute contact patch temperature: rail temperature + the rise θ_w"),
     plain<wheelset_field<&WheelsetOutputs::temperature_rise>>(
         "temperature_rise", "K", S::wheelset,
         "Flash temperature rise θ_w of the contact patch above the rail, eq. (14)"),
@@ -118,8 +140,7 @@ constexpr Signal table[] = {
                                                              "Torque transmitted by the friction brake"),
     plain<wheelset_field<&WheelsetOutputs::dynamic_torque>>("dynamic_brake_torque", "N*m", S::wheelset,
                                                             "Torque transmitted by the dynamic brake"),
-    {"locked", "1", S::wheelset, "Wheelset held at standstill by its brake (1) or turning (0)",
-     [](const M&, const St&, const O& o, I j) { return o.wheelsets[j].locked ? 1.0 : 0.0; }},
+    computed<locked>("locked", "1", S::wheelset, "Wheelset held at standstill by its brake (1) or turning (0)"),
 };
 
 }  // namespace

@@ -35,6 +35,12 @@ struct SignalField {
   }
 };
 
+// A computed signal's column: the place it is computed at, and where it goes in the row.
+struct ComputedRead {
+  std::size_t index = 0;
+  std::size_t column = 0;
+};
+
 struct Signal {
   std::string_view name;
   std::string_view unit;
@@ -43,6 +49,10 @@ struct Signal {
   double (*value)(const Model&, const State&, const StepOutputs&, std::size_t index);
   // Plain fields only (null where the value is computed): value() is read through it.
   SignalField (*field)(const State&, const StepOutputs&) = nullptr;
+  // Computed signals only: row[r.column] = value(r.index) for each of `reads`,
+  // value() inlined — one call per signal and sample, not per column.
+  void (*values)(const Model&, const State&, const StepOutputs&, std::span<const ComputedRead> reads,
+                 double* row) = nullptr;
 };
 
 std::span<const Signal> signals() noexcept;

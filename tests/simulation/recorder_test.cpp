@@ -150,5 +150,32 @@ TEST(Recorder, EveryRowOfARunIsTheSignalsAtThatStep) {
   EXPECT_GT(rows_checked, 100u);
 }
 
+// Computed signals are read a signal at a time (Signal::values): a selection
+// that mixes them with plain ones, places out of order and one signal in
+// several places still puts each value in its own column.
+TEST(Recorder, ComputedColumnsLandInTheirOwnColumnsInAnyOrder) {
+  const Model m = testing::load(
+                      "[train]\npreset = \"class158-tare\"\n[simulation]\noutputs = [\"ws3.locked\", \"speed\", "
+                      "\"ws1.locked\", \"ws2.wsp_status\", \"ws5.creepage\", \"ws1.wsp_status\", "
+                      "\"ws8.contact_temperature\", \"ws7.locked\"]\n")
+                      .model;
+  ASSERT_EQ(m.outputs.size(), 8u);
+  Simulation sim(m);
+  std::size_t rows_checked = 0;
+  bool saw_lock = false;
+  do {
+    const Recorder& rec = *sim.progress().recording;
+    for (; rows_checked < rec.rows(); ++rows_checked) {
+      ASSERT_EQ(recorded_row(rec, rows_checked), signal_values(m, sim.state(), sim.outputs()))
+          << "at t = " << sim.state().time;
+      saw_lock = saw_lock || rec.value(rows_checked, 0) != rec.value(rows_checked, 2);
+    }
+  } while (sim.step());
+  EXPECT_GT(rows_checked, 100u);
+  // A lock on one wheelset and not another at some sample: the two columns
+  // of `locked` were told apart, not both filled from one place.
+  EXPECT_TRUE(saw_lock);
+}
+
 }  // namespace
 }  // namespace labrador
