@@ -4,12 +4,12 @@
 // (output_selection.hpp); a sample appends one row. A column whose signal is a
 // plain field (signals.hpp, SignalField) is read through a pointer into the
 // State or StepOutputs, found at the first sample; a computed signal costs a
-// call per sample for all its columns (Signal::values). Rows are stored row-major in fixed blocks of
-// 64 KiB: memory grows with the run and nothing is copied when it does. The
-// blocks come from the heap (below glibc's mmap threshold), so a process that
-// runs many stops can reuse them (studies::keep_freed_memory) instead of
-// page-faulting a fresh buffer in for every run — half the wall time of a
-// 4-car stop on this machine (bench/).
+// call per sample for all its columns (Signal::values). Rows are stored
+// row-major in fixed blocks of 64 KiB: memory grows with the run and nothing
+// is copied when it does. The blocks come from the heap (below glibc's mmap
+// threshold), so a process that runs many stops can reuse them
+// (studies::keep_freed_memory) instead of page-faulting a fresh buffer in for
+// every run — half the wall time of a 4-car stop on this machine (bench/).
 #pragma once
 
 #include <cstddef>

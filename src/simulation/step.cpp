@@ -347,7 +347,7 @@ StepResult step(const Model& m, const ExternalInputs& external, State& s, StepOu
     result.status = StepStatus::non_finite;
     result.quantity = !std::isfinite(wheel_rail_force) ? "wheel-rail force" : "train speed";
   }
-  for (std::size_t j = 0; j < n && !(finite == 0.0); ++j) {
+  for (std::size_t j = 0; std::isnan(finite) && j < n; ++j) {
     if (!std::isfinite(s.wheelsets[j].angular_speed)) {
       result = {StepStatus::non_finite, result.step_fraction, "wheel angular speed", j};
       break;
