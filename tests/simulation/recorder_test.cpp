@@ -170,7 +170,7 @@ TEST(Recorder, ComputedColumnsLandInTheirOwnColumnsInAnyOrder) {
           << "at t = " << sim.state().time;
       saw_lock = saw_lock || rec.value(rows_checked, 0) != rec.value(rows_checked, 2);
     }
-  } while (sim.step());
+  } while (sim.step() || rows_checked < sim.progress().recording->rows());
   EXPECT_GT(rows_checked, 100u);
   // A lock on one wheelset and not another at some sample: the two columns
   // of `locked` were told apart, not both filled from one place.
