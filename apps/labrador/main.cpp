@@ -117,7 +117,8 @@ class RunMonitor {
 void inject_test_fault(io::LoadedScenario& loaded) {
   const char* fault = std::getenv("LABRADOR_TEST_NON_FINITE");
   if (fault != nullptr && std::string_view(fault) == "1" && !loaded.model.wheelsets.empty()) {
-    loaded.model.wheelsets.front().wheel_load = std::numeric_limits<double>::quiet_NaN();
+    loaded.model.wheelsets.front().wheel.radius = std::numeric_limits<double>::quiet_NaN();
+    loaded.model.wheelset_batches = wheelset_batches(loaded.model);
   }
 }
 

@@ -7,6 +7,7 @@
 // scenario can be shown to give the identical Model.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -59,6 +60,18 @@ struct SanderModel {
   std::size_t wheelset = 0;
 };
 
+// Four wheelsets side by side (wheelset/lanes.hpp): the kernel's constants
+// of each batch of lanes::lane_width wheelsets, field by field
+// (zip_constant_fields), lane by lane, so that a step loads them whole
+// rather than wheelset by wheelset. Only where no wheelset of the batch has
+// load transfer, whose loads move. A last batch that is not full repeats its
+// last wheelset.
+struct WheelsetBatch {
+  bool operator==(const WheelsetBatch&) const = default;
+  bool static_loads = false;
+  std::array<double, wheelset_constant_count * lanes::lane_width> constants{};
+};
+
 struct Model {
   bool operator==(const Model&) const = default;
   std::vector<VehicleModel> vehicles;
@@ -92,6 +105,7 @@ struct Model {
   // Wheelsets stepped side by side (wheelset/lanes.hpp): 1, or 4 where the
   // processor has AVX2. The results are the same to the last bit.
   std::size_t lane_width = 1;
+  std::vector<WheelsetBatch> wheelset_batches;  // of `wheelsets`: wheelset_batches()
 };
 
 // The vehicle a WSP channel belongs to.
@@ -133,5 +147,9 @@ class ScenarioError : public std::runtime_error {
 // Validates what the field list cannot (segments contiguous, names known,
 // demands readable) and builds the Model. Throws ScenarioError.
 Model compile(const Scenario& scenario);
+
+// The batches of m.wheelsets as compile() sets them: to be made again after
+// a change to a compiled model's wheelsets.
+[[nodiscard]] std::vector<WheelsetBatch> wheelset_batches(const Model& m);
 
 }  // namespace labrador

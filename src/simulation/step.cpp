@@ -239,6 +239,35 @@ double wheelsets_stage(const Model& m, const ExternalInputs& external, State& s,
   return wheel_rail_force;
 }
 
+// The lanes of the batch of wheelsets from `first`: with static loads the
+// model's constants come whole from its WheelsetBatch and each wheelset gives
+// only what changes (zip_step_fields); otherwise each gives every field.
+template <bool static_loads>
+[[gnu::always_inline]] inline WheelsetLanes<lanes::Lanes> batch_inputs(const Model& m, const ExternalInputs& external,
+                                                                       std::size_t first, std::size_t count, State& s,
+                                                                       StepOutputs& out) noexcept {
+  constexpr std::size_t W = lanes::lane_width;
+  WheelsetLanes<lanes::Lanes> batch;
+  if constexpr (static_loads) {
+    const double* constant = m.wheelset_batches[first / W].constants.data();
+    zip_constant_fields(batch, batch, [&constant](lanes::Lanes& lane, lanes::Lanes&) {
+      lane = lanes::load(constant);
+      constant += W;
+    });
+  }
+  WheelsetLanes<double> one;
+  for (std::size_t i = 0; i < W; ++i) {
+    if (i < count) one = wheelset_inputs(m, external, first + i, s, out);
+    const auto put = [i](lanes::Lanes& lane, double x) { lane[i] = x; };
+    if constexpr (static_loads) {
+      zip_step_fields(batch, one, put);
+    } else {
+      zip_fields(batch, one, put);
+    }
+  }
+  return batch;
+}
+
 // The same, four side by side (wheelset/lanes.hpp), on a processor with AVX2
 // (Model::lane_width); a last batch that is not full repeats its last
 // wheelset in the lanes left over. Each lane gets what its wheelset alone
@@ -250,12 +279,9 @@ __attribute__((target("avx2"))) double wheelsets_avx2(const Model& m, const Exte
   constexpr std::size_t W = lanes::lane_width;
   for (std::size_t first = 0; first < n; first += W) {
     const std::size_t count = std::min(W, n - first);
-    WheelsetLanes<lanes::Lanes> batch;
-    WheelsetLanes<double> one;
-    for (std::size_t i = 0; i < W; ++i) {
-      if (i < count) one = wheelset_inputs(m, external, first + i, s, out);
-      zip_fields(batch, one, [i](lanes::Lanes& lane, double x) { lane[i] = x; });
-    }
+    WheelsetLanes<lanes::Lanes> batch = m.wheelset_batches[first / W].static_loads
+                                            ? batch_inputs<true>(m, external, first, count, s, out)
+                                            : batch_inputs<false>(m, external, first, count, s, out);
     const BasicWheelsetOutputs<lanes::Lanes> results = wheelset_step(batch, m.polach_kernel, m.time_step);
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t j = first + i;

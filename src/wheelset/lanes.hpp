@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -177,6 +178,13 @@ template <class D, class J>
   } else {
     return table[j];
   }
+}
+
+// Lanes from lane_width doubles in memory, p[i] into lane i.
+[[nodiscard, gnu::always_inline]] inline Lanes load(const double* p) noexcept {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
 }
 
 }  // namespace labrador::lanes

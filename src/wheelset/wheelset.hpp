@@ -172,18 +172,14 @@ struct WheelsetLanes {
   D creepage_before;
 };
 
-// f(a.x, b.x) for every field x of two WheelsetLanes (of any D): how lanes are
-// filled from single wheelsets and read back.
+// f(a.x, b.x) for every field x of two WheelsetLanes (of any D) that the
+// model fixes at a wheelset's static wheel load: what stays from step to step
+// where no load transfer moves the load.
 template <class A, class B, class F>
-void zip_fields(A& a, B& b, F f) {
+constexpr void zip_constant_fields(A& a, B& b, F f) {
   f(a.radius, b.radius);
   f(a.inertia, b.inertia);
   f(a.min_reference_speed, b.min_reference_speed);
-  f(a.polach.mu0, b.polach.mu0);
-  f(a.polach.A, b.polach.A);
-  f(a.polach.B, b.polach.B);
-  f(a.polach.kA, b.polach.kA);
-  f(a.polach.kS, b.polach.kS);
   f(a.polach.normal_load, b.polach.normal_load);
   f(a.polach.C, b.polach.C);
   f(a.polach.force, b.polach.force);
@@ -192,6 +188,17 @@ void zip_fields(A& a, B& b, F f) {
   f(a.temperature_cap, b.temperature_cap);
   f(a.apply_decay, b.apply_decay);
   f(a.release_decay, b.release_decay);
+}
+
+// The same for the fields each step gives: the rail condition, the train
+// speed, the demands and the state.
+template <class A, class B, class F>
+constexpr void zip_step_fields(A& a, B& b, F f) {
+  f(a.polach.mu0, b.polach.mu0);
+  f(a.polach.A, b.polach.A);
+  f(a.polach.B, b.polach.B);
+  f(a.polach.kA, b.polach.kA);
+  f(a.polach.kS, b.polach.kS);
   f(a.train_speed, b.train_speed);
   f(a.friction_torque_demand, b.friction_torque_demand);
   f(a.dynamic_torque_demand, b.dynamic_torque_demand);
@@ -200,6 +207,23 @@ void zip_fields(A& a, B& b, F f) {
   f(a.creepage, b.creepage);
   f(a.creepage_before, b.creepage_before);
 }
+
+// Every field: how lanes are filled from single wheelsets and read back.
+template <class A, class B, class F>
+constexpr void zip_fields(A& a, B& b, F f) {
+  zip_constant_fields(a, b, f);
+  zip_step_fields(a, b, f);
+}
+
+inline constexpr std::size_t wheelset_constant_count = 11;
+static_assert(
+    [] {
+      WheelsetLanes<double> w{};
+      std::size_t n = 0;
+      zip_constant_fields(w, w, [&n](double&, double&) { ++n; });
+      return n;
+    }() == wheelset_constant_count,
+    "wheelset_constant_count counts the fields of zip_constant_fields");
 
 // The same for two BasicWheelsetOutputs, `locked` included.
 template <class A, class B, class F>

@@ -19,12 +19,15 @@
 namespace labrador::cli_test {
 namespace {
 
-// A dry stop at a 10 µs time step: some 5 million steps, far longer than
-// the 2 s after which the progress line appears; every test interrupts it.
+// A dry stop (43 s) at a 2 µs time step: some 20 million steps, about 10 s
+// at 65 ns a wheelset-step (README "Performance") — far longer than the 2 s
+// after which the progress line appears, or the 3 s the tests below wait;
+// every test interrupts it. The time limit keeps it within the run-size
+// limit (resource_limits.hpp).
 const std::string long_run =
     "name = \"long\"\n[train]\npreset = \"class158-tare\"\n"
     "[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"notch 3\" }\n"
-    "[simulation]\ntime_step = 1e-5\n";
+    "[simulation]\ntime_step = 2e-6\ntime_limit = 60.0\n";
 
 class CliProgress : public CliTest {
  protected:

@@ -88,6 +88,28 @@ TEST(KernelGuard, EveryScenarioStopsWithinWhatRoundingAloneMoves) {
   EXPECT_GE(with_wsp, 5);
 }
 
+// How many recorded values of `m` differ, bit for bit, between stepping its
+// wheelsets one at a time and four side by side (Model::lane_width).
+int differing_one_at_a_time_or_four(Model m) {
+  m.lane_width = 1;
+  const RunResult one = run(m);
+  m.lane_width = lanes::lane_width;
+  const RunResult four = run(m);
+  EXPECT_TRUE(one.recording && four.recording);
+  EXPECT_EQ(one.recording->rows(), four.recording->rows());
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(one.final_state.position),
+            std::bit_cast<std::uint64_t>(four.final_state.position));
+  EXPECT_EQ(one.events.size(), four.events.size());
+  int differing = 0;
+  for (std::size_t r = 0; r < std::min(one.recording->rows(), four.recording->rows()); ++r) {
+    const std::span<const double> a = one.recording->row(r);
+    const std::span<const double> b = four.recording->row(r);
+    for (std::size_t c = 0; c < a.size(); ++c)
+      differing += std::bit_cast<std::uint64_t>(a[c]) != std::bit_cast<std::uint64_t>(b[c]);
+  }
+  return differing;
+}
+
 // Runs step their wheelsets one at a time or four side by side
 // (Model::lane_width, by the processor); which must not show in any recorded
 // value, to the last bit.
@@ -97,28 +119,44 @@ TEST(KernelGuard, EveryScenarioRecordsTheSameOneAtATimeOrFourSideBySide) {
   for (const io::LibraryEntry& e : io::library_entries()) {
     if (e.kind == io::LibraryKind::preset || e.kind == io::LibraryKind::study) continue;
     SCOPED_TRACE(e.name);
-    Model m =
+    const Model m =
         io::load_scenario_file(std::filesystem::path(LABRADOR_SOURCE_DIR) / "scenarios" / std::string(e.path)).model;
-    m.lane_width = 1;
-    const RunResult one = run(m);
-    m.lane_width = lanes::lane_width;
-    const RunResult four = run(m);
-    ASSERT_TRUE(one.recording && four.recording);
-    ASSERT_EQ(one.recording->rows(), four.recording->rows());
-    int differing = 0;
-    for (std::size_t r = 0; r < one.recording->rows(); ++r) {
-      const std::span<const double> a = one.recording->row(r);
-      const std::span<const double> b = four.recording->row(r);
-      for (std::size_t c = 0; c < a.size(); ++c)
-        differing += std::bit_cast<std::uint64_t>(a[c]) != std::bit_cast<std::uint64_t>(b[c]);
-    }
-    EXPECT_EQ(differing, 0);
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(one.final_state.position),
-              std::bit_cast<std::uint64_t>(four.final_state.position));
-    EXPECT_EQ(one.events.size(), four.events.size());
+    EXPECT_EQ(differing_one_at_a_time_or_four(m), 0);
     ++scenarios;
   }
   EXPECT_GE(scenarios, 20);
+}
+
+// The same where the lanes take their constants wheelset by wheelset: a
+// vehicle with load transfer (its loads move), and batches of four that take
+// wheelsets of two vehicles (a 3-wheelset vehicle first).
+TEST(KernelGuard, LoadTransferAndMixedBatchesRecordTheSameOneAtATimeOrFourSideBySide) {
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: runs step one wheelset at a time";
+  const Model m = io::load_scenario_text(R"(name = "mixed batches"
+[train]
+[[train.vehicles]]
+mass = "30 t"
+wheelset_positions = [0, 2.6, 16]
+wsp = { enabled = true }
+[[train.vehicles]]
+mass = "38.5 t"
+load_transfer = { enabled = true }
+wsp = { enabled = true }
+sander = { wheelsets = [1] }
+[environment]
+initial_speed = "60 mph"
+brake_demand = { demand = "12 %g" }
+[[environment.adhesion]]
+condition = "wet"
+mu0 = 0.05
+)",
+                                         "mixed batches")
+                      .model;
+  ASSERT_EQ(m.wheelsets.size(), 7u);
+  ASSERT_EQ(m.wheelset_batches.size(), 2u);
+  EXPECT_FALSE(m.wheelset_batches[0].static_loads);
+  EXPECT_FALSE(m.wheelset_batches[1].static_loads);
+  EXPECT_EQ(differing_one_at_a_time_or_four(m), 0);
 }
 
 }  // namespace

@@ -10,8 +10,10 @@ namespace {
 
 TEST(NonFinite, ARunThatGoesNonFiniteEndsWithAnErrorNamingWheelsetAndQuantity) {
   auto s = testing::load("name = \"nan\"\n[train]\npreset = \"class158-tare\"\n");
-  // Corrupt one wheelset of the compiled model, as a bad parameter set could.
-  s.model.wheelsets[5].wheel_load = std::numeric_limits<double>::quiet_NaN();
+  // Corrupt one wheelset of the compiled model, as a bad parameter set could
+  // (and the batches made from it, as compile() would).
+  s.model.wheelsets[5].wheel.radius = std::numeric_limits<double>::quiet_NaN();
+  s.model.wheelset_batches = wheelset_batches(s.model);
   const RunResult r = run(s.model);
   EXPECT_EQ(r.reason, EndReason::non_finite);
   EXPECT_NE(r.failure.find("wheelset 6"), std::string::npos) << r.failure;
