@@ -196,7 +196,9 @@ void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcep
 // Per wheelset, what its step takes (§2.4): §2.8 the sander, on request of
 // the WSP & FB module, lays sand just ahead of its wheelset (Lawton's boost,
 // or rate/V kg per metre of track); §2.7 the demand's dead time, then the WSP
-// release at the cylinder.
+// release at the cylinder. With `constants` false, only the fields that each
+// step gives (wheelset_step_lanes), for lanes that have the model's already.
+template <bool constants = true>
 [[gnu::always_inline]] inline WheelsetLanes<double> wheelset_inputs(const Model& m, const ExternalInputs& external,
                                                                     std::size_t j, State& s,
                                                                     StepOutputs& out) noexcept {
@@ -223,7 +225,11 @@ void environment_stage(const Model& m, const State& s, StepOutputs& out) noexcep
   const bool releasing = external_input(external.wsp_release, j).value_or(wsp.releasing);
   const WheelsetInputs in{v, releasing ? 0.0 : delayed, out.dynamic_force_demand[j] * R, &adhesion,
                           out.wheel_load[j] / (2.0 * wm.wheel_load)};
-  return wheelset_lanes(wm, in, s.wheelsets[j]);
+  if constexpr (constants) {
+    return wheelset_lanes(wm, in, s.wheelsets[j]);
+  } else {
+    return wheelset_step_lanes(in, s.wheelsets[j]);
+  }
 }
 
 // §2.4 for every wheelset, one at a time. Returns Σ n·F, the train's braking
@@ -257,7 +263,7 @@ template <bool static_loads>
   }
   WheelsetLanes<double> one;
   for (std::size_t i = 0; i < W; ++i) {
-    if (i < count) one = wheelset_inputs(m, external, first + i, s, out);
+    if (i < count) one = wheelset_inputs<!static_loads>(m, external, first + i, s, out);
     const auto put = [i](lanes::Lanes& lane, double x) { lane[i] = x; };
     if constexpr (static_loads) {
       zip_step_fields(batch, one, put);

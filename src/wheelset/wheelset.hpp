@@ -245,6 +245,9 @@ void zip_fields(A& a, B& b, F f) requires requires {
 // the load transfer's wheel load the semi-axes grow as Q^(1/3), a/b (so c11) stays.
 [[nodiscard]] WheelsetLanes<double> wheelset_lanes(const WheelsetModel& m, const WheelsetInputs& in,
                                                    const WheelsetState& s) noexcept;
+// Only the fields each step gives (zip_step_fields), the model's left at 0:
+// for lanes that hold the constants already (Model::wheelset_batches).
+[[nodiscard]] WheelsetLanes<double> wheelset_step_lanes(const WheelsetInputs& in, const WheelsetState& s) noexcept;
 
 // One step of the wheelset: §2.7 friction brake lag → §2.6 dynamic brake →
 // §2.9 wheel with §2.5 contact patch → §3.9 temperature rise. Inline, with the
@@ -257,35 +260,48 @@ template <class D>
 [[nodiscard]] WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt,
                                             WheelsetState& s, PolachKernel kernel = PolachKernel::reference) noexcept;
 
+inline WheelsetLanes<double> wheelset_step_lanes(const WheelsetInputs& in, const WheelsetState& s) noexcept {
+  WheelsetLanes<double> w{};
+  const AdhesionCondition& c = *in.adhesion;
+  w.polach.mu0 = c.mu0;
+  w.polach.A = c.A;
+  w.polach.B = c.B;
+  w.polach.kA = c.kA;
+  w.polach.kS = c.kS;
+  w.train_speed = in.train_speed;
+  w.friction_torque_demand = in.friction_torque_demand;
+  w.dynamic_torque_demand = in.dynamic_torque_demand;
+  w.angular_speed = s.angular_speed;
+  w.friction_torque = s.friction_torque;
+  w.creepage = s.creepage;
+  w.creepage_before = s.creepage_before;
+  return w;
+}
+
 inline WheelsetLanes<double> wheelset_lanes(const WheelsetModel& m, const WheelsetInputs& in,
                                             const WheelsetState& s) noexcept {
-  const double wheel_load = m.wheel_load * in.load_ratio;
+  WheelsetLanes<double> w = wheelset_step_lanes(in, s);
+  w.wheel_load = m.wheel_load * in.load_ratio;
   PolachScale scale = m.polach;
-  double temperature_scale = m.temperature_scale;
+  w.temperature_scale = m.temperature_scale;
   if (in.load_ratio != 1.0) {
     const double factor = std::cbrt(in.load_ratio);
     ContactGeometry geometry = m.geometry;
     geometry.a *= factor;
     geometry.b *= factor;
-    scale = polach_scale(geometry, m.shear_modulus, wheel_load);
-    temperature_scale = contact_temperature_scale(m.thermal, geometry, wheel_load);
+    scale = polach_scale(geometry, m.shear_modulus, w.wheel_load);
+    w.temperature_scale = contact_temperature_scale(m.thermal, geometry, w.wheel_load);
   }
-  return {m.wheel.radius,
-          m.wheel.inertia,
-          m.min_reference_speed,
-          polach_terms(*in.adhesion, scale),
-          wheel_load,
-          temperature_scale,
-          m.thermal.cap,
-          m.friction_brake_decay.apply,
-          m.friction_brake_decay.release,
-          in.train_speed,
-          in.friction_torque_demand,
-          in.dynamic_torque_demand,
-          s.angular_speed,
-          s.friction_torque,
-          s.creepage,
-          s.creepage_before};
+  w.polach.normal_load = scale.normal_load;
+  w.polach.C = scale.C;
+  w.polach.force = scale.force;
+  w.radius = m.wheel.radius;
+  w.inertia = m.wheel.inertia;
+  w.min_reference_speed = m.min_reference_speed;
+  w.temperature_cap = m.thermal.cap;
+  w.apply_decay = m.friction_brake_decay.apply;
+  w.release_decay = m.friction_brake_decay.release;
+  return w;
 }
 
 template <class D>
