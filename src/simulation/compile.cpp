@@ -363,6 +363,8 @@ std::vector<WheelsetBatch> wheelset_batches(const Model& m) {
   constexpr std::size_t W = lanes::lane_width;
   const std::size_t n = m.wheelsets.size();
   std::vector<WheelsetBatch> batches((n + W - 1) / W);
+  // The constants do not depend on the rail condition or the state.
+  const WheelsetInputs at_static_load{0.0, 0.0, 0.0, &m.adhesion.value(0), 1.0};
   for (std::size_t b = 0; b < batches.size(); ++b) {
     WheelsetBatch& batch = batches[b];
     batch.static_loads = true;
@@ -370,8 +372,6 @@ std::vector<WheelsetBatch> wheelset_batches(const Model& m) {
       const WheelsetModel& wm = m.wheelsets[std::min(b * W + i, n - 1)];
       batch.static_loads =
           batch.static_loads && !m.vehicles[static_cast<std::size_t>(wm.vehicle)].load_transfer.enabled;
-      // The constants do not depend on the rail condition or the state.
-      const WheelsetInputs at_static_load{0.0, 0.0, 0.0, &m.adhesion.value(0), 1.0};
       const WheelsetLanes<double> one = wheelset_lanes(wm, at_static_load, WheelsetState{});
       std::size_t f = 0;
       zip_constant_fields(one, one, [&](double x, double) { batch.constants[f++ * W + i] = x; });

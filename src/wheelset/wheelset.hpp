@@ -262,12 +262,7 @@ template <class D>
 
 inline WheelsetLanes<double> wheelset_step_lanes(const WheelsetInputs& in, const WheelsetState& s) noexcept {
   WheelsetLanes<double> w{};
-  const AdhesionCondition& c = *in.adhesion;
-  w.polach.mu0 = c.mu0;
-  w.polach.A = c.A;
-  w.polach.B = c.B;
-  w.polach.kA = c.kA;
-  w.polach.kS = c.kS;
+  w.polach = polach_terms(*in.adhesion, PolachScale{});
   w.train_speed = in.train_speed;
   w.friction_torque_demand = in.friction_torque_demand;
   w.dynamic_torque_demand = in.dynamic_torque_demand;
@@ -292,9 +287,7 @@ inline WheelsetLanes<double> wheelset_lanes(const WheelsetModel& m, const Wheels
     scale = polach_scale(geometry, m.shear_modulus, w.wheel_load);
     w.temperature_scale = contact_temperature_scale(m.thermal, geometry, w.wheel_load);
   }
-  w.polach.normal_load = scale.normal_load;
-  w.polach.C = scale.C;
-  w.polach.force = scale.force;
+  w.polach = polach_terms(*in.adhesion, scale);
   w.radius = m.wheel.radius;
   w.inertia = m.wheel.inertia;
   w.min_reference_speed = m.min_reference_speed;
