@@ -1,6 +1,7 @@
 # Benchmarks (scripts/bench.sh runs them; not part of ctest's pass/fail, as
 # timings on shared machines are noisy).
-#   labrador_bench_micro  Google Benchmark: Polach force, one wheelset step, one train step
+#   labrador_bench_micro  Google Benchmark: Polach force, one wheelset step, four side by side (also on
+#                         the 4-car stop's own lanes), one train step
 #   labrador_bench_stop   whole stops of the scenarios in scenarios/benchmark/, one JSON line
 #   labrador_bench_outputs  simulation against writing its time series (CSV, HDF5), one JSON line
 #   labrador_bench_process  CPU, wall time and page faults of a whole process (start-up), one JSON line

@@ -6,6 +6,9 @@
 //                         μ0 = 0.05, the brake applied and released as a WSP would
 //   BM_WheelsetLanes      the same for four such wheelsets side by side (AVX2), each a
 //                         quarter of the cycle apart; items = wheelset-steps
+//   BM_WheelsetLanesAlongTheStop  the same kernel on the lanes of the 4-car benchmark
+//                         stop, batch after batch as its steps fill them (slides, WSP
+//                         releases, second Newton evaluations); items = wheelset-steps
 //   BM_TrainStep/N        one step() of the N-car benchmark stop (scenarios/benchmark/),
 //                         averaged over whole stops; items = wheelset-steps
 //
@@ -16,8 +19,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "io/embedded_files.hpp"
 #include "io/scenario_loader.hpp"
@@ -136,6 +141,106 @@ void BM_WheelsetLanes(benchmark::State& state) {
   wheelset_lanes_loop(state);
 }
 BENCHMARK(BM_WheelsetLanes);
+
+// Every field of the kernel's lanes (zip_fields), wheelset_constant_count of them the model's.
+constexpr std::size_t lane_field_count = [] {
+  WheelsetLanes<double> w{};
+  std::size_t n = 0;
+  zip_fields(w, w, [&n](double&, double&) { ++n; });
+  return n;
+}();
+// One batch of the kernel's lanes, field by field, lane by lane.
+using LaneFields = std::array<double, lane_field_count * lanes::lane_width>;
+
+// The lanes each step of the 4-car benchmark stop gives the kernel, batch by
+// batch: rebuilt from what the step reads (the wheelsets' state and dead-time
+// slots before it, the train speed) and what it finds on the way (rail
+// condition, demands, loads, the WSP's release), as simulation/step.cpp
+// builds them; checked against the step's own result, lane by lane, so that
+// the benchmark cannot drift from what a run computes.
+__attribute__((target("avx2"))) std::vector<LaneFields> stop_lanes(const Model& m) {
+  constexpr std::size_t W = lanes::lane_width;
+  const std::size_t n = m.wheelsets.size();
+  State s = initial_state(m);
+  StepOutputs out = make_step_outputs(m);
+  std::vector<LaneFields> batches;
+  std::vector<WheelsetState> before;
+  std::vector<double> slot(n);  // what each dead-time ring gives this step: the demand of `delay_length` steps ago
+  for (StepStatus status = StepStatus::running; status == StepStatus::running;) {
+    before = s.wheelsets;
+    for (std::size_t j = 0; j < n; ++j) {
+      const WheelsetModel& wm = m.wheelsets[j];
+      if (wm.delay_length > 0) slot[j] = s.delay_line[wm.delay_begin + before[j].delay_slot];
+    }
+    const double speed = s.speed;
+    status = step(m, s, out).status;
+    for (std::size_t first = 0; first < n; first += W) {
+      WheelsetLanes<lanes::Lanes> batch;
+      for (std::size_t i = 0; i < W; ++i) {
+        const std::size_t j = std::min(first + i, n - 1);
+        const WheelsetModel& wm = m.wheelsets[j];
+        const double R = wm.wheel.radius;
+        const double demand = wm.delay_length == 0 ? out.friction_force_demand[j] * R : slot[j];
+        AdhesionCondition adhesion = m.adhesion.value(out.adhesion_segment[j]);
+        adhesion.mu0 = out.adhesion_in[j];
+        const WheelsetInputs in{speed, s.wsp[wm.wsp_channel].releasing ? 0.0 : demand, out.dynamic_force_demand[j] * R,
+                                &adhesion, out.wheel_load[j] / (2.0 * wm.wheel_load)};
+        const WheelsetLanes<double> one = wheelset_lanes(wm, in, before[j]);
+        zip_fields(batch, one, [i](lanes::Lanes& lane, double x) { lane[i] = x; });
+      }
+      LaneFields& fields = batches.emplace_back();
+      double* f = fields.data();
+      zip_fields(batch, batch, [&f](lanes::Lanes& lane, lanes::Lanes&) {
+        std::memcpy(f, &lane, sizeof lane);
+        f += W;
+      });
+      const BasicWheelsetOutputs<lanes::Lanes> results = wheelset_step(batch, m.polach_kernel, m.time_step);
+      for (std::size_t i = 0; first + i < std::min(first + W, n); ++i) {
+        const WheelsetState& after = s.wheelsets[first + i];
+        if (batch.angular_speed[i] != after.angular_speed || batch.friction_torque[i] != after.friction_torque ||
+            results.wheel_rail_force[i] != after.wheel_rail_force) {
+          throw std::logic_error("the lanes rebuilt for wheelset " + std::to_string(first + i + 1) +
+                                 " do not step as the stop did: bench/micro_bench.cpp has drifted from step.cpp");
+        }
+      }
+    }
+  }
+  return batches;
+}
+
+__attribute__((target("avx2"))) void wheelset_lanes_along_the_stop(benchmark::State& state,
+                                                                   const std::vector<LaneFields>& batches,
+                                                                   const Model& m) {
+  constexpr std::size_t W = lanes::lane_width;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    WheelsetLanes<lanes::Lanes> batch;
+    const double* f = batches[k].data();
+    zip_fields(batch, batch, [&f](lanes::Lanes& lane, lanes::Lanes&) {
+      lane = lanes::load(f);
+      f += W;
+    });
+    const BasicWheelsetOutputs<lanes::Lanes> out = wheelset_step(batch, m.polach_kernel, m.time_step);
+    benchmark::DoNotOptimize(out);
+    k = k + 1 == batches.size() ? 0 : k + 1;
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<benchmark::IterationCount>(W));
+}
+
+void BM_WheelsetLanesAlongTheStop(benchmark::State& state) {
+  if (!__builtin_cpu_supports("avx2")) {
+    state.SkipWithError("this processor has no AVX2: runs step one wheelset at a time");
+    return;
+  }
+  const io::LoadedScenario loaded = load_stop_scenario(4);
+  try {
+    static const std::vector<LaneFields> batches = stop_lanes(loaded.model);
+    wheelset_lanes_along_the_stop(state, batches, loaded.model);
+  } catch (const std::logic_error& e) {
+    state.SkipWithError(e.what());
+  }
+}
+BENCHMARK(BM_WheelsetLanesAlongTheStop);
 
 void BM_TrainStep(benchmark::State& state) {
   const io::LoadedScenario loaded = load_stop_scenario(static_cast<int>(state.range(0)));
