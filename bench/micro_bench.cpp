@@ -142,15 +142,8 @@ void BM_WheelsetLanes(benchmark::State& state) {
 }
 BENCHMARK(BM_WheelsetLanes);
 
-// Every field of the kernel's lanes (zip_fields), wheelset_constant_count of them the model's.
-constexpr std::size_t lane_field_count = [] {
-  WheelsetLanes<double> w{};
-  std::size_t n = 0;
-  zip_fields(w, w, [&n](double&, double&) { ++n; });
-  return n;
-}();
-// One batch of the kernel's lanes, field by field, lane by lane.
-using LaneFields = std::array<double, lane_field_count * lanes::lane_width>;
+// One batch of the kernel's lanes, field by field (zip_fields), lane by lane.
+using LaneFields = std::array<double, wheelset_lane_field_count * lanes::lane_width>;
 
 // The lanes each step of the 4-car benchmark stop gives the kernel, batch by
 // batch: rebuilt from what the step reads (the wheelsets' state and dead-time

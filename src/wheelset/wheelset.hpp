@@ -215,15 +215,22 @@ constexpr void zip_fields(A& a, B& b, F f) {
   zip_step_fields(a, b, f);
 }
 
+// The number of fields a zip of WheelsetLanes visits.
+template <class Zip>
+constexpr std::size_t count_lane_fields(Zip zip) {
+  WheelsetLanes<double> w{};
+  std::size_t n = 0;
+  zip(w, w, [&n](double&, double&) { ++n; });
+  return n;
+}
+
 inline constexpr std::size_t wheelset_constant_count = 11;
-static_assert(
-    [] {
-      WheelsetLanes<double> w{};
-      std::size_t n = 0;
-      zip_constant_fields(w, w, [&n](double&, double&) { ++n; });
-      return n;
-    }() == wheelset_constant_count,
-    "wheelset_constant_count counts the fields of zip_constant_fields");
+static_assert(count_lane_fields([](auto& a, auto& b, auto f) { zip_constant_fields(a, b, f); }) ==
+                  wheelset_constant_count,
+              "wheelset_constant_count counts the fields of zip_constant_fields");
+// Every field of the lanes, the model's and the step's.
+inline constexpr std::size_t wheelset_lane_field_count =
+    count_lane_fields([](auto& a, auto& b, auto f) { zip_fields(a, b, f); });
 
 // The same for two BasicWheelsetOutputs, `locked` included.
 template <class A, class B, class F>
@@ -245,9 +252,11 @@ void zip_fields(A& a, B& b, F f) requires requires {
 // the load transfer's wheel load the semi-axes grow as Q^(1/3), a/b (so c11) stays.
 [[nodiscard]] WheelsetLanes<double> wheelset_lanes(const WheelsetModel& m, const WheelsetInputs& in,
                                                    const WheelsetState& s) noexcept;
-// Only the fields each step gives (zip_step_fields), the model's left at 0:
-// for lanes that hold the constants already (Model::wheelset_batches).
-[[nodiscard]] WheelsetLanes<double> wheelset_step_lanes(const WheelsetInputs& in, const WheelsetState& s) noexcept;
+// Only the fields each step gives (zip_step_fields), the rail condition's at
+// `scale`, the model's constants left at 0: for lanes that hold them already
+// (Model::wheelset_batches).
+[[nodiscard]] WheelsetLanes<double> wheelset_step_lanes(const WheelsetInputs& in, const WheelsetState& s,
+                                                        const PolachScale& scale = {}) noexcept;
 
 // One step of the wheelset: §2.7 friction brake lag → §2.6 dynamic brake →
 // §2.9 wheel with §2.5 contact patch → §3.9 temperature rise. Inline, with the
@@ -260,9 +269,10 @@ template <class D>
 [[nodiscard]] WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt,
                                             WheelsetState& s, PolachKernel kernel = PolachKernel::reference) noexcept;
 
-inline WheelsetLanes<double> wheelset_step_lanes(const WheelsetInputs& in, const WheelsetState& s) noexcept {
+inline WheelsetLanes<double> wheelset_step_lanes(const WheelsetInputs& in, const WheelsetState& s,
+                                                 const PolachScale& scale) noexcept {
   WheelsetLanes<double> w{};
-  w.polach = polach_terms(*in.adhesion, PolachScale{});
+  w.polach = polach_terms(*in.adhesion, scale);
   w.train_speed = in.train_speed;
   w.friction_torque_demand = in.friction_torque_demand;
   w.dynamic_torque_demand = in.dynamic_torque_demand;
@@ -275,19 +285,20 @@ inline WheelsetLanes<double> wheelset_step_lanes(const WheelsetInputs& in, const
 
 inline WheelsetLanes<double> wheelset_lanes(const WheelsetModel& m, const WheelsetInputs& in,
                                             const WheelsetState& s) noexcept {
-  WheelsetLanes<double> w = wheelset_step_lanes(in, s);
-  w.wheel_load = m.wheel_load * in.load_ratio;
+  const double wheel_load = m.wheel_load * in.load_ratio;
   PolachScale scale = m.polach;
-  w.temperature_scale = m.temperature_scale;
+  double temperature_scale = m.temperature_scale;
   if (in.load_ratio != 1.0) {
     const double factor = std::cbrt(in.load_ratio);
     ContactGeometry geometry = m.geometry;
     geometry.a *= factor;
     geometry.b *= factor;
-    scale = polach_scale(geometry, m.shear_modulus, w.wheel_load);
-    w.temperature_scale = contact_temperature_scale(m.thermal, geometry, w.wheel_load);
+    scale = polach_scale(geometry, m.shear_modulus, wheel_load);
+    temperature_scale = contact_temperature_scale(m.thermal, geometry, wheel_load);
   }
-  w.polach = polach_terms(*in.adhesion, scale);
+  WheelsetLanes<double> w = wheelset_step_lanes(in, s, scale);
+  w.wheel_load = wheel_load;
+  w.temperature_scale = temperature_scale;
   w.radius = m.wheel.radius;
   w.inertia = m.wheel.inertia;
   w.min_reference_speed = m.min_reference_speed;
