@@ -112,6 +112,14 @@ if(TARGET labrador_python)
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LABRADOR_EXE=$<TARGET_FILE:labrador_cli>;LABRADOR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
+# docs/tutorial.md run as written (tests/docs/tutorial_test.py): its commands
+# use the CLI and the Python package, so it needs the package built.
+if(TARGET labrador_python)
+  add_test(NAME tutorial COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial_test.py
+           ${PROJECT_SOURCE_DIR}/docs/tutorial.md ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_BINARY_DIR})
+  set_tests_properties(tutorial PROPERTIES TIMEOUT 600)
+endif()
+
 # The workbench page (web/): its pure logic with node's test runner, and the
 # page in a real browser (tests/e2e/: starts `labrador serve --port 0`, drives
 # Debian's chromium through playwright-core from web/node_modules), where node
