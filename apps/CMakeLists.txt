@@ -2,7 +2,7 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/labrador/*.c
 add_executable(labrador_cli ${app_sources})
 set_target_properties(labrador_cli PROPERTIES OUTPUT_NAME labrador RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(labrador_cli PRIVATE labrador_studies CLI11::CLI11 labrador_warnings)
-# Start-up (README "Performance"): a static executable needs no dynamic loader
+# Start-up (docs/performance.md): a static executable needs no dynamic loader
 # — relocating libstdc++ was most of `labrador check`'s time. What needs
 # shared libraries runs in a sibling executable that labrador hands over to:
 # labrador-serve (cpp-httplib), labrador-study (the search studies: NLopt,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Performance benchmarks of labrador (README.md "Performance"):
+# Performance benchmarks of labrador (README.md "Performance", docs/performance.md):
 #
 #   bash scripts/bench.sh
 #

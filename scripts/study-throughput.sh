@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Study throughput (README "Performance"): a 10,000-run Monte Carlo
+# Study throughput (README "Performance", docs/performance.md): a 10,000-run Monte Carlo
 # of the default 2-car scenario (μ0 of its low-adhesion section lognormal
 # about 0.06, notch 3 or emergency), run by `labrador study`, writing the
 # whole output directory (runs.csv, runs.h5, statistics, report), on 1 and on

@@ -44,7 +44,7 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${scenario_files} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding the scenario library")
-# Start-up (README "Performance"): toml++ and fmt are compiled into labrador
+# Start-up (docs/performance.md): toml++ and fmt are compiled into labrador
 # rather than loaded as shared libraries — resolving their symbols was most of
 # the dynamic loader's time, itself most of `labrador check`. toml++'s
 # implementation is compiled once, in io/toml_implementation.cpp.
@@ -59,8 +59,8 @@ find_package(Threads REQUIRED)
 # The search studies, optimisation and calibration (docs/studies.md), are a
 # target of their own: NLopt's derivative-free methods and pagmo2's NSGA-II
 # need shared libraries (Debian ships NLopt and TBB no other way), which
-# would keep the CLI from being linked statically (start-up, README
-# "Performance"); labrador hands these studies to labrador-study.
+# would keep the CLI from being linked statically (start-up,
+# docs/performance.md); labrador hands these studies to labrador-study.
 set(search_sources studies/optimisation.cpp studies/optimisation_nsga2.cpp studies/calibration.cpp)
 labrador_layer(labrador_studies studies DEPS labrador_io Threads::Threads EXCLUDE ${search_sources})
 # Student's t quantile of a compare study's intervals (Boost.Math, headers only).

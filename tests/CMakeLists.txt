@@ -38,7 +38,7 @@ set_tests_properties(validation_clean PROPERTIES FIXTURES_SETUP validation_repor
 add_test(NAME validation COMMAND labrador_cli validate -o ${CMAKE_BINARY_DIR}/validation --force -q)
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 600 FIXTURES_REQUIRED validation_report)
 
-# timeseries.h5 read from Python as README shows, where a Python with h5py and
+# timeseries.h5 read from Python as docs/cli.md shows, where a Python with h5py and
 # pandas is installed (Debian: python3-h5py, python3-pandas; scripts/install-deps.sh).
 set(labrador_h5py_python "")
 foreach(candidate IN ITEMS python3 /usr/bin/python3)

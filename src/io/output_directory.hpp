@@ -1,7 +1,7 @@
 // io/output_directory.hpp — writing a directory of outputs (results, the
 // validation report) without ever losing a file labrador did not write.
 //
-// The rules (README, "Using it"):
+// The rules (docs/cli.md):
 // - A new or empty directory is written. A non-empty one is replaced only with
 //   `--force`, and only if labrador wrote it: it holds a manifest
 //   (`.labrador-manifest`: each file labrador wrote, with its size and

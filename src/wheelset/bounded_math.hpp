@@ -5,7 +5,7 @@
 // input (signs, subnormals, errno); the creep force of eq. (8)–(9) needs only
 // z ≥ 0 and y ≥ 0, on every Newton iteration of every wheelset-step. The exp
 // is Tang's table-driven method, which needs no division (divisions are what
-// the wheel solver waits on, README "Performance"); the atan is Cephes'
+// the wheel solver waits on, docs/performance.md); the atan is Cephes'
 // reduction and rational form (as in Go's math package). Both have a relative
 // error within 2.3e-16 of the C library's
 // over their whole domain (e^(−z) is 0 beyond z = 708, where the true value is

@@ -172,7 +172,7 @@ template <class D>
 
   // eq. (9). (1 − x²)/(1 + x²)² is written (2/d − 1)/d, d = 1 + x². Both
   // reciprocals, 1/d and 1/(1 + y²), come from one division: divisions are
-  // what the wheel solver's chain waits on (README "Performance").
+  // what the wheel solver's chain waits on (docs/performance.md).
   const D x = c.kA * eps;
   const D y = c.kS * eps;
   const D d = 1.0 + x * x;

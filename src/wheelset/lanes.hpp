@@ -11,7 +11,7 @@
 //
 // Why: one wheelset's step is a chain of dependent divisions and
 // polynomials; side by side, those of four wheelsets run in the same AVX2
-// instructions (README "Performance"). Two side by side in SSE2, which every
+// instructions (docs/performance.md). Two side by side in SSE2, which every
 // x86-64 has, were no faster than one at a time, so there is no Lanes<2>.
 //
 // Every function here, and every function of the kernel that takes or

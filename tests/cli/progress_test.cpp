@@ -20,7 +20,7 @@ namespace labrador::cli_test {
 namespace {
 
 // A dry stop (43 s) at a 2 µs time step: some 20 million steps, about 10 s
-// at 65 ns a wheelset-step (README "Performance") — far longer than the 2 s
+// at 65 ns a wheelset-step (docs/performance.md) — far longer than the 2 s
 // after which the progress line appears, or the 3 s the tests below wait;
 // every test interrupts it. The time limit keeps it within the run-size
 // limit (resource_limits.hpp).

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""timeseries.h5 read from Python as README shows (h5py and pandas), against
+"""timeseries.h5 read from Python as docs/cli.md shows (h5py and pandas), against
 timeseries.csv, summary.json and scenario.resolved.toml of the same run.
 
     read_hdf5.py LABRADOR_EXE
@@ -28,7 +28,7 @@ def main(exe):
         for fmt in ("csv", "hdf5"):
             subprocess.run([exe, "run", "-q", "--format", fmt, "-o", str(out / fmt)], check=True)
 
-        # As in README.
+        # As in docs/cli.md.
         with h5py.File(out / "hdf5" / "timeseries.h5", "r") as f:
             ts, summary = pd.concat([pd.DataFrame(d[:], columns=d.attrs.get("columns", [k])) for k, d in f["timeseries"].items()], axis=1), json.loads(f["summary"][()])
             units = {c: d.attrs["unit"] for k, d in f["timeseries"].items() for c in d.attrs.get("columns", [k])}
