@@ -50,10 +50,21 @@ io::Node value_node(const nlohmann::json& value, const std::string& where) {
   return *wrapper.find("value");
 }
 
+std::string page_message(const io::InputProblem& p) {
+  if (p.file != json_source && p.file != toml_source) return p.message();
+  io::InputProblem bare = p;
+  bare.file.clear();
+  bare.line = 0;
+  bare.warning = false;
+  // message() of a problem with no file starts ": ".
+  const std::string text = bare.message().substr(2);
+  return p.line > 0 ? "line " + std::to_string(p.line) + ", column " + std::to_string(p.column) + ": " + text : text;
+}
+
 nlohmann::json problems_json(const io::InputError& e) {
   nlohmann::json problems = nlohmann::json::array();
-  for (const io::InputProblem& p : e.problems()) problems.push_back({{"path", p.key}, {"message", p.message()}});
-  const std::string first = e.problems().empty() ? std::string(e.what()) : e.problems().front().message();
+  for (const io::InputProblem& p : e.problems()) problems.push_back({{"path", p.key}, {"message", page_message(p)}});
+  const std::string first = e.problems().empty() ? std::string(e.what()) : page_message(e.problems().front());
   return {{"ok", false}, {"error", first}, {"problems", problems}};
 }
 

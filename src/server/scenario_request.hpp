@@ -47,7 +47,13 @@ io::LoadedScenario load_request(const io::Node& document, const std::vector<io::
 // A JSON value as a document node, for a sweep's values; `where` names it in errors.
 io::Node value_node(const nlohmann::json& value, const std::string& where);
 
-// {"error": "<first problem>", "problems": [{"path", "message"}, …]}.
+// A problem as the page shows it: in the request's own scenario (JSON or
+// TOML) without the internal source name — "line L, column C: " for TOML —
+// and without "warning: " (the page says it is one); any other file's
+// problems (a library scenario, a study) keep the name of their file.
+std::string page_message(const io::InputProblem& p);
+
+// {"error": "<first problem>", "problems": [{"path", "message"}, …]}, messages as page_message() writes them.
 nlohmann::json problems_json(const io::InputError& e);
 
 }  // namespace labrador::server

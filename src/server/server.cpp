@@ -253,9 +253,8 @@ struct Server::Impl {
       const io::Node document = scenario_document(parse_body(req.body));
       const io::LoadedScenario loaded = checked(document);
       json warnings = json::array();
-      for (const WarningSummary& w : io::warning_summaries(loaded)) {
-        warnings.push_back({{"key", w.key}, {"message", w.message}});
-      }
+      for (const io::InputProblem& w : loaded.warnings)
+        warnings.push_back({{"key", w.key}, {"message", page_message(w)}});
       json signals = json::array();
       for (const Column& c : loaded.model.outputs) {
         signals.push_back({{"name", c.name}, {"unit", c.signal->unit}, {"meaning", c.signal->meaning}});

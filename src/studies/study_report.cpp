@@ -107,6 +107,18 @@ std::optional<ReportFigure> pareto_figure(const std::string& csv) {
 
 }  // namespace
 
+// A varied value as the report shows it: a number, alone or before its unit,
+// to 5 significant figures ("53.337 mph", not the draw's 53.33700983035423);
+// runs.csv keeps the exact value the run used.
+std::string shown_input(const io::Node& n) {
+  const double x = input_number(n);
+  if (!std::isfinite(x) || n.kind == io::Node::Kind::integer) return input_text(n);
+  if (n.kind == io::Node::Kind::floating) return fmt::format("{:.5g}", x);
+  const std::size_t space = n.string.find(' ');
+  if (space == std::string::npos) return input_text(n);
+  return fmt::format("{:.5g}{}", x, n.string.substr(space));
+}
+
 std::vector<ReportFigure> report_figures(const StudySpec& spec, const StudyResults& r, const std::string& pareto_csv) {
   std::vector<ReportFigure> out;
   const std::vector<double> d = column(r, stopping);
@@ -215,7 +227,7 @@ std::string report_html(const StudySpec& spec, const StudyResults& r, const std:
   constexpr std::size_t max_rows = 2000;
   for (std::size_t i = 0; i < std::min(max_rows, r.values.size()); ++i) {
     out += fmt::format("<tr><td>{}</td>", i + 1);
-    for (const io::Node& x : r.inputs[i]) out += "<td class=\"t\">" + html_text(input_text(x)) + "</td>";
+    for (const io::Node& x : r.inputs[i]) out += "<td class=\"t\">" + html_text(shown_input(x)) + "</td>";
     out += std::string("<td class=\"t\">") + end_reason_name(r.ends[i]) + "</td>";
     for (const std::vector<double>& c : shown) out += "<td>" + (c.empty() ? std::string() : cell(c[i])) + "</td>";
     out += "</tr>\n";

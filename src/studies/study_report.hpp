@@ -41,4 +41,8 @@ std::string html_text(const std::string& s);
 std::string report_head(const std::string& title);
 std::string figure_html(const ReportFigure& f);
 
+// A varied value as the report's table shows it: numbers to 5 significant
+// figures, before their unit where they have one ("53.337 mph").
+std::string shown_input(const io::Node& n);
+
 }  // namespace labrador::studies

@@ -130,9 +130,24 @@ TEST_F(ServerTest, CheckReportsProblemsWithTheirJsonPaths) {
   EXPECT_EQ(j.at("problems")[0].at("path"), "train.vehicles[1].mass");
   EXPECT_NE(j.at("problems")[0].at("message").get<std::string>().find("-3 t"), std::string::npos) << r.body;
   EXPECT_EQ(j.at("error"), j.at("problems")[0].at("message"));
+  // In plain words: the key first, not the server's name for the request.
+  EXPECT_EQ(j.at("error").get<std::string>().rfind("'train.vehicles[1].mass' = \"-3 t\": ", 0), 0u) << r.body;
   // A TOML syntax error: 422 with where it is.
   const Reply t = post("/api/check", json{{"toml", "[train\n"}});
   EXPECT_EQ(t.status, 422) << t.body;
+  EXPECT_EQ(t.body_json().at("error").get<std::string>().rfind("line 1, column ", 0), 0u) << t.body;
+}
+
+TEST_F(ServerTest, CheckGivesWarningsInPlainWords) {
+  start();
+  // 75 m/s (168 mph) for a 90 mph train: used as given, with a warning.
+  const json fast = {{"train", {{"preset", "class158-tare"}}}, {"environment", {{"initial_speed", 75}}}};
+  const Reply r = post("/api/check", json{{"scenario", fast}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json warnings = r.body_json().at("warnings");
+  ASSERT_FALSE(warnings.empty()) << r.body;
+  EXPECT_EQ(warnings[0].at("key"), "environment.initial_speed") << r.body;
+  EXPECT_EQ(warnings[0].at("message").get<std::string>().rfind("'environment.initial_speed' = 75: ", 0), 0u) << r.body;
 }
 
 TEST_F(ServerTest, RunGivesTheStoppingDistanceOfLabradorRun) {
