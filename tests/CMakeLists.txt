@@ -125,6 +125,11 @@ if(labrador_node AND labrador_chromium)
   add_test(NAME workbench_e2e COMMAND ${labrador_node} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/workbench.test.mjs
            $<TARGET_FILE:labrador_cli> ${CMAKE_BINARY_DIR}/workbench.png ${CMAKE_BINARY_DIR}/compare-panel.png)
   set_tests_properties(workbench_e2e PROPERTIES LABELS e2e TIMEOUT 300 ENVIRONMENT "LABRADOR_CHROMIUM=${labrador_chromium}")
+  # The workbench as a user meets it: per-vehicle settings, warnings, units,
+  # exports, the session and share links, overlaid and list-valued sweeps.
+  add_test(NAME workbench_user_e2e COMMAND ${labrador_node} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/workbench-user.test.mjs
+           $<TARGET_FILE:labrador_cli> ${CMAKE_BINARY_DIR}/workbench-session.png)
+  set_tests_properties(workbench_user_e2e PROPERTIES LABELS e2e TIMEOUT 300 ENVIRONMENT "LABRADOR_CHROMIUM=${labrador_chromium}")
 else()
   message(STATUS "No node or no chromium: the workbench's browser test (workbench_e2e) is skipped")
 endif()

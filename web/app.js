@@ -1,5 +1,6 @@
 // The workbench page: wires the panels, the figure, the run comparison, the
-// sweep and the Compare panel to the edited scenario and the server (docs/workbench.md).
+// sweep and the Compare panel to the edited scenario and the server, keeps
+// the session across reloads and opens shared links (docs/workbench.md).
 import { get, post, received, ApiError } from './api.js';
 import { el } from './dom.js';
 import { panels as schemaPanels } from './schema.js';
@@ -7,17 +8,22 @@ import { createPanels } from './panels.js';
 import { catalogue } from './signals.js';
 import { createFigure } from './plots.js';
 import { defaultLayout, serialise, deserialise } from './layout.js';
-import { startRun, cancelRun, forgetRun, ensureSignals, freeHue } from './runs.js';
+import { startRun, cancelRun, forgetRun, ensureSignals, freeHue, newRun } from './runs.js';
 import { renderComparison } from './compareview.js';
 import { createSweep } from './sweep.js';
 import { createComparePanel } from './comparepanel.js';
 import { renderResult } from './result.js';
 import { toToml } from './toml.js';
-import { formatNumber } from './units.js';
+import { display, formatDisplay, formatNumber, quantities, setDisplay } from './units.js';
+import { linkedSetup, loadSession, savedRun, saveSession, shareLink } from './session.js';
+import { flatSummary, runReport } from './report.js';
+import { comparisonRows } from './compare.js';
+import { rowDisplay } from './compareview.js';
+import { csvText, download, fileName } from './export.js';
 
 const $ = (selector) => document.querySelector(selector);
 const state = {
-  edited: {}, resolved: {}, problems: [], signals: [], catalogue: [], vehicleTarget: 'all',
+  edited: {}, resolved: {}, problems: [], warnings: [], signals: [], catalogue: [], vehicleTarget: 'all',
   runs: [], baseline: null, active: null, runCount: 0, layout: loadLayout(), lastRun: null,
 };
 window.labrador = state;  // read by the browser tests and the measurement script
@@ -40,9 +46,12 @@ let figure;
 let checkTimer;
 let checking = Promise.resolve(false);
 
-function showProblems(warnings = []) {
-  $('#problems').replaceChildren(...state.problems.map((p) => el('li', { class: 'problem' }, el('code', {}, p.path), ' ', p.message)),
-    ...warnings.map((w) => el('li', { class: 'warning' }, typeof w === 'string' ? w : JSON.stringify(w))));
+// The banner under the header: every problem and warning in plain words (each
+// is also said under its field).
+function showProblems() {
+  $('#problems').replaceChildren(...state.problems.map((p) => el('li', { class: 'problem' }, p.message)),
+    ...state.warnings.map((w) => el('li', { class: 'warning' }, `Warning: ${typeof w === 'string' ? w : w.message}`)));
+  $('#banner').hidden = !state.problems.length && !state.warnings.length;
 }
 
 // POST /api/check: the resolved scenario (every value, defaults filled in) and
@@ -52,18 +61,22 @@ async function check() {
     const answer = await post('/api/check', { scenario: state.edited });
     state.resolved = answer.resolved;
     state.problems = [];
+    state.warnings = answer.warnings ?? [];
     const before = state.catalogue.map((c) => `${c.id}:${c.count}`).join();
     state.signals = answer.signals;
     state.catalogue = catalogue(answer.signals);
     if (state.catalogue.map((c) => `${c.id}:${c.count}`).join() !== before) figure.render();
-    showProblems(answer.warnings);
-    setStatus('scenario OK');
+    showProblems();
+    if (state.warnings.length) setStatus(`scenario OK, ${state.warnings.length} warning${state.warnings.length > 1 ? 's' : ''}`, 'warn');
+    else setStatus('scenario OK');
+    saveSoon();
     return true;
   } catch (e) {
     if (!(e instanceof ApiError)) throw e;
     state.problems = e.problems.length ? e.problems : [{ path: '', message: e.message }];
+    state.warnings = [];
     showProblems();
-    setStatus(`${state.problems.length} problem(s) in the scenario`, 'bad');
+    setStatus(`${state.problems.length} problem${state.problems.length > 1 ? 's' : ''} in the scenario`, 'bad');
     return false;
   } finally {
     panelView.refresh();
@@ -89,13 +102,13 @@ async function run() {
   if (state.active) await cancelRun(state.active).catch(() => {});
   const started = performance.now();
   const bytes = received.bytes;
-  const label = `#${++state.runCount} ${state.edited.name ?? state.edited.train?.preset ?? 'scenario'}`.slice(0, 40);
+  const label = `#${++state.runCount} ${state.edited.name ?? state.edited.train?.preset ?? 'scenario'}`;
   let run;
   try {
     run = await startRun(state.edited, label, freeHue(state.runs.filter((r) => r.kept)), state.signals, (r, progress) => {
       if (r !== state.active) return;
       $('#progress').value = progress.fraction ?? 0;
-      setStatus(`${r.status}${progress.time !== undefined ? `: t = ${formatNumber(progress.time, 3)} s, ${formatNumber(progress.position, 4)} m, ${formatNumber(progress.speed, 3)} m/s` : ''}`);
+      setStatus(`${r.status}${progress.time !== undefined ? `: t = ${formatNumber(progress.time, 3)} s, ${formatDisplay(progress.position, 'm', 4, true)}, ${formatDisplay(progress.speed, 'm/s', 3)}` : ''}`);
     });
   } catch (e) {
     state.problems = e.problems ?? [];
@@ -122,7 +135,7 @@ async function run() {
     await figure.update();
     // The figure of README's workbench section: Run → plots, of which the server's run.
     state.lastRun = { id: run.id, ms: performance.now() - started, computedMs: computed, bytes: received.bytes - bytes };
-    setStatus(`done: stopped in ${formatNumber(run.summary?.stopping_distance_m, 5)} m, ${formatNumber(run.summary?.stopping_time_s, 4)} s`, 'good');
+    setStatus(`done: stopped in ${formatDisplay(run.summary?.stopping_distance_m, 'm', 5, true)}, ${formatNumber(run.summary?.stopping_time_s, 4)} s`, 'good');
     renderResult($('#result'), run, () => state.runs.at(-1) === run);
   } else {
     $('#result').replaceChildren();
@@ -135,11 +148,68 @@ function refreshRuns() {
   renderComparison($('#compare-table'), {
     runs: state.runs, baseline: state.baseline,
     changed: () => { state.baseline = $('input[name=baseline]:checked')?.closest('th').dataset.run ?? state.baseline; refreshRuns(); },
-    relabel: () => figure.update(),
+    relabel: () => { figure.update(); saveSoon(); },
     remove: (r) => { forgetRun(r); state.runs = state.runs.filter((x) => x !== r); refreshRuns(); figure.update(); },
+    report: (r) => report(r),
+    summaryCsv: (r) => download(`${fileName(r.label)}-summary.csv`, csvText([['key', 'value'], ...flatSummary(r.summary)]), 'text/csv'),
   });
   panelView.drawProfiles();
+  saveSoon();
 }
+
+// One run's report: a self-contained HTML page of its plots, summary and scenario.
+async function report(run) {
+  const scenario = await fetch(`/api/runs/${run.id}/files/scenario.toml`).then((r) => (r.ok ? r.text() : toToml(run.scenario ?? {})));
+  download(`${fileName(run.label)}-report.html`, runReport(run, figure.exportSvgs(run), scenario), 'text/html');
+}
+
+// The comparison table as CSV: one column per run, values in the display units.
+function exportRuns() {
+  const rows = comparisonRows(state.runs, state.baseline);
+  download('runs-compared.csv', csvText([['measure', 'unit', ...state.runs.map((r) => r.label)],
+    ...rows.map((row) => {
+      const d = rowDisplay(row);
+      return [row.name, d.unit, ...row.cells.map((c) => (typeof c.value === 'number' ? c.value * d.factor + d.offset : ''))];
+    })]), 'text/csv');
+}
+
+// The session, saved a moment after each change (IndexedDB; session.js).
+let saveTimer;
+function saveSoon() {
+  clearTimeout(saveTimer);
+  saveTimer = setTimeout(() => saveSession({
+    edited: state.edited, start: $('#start').value, units: { ...display }, baseline: state.baseline,
+    runCount: state.runCount, runs: state.runs.filter((r) => r.status !== 'running' && r.status !== 'queued').map(savedRun),
+    sweeps: sweepView?.saved() ?? [],
+  }).then(() => { document.body.dataset.saved = String(Date.now()); }).catch(() => {}), 200);
+}
+
+// The saved runs, shown again from the server's store, or run again where the
+// server no longer has them (it was restarted, or forgot them for room): a run
+// is deterministic, so the re-run gives the same result.
+async function restoreRuns(saved) {
+  const restored = [];
+  for (const s of saved) {
+    const answer = await get(`/api/runs/${s.id}`).catch(() => null);
+    // A restarted server numbers its runs anew: the same id must hold the same result.
+    const same = answer?.status === s.status && JSON.stringify(answer.summary) === JSON.stringify(s.summary);
+    if (same || !s.scenario) {
+      if (!same) continue;
+      restored.push(Object.assign(newRun(s.id, s.label, s.hue, state.signals), { kept: s.kept, status: s.status, summary: s.summary,
+        scenario: s.scenario, error: s.error }));
+      continue;
+    }
+    try {
+      const again = await startRun(s.scenario, s.label, s.hue, state.signals, () => {});
+      again.kept = s.kept;
+      again.rerun = true;
+      await again.finished;
+      restored.push(again);
+    } catch { /* a scenario this server refuses: dropped */ }
+  }
+  return restored;
+}
+
 
 async function start(name) {
   setStatus('checking…');  // at once: an edit made before the check answers waits for it
@@ -148,13 +218,6 @@ async function start(name) {
   state.vehicleTarget = 'all';
   changed();
   await checking;
-}
-
-function download(name, text) {
-  const a = el('a', { href: URL.createObjectURL(new Blob([text], { type: 'text/plain' })), download: name });
-  document.body.append(a);
-  a.click();
-  a.remove();
 }
 
 // Save: the edited scenario as TOML, keeping the user's units and preset
@@ -179,6 +242,33 @@ async function open(file) {
   }
 }
 
+// The display unit of each quantity, chosen in the header.
+function unitChoices() {
+  $('#units').replaceChildren(...Object.entries(quantities).map(([q, spec]) => el('label', {}, `${spec.title} `,
+    el('select', { 'data-quantity': q, onchange: (e) => { setDisplay({ [q]: e.target.value }); unitsChanged(); } },
+      spec.units.map(([name]) => el('option', { value: name, selected: display[q] === name }, name))))));
+}
+
+function unitsChanged() {
+  for (const select of document.querySelectorAll('#units select')) select.value = display[select.dataset.quantity];
+  panelView.refresh();
+  figure.render();
+  refreshRuns();
+  sweepView.show();
+  saveSoon();
+}
+
+// Share link: this set-up (scenario, plots, units) in the page's address.
+function share() {
+  const link = shareLink(location, { scenario: state.edited, layout: JSON.parse(serialise(state.layout)), units: { ...display } });
+  $('#share-link').value = link;
+  $('#share-link').hidden = false;
+  $('#share-link').select();
+  navigator.clipboard?.writeText(link).then(() => setStatus('link copied', 'good'), () => {});
+}
+
+let sweepView;
+
 async function main() {
   const [schema, library, version] = await Promise.all([get('/api/schema'), get('/api/library'), get('/api/version')]);
   state.library = library;
@@ -193,15 +283,52 @@ async function main() {
     ensureSignals,
     layoutChanged: () => localStorage.setItem('labrador.layout', serialise(state.layout)),
   }));
-  createSweep($('#sweep'), { fields: schema.fields, edited: () => state.edited });
+  sweepView = createSweep($('#sweep'), { fields: schema.fields, edited: () => state.edited, changed: saveSoon });
   createComparePanel($('#compare-study'), { edited: () => state.edited, runs: () => state.runs, baseline: () => state.baseline });
   $('#run').addEventListener('click', run);
   $('#cancel').addEventListener('click', () => state.active && cancelRun(state.active));
   $('#save').addEventListener('click', save);
+  $('#share').addEventListener('click', share);
+  $('#export-runs').addEventListener('click', exportRuns);
   $('#open').addEventListener('change', (e) => e.target.files[0] && open(e.target.files[0]));
+  const session = await loadSession();
+  const linked = linkedSetup(location.hash);
+  setDisplay(session?.units);
+  if (linked && !(linked instanceof Error)) {
+    setDisplay(linked.units);
+    if (Array.isArray(linked.layout)) state.layout = deserialise(JSON.stringify(linked.layout));
+    state.layoutChanged();
+  }
+  unitChoices();
   figure.render();
   refreshRuns();
-  await start('default');
+  if (linked && !(linked instanceof Error)) {
+    state.edited = linked.scenario;
+    $('#start').value = '';
+    changed();
+    await checking;
+  } else if (session?.edited) {
+    $('#start').value = session.start ?? '';
+    state.edited = session.edited;
+    changed();
+    await checking;
+  } else {
+    await start('default');
+  }
+  if (linked instanceof Error) setStatus(linked.message, 'bad');
+  // The link has been opened: a reload now restores the session it became.
+  if (linked) history.replaceState(null, '', location.pathname + location.search);
+  if (session?.runs?.length) {
+    setStatus('restoring the runs of the last session…');
+    state.runs = await restoreRuns(session.runs);
+    state.runCount = Math.max(state.runCount, session.runCount ?? 0);
+    state.baseline = state.runs.some((r) => r.id === session.baseline) ? session.baseline : state.runs[0]?.id ?? null;
+    const rerun = state.runs.filter((r) => r.rerun).length;
+    setStatus(`${state.runs.length} run${state.runs.length === 1 ? '' : 's'} of the last session restored${rerun ? ` (${rerun} run again: the server no longer had them)` : ''}`, 'good');
+    refreshRuns();
+    await figure.update();
+  }
+  sweepView.restore(session?.sweeps ?? []);
   document.body.dataset.ready = 'true';
 }
 

@@ -19,6 +19,7 @@ export const measures = [
   { name: 'Max creepage', unit: '', get: (s) => max(s.wheelsets, 'max_creepage') },
   { name: 'Max slide distance', unit: 'm', get: (s) => max(s.wheelsets, 'slide_distance_m') },
   { name: 'Max contact temperature', unit: 'K', get: (s) => s.max_contact_temperature_K },
+  { name: 'Initial speed', unit: 'm/s', get: (s) => s.initial_speed_m_s },
 ];
 
 // runs: [{id, label, summary}]; one row per measure, one value per run, and

@@ -3,18 +3,24 @@
 // or distance, every kept run overlaid in its own colour, zoom (drag, wheel)
 // and pan (shift-drag) linked across plots with the same x axis, the cursor
 // linked across all plots at one instant, and the event log marked along x.
+// Data stay SI; axes and readouts are in the display units (units.js), with
+// ticks at round numbers of them. Each plot exports as PNG and SVG.
 import uPlot from './node_modules/uplot/dist/uPlot.esm.js';
 import { el } from './dom.js';
 import { signalNames } from './signals.js';
 import { makePlot, movePlot, removePlot } from './layout.js';
 import { overlay, rising } from './align.js';
-import { formatNumber } from './units.js';
+import { displayOf, displayTicks, formatNumber, toDisplay } from './units.js';
+import { canvasPng, chartSvg, download, fileName } from './export.js';
 
 export const eventColours = {
   wsp_release: '#d62728', wsp_reapply: '#2ca02c', lock_start: '#000000', lock_end: '#888888',
   sander_on: '#ff7f0e', sander_off: '#bcbd22', dynamic_brake_isolated: '#9467bd',
 };
-const xLabels = { time: 'time [s]', position: 'distance [m]' };
+const xUnits = { time: 's', position: 'm' };
+const xLabel = (x) => (x === 'time' ? 'time [s]' : `distance [${displayOf('m', true).unit}]`);
+// A plot's y axis label: the display unit, or for ratios what they are.
+const yLabel = (unit, names) => (unit && unit !== '1' ? displayOf(unit).unit : names);
 
 // Linear interpolation of y(x) on a rising x (the instant of a cursor on the
 // other kind of x axis: a time plot's cursor placed on distance plots).
@@ -66,6 +72,8 @@ export function createFigure(container, model) {
         el('button', { title: 'Remove', onclick: () => { plot.series.splice(i, 1); setLayout(model.layout); } }, '✕'))),
       quantity, which, el('button', { class: 'add-series', onclick: add }, '+ signal'),
       el('span', { class: 'spacer' }),
+      el('button', { class: 'export export-png', title: 'Download this plot as PNG', onclick: () => exportPng(plot) }, 'PNG'),
+      el('button', { class: 'export export-svg', title: 'Download this plot as SVG', onclick: () => exportSvg(plot) }, 'SVG'),
       el('button', { title: 'Half or full width', onclick: () => { plot.half = !plot.half; setLayout(model.layout); } }, plot.half ? '⇔' : '⇹'),
       el('button', { title: 'Move up', onclick: () => setLayout(movePlot(model.layout, plot.id, -1)) }, '↑'),
       el('button', { title: 'Move down', onclick: () => setLayout(movePlot(model.layout, plot.id, 1)) }, '↓'),
@@ -124,13 +132,19 @@ export function createFigure(container, model) {
     });
   }
 
+  // An axis of SI values shown in the display unit, ticked at its round numbers.
+  const displayAxis = (unit, travelled) => ({
+    splits: (u, i, min, max, increment) => displayTicks(min, max, Math.max(2, Math.round((max - min) / increment)), unit, travelled),
+    values: (u, ticks) => ticks.map((v) => formatNumber(toDisplay(v, unit, travelled), 3)),
+  });
+
   function chartOptions(entry, series, units, width) {
     const { plot } = entry;
-    const axes = [{ label: xLabels[plot.x] }];
+    const axes = [{ label: xLabel(plot.x), ...displayAxis(xUnits[plot.x], true) }];
     // A ratio's axis is named by what it plots (creepage, adhesion), others by their unit.
     const ratioNames = [...new Set(plot.series.map((e) => e.base))].join(', ');
-    units.slice(0, 2).forEach((unit, i) => axes.push({ scale: unit, label: unit && unit !== '1' ? unit : ratioNames, side: i ? 1 : 3, grid: { show: i === 0 },
-      values: (u, ticks) => ticks.map((v) => formatNumber(v, 3)) }));
+    units.slice(0, 2).forEach((unit, i) => axes.push({ scale: unit, label: yLabel(unit, ratioNames), side: i ? 1 : 3, grid: { show: i === 0 },
+      ...displayAxis(unit, false) }));
     let panning = null;
     return {
       width, height: 240, series, axes,
@@ -173,7 +187,7 @@ export function createFigure(container, model) {
     const host = node.querySelector('.chart');
     const runs = model.runs.filter((r) => r.time);
     const tables = [];
-    const series = [{ label: xLabels[plot.x] }];
+    const series = [{ label: xLabel(plot.x) }];
     const units = [];
     let points = 0;
     for (const run of runs) {
@@ -187,7 +201,7 @@ export function createFigure(container, model) {
         const light = names.length > 1 ? 30 + (40 * i) / (names.length - 1) : 42;
         series.push({ label: `${run.label}: ${n}`, name: n, stroke: `hsl(${run.hue} 70% ${light}%)`, width: 1.5,
           scale: units.indexOf(unit) < 2 ? unit : units[1], spanGaps: true,
-          value: (u, v) => (v === null || v === undefined ? '–' : formatNumber(v, 4)) });
+          value: (u, v) => (v === null || v === undefined ? '–' : formatNumber(toDisplay(v, unit), 4)) });
         points += ys[i].length;
       });
     }
@@ -202,7 +216,10 @@ export function createFigure(container, model) {
       return;
     }
     const width = Math.max(300, host.clientWidth || container.clientWidth - 20);
-    const shape = JSON.stringify([width, units, series.slice(1).map((s) => [s.name, s.stroke, s.scale])]);
+    const shape = JSON.stringify([width, units, units.map((u) => displayOf(u).unit), displayOf('m', true).unit,
+      series.slice(1).map((s) => [s.name, s.stroke, s.scale])]);
+    entry.series = series;
+    entry.units = units;
     if (entry.chart && entry.shape === shape) {
       const legend = entry.chart.root.querySelectorAll('.u-legend .u-series .u-label');
       series.forEach((s, i) => {
@@ -238,5 +255,46 @@ export function createFigure(container, model) {
     for (const entry of charts.values()) draw(entry);
   }
 
-  return { render, update };
+  // A plot's figure for SVG: each run's signals, in display units, over the
+  // x range in view (the whole run where the plot has no chart yet).
+  function plotFigure(plot, runs, range) {
+    const ratioNames = [...new Set(plot.series.map((e) => e.base))].join(', ');
+    const series = [];
+    const units = [];
+    for (const run of runs.filter((r) => r.time)) {
+      const names = namesOf(plot, run);
+      names.forEach((n, i) => {
+        const signal = run.signals.get(n);
+        if (!signal) return;
+        if (!units.includes(signal.unit)) units.push(signal.unit);
+        const light = names.length > 1 ? 30 + (40 * i) / (names.length - 1) : 42;
+        series.push({ label: `${run.label}: ${n}`, colour: `hsl(${run.hue} 70% ${light}%)`, dash: units.indexOf(signal.unit) > 0 ? '6 3' : '',
+          x: Array.from(run[plot.x], (v) => toDisplay(v, xUnits[plot.x], true)), y: Array.from(signal.values, (v) => toDisplay(v, signal.unit)) });
+      });
+    }
+    return { title: plot.series.map(entryLabel).join(', '), xLabel: xLabel(plot.x),
+      yLabel: units.map((u) => yLabel(u, ratioNames)).join(' · dashed: '), series,
+      xRange: range && [toDisplay(range[0], xUnits[plot.x], true), toDisplay(range[1], xUnits[plot.x], true)] };
+  }
+
+  const plotName = (plot) => fileName(`${plot.series.map((e) => entryLabel(e)).join('_')}-${plot.x}`);
+
+  function exportSvg(plot) {
+    const entry = charts.get(plot.id);
+    const range = entry?.chart ? [entry.chart.scales.x.min, entry.chart.scales.x.max] : undefined;
+    download(`${plotName(plot)}.svg`, chartSvg(plotFigure(plot, entry?.runs ?? [], range)), 'image/svg+xml');
+  }
+
+  async function exportPng(plot) {
+    const entry = charts.get(plot.id);
+    if (!entry?.chart) return;
+    const legend = entry.series.slice(1).map((s) => ({ label: s.label, colour: s.stroke }));
+    download(`${plotName(plot)}.png`, await canvasPng(entry.chart.ctx.canvas, legend));
+  }
+
+  // Every plot of the layout with one run's signals, as SVG (the run's report).
+  const exportSvgs = (run) => model.layout.map((plot) => plotFigure(plot, [run]))
+    .filter((f) => f.series.length).map((f) => chartSvg(f));
+
+  return { render, update, exportSvgs };
 }

@@ -57,14 +57,30 @@ export function setPath(object, path, value) {
   return object;
 }
 
-// Where a vehicle key (e.g. "sander.wheelsets") is written for a target: every
-// vehicle ("all": train.all_vehicles) or vehicle n of the whole train (an entry
-// of train.overrides selecting only it). findVehicleKeyPath: undefined where no
-// such entry exists yet; vehicleKeyPath creates it.
+// A vehicle target of the panels: 'all' (train.all_vehicles), vehicle n of
+// the whole train (the number n), or the selectors of [[train.overrides]]
+// written 'unit_vehicle:N' (the Nth vehicle of every unit) and
+// 'vehicle_name:NAME' (every vehicle of that name).
+const selectors = ['vehicle', 'unit_vehicle', 'vehicle_name'];
+
+export function targetSelector(target) {
+  if (typeof target === 'number') return { vehicle: target };
+  const m = /^(unit_vehicle|vehicle_name):(.+)$/.exec(target);
+  if (!m) throw new Error(`bad vehicle target ${target}`);
+  return m[1] === 'unit_vehicle' ? { unit_vehicle: Number(m[2]) } : { vehicle_name: m[2] };
+}
+
+const selects = (override, selector) => selectors.every((k) => override[k] === selector[k]);
+
+// Where a vehicle key (e.g. "sander.wheelsets") is written for a target:
+// train.all_vehicles, or the entry of train.overrides with just the target's
+// selector. findVehicleKeyPath: undefined where no such entry exists yet;
+// vehicleKeyPath creates it.
 export function findVehicleKeyPath(scenario, target, key) {
   if (target === 'all') return `train.all_vehicles.${key}`;
+  const selector = targetSelector(target);
   const overrides = getPath(scenario, 'train.overrides') ?? [];
-  const index = overrides.findIndex((o) => o.vehicle === target && !('unit_vehicle' in o) && !('vehicle_name' in o));
+  const index = overrides.findIndex((o) => selects(o, selector));
   return index < 0 ? undefined : `train.overrides[${index}].${key}`;
 }
 
@@ -72,8 +88,28 @@ export function vehicleKeyPath(scenario, target, key) {
   const path = findVehicleKeyPath(scenario, target, key);
   if (path) return path;
   const index = (getPath(scenario, 'train.overrides') ?? []).length;
-  setPath(scenario, `train.overrides[${index}]`, { vehicle: target });
+  setPath(scenario, `train.overrides[${index}]`, targetSelector(target));
   return `train.overrides[${index}].${key}`;
+}
+
+// The vehicle (0-based, of the resolved train) whose values a target shows:
+// the first it selects.
+export function targetVehicle(vehicles, target) {
+  if (target === 'all') return 0;
+  const selector = targetSelector(target);
+  if (selector.vehicle) return selector.vehicle - 1;
+  if (selector.unit_vehicle) return selector.unit_vehicle - 1;
+  return Math.max(0, vehicles.findIndex((v) => v.name === selector.vehicle_name));
+}
+
+// What the overrides of a scenario set, in words: "vehicle 2: sander.wheelsets".
+export function overridesText(scenario) {
+  return (getPath(scenario, 'train.overrides') ?? []).map((o) => {
+    const who = o.vehicle ? `vehicle ${o.vehicle}` : o.unit_vehicle ? `vehicle ${o.unit_vehicle} of every unit` : `every ${o.vehicle_name}`;
+    const keys = (node, prefix) => Object.entries(node).flatMap(([k, v]) => (v && typeof v === 'object' && !Array.isArray(v)
+      ? keys(v, `${prefix}${k}.`) : [`${prefix}${k}`]));
+    return `${who}: ${keys(Object.fromEntries(Object.entries(o).filter(([k]) => !selectors.includes(k))), '').join(', ')}`;
+  });
 }
 
 // Drops override entries that select a vehicle but no longer set anything.
@@ -81,7 +117,7 @@ export function pruneOverrides(scenario) {
   const overrides = getPath(scenario, 'train.overrides');
   if (!Array.isArray(overrides)) return;
   const kept = overrides.filter((o) => Object.keys(o).some(
-    (k) => !['vehicle', 'unit_vehicle', 'vehicle_name'].includes(k)));
+    (k) => !selectors.includes(k)));
   setPath(scenario, 'train.overrides', kept.length ? kept : undefined);
 }
 
@@ -111,13 +147,33 @@ export function fieldText(value) {
   return String(value);
 }
 
-// Sweep values: a list ("0.02, 0.05, 60 mph") or a range "from:to:step" of
+// "[1], [1, 5], 3" → ["[1]", "[1, 5]", "3"]: the items of a list split at the
+// commas outside brackets; a bracket that is not closed is an error.
+function topLevelItems(text) {
+  const items = [];
+  let depth = 0;
+  let item = '';
+  for (const c of text) {
+    if (c === '[') ++depth;
+    if (c === ']' && --depth < 0) throw new Error(`values ${text.trim()}: a ] without its [`);
+    if (c === ',' && depth === 0) {
+      items.push(item.trim());
+      item = '';
+    } else item += c;
+  }
+  if (depth > 0) throw new Error(`values ${text.trim()}: a [ without its ]`);
+  items.push(item.trim());
+  return items.filter((i) => i !== '');
+}
+
+// Sweep values: a list ("0.02, 0.05, 60 mph"; list values in brackets,
+// "[1], [1, 5]") or a range "from:to:step" of
 // plain numbers, ends included (a step that does not divide stops before `to`).
 export function parseSweepValues(text) {
   const range = /^\s*([-+.\deE]+)\s*:\s*([-+.\deE]+)\s*:\s*([-+.\deE]+)\s*$/.exec(text);
   if (!range) {
-    const values = parseFieldText('list', text) ?? [];
-    if (!values.length) throw new Error('give a list of values (0.02, 0.05) or a range from:to:step');
+    const values = topLevelItems(text).map((item) => (item.startsWith('[') ? parseFieldText('list', item) ?? [] : parseScalar(item.replace(/^"|"$/g, ''))));
+    if (!values.length) throw new Error('give a list of values (0.02, 0.05; lists in brackets: [1], [1, 5]) or a range from:to:step');
     return values;
   }
   const [from, to, step] = range.slice(1).map(Number);
