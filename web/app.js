@@ -190,17 +190,20 @@ function saveSoon() {
 async function restoreRuns(saved) {
   const restored = [];
   for (const s of saved) {
+    // The signals it records, which the scenario now in the panels may not have.
+    const signals = s.available ? s.available.map((name) => ({ name })) : state.signals;
     const answer = await get(`/api/runs/${s.id}`).catch(() => null);
     // A restarted server numbers its runs anew: the same id must hold the same result.
     const same = answer?.status === s.status && JSON.stringify(answer.summary) === JSON.stringify(s.summary);
-    if (same || !s.scenario) {
-      if (!same) continue;
-      restored.push(Object.assign(newRun(s.id, s.label, s.hue, state.signals), { kept: s.kept, status: s.status, summary: s.summary,
+    if (same) {
+      restored.push(Object.assign(newRun(s.id, s.label, s.hue, signals), { kept: s.kept, status: s.status, summary: s.summary,
         scenario: s.scenario, error: s.error }));
       continue;
     }
+    // Only a finished run is run again (a cancelled one may have been endless).
+    if (!s.scenario || s.status !== 'done') continue;
     try {
-      const again = await startRun(s.scenario, s.label, s.hue, state.signals, () => {});
+      const again = await startRun(s.scenario, s.label, s.hue, signals, () => {});
       again.kept = s.kept;
       again.rerun = true;
       await again.finished;
@@ -209,7 +212,6 @@ async function restoreRuns(saved) {
   }
   return restored;
 }
-
 
 async function start(name) {
   setStatus('checking…');  // at once: an edit made before the check answers waits for it

@@ -5,6 +5,7 @@
 // baseline and P(overrun), each with its 95 % interval; the ranking table;
 // and the verdict and files of `labrador study`.
 import uPlot from './node_modules/uplot/dist/uPlot.esm.js';
+import { canvasPng, download } from './export.js';
 import { el } from './dom.js';
 import { formatNumber } from './units.js';
 
@@ -54,6 +55,8 @@ function cdfPlot(result, variant, width) {
       }],
     },
   }, cdfTable(rows.map((r) => r.stopping_distance_m)), node);
+  node.append(el('button', { class: 'export export-png', title: 'Download this plot as PNG', onclick: async () => download(`cdf-${variant}.png`,
+    await canvasPng(chart.ctx.canvas, rows.map((r, i) => ({ label: r.configuration, colour: colour(i) })))) }, 'PNG'));
   return { node, chart };
 }
 
@@ -83,12 +86,14 @@ function intervalChart(title, items, { reference = 0, unit = '', digits = 3 } = 
         svg('text', { x: left + width + 8, y: y + 4 }, `${formatNumber(item.value, digits)}${unit}`)] : []));
   });
   const axis = height - 8;
-  return el('figure', { class: 'compare-intervals' }, el('figcaption', {}, title),
-    svg('svg', { width: left + width + 70, height, viewBox: `0 0 ${left + width + 70} ${height}` },
-      svg('line', { x1: x(reference), x2: x(reference), y1: 14, y2: axis - 10, stroke: '#889', 'stroke-dasharray': '4 3' }),
-      svg('text', { x: left, y: axis, class: 'tick' }, formatNumber(lo, 3)),
-      svg('text', { x: left + width, y: axis, class: 'tick', 'text-anchor': 'end' }, formatNumber(hi, 3)),
-      ...rows));
+  const chart = svg('svg', { width: left + width + 70, height, viewBox: `0 0 ${left + width + 70} ${height}`, 'font-family': 'sans-serif', 'font-size': 11 },
+    svg('line', { x1: x(reference), x2: x(reference), y1: 14, y2: axis - 10, stroke: '#889', 'stroke-dasharray': '4 3' }),
+    svg('text', { x: left, y: axis, class: 'tick' }, formatNumber(lo, 3)),
+    svg('text', { x: left + width, y: axis, class: 'tick', 'text-anchor': 'end' }, formatNumber(hi, 3)),
+    ...rows);
+  return el('figure', { class: 'compare-intervals' }, el('figcaption', {}, title), chart,
+    el('button', { class: 'export export-svg', title: 'Download this chart as SVG',
+      onclick: () => download(`${title.replace(/[^A-Za-z0-9]+/g, '-').slice(0, 40)}.svg`, new XMLSerializer().serializeToString(chart), 'image/svg+xml') }, 'SVG'));
 }
 
 const interval = (value, lower, upper, digits = 4) => (Number.isFinite(lower)

@@ -186,6 +186,11 @@ export function createPanels(container, panelList, model) {
       select.replaceChildren(...targetOptions());
       select.value = value;
     }
+    // A vehicle the train no longer has (fewer units): back to all vehicles.
+    if (selectors.length && selectors[0].value !== String(model.vehicleTarget)) {
+      model.vehicleTarget = 'all';
+      for (const select of selectors) select.value = 'all';
+    }
     const notes = overridesText(model.edited);
     for (const note of overrideNotes) note.textContent = notes.length ? `Set for some vehicles only — ${notes.join('; ')}` : '';
     for (const row of rows) {

@@ -33,7 +33,7 @@ export const saveSession = (session) => transact('readwrite', (s) => s.put(sessi
 // What of a run is kept: enough to show it again, or to run it again where
 // the server no longer has it (runs are deterministic: the same result).
 export const savedRun = (r) => ({ id: r.id, label: r.label, hue: r.hue, kept: r.kept, status: r.status,
-  summary: r.summary, scenario: r.scenario, error: r.error });
+  summary: r.summary, scenario: r.scenario, error: r.error, available: [...r.available] });
 
 const toBase64Url = (text) => btoa(String.fromCharCode(...new TextEncoder().encode(text)))
   .replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');

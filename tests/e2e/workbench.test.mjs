@@ -411,6 +411,15 @@ test('the Compare panel compares kept runs and a configuration typed in, on the 
   assert.equal(await panel.locator('.compare-cdf').first().getAttribute('data-series'), '3');
   assert.equal(await panel.locator('.compare-intervals').count(), 2);
   assert.equal(await panel.locator('.compare-intervals').first().locator('g.interval').count(), 4);
+  // Each exports: the CDF as PNG, the intervals as SVG.
+  const [cdf] = await Promise.all([page.waitForEvent('download'), panel.locator('.compare-cdf .export-png').first().click()]);
+  const png = readFileSync(await cdf.path());
+  assert.deepEqual([...png.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]);
+  assert.ok(png.readUInt32BE(16) >= 300, `${png.readUInt32BE(16)} px wide`);
+  const [intervals] = await Promise.all([page.waitForEvent('download'), panel.locator('.compare-intervals .export-svg').first().click()]);
+  const svgText = readFileSync(await intervals.path(), 'utf8');
+  assert.match(svgText, /^<svg xmlns="http:\/\/www\.w3\.org\/2000\/svg"/);
+  assert.equal((svgText.match(/<g class="interval"/g) ?? []).length, 4);
   // report.html downloads, with the study's configurations and its figures.
   const [download] = await Promise.all([page.waitForEvent('download'), panel.locator('a[data-file="report.html"]').click()]);
   const report = join(work, 'report.html');
