@@ -10,8 +10,10 @@ import { createRequire } from 'node:module';
 const require = createRequire(new URL('../../web/package.json', import.meta.url));
 const { chromium } = require('playwright-core');
 
-export async function startServer(labrador, args = []) {
-  const server = spawn(labrador, ['serve', '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'inherit'] });
+// `port`: 0 for any free one; a given port and `--token` in `args` start a
+// server where one was (a restart, as the page meets it).
+export async function startServer(labrador, args = [], port = 0) {
+  const server = spawn(labrador, ['serve', '--port', String(port), ...args], { stdio: ['ignore', 'pipe', 'inherit'] });
   const address = await new Promise((resolve, reject) => {
     let out = '';
     const timer = setTimeout(() => reject(new Error(`labrador serve printed no URL in 20 s: ${out}`)), 20000);

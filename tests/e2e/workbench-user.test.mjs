@@ -229,6 +229,27 @@ test('reload: the scenario and the kept runs come back; a run the server forgot 
   assert.match(await page.textContent('#status'), /run again: the server no longer had them/);
 });
 
+test('after a server restart the runs are run again, even where the new server has a run of their id', async () => {
+  const runs = () => page.evaluate(() => window.labrador.runs.map((r) => ({ id: r.id, label: r.label, d: r.summary.stopping_distance_m })));
+  const before = await runs();
+  const { port } = new URL(url);
+  const token = new URL(address).searchParams.get('token');
+  const stopped = new Promise((resolve) => { server.once('exit', resolve); });
+  server.kill('SIGTERM');
+  await stopped;
+  ({ server } = await startServer(labrador, ['--token', token], Number(port)));
+  // The new server numbers its runs from r1 again: one of them takes the kept run's id.
+  const highest = Math.max(...before.map((r) => Number(r.id.slice(1))));
+  for (let i = 1; i <= highest; ++i) {
+    await page.request.post(`${url}api/runs?wait=10000`, { data: { scenario: { train: { preset: 'class153' } }, label: 'another' } });
+  }
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  const after = await runs();
+  assert.deepEqual(after.map((r) => [r.label, r.d]), before.map((r) => [r.label, r.d]));
+  assert.match(await page.textContent('#status'), /run again: the server no longer had them/);
+});
+
 test('a share link opens the set-up in a fresh browser', async () => {
   await page.click('#share');
   const link = await page.inputValue('#share-link');
