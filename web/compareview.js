@@ -11,7 +11,7 @@ const files = [['timeseries.csv', 'time series (CSV)'], ['events.csv', 'events (
   ['summary.json', 'summary (JSON)'], ['scenario.toml', 'scenario (TOML)']];
 
 // A comparison row's display: distances travelled are in the distance unit.
-export const rowDisplay = (row) => displayOf(row.unit, row.unit === 'm');
+export const rowDisplay = (row) => displayOf(row.unit, row.unit === 'm', row.name);
 
 function difference(cell, d) {
   if (cell.difference === undefined) return '';

@@ -31,7 +31,7 @@ function resolvedText(field, value) {
   const unlimited = field.default === 'inf' && [undefined, null, 'inf', Infinity].includes(value);
   if (unlimited) return 'unlimited';
   if (typeof value !== 'number') return fieldText(value);
-  const d = displayOf(field.unit);
+  const d = displayOf(field.unit, false, field.key);
   const number = String(Number((value * d.factor + d.offset).toPrecision(6)));
   return d.unit === field.unit ? number : `${number} ${d.unit}`;
 }
@@ -209,7 +209,7 @@ export function createPanels(container, panelList, model) {
       row.hint.textContent = typeof resolved === 'number' && Number.isFinite(resolved)
         && (own !== undefined || /m\/s|K$/.test(row.field.unit) || shown !== row.field.unit)
         ? `= ${formatQuantity(resolved, row.field.unit)}${shown !== row.field.unit && !formatQuantity(resolved, row.field.unit).includes(` ${shown}`)
-          ? ` = ${formatDisplay(resolved, row.field.unit)}` : ''}` : '';
+          ? ` = ${formatDisplay(resolved, row.field.unit, 4, false, row.field.key)}` : ''}` : '';
     }
     for (const t of tables) if (!t.body.contains(document.activeElement)) fillTable(t);
     drawProfiles();

@@ -133,9 +133,10 @@ export function createFigure(container, model) {
   }
 
   // An axis of SI values shown in the display unit, ticked at its round numbers.
-  const displayAxis = (unit, travelled) => ({
-    splits: (u, i, min, max, increment) => displayTicks(min, max, Math.max(2, Math.round((max - min) / increment)), unit, travelled),
-    values: (u, ticks) => ticks.map((v) => formatNumber(toDisplay(v, unit, travelled), 3)),
+  // `name`: a signal on it, which tells an absolute temperature from a rise.
+  const displayAxis = (unit, travelled, name) => ({
+    splits: (u, i, min, max, increment) => displayTicks(min, max, Math.max(2, Math.round((max - min) / increment)), unit, travelled, name),
+    values: (u, ticks) => ticks.map((v) => formatNumber(toDisplay(v, unit, travelled, name), 3)),
   });
 
   function chartOptions(entry, series, units, width) {
@@ -144,7 +145,7 @@ export function createFigure(container, model) {
     // A ratio's axis is named by what it plots (creepage, adhesion), others by their unit.
     const ratioNames = [...new Set(plot.series.map((e) => e.base))].join(', ');
     units.slice(0, 2).forEach((unit, i) => axes.push({ scale: unit, label: yLabel(unit, ratioNames), side: i ? 1 : 3, grid: { show: i === 0 },
-      ...displayAxis(unit, false) }));
+      ...displayAxis(unit, false, series.find((x) => x.unit === unit)?.name) }));
     let panning = null;
     return {
       width, height: 240, series, axes,
@@ -199,9 +200,9 @@ export function createFigure(container, model) {
         const unit = run.signals.get(n).unit;
         if (!units.includes(unit)) units.push(unit);
         const light = names.length > 1 ? 30 + (40 * i) / (names.length - 1) : 42;
-        series.push({ label: `${run.label}: ${n}`, name: n, stroke: `hsl(${run.hue} 70% ${light}%)`, width: 1.5,
+        series.push({ label: `${run.label}: ${n}`, name: n, unit, stroke: `hsl(${run.hue} 70% ${light}%)`, width: 1.5,
           scale: units.indexOf(unit) < 2 ? unit : units[1], spanGaps: true,
-          value: (u, v) => (v === null || v === undefined ? '–' : formatNumber(toDisplay(v, unit), 4)) });
+          value: (u, v) => (v === null || v === undefined ? '–' : formatNumber(toDisplay(v, unit, false, n), 4)) });
         points += ys[i].length;
       });
     }
@@ -269,7 +270,7 @@ export function createFigure(container, model) {
         if (!units.includes(signal.unit)) units.push(signal.unit);
         const light = names.length > 1 ? 30 + (40 * i) / (names.length - 1) : 42;
         series.push({ label: `${run.label}: ${n}`, colour: `hsl(${run.hue} 70% ${light}%)`, dash: units.indexOf(signal.unit) > 0 ? '6 3' : '',
-          x: Array.from(run[plot.x], (v) => toDisplay(v, xUnits[plot.x], true)), y: Array.from(signal.values, (v) => toDisplay(v, signal.unit)) });
+          x: Array.from(run[plot.x], (v) => toDisplay(v, xUnits[plot.x], true)), y: Array.from(signal.values, (v) => toDisplay(v, signal.unit, false, n)) });
       });
     }
     return { title: plot.series.map(entryLabel).join(', '), xLabel: xLabel(plot.x),

@@ -16,7 +16,7 @@ export function flatSummary(value, prefix = '') {
 export function runReport(run, svgs, scenarioToml) {
   const s = run.summary ?? {};
   const rows = measures.map((m) => {
-    const d = displayOf(m.unit, m.unit === 'm');
+    const d = displayOf(m.unit, m.unit === 'm', m.name);
     const v = m.get(s);
     return `<tr><th>${escapeHtml(m.name)}</th><td>${escapeHtml(formatNumber(typeof v === 'number' ? v * d.factor + d.offset : v, 5))}</td><td>${escapeHtml(d.unit)}</td></tr>`;
   });

@@ -50,14 +50,14 @@ export function createSweep(container, model) {
     const unit = fieldOf(model.fields, sweep.key)?.unit ?? '';
     return sweep.result.runs.filter((r) => r.summary).map((r) => {
       const number = siValue(r.value, unit);
-      const x = categories ? categories.indexOf(fieldText(r.value)) : toDisplay(number, unit);
+      const x = categories ? categories.indexOf(fieldText(r.value)) : toDisplay(number, unit, false, sweep.key);
       return [x, m.get(r.summary), r.en14531_m, r.value, r.run];
     }).filter(([x, y]) => Number.isFinite(x) && typeof y === 'number').sort((a, b) => a[0] - b[0]);
   }
 
   function figure() {
     const m = measures[Number(measure.value)];
-    const d = displayOf(m.unit, m.unit === 'm');
+    const d = displayOf(m.unit, m.unit === 'm', m.name);
     const numeric = sweeps.every((s) => s.result.runs.every((r) => Number.isFinite(siValue(r.value, fieldOf(model.fields, s.key)?.unit ?? ''))));
     const categories = numeric ? null : [...new Set(sweeps.flatMap((s) => s.result.runs.map((r) => fieldText(r.value))))];
     const keyUnit = displayOf(fieldOf(model.fields, sweeps[0]?.key ?? '')?.unit ?? '').unit;

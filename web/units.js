@@ -33,32 +33,37 @@ export function setDisplay(choice) {
   }
 }
 
+// Temperatures that are absolute (the rail's, the contact patch's); the
+// others in K are rises and caps, differences: in °C without the offset.
+const absoluteTemperature = /rail_temperature|contact_temperature|contact temperature/i;
+
 // The display conversion of an SI unit: {unit, factor, offset}. Lengths are
 // shown in the distance unit only where they are distances travelled
-// (`travelled`: positions, stopping distances), not wheel radii.
-export function displayOf(siUnit, travelled = false) {
+// (`travelled`: positions, stopping distances), not wheel radii; `name` (a
+// key, signal or measure) tells an absolute temperature from a difference.
+export function displayOf(siUnit, travelled = false, name = '') {
   for (const [q, spec] of Object.entries(quantities)) {
     if (!spec.si.includes(siUnit) || (q === 'distance' && !travelled)) continue;
-    const [unit, factor, offset] = spec.units.find(([name]) => name === display[q]);
-    return { unit, factor, offset };
+    const [unit, factor, offset] = spec.units.find(([n]) => n === display[q]);
+    return { unit, factor, offset: q === 'temperature' && !absoluteTemperature.test(name) ? 0 : offset };
   }
   return { unit: siUnit, factor: 1, offset: 0 };
 }
 
-export const toDisplay = (value, siUnit, travelled) => {
-  const d = displayOf(siUnit, travelled);
+export const toDisplay = (value, siUnit, travelled, name) => {
+  const d = displayOf(siUnit, travelled, name);
   return typeof value === 'number' ? value * d.factor + d.offset : value;
 };
-export const fromDisplay = (value, siUnit, travelled) => {
-  const d = displayOf(siUnit, travelled);
+export const fromDisplay = (value, siUnit, travelled, name) => {
+  const d = displayOf(siUnit, travelled, name);
   return (value - d.offset) / d.factor;
 };
 
 // An SI value in its display unit: "96.56 km/h"; none where the value is
 // infinite and stands for no limit ("unlimited").
-export function formatDisplay(value, siUnit, digits = 4, travelled = false) {
+export function formatDisplay(value, siUnit, digits = 4, travelled = false, name = '') {
   if (value === Infinity || value === 'inf') return 'unlimited';
-  const d = displayOf(siUnit, travelled);
+  const d = displayOf(siUnit, travelled, name);
   const text = formatNumber(typeof value === 'number' ? value * d.factor + d.offset : value, digits);
   return d.unit && d.unit !== '1' && typeof value === 'number' ? `${text} ${d.unit}` : text;
 }
@@ -95,15 +100,15 @@ export function formatQuantity(value, unit, digits = 4) {
 
 // Tick positions (in SI) at round numbers of the display unit: uPlot's
 // `splits` for an axis of SI values shown in another unit.
-export function displayTicks(min, max, count, siUnit, travelled) {
-  const [a, b] = [toDisplay(min, siUnit, travelled), toDisplay(max, siUnit, travelled)].sort((x, y) => x - y);
+export function displayTicks(min, max, count, siUnit, travelled, name) {
+  const [a, b] = [toDisplay(min, siUnit, travelled, name), toDisplay(max, siUnit, travelled, name)].sort((x, y) => x - y);
   if (!(b > a) || !(count > 0)) return [min];
   const raw = (b - a) / count;
   const power = 10 ** Math.floor(Math.log10(raw));
   const step = [1, 2, 2.5, 5, 10].map((f) => f * power).find((s) => s >= raw);
   const ticks = [];
   for (let v = Math.ceil(a / step) * step; v <= b + step * 1e-9; v += step) {
-    ticks.push(fromDisplay(Number(v.toPrecision(12)), siUnit, travelled));
+    ticks.push(fromDisplay(Number(v.toPrecision(12)), siUnit, travelled, name));
   }
   return ticks;
 }

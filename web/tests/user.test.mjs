@@ -39,7 +39,11 @@ test('display units convert both ways and tick at round numbers of the unit show
     assert.equal(toDisplay(10, 'm/s'), 36);
     assert.equal(fromDisplay(36, 'm/s'), 10);
     assert.equal(formatDisplay(1 / 30, 'kg/s'), '2 kg/min');
-    assert.equal(formatDisplay(283.15, 'K'), '10 °C');
+    // Absolute temperatures take the offset; rises and caps (differences) do not.
+    assert.equal(formatDisplay(283.15, 'K', 4, false, 'environment.rail_temperature'), '10 °C');
+    assert.equal(toDisplay(300, 'K', false, 'ws1.contact_temperature'), 300 - 273.15);
+    assert.equal(formatDisplay(15, 'K', 4, false, 'ws1.temperature_rise'), '15 °C');
+    assert.equal(formatDisplay(350, 'K', 4, false, 'train.vehicles[].wheelset.contact.thermal.cap'), '350 °C');
     assert.equal(formatDisplay(Infinity, 'm/s'), 'unlimited');
     // Lengths are yards only where they are distances travelled.
     assert.equal(displayOf('m').unit, 'm');
