@@ -173,9 +173,12 @@ function exportRuns() {
     })]), 'text/csv');
 }
 
-// The session, saved a moment after each change (IndexedDB; session.js).
+// The session, saved a moment after each change (IndexedDB; session.js);
+// not before the last one is restored, which it would overwrite.
 let saveTimer;
+let sessionRestored = false;
 function saveSoon() {
+  if (!sessionRestored) return;
   clearTimeout(saveTimer);
   saveTimer = setTimeout(() => saveSession({
     edited: state.edited, start: $('#start').value, units: { ...display }, baseline: state.baseline,
@@ -331,6 +334,8 @@ async function main() {
     await figure.update();
   }
   sweepView.restore(session?.sweeps ?? []);
+  sessionRestored = true;
+  saveSoon();
   document.body.dataset.ready = 'true';
 }
 
