@@ -133,6 +133,10 @@ if(labrador_node AND labrador_chromium)
   add_test(NAME workbench_e2e COMMAND ${labrador_node} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/workbench.test.mjs
            $<TARGET_FILE:labrador_cli> ${CMAKE_BINARY_DIR}/workbench.png ${CMAKE_BINARY_DIR}/compare-panel.png)
   set_tests_properties(workbench_e2e PROPERTIES LABELS e2e TIMEOUT 300 ENVIRONMENT "LABRADOR_CHROMIUM=${labrador_chromium}")
+  # docs/tutorial.md's workbench steps, done as it says (tests/e2e/tutorial.mjs).
+  add_test(NAME tutorial_workbench COMMAND ${labrador_node} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/tutorial.mjs
+           $<TARGET_FILE:labrador_cli> ${CMAKE_BINARY_DIR}/tutorial-workbench.png)
+  set_tests_properties(tutorial_workbench PROPERTIES LABELS e2e TIMEOUT 300 ENVIRONMENT "LABRADOR_CHROMIUM=${labrador_chromium}")
   # The workbench as a user meets it: per-vehicle settings, warnings, units,
   # exports, the session and share links, overlaid and list-valued sweeps.
   add_test(NAME workbench_user_e2e COMMAND ${labrador_node} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/workbench-user.test.mjs
