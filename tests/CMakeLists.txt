@@ -22,6 +22,24 @@ labrador_tests(test_modules DIRS environment train vehicle wheelset driver DEPS 
 labrador_tests(test_simulation DIRS simulation DEPS labrador_studies)
 labrador_tests(test_io DIRS io cli DEPS labrador_studies labrador_hdf5)
 labrador_tests(test_studies DIRS studies DEPS labrador_search)
+
+# labrador-test-non-finite: the CLI built with a fault (cli/non_finite_fault.hpp)
+# that makes every run end non-finite, for the tests of that path (exit 3,
+# nothing written). A test build, beside labrador: the shipped one has no such
+# path. Only common.cpp differs; the other files compile as labrador's do.
+file(GLOB fault_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/labrador/*.cpp)
+list(FILTER fault_cli_sources EXCLUDE REGEX "/common\\.cpp$")
+get_target_property(fault_cli_definitions labrador_cli COMPILE_DEFINITIONS)
+add_library(labrador_fault_common OBJECT ${PROJECT_SOURCE_DIR}/apps/labrador/common.cpp)
+target_compile_definitions(labrador_fault_common PRIVATE LABRADOR_TEST_NON_FINITE)
+target_include_directories(labrador_fault_common PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(labrador_fault_common PRIVATE labrador_studies CLI11::CLI11 labrador_warnings)
+add_executable(labrador_fault_cli ${fault_cli_sources} $<TARGET_OBJECTS:labrador_fault_common>)
+set_target_properties(labrador_fault_cli PROPERTIES OUTPUT_NAME labrador-test-non-finite
+                      RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(labrador_fault_cli PRIVATE labrador_studies CLI11::CLI11 labrador_warnings)
+target_compile_definitions(labrador_fault_cli PRIVATE ${fault_cli_definitions})
+add_dependencies(test_io labrador_fault_cli)
 # The server's tests talk to it through cpp-httplib's client (Debian's
 # libcpp-httplib-dev: /usr/include/httplib.h declares, the shared library implements).
 find_library(LABRADOR_HTTPLIB NAMES cpp-httplib)

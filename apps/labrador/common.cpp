@@ -3,11 +3,9 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <limits>
 #include <utility>
 
 #include <fmt/format.h>
@@ -15,22 +13,14 @@
 #include "io/input_error.hpp"
 #include "io/results.hpp"
 #include "io/scenario_library.hpp"
+#ifdef LABRADOR_TEST_NON_FINITE
+#include "cli/non_finite_fault.hpp"
+#endif
 
 namespace labrador::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A valid scenario cannot make a run go non-finite, so the tests of that path
-// (exit 3, nothing written) set LABRADOR_TEST_NON_FINITE=1: the compiled model
-// is corrupted as tests/simulation/non_finite_test.cpp does.
-void inject_test_fault(io::LoadedScenario& loaded) {
-  const char* fault = std::getenv("LABRADOR_TEST_NON_FINITE");
-  if (fault != nullptr && std::string_view(fault) == "1" && !loaded.model.wheelsets.empty()) {
-    loaded.model.wheelsets.front().wheel.radius = std::numeric_limits<double>::quiet_NaN();
-    loaded.model.wheelset_batches = wheelset_batches(loaded.model);
-  }
-}
 
 io::LoadedScenario load_named(const std::string& name, const std::vector<io::Assignment>& edits) {
   if (fs::exists(name)) return io::load_scenario_file(name, edits);
@@ -65,7 +55,9 @@ void bad_name(const std::string& name, std::string problem, std::string expected
 
 io::LoadedScenario load(const std::string& path, const std::vector<io::Assignment>& edits) {
   io::LoadedScenario loaded = path.empty() ? io::load_default_scenario(edits) : load_named(path, edits);
-  inject_test_fault(loaded);
+#ifdef LABRADOR_TEST_NON_FINITE
+  cli_test::make_non_finite(loaded);  // only in the test build, labrador-test-non-finite
+#endif
   return loaded;
 }
 

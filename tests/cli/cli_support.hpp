@@ -118,16 +118,13 @@ class CliTest : public ::testing::Test {
   // Runs `labrador <args>` in work/, capturing stdout and stderr; `env`
   // ("NAME=value …") is set for the command only.
   CommandResult labrador(const std::string& args, const std::string& env = "") const {
-    const fs::path out = root_ / "stdout.txt";
-    const fs::path err = root_ / "stderr.txt";
-    const std::string cmd = "cd " + quoted(work().string()) + " && " + env + " " + quoted(exe_.string()) + " " + args +
-                            " >" + quoted(out.string()) + " 2>" + quoted(err.string());
-    const int status = std::system(cmd.c_str());
-    CommandResult r;
-    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    r.out = read_text(out);
-    r.err = read_text(err);
-    return r;
+    return command(exe_, args, env);
+  }
+
+  // The same with labrador-test-non-finite, built beside labrador
+  // (tests/CMakeLists.txt): every run it starts ends non-finite.
+  CommandResult labrador_with_non_finite_runs(const std::string& args) const {
+    return command(exe_.parent_path() / "labrador-test-non-finite", args, "");
   }
 
   // Starts `labrador <args>` in work/ with stdout and stderr on `fd`.
@@ -155,6 +152,20 @@ class CliTest : public ::testing::Test {
 
   fs::path exe_;
   fs::path root_;
+
+ private:
+  CommandResult command(const fs::path& exe, const std::string& args, const std::string& env) const {
+    const fs::path out = root_ / "stdout.txt";
+    const fs::path err = root_ / "stderr.txt";
+    const std::string cmd = "cd " + quoted(work().string()) + " && " + env + " " + quoted(exe.string()) + " " + args +
+                            " >" + quoted(out.string()) + " 2>" + quoted(err.string());
+    const int status = std::system(cmd.c_str());
+    CommandResult r;
+    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    r.out = read_text(out);
+    r.err = read_text(err);
+    return r;
+  }
 };
 
 // A pseudo-terminal: the child writes to `terminal`, the test reads `reader`.

@@ -122,20 +122,28 @@ TEST_F(OutputDirectory, ValidateFollowsTheSameRules) {
 TEST_F(OutputDirectory, AFailedRunWritesNothingAndKeepsTheOldResults) {
   ASSERT_EQ(labrador("run -q -o out").exit_code, 0);
   const auto before = snapshot(work() / "out");
-  const CommandResult r = labrador("run -q --force -o out", "LABRADOR_TEST_NON_FINITE=1");
+  const CommandResult r = labrador_with_non_finite_runs("run -q --force -o out");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("non-finite"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(work() / "out"), before);
 
-  const CommandResult fresh = labrador("run -q -o new", "LABRADOR_TEST_NON_FINITE=1");
+  const CommandResult fresh = labrador_with_non_finite_runs("run -q -o new");
   EXPECT_EQ(fresh.exit_code, 3) << fresh.err;
   EXPECT_EQ(entries(work()), std::set<std::string>{"out"}) << "no directory or temporary may be left";
+}
+
+// The fault is the test build's alone: the shipped labrador has no
+// environment variable that changes a run.
+TEST_F(OutputDirectory, TheShippedLabradorHasNoFaultToInject) {
+  const CommandResult r = labrador("run -q -o out", "LABRADOR_TEST_NON_FINITE=1");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(work() / "out" / "summary.json"));
 }
 
 TEST_F(OutputDirectory, AFailedRunAmongSeveralWritesNothingForThatRun) {
   scenario("a.toml", "name = \"a\"\n[train]\npreset = \"class153\"\n[environment]\ninitial_speed = \"20 mph\"\n");
   scenario("b.toml", "name = \"b\"\n[train]\npreset = \"class153\"\n[environment]\ninitial_speed = \"30 mph\"\n");
-  const CommandResult r = labrador("run -q " + quoted(in().string()) + " -o batch", "LABRADOR_TEST_NON_FINITE=1");
+  const CommandResult r = labrador_with_non_finite_runs("run -q " + quoted(in().string()) + " -o batch");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_TRUE(entries(work() / "batch").empty());
 }
