@@ -27,6 +27,20 @@ std::string describe_bounds(const Bounds& b, Dimension dim) {
   return s.str();
 }
 
+std::string quoting_hint(const Node& n) {
+  const std::string text = node_text(n);
+  const char* what = n.kind == Node::Kind::boolean ? "a TOML boolean" : "a TOML number";
+  std::string hint = std::string(what) + ", not the string \"" + text + "\": write it in double quotes";
+  // A --set's value is TOML too: the shell's quotes must keep the double ones.
+  constexpr std::string_view set = "--set ";
+  const std::string& source = n.origin.file;
+  if (source.starts_with(set) && source.find('=') != std::string::npos) {
+    const std::string key = source.substr(set.size(), source.find('=') - set.size());
+    hint += ", on the command line --set '" + key + "=\"" + text + "\"'";
+  }
+  return hint;
+}
+
 InputProblem problem_at(const Node* n, const Node& fallback, std::string key, std::string expected) {
   const Node& at = n ? *n : fallback;
   InputProblem p;
@@ -40,7 +54,11 @@ InputProblem problem_at(const Node* n, const Node& fallback, std::string key, st
   return p;
 }
 
-const Node* locate(const Node& root, std::string_view path) {
+namespace {
+
+// The node `path` names, or the deepest one above it (`complete` false).
+const Node* walk(const Node& root, std::string_view path, bool& complete) {
+  complete = false;
   const Node* node = &root;
   std::size_t pos = 0;
   while (pos < path.size()) {
@@ -59,7 +77,21 @@ const Node* locate(const Node& root, std::string_view path) {
     }
     if (pos < path.size() && path[pos] == '.') ++pos;
   }
+  complete = true;
   return node;
+}
+
+}  // namespace
+
+const Node* locate(const Node& root, std::string_view path) {
+  bool complete = false;
+  return walk(root, path, complete);
+}
+
+const Node* find_path(const Node& root, std::string_view path) {
+  bool complete = false;
+  const Node* node = walk(root, path, complete);
+  return complete ? node : nullptr;
 }
 
 const Node* DocumentReader::take(std::string_view key) {
@@ -137,7 +169,13 @@ void DocumentReader::flag(bool& x, const Field& f) {
 void DocumentReader::text(std::string& x, const Field& f) {
   const Node* n = take(f.key);
   if (!n) return;
-  if (n->kind != Node::Kind::string) return report(n, f.key, "a string");
+  if (n->kind != Node::Kind::string) {
+    report(n, f.key, "a string");
+    if (n->kind == Node::Kind::boolean || n->kind == Node::Kind::integer || n->kind == Node::Kind::floating) {
+      problems_.back().problem = quoting_hint(*n);
+    }
+    return;
+  }
   x = n->string;
 }
 

@@ -38,6 +38,11 @@ std::string describe_bounds(const Bounds& b, Dimension dim);
 // deepest existing node above it, so that a problem found after reading
 // (compile, warnings) points at a line.
 const Node* locate(const Node& root, std::string_view path);
+// The node a dotted path names, or null when the document has none.
+const Node* find_path(const Node& root, std::string_view path);
+// For a value a string field wanted but TOML read as a boolean or number
+// (reference = true): how to write it as the string, on the command line too.
+std::string quoting_hint(const Node& n);
 // Problem located at node n (or at `fallback` when n is null).
 InputProblem problem_at(const Node* n, const Node& fallback, std::string key, std::string expected);
 
@@ -94,15 +99,18 @@ class DocumentReader {
     if (!n) return;
     std::string names;
     ClosestName closest(n->kind == Node::Kind::string ? n->string : "");
+    bool unquoted = false;  // `true` or `1` where the choice is the string "true" or "1"
     for (const Choice<E>& c : choices) {
       if (n->kind == Node::Kind::string && n->string == c.name) {
         x = c.value;
         return;
       }
+      unquoted = unquoted || (n->kind != Node::Kind::string && node_text(*n) == c.name);
       names += (names.empty() ? "\"" : ", \"") + std::string(c.name) + "\"";
       closest.consider(c.name);
     }
     report(n, f.key, "one of " + names, closest.best());
+    if (unquoted) problems_.back().problem = quoting_hint(*n);
   }
 
   template <class T>

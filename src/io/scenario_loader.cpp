@@ -45,6 +45,73 @@ void require_train(const Node& root, std::vector<InputProblem>& problems) {
   problems.push_back(std::move(p));
 }
 
+// Whether reading left no train to set up (no preset, a preset or units
+// that could not be read): compile() would only report that again.
+bool train_unknown(const std::vector<InputProblem>& problems) {
+  return std::any_of(problems.begin(), problems.end(), [](const InputProblem& p) {
+    return p.key == "train" || p.key == "train.preset" || p.key == "train.units" || p.key == "train.vehicles";
+  });
+}
+
+// What a key is about, to tell a problem compile() finds from one that
+// follows from a value reading refused (left at its default, or kept though
+// a cross-field rule failed): a vehicle's key wherever it was written
+// (train.vehicles[i], all_vehicles, overrides), indices dropped, its first
+// two parts ("environment.adhesion", "vehicle.sander"); the keys that place
+// the wheelsets, which the map resolution is checked against, are one.
+std::string subject(std::string_view key) {
+  for (const std::string_view geometry :
+       {"wheelset_spacing", "bogie_spacing", "wheelset_positions", "environment.conditioning"}) {
+    if (key.ends_with(geometry) || key.find(std::string(geometry) + ".") != std::string_view::npos) {
+      return "wheelset geometry";
+    }
+  }
+  for (const std::string_view vehicle : {"train.vehicles[", "train.overrides[", "train.all_vehicles."}) {
+    if (!key.starts_with(vehicle)) continue;
+    const std::size_t dot = key.find('.', vehicle.size() - 1);
+    key = dot == std::string_view::npos ? std::string_view{} : key.substr(dot + 1);
+    std::string s = "vehicle";
+    if (!key.empty()) s += "." + std::string(key);
+    return subject(s);
+  }
+  std::string s;
+  int parts = 0;
+  for (std::size_t i = 0; i < key.size() && parts < 2; ++i) {
+    if (key[i] == '[') {
+      i = std::min(key.find(']', i), key.size());
+    } else if (key[i] == '.') {
+      if (++parts < 2) s.push_back('.');
+    } else {
+      s.push_back(key[i]);
+    }
+  }
+  return s;
+}
+
+// The node of the document a problem compile() found at `path` points at. A
+// vehicle's key (train.vehicles[i]. …) is where it was last written: the last
+// override that selected the vehicle and sets it, else all_vehicles, else the
+// file's own train.vehicles (one unit's), else the preset it came from.
+const Node* locate_compiled(const Node& root, const ScenarioSpec& spec, const TrainSources& sources,
+                            const std::string& path) {
+  constexpr std::string_view vehicles = "train.vehicles[";
+  const std::size_t close = path.find(']');
+  if (!path.starts_with(vehicles) || close == std::string::npos || close + 1 >= path.size()) return locate(root, path);
+  const std::size_t i = std::stoul(path.substr(vehicles.size(), close - vehicles.size()));
+  const std::string rest = path.substr(close + 2);
+  if (i < sources.overlays.size()) {
+    for (auto it = sources.overlays[i].rbegin(); it != sources.overlays[i].rend(); ++it) {
+      if (const Node* n = find_path(**it, rest)) return n;
+    }
+  }
+  const Node* own = spec.train.keys.find("vehicles");
+  if (own && own->is_array() && !own->items.empty()) {
+    if (const Node* n = find_path(own->items[i % own->items.size()], rest)) return n;
+  }
+  if (const Node* preset = find_path(root, "train.preset")) return preset;
+  return locate(root, path);
+}
+
 LoadedScenario load(const Node& root, const std::string& source) {
   std::vector<InputProblem> problems;
   if (!root.is_table()) {
@@ -53,20 +120,35 @@ LoadedScenario load(const Node& root, const std::string& source) {
   }
   ScenarioSpec spec;
   read_table(root, "", spec, problems);
-  Scenario sc = expand(spec, problems);
+  TrainSources sources;
+  Scenario sc = expand(spec, problems, &sources);
   require_train(root, problems);
-  if (!problems.empty()) throw InputError(std::move(problems));
+  if (train_unknown(problems)) throw InputError(std::move(problems));
 
+  // Compiled even when reading found problems, for those only compile finds
+  // (segments, names, resource limits), all in one report; but not one that
+  // follows from a value already reported.
+  const std::size_t read = problems.size();
   try {
     Model model = compile(sc);
+    if (!problems.empty()) throw InputError(std::move(problems));
     std::vector<InputProblem> warnings = scenario_warnings(root, sc);
     return {source, std::move(sc), std::move(model), std::move(warnings)};
   } catch (const ScenarioError& e) {
-    const Node* n = locate(root, e.path());
-    InputProblem p = problem_at(n, root, e.path(), e.what());
-    p.suggestion = e.suggestion();
-    if (n == &root || n->is_table() || n->is_array()) p.value.clear();
-    throw InputError({p});
+    std::vector<std::pair<const Node*, std::string>> reported;  // one line for a value all vehicles share
+    for (const ScenarioProblem& found : e.problems()) {
+      const bool follows = std::any_of(problems.begin(), problems.begin() + static_cast<std::ptrdiff_t>(read),
+                                       [&](const InputProblem& p) { return subject(p.key) == subject(found.path); });
+      if (follows) continue;
+      const Node* n = locate_compiled(root, spec, sources, found.path);
+      if (std::find(reported.begin(), reported.end(), std::pair{n, found.message}) != reported.end()) continue;
+      reported.emplace_back(n, found.message);
+      InputProblem p = problem_at(n, root, found.path, found.message);
+      p.suggestion = found.suggestion;
+      if (n == &root || n->is_table() || n->is_array()) p.value.clear();
+      problems.push_back(std::move(p));
+    }
+    throw InputError(std::move(problems));
   }
 }
 

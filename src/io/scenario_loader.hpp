@@ -9,11 +9,13 @@
 // came from (file:line:column for TOML; the JSON path for JSON), key, value
 // and expectation (InputError). The problems of reading — syntax aside — are
 // collected over the whole file and reported together (unknown keys, types,
-// units, ranges, cross-field rules, the train's set-up); those compile finds
-// (segments, names of conditions and signals, resource limits) need a
-// readable scenario and come one at a time after them. A scenario must name
-// its train (train.preset or [[train.vehicles]]). A valid scenario may still
-// carry warnings (io/scenario_warnings.hpp).
+// units, ranges, cross-field rules, the train's set-up), and after them those
+// compile finds (segments, names of conditions and signals, resource limits),
+// each at the line that wrote the value — for a vehicle's key, the override
+// or all_vehicles that set it — except where one follows from a value already
+// reported, or no train could be set up. A scenario must name its train
+// (train.preset or [[train.vehicles]]). A valid scenario may still carry
+// warnings (io/scenario_warnings.hpp).
 #pragma once
 
 #include <cstddef>

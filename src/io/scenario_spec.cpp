@@ -104,7 +104,7 @@ std::span<const Choice<std::string>> preset_choices() {
   return choices;
 }
 
-Scenario expand(const ScenarioSpec& spec, std::vector<InputProblem>& problems) {
+Scenario expand(const ScenarioSpec& spec, std::vector<InputProblem>& problems, TrainSources* sources) {
   const TrainSpec& t = spec.train;
   Scenario sc = spec.scenario;
 
@@ -128,16 +128,21 @@ Scenario expand(const ScenarioSpec& spec, std::vector<InputProblem>& problems) {
   const auto units = static_cast<double>(t.units);
   sc.train.davis = {units * sc.train.davis.A, units * sc.train.davis.B, units * sc.train.davis.C};
 
+  std::vector<std::vector<const Node*>> overlays(vehicles.size());
   if (t.all_vehicles.is_table()) {
     std::vector<std::size_t> all(vehicles.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
     apply_overlay(t.all_vehicles, "train.all_vehicles", all, vehicles, problems);
+    for (auto& applied : overlays) applied.push_back(&t.all_vehicles);
   }
   for (std::size_t k = 0; k < t.overrides.size(); ++k) {
     const VehicleOverride& o = t.overrides[k];
     const std::string path = "train.overrides[" + std::to_string(k) + "]";
-    apply_overlay(o.keys, path, selected(o, path, unit_size, vehicles, problems), vehicles, problems);
+    const std::vector<std::size_t> picked = selected(o, path, unit_size, vehicles, problems);
+    apply_overlay(o.keys, path, picked, vehicles, problems);
+    for (const std::size_t i : picked) overlays[i].push_back(&o.keys);
   }
+  if (sources) sources->overlays = std::move(overlays);
   return sc;
 }
 

@@ -103,8 +103,16 @@ void visit(V& v, ScenarioSpec& s) {
   visit_scenario(v, s.scenario, s.train);
 }
 
+// Where the expanded train's vehicle keys were written, so that a problem
+// compile() finds in a vehicle points at its line: for each vehicle, the
+// overlays applied to it in order (train.all_vehicles, then the overrides
+// that selected it), which point into the spec.
+struct TrainSources {
+  std::vector<std::vector<const Node*>> overlays;
+};
+
 // The Scenario the spec describes; problems are added to `problems` (the
-// scenario is then incomplete and must not be compiled).
-Scenario expand(const ScenarioSpec& spec, std::vector<InputProblem>& problems);
+// scenario is then incomplete: compile() may only look for more problems).
+Scenario expand(const ScenarioSpec& spec, std::vector<InputProblem>& problems, TrainSources* sources = nullptr);
 
 }  // namespace labrador::io

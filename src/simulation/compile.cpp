@@ -23,6 +23,10 @@
 namespace labrador {
 namespace {
 
+// What compile() found wrong: it goes on past a problem, so that one
+// `labrador check` reports them all.
+using Problems = std::vector<ScenarioProblem>;
+
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 std::string metres(double x) {
@@ -32,47 +36,54 @@ std::string metres(double x) {
   return s.str();
 }
 
-// Contiguous segments [from, to) that cover the whole line; returns the starts.
+// Contiguous segments [from, to) that cover the whole line; returns the
+// starts, or nothing when they do not.
 template <class Segment>
-std::vector<double> segment_starts(const std::vector<Segment>& segments, const std::string& path) {
-  if (segments.empty()) throw ScenarioError(path, "at least one segment, covering the whole line");
+std::vector<double> segment_starts(const std::vector<Segment>& segments, const std::string& path, Problems& found) {
+  const std::size_t before = found.size();
+  if (segments.empty()) found.push_back({path, "at least one segment, covering the whole line", ""});
   std::vector<double> starts;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const Segment& seg = segments[i];
     if (i == 0 && !std::isinf(seg.from)) {
-      throw ScenarioError(indexed(path, 0) + ".from",
-                          "the first segment to start at −∞ (omit `from`), got " + metres(seg.from));
+      found.push_back(
+          {indexed(path, 0) + ".from", "the first segment to start at −∞ (omit `from`), got " + metres(seg.from), ""});
     }
     if (i > 0 && seg.from != segments[i - 1].to) {
       const char* what = seg.from > segments[i - 1].to ? "a gap" : "an overlap";
-      throw ScenarioError(indexed(path, i) + ".from", std::string("segments to be contiguous: there is ") + what +
-                                                          " between " + metres(segments[i - 1].to) + " (end of " +
-                                                          indexed(path, i - 1) + ") and " + metres(seg.from));
+      found.push_back({indexed(path, i) + ".from",
+                       std::string("segments to be contiguous: there is ") + what + " between " +
+                           metres(segments[i - 1].to) + " (end of " + indexed(path, i - 1) + ") and " +
+                           metres(seg.from),
+                       ""});
     }
     if (i + 1 == segments.size() && !std::isinf(seg.to)) {
-      throw ScenarioError(indexed(path, i) + ".to", "the last segment to end at +∞ (omit `to`), got " + metres(seg.to));
+      found.push_back(
+          {indexed(path, i) + ".to", "the last segment to end at +∞ (omit `to`), got " + metres(seg.to), ""});
     }
     starts.push_back(seg.from);
   }
+  if (found.size() > before) starts.clear();
   return starts;
 }
 
-AdhesionCondition resolve_condition(const Scenario& sc, const AdhesionSegmentParams& seg, const std::string& path) {
+AdhesionCondition resolve_condition(const Scenario& sc, const AdhesionSegmentParams& seg, const std::string& path,
+                                    Problems& found) {
   AdhesionCondition c;
-  bool found = false;
+  bool known = false;
   for (const NamedConditionParams& user : sc.adhesion_conditions) {
     if (user.name == seg.condition) {
       c = user.condition;
-      found = true;
+      known = true;
     }
   }
-  if (!found) {
+  if (!known) {
     if (const auto builtin = find_builtin_adhesion_condition(seg.condition)) {
       c = *builtin;
-      found = true;
+      known = true;
     }
   }
-  if (!found) {
+  if (!known) {
     std::string names = "\"dry\", \"wet\"";
     ClosestName closest(seg.condition);
     closest.consider("dry");
@@ -82,9 +93,10 @@ AdhesionCondition resolve_condition(const Scenario& sc, const AdhesionSegmentPar
       closest.consider(user.name);
     }
     const auto near = closest.best();
-    throw ScenarioError(path + ".condition",
-                        "a known adhesion condition (" + names + "), got \"" + excerpt(seg.condition) + "\"",
-                        near ? "\"" + *near + "\"" : "");
+    found.push_back({path + ".condition",
+                     "a known adhesion condition (" + names + "), got \"" + excerpt(seg.condition) + "\"",
+                     near ? "\"" + *near + "\"" : ""});
+    return c;
   }
   if (seg.mu0) c.mu0 = *seg.mu0;
   if (seg.A) c.A = *seg.A;
@@ -92,12 +104,12 @@ AdhesionCondition resolve_condition(const Scenario& sc, const AdhesionSegmentPar
   if (seg.kA) c.kA = *seg.kA;
   if (seg.kS) c.kS = *seg.kS;
   if (c.kS > c.kA) {
-    throw ScenarioError(path + ".kS", "kS ≤ kA (paper §3.3) after the segment's overrides");
+    found.push_back({path + ".kS", "kS ≤ kA (paper §3.3) after the segment's overrides", ""});
   }
   return c;
 }
 
-BrakeDemandSchedule compile_brake_demand(const Scenario& sc) {
+BrakeDemandSchedule compile_brake_demand(const Scenario& sc, Problems& found) {
   const BrakeDemandParams& p = sc.environment.brake_demand;
   const std::string path = "environment.brake_demand";
   const auto demand = [&](const std::string& text, const std::string& field) {
@@ -105,16 +117,18 @@ BrakeDemandSchedule compile_brake_demand(const Scenario& sc) {
     try {
       value = brake_demand_from_text(sc.brake_controller, text);
     } catch (const UnitError&) {
-      throw ScenarioError(field,
-                          "a brake demand: \"release\", \"notch 1\", \"notch 2\", \"notch 3\", \"emergency\" "
-                          "or a deceleration such as \"9 %g\" or \"0.8 m/s2\"");
+      found.push_back({field,
+                       "a brake demand: \"release\", \"notch 1\", \"notch 2\", \"notch 3\", \"emergency\" "
+                       "or a deceleration such as \"9 %g\" or \"0.8 m/s2\"",
+                       ""});
+      return 0.0;
     }
     if (!brake_demand_range.contains(value)) {
       std::ostringstream msg;
       msg.precision(3);
       msg << "a brake demand from " << brake_demand_range.min << " to " << brake_demand_range.max << " m/s², "
           << 100.0 * brake_demand_range.max / standard_gravity << " %g (" << brake_demand_range.reason << ")";
-      throw ScenarioError(field, msg.str());
+      found.push_back({field, msg.str(), ""});
     }
     return value;
   };
@@ -127,11 +141,9 @@ BrakeDemandSchedule compile_brake_demand(const Scenario& sc) {
     const std::string step_path = indexed(path + ".schedule", i);
     const ScheduleBasis b = st.time ? ScheduleBasis::time : ScheduleBasis::position;
     if (i == 0) basis = b;
-    if (b != basis) throw ScenarioError(step_path, "every step of the schedule by time, or every step by position");
-    const double key = st.time ? *st.time : *st.position;
-    if (!at.empty() && key <= at.back()) {
-      throw ScenarioError(step_path, "schedule steps in increasing order");
-    }
+    if (b != basis) found.push_back({step_path, "every step of the schedule by time, or every step by position", ""});
+    const double key = st.time ? *st.time : st.position.value_or(0.0);  // neither: already reported
+    if (!at.empty() && key <= at.back()) found.push_back({step_path, "schedule steps in increasing order", ""});
     at.push_back(key);
     values.push_back(demand(st.demand, step_path + ".demand"));
   }
@@ -139,7 +151,7 @@ BrakeDemandSchedule compile_brake_demand(const Scenario& sc) {
 }
 
 // Contact ellipse (given or Hertz) and Kalker's c11 for one wheel.
-ContactGeometry contact_geometry(const VehicleParams& vp, double wheel_load, const std::string& path) {
+ContactGeometry contact_geometry(const VehicleParams& vp, double wheel_load, const std::string& path, Problems& found) {
   const ContactParams& c = vp.wheelset.contact;
   ContactGeometry g;
   try {
@@ -157,27 +169,38 @@ ContactGeometry contact_geometry(const VehicleParams& vp, double wheel_load, con
     // Within the bounds only a given ellipse can leave the table (the Hertz
     // ellipse's a/b follows from the radii, whose ranges keep it inside).
     const std::string key = c.semi_axis_a > 0.0 ? ".semi_axis_a" : ".rail_crown_radius";
-    throw ScenarioError(path + key, std::string("a contact ellipse within Kalker's table: ") + e.what());
+    found.push_back({path + key, std::string("a contact ellipse within Kalker's table: ") + e.what(), ""});
   }
   return g;
 }
 
-void compile_vehicles(const Scenario& sc, Model& m) {
-  const std::vector<double> vehicle_offsets_m = vehicle_offsets(sc.train);
-  if (sc.train.vehicles.empty()) throw ScenarioError("train.vehicles", "at least one vehicle");
+// The train's vehicles and wheelsets; none (and a problem) when there is no
+// train to set up.
+void compile_vehicles(const Scenario& sc, Model& m, Problems& found) {
+  if (sc.train.vehicles.empty()) return found.push_back({"train.vehicles", "at least one vehicle", ""});
   if (sc.train.vehicles.size() > max_train_vehicles) {
-    throw ScenarioError("train.vehicles", "at most " + std::to_string(max_train_vehicles) +
-                                              " vehicles in the train (units included), got " +
-                                              std::to_string(sc.train.vehicles.size()));
+    return found.push_back({"train.vehicles",
+                            "at most " + std::to_string(max_train_vehicles) +
+                                " vehicles in the train (units included), got " +
+                                std::to_string(sc.train.vehicles.size()),
+                            ""});
   }
+  const std::vector<double> vehicle_offsets_m = vehicle_offsets(sc.train);
   for (std::size_t vi = 0; vi < sc.train.vehicles.size(); ++vi) {
     const VehicleParams& vp = sc.train.vehicles[vi];
     const std::string path = indexed("train.vehicles", vi);
     const std::vector<double> offsets = wheelset_offsets(vp);
-    if (offsets.front() != 0.0) throw ScenarioError(path + ".wheelset_positions", "the first position to be 0");
+    // Reading has reported a longer list: a hostile one must not be set up.
+    if (offsets.size() > static_cast<std::size_t>(max_vehicle_wheelsets)) {
+      found.push_back({path + ".wheelset_positions",
+                       "at most " + std::to_string(max_vehicle_wheelsets) + " wheelsets in a vehicle", ""});
+      continue;
+    }
+    if (offsets.front() != 0.0) found.push_back({path + ".wheelset_positions", "the first position to be 0", ""});
     for (std::size_t k = 1; k < offsets.size(); ++k) {
       if (!(offsets[k] > offsets[k - 1])) {
-        throw ScenarioError(path + ".wheelset_positions", "positions strictly increasing from 0");
+        found.push_back({path + ".wheelset_positions", "positions strictly increasing from 0", ""});
+        break;
       }
     }
     const double n = static_cast<double>(offsets.size());
@@ -196,8 +219,9 @@ void compile_vehicles(const Scenario& sc, Model& m) {
     const auto check_wheelset_numbers = [&](const std::vector<int>& numbers, const std::string& key) {
       for (const int k : numbers) {
         if (k > static_cast<int>(offsets.size())) {
-          throw ScenarioError(path + "." + key, "wheelset numbers from 1 to " + std::to_string(offsets.size()) +
-                                                    ", got " + std::to_string(k));
+          return found.push_back(
+              {path + "." + key,
+               "wheelset numbers from 1 to " + std::to_string(offsets.size()) + ", got " + std::to_string(k), ""});
         }
       }
     };
@@ -214,7 +238,8 @@ void compile_vehicles(const Scenario& sc, Model& m) {
     // §3.6 channels: one per wheelset, or one per pair of wheelsets (bogie).
     const bool per_bogie = vp.wsp.channel == WspChannel::bogie;
     if (per_bogie && offsets.size() % 2 != 0) {
-      throw ScenarioError(path + ".wsp.channel", "\"wheelset\" channels for a vehicle with an odd number of wheelsets");
+      found.push_back(
+          {path + ".wsp.channel", "\"wheelset\" channels for a vehicle with an odd number of wheelsets", ""});
     }
     vm.wsp = vp.wsp;
     vm.first_channel = m.channel_count;
@@ -229,17 +254,18 @@ void compile_vehicles(const Scenario& sc, Model& m) {
     vm.wheelbase = vp.wheelset_spacing;
     if (vp.load_transfer.enabled) {
       if (offsets.size() != 4 || !vp.wheelset_positions.empty()) {
-        throw ScenarioError(path + ".load_transfer.enabled",
-                            "load transfer only for the four-wheelset vehicle of eqs. (2)–(3) (no wheelset_positions)");
+        found.push_back({path + ".load_transfer.enabled",
+                         "load transfer only for the four-wheelset vehicle of eqs. (2)–(3) (no wheelset_positions)",
+                         ""});
       }
       if (!(2.0 * vp.load_transfer.bogie_mass < vp.mass)) {
-        throw ScenarioError(path + ".load_transfer.bogie_mass", "two bogies lighter than the vehicle");
+        found.push_back({path + ".load_transfer.bogie_mass", "two bogies lighter than the vehicle", ""});
       }
     }
 
     // Static loads: the weight shared equally.
     const double wheel_load = vp.mass * standard_gravity / n / 2.0;
-    const ContactGeometry geometry = contact_geometry(vp, wheel_load, path + ".wheelset.contact");
+    const ContactGeometry geometry = contact_geometry(vp, wheel_load, path + ".wheelset.contact", found);
     for (std::size_t k = 0; k < offsets.size(); ++k) {
       const int number = static_cast<int>(k) + 1;
       WheelsetModel wm;
@@ -277,9 +303,10 @@ void compile_vehicles(const Scenario& sc, Model& m) {
   }
   for (std::size_t i = 0; i < sc.train.sanded_axles.size(); ++i) {
     if (sc.train.sanded_axles[i] > static_cast<int>(m.wheelsets.size())) {
-      throw ScenarioError(indexed("train.sanded_axles", i), "wheelset numbers from 1 to " +
-                                                                std::to_string(m.wheelsets.size()) + ", got " +
-                                                                std::to_string(sc.train.sanded_axles[i]));
+      found.push_back({indexed("train.sanded_axles", i),
+                       "wheelset numbers from 1 to " + std::to_string(m.wheelsets.size()) + ", got " +
+                           std::to_string(sc.train.sanded_axles[i]),
+                       ""});
     }
   }
 }
@@ -288,7 +315,8 @@ void compile_vehicles(const Scenario& sc, Model& m) {
 
 Model compile(const Scenario& sc) {
   Model m;
-  compile_vehicles(sc, m);
+  Problems found;
+  compile_vehicles(sc, m, found);
   m.davis = sc.train.davis;
 
   // Adhesion conditions: names must be unique and must not hide the built-ins
@@ -297,35 +325,40 @@ Model compile(const Scenario& sc) {
   for (std::size_t i = 0; i < sc.adhesion_conditions.size(); ++i) {
     const std::string& name = sc.adhesion_conditions[i].name;
     const std::string path = indexed("adhesion_conditions", i) + ".name";
-    if (name.empty()) throw ScenarioError(path, "a non-empty name");
     const auto builtin = find_builtin_adhesion_condition(name);
-    if (builtin && !(*builtin == sc.adhesion_conditions[i].condition)) {
-      throw ScenarioError(
-          path, "a name other than the built-in \"" + name + "\" (a built-in may be listed only with its own values)");
+    if (name.empty()) {
+      found.push_back({path, "a non-empty name", ""});
+    } else if (builtin && !(*builtin == sc.adhesion_conditions[i].condition)) {
+      found.push_back(
+          {path, "a name other than the built-in \"" + name + "\" (a built-in may be listed only with its own values)",
+           ""});
+    } else if (!names.insert(name).second) {
+      found.push_back({path, "a unique name, got \"" + excerpt(name) + "\" twice", ""});
     }
-    if (!names.insert(name).second) throw ScenarioError(path, "a unique name, got \"" + excerpt(name) + "\" twice");
   }
 
   const auto& adhesion = sc.environment.adhesion;
-  std::vector<double> adhesion_starts = segment_starts(adhesion, "environment.adhesion");
+  std::vector<double> adhesion_starts = segment_starts(adhesion, "environment.adhesion", found);
   std::vector<AdhesionCondition> conditions;
   for (std::size_t i = 0; i < adhesion.size(); ++i) {
-    conditions.push_back(resolve_condition(sc, adhesion[i], indexed("environment.adhesion", i)));
+    conditions.push_back(resolve_condition(sc, adhesion[i], indexed("environment.adhesion", i), found));
   }
-  m.adhesion = SegmentMap<AdhesionCondition>(std::move(adhesion_starts), std::move(conditions));
+  if (!adhesion_starts.empty()) {
+    m.adhesion = SegmentMap<AdhesionCondition>(std::move(adhesion_starts), std::move(conditions));
+  }
 
   const auto& gradient = sc.environment.gradient;
-  std::vector<double> gradient_starts = segment_starts(gradient, "environment.gradient");
+  std::vector<double> gradient_starts = segment_starts(gradient, "environment.gradient", found);
   std::vector<double> gradients;
   for (const GradientSegmentParams& g : gradient) gradients.push_back(g.gradient);
-  m.gradient = SegmentMap<double>(std::move(gradient_starts), std::move(gradients));
+  if (!gradient_starts.empty()) m.gradient = SegmentMap<double>(std::move(gradient_starts), std::move(gradients));
 
-  m.brake_demand = compile_brake_demand(sc);
+  m.brake_demand = compile_brake_demand(sc, found);
   m.allocation = sc.train.allocation;
   m.blending = sc.train.blending;
   for (std::size_t i = 1; i < m.blending.curve.size(); ++i) {
     if (!(m.blending.curve[i].speed > m.blending.curve[i - 1].speed)) {
-      throw ScenarioError(indexed("train.blending.curve", i) + ".speed", "blending curve speeds strictly increasing");
+      found.push_back({indexed("train.blending.curve", i) + ".speed", "blending curve speeds strictly increasing", ""});
     }
   }
   m.initial_speed = sc.environment.initial_speed;
@@ -338,7 +371,11 @@ Model compile(const Scenario& sc) {
   m.time_limit = sim.time_limit;
   m.distance_limit = sim.distance_limit;
   m.slide_creepage = sim.slide_creepage;
-  m.outputs = select_outputs(m, sim.outputs, "simulation.outputs");
+  try {
+    m.outputs = select_outputs(m, sim.outputs, "simulation.outputs");
+  } catch (const ScenarioError& e) {
+    found.insert(found.end(), e.problems().begin(), e.problems().end());
+  }
 
   // §2.1 items 4–5: the adhesion map spans the train at the start to the
   // distance limit. A cell must be shorter than the closest wheelset spacing,
@@ -353,14 +390,20 @@ Model compile(const Scenario& sc) {
   if (!(cell < closest)) {
     std::ostringstream msg;
     msg << "a map resolution shorter than the closest wheelset spacing (" << closest << " m)";
-    throw ScenarioError("environment.conditioning.resolution", msg.str());
+    found.push_back({"environment.conditioning.resolution", msg.str(), ""});
   }
-  m.map_origin = m.initial_position - m.wheelsets.back().offset - cell;
-  m.map_cells = static_cast<std::size_t>(std::ceil((m.distance_limit + m.wheelsets.back().offset + 2.0 * cell) / cell));
+  // Without a train there is no map to size, nor work to estimate.
+  if (!m.wheelsets.empty()) {
+    m.map_origin = m.initial_position - m.wheelsets.back().offset - cell;
+    m.map_cells =
+        static_cast<std::size_t>(std::ceil((m.distance_limit + m.wheelsets.back().offset + 2.0 * cell) / cell));
+    const std::vector<ScenarioProblem> limits = resource_limit_problems(m);
+    found.insert(found.end(), limits.begin(), limits.end());
+  }
+  if (!found.empty()) throw ScenarioError(std::move(found));
   // Four wheelsets side by side where the processor has AVX2 (simulation/step.cpp).
   m.lane_width = __builtin_cpu_supports("avx2") ? lanes::lane_width : 1;
   m.wheelset_batches = wheelset_batches(m);
-  check_resource_limits(m);
   return m;
 }
 

@@ -130,23 +130,36 @@ struct Model {
   return false;
 }
 
-// A scenario that cannot be compiled: `path` names the field
-// ("environment.adhesion[2].from"), `message` what was expected.
+// A problem that compile() found: `path` names the field
+// ("environment.adhesion[2].from"), `message` what was expected,
+// `suggestion` the known name closest to a misspelt one, quoted
+// (core/suggest.hpp), or empty.
+struct ScenarioProblem {
+  std::string path;
+  std::string message;
+  std::string suggestion;
+};
+
+// A scenario that cannot be compiled, with every problem found; what(),
+// path() and suggestion() are the first's.
 class ScenarioError : public std::runtime_error {
  public:
-  // `suggestion`: the known name closest to a misspelt one, quoted (core/suggest.hpp), or empty.
   ScenarioError(std::string path, const std::string& message, std::string suggestion = {})
-      : std::runtime_error(message), path_(std::move(path)), suggestion_(std::move(suggestion)) {}
-  [[nodiscard]] const std::string& path() const noexcept { return path_; }
-  [[nodiscard]] const std::string& suggestion() const noexcept { return suggestion_; }
+      : ScenarioError(std::vector<ScenarioProblem>{{std::move(path), message, std::move(suggestion)}}) {}
+  // `problems` must not be empty.
+  explicit ScenarioError(std::vector<ScenarioProblem> problems)
+      : std::runtime_error(problems.front().message), problems_(std::move(problems)) {}
+  [[nodiscard]] const std::string& path() const noexcept { return problems_.front().path; }
+  [[nodiscard]] const std::string& suggestion() const noexcept { return problems_.front().suggestion; }
+  [[nodiscard]] const std::vector<ScenarioProblem>& problems() const noexcept { return problems_; }
 
  private:
-  std::string path_;
-  std::string suggestion_;
+  std::vector<ScenarioProblem> problems_;
 };
 
 // Validates what the field list cannot (segments contiguous, names known,
-// demands readable) and builds the Model. Throws ScenarioError.
+// demands readable, resource limits) and builds the Model. Throws
+// ScenarioError with every problem found.
 Model compile(const Scenario& scenario);
 
 // The batches of m.wheelsets as compile() sets them: to be made again after

@@ -196,7 +196,15 @@ class Selector {
 std::vector<Column> select_outputs(const Model& m, std::span<const std::string> patterns, const std::string& path) {
   Selector selector(m, path);
   if (patterns.empty()) selector.add(0, "*");
-  for (std::size_t i = 0; i < patterns.size(); ++i) selector.add(i, patterns[i]);
+  std::vector<ScenarioProblem> found;  // every pattern's problem, not just the first
+  for (std::size_t i = 0; i < patterns.size(); ++i) {
+    try {
+      selector.add(i, patterns[i]);
+    } catch (const ScenarioError& e) {
+      found.insert(found.end(), e.problems().begin(), e.problems().end());
+    }
+  }
+  if (!found.empty()) throw ScenarioError(std::move(found));
   return selector.columns();
 }
 

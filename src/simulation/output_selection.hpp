@@ -30,8 +30,8 @@ inline constexpr std::string_view output_pattern_help =
 
 // The columns `patterns` select on the train of `m` (its vehicles and
 // wheelsets must be compiled). An unknown signal, a place the train does not
-// have, a signal at a place of the wrong kind or a malformed pattern throws
-// ScenarioError at "<path>[i]", listing what exists.
+// have, a signal at a place of the wrong kind or a malformed pattern is a
+// problem at "<path>[i]", listing what exists: ScenarioError has them all.
 std::vector<Column> select_outputs(const Model& m, std::span<const std::string> patterns, const std::string& path);
 
 }  // namespace labrador

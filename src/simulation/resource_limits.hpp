@@ -14,6 +14,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "simulation/model.hpp"
 
@@ -28,9 +29,9 @@ inline constexpr double max_recording_bytes = 1e9;
 // Wheelset-steps of a run (steps × wheelsets): 1e9 is ~15 min at ~1 µs each;
 // the default scenario needs at most 1e6, the 12-car benchmark 6e6.
 inline constexpr double max_wheelset_steps = 1e9;
-// Throws ScenarioError naming the key and the estimate when a compiled
-// model would exceed one of the limits above.
-void check_resource_limits(const Model& m);
+// A problem naming the key and the estimate for each limit above that a
+// compiled model would exceed.
+std::vector<ScenarioProblem> resource_limit_problems(const Model& m);
 
 // The work of a run that goes on to its time limit: steps × wheelsets.
 double worst_case_wheelset_steps(const Model& m);

@@ -2,6 +2,8 @@
 // problem of reading a file together (unknown keys, wrong types, units,
 // ranges, cross-field rules, in different tables), each on its own line, and
 // a file with very many problems gets the first 20 and a count of the rest.
+// Those only compiling finds (segments, names, resource limits) come in the
+// same report, each at the line that wrote the value.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -42,6 +44,71 @@ TEST_F(AllProblems, ProblemsOfDifferentKindsAndTablesAreReportedTogether) {
     EXPECT_EQ(lines.front().rfind(at + std::to_string(line) + ":", 0), 0u) << lines.front();
   }
   EXPECT_EQ(lines_with(r.err, at).size(), 6u) << r.err;
+}
+
+TEST_F(AllProblems, ProblemsOfEveryStageAreReportedTogetherAtTheirLines) {
+  const fs::path file = scenario("stages.toml",
+                                 "[train]\n"
+                                 "preset = \"class158-tare\"\n"
+                                 "[[train.overrides]]\n"
+                                 "vehicle = 2\n"
+                                 "sander = { wheelsets = [9] }\n"  // 5: a wheelset the vehicle lacks
+                                 "[environment]\n"
+                                 "initial_sped = 3\n"  // 7: unknown key
+                                 "[[environment.adhesion]]\n"
+                                 "to = 100.0\n"
+                                 "condition = \"dry\"\n"
+                                 "[[environment.adhesion]]\n"
+                                 "from = 200.0\n"          // 12: a gap
+                                 "condition = \"wett\"\n"  // 13: unknown condition
+                                 "[simulation]\n"
+                                 "time_step = \"0.01 ms\"\n"  // 15: a run too long (resource limit)
+                                 "time_limit = \"3600 s\"\n");
+  const CommandResult r = labrador("check " + quoted(file.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const std::string at = file.string() + ":";
+  for (const auto& [line, key] : std::vector<std::pair<int, std::string>>{{5, "train.vehicles[1].sander.wheelsets"},
+                                                                          {7, "environment.initial_sped"},
+                                                                          {12, "environment.adhesion[1].from"},
+                                                                          {13, "environment.adhesion[1].condition"},
+                                                                          {15, "simulation.time_step"}}) {
+    const auto lines = lines_with(r.err, "'" + key + "'");
+    ASSERT_EQ(lines.size(), 1u) << key << "\n" << r.err;
+    EXPECT_EQ(lines.front().rfind(at + std::to_string(line) + ":", 0), 0u) << lines.front();
+  }
+  EXPECT_EQ(lines_with(r.err, at).size(), 5u) << r.err;
+  EXPECT_EQ(lines_with(r.err, "did you mean \"wet\"").size(), 1u) << r.err;
+}
+
+TEST_F(AllProblems, AProblemThatFollowsFromOneReportedIsNotReportedAgain) {
+  // `to` unread leaves the first segment endless: the second's start is no
+  // second problem.
+  const fs::path file = scenario("cascade.toml",
+                                 "[train]\n"
+                                 "preset = \"class153\"\n"
+                                 "[[environment.adhesion]]\n"
+                                 "to = \"100 furlongs\"\n"
+                                 "condition = \"dry\"\n"
+                                 "[[environment.adhesion]]\n"
+                                 "from = 100.0\n"
+                                 "condition = \"wet\"\n");
+  const CommandResult r = labrador("check " + quoted(file.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(lines_with(r.err, file.string() + ":").size(), 1u) << r.err;
+  EXPECT_EQ(lines_with(r.err, "'environment.adhesion[0].to'").size(), 1u) << r.err;
+}
+
+TEST_F(AllProblems, AVehicleKeyOfAllVehiclesIsReportedOnceAtItsLine) {
+  const fs::path file = scenario("all.toml",
+                                 "[train]\n"
+                                 "preset = \"class158-tare\"\n"
+                                 "[train.all_vehicles]\n"
+                                 "sander.wheelsets = [7]\n");
+  const CommandResult r = labrador("check " + quoted(file.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const auto lines = lines_with(r.err, file.string() + ":");
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_EQ(lines.front().rfind(file.string() + ":4:", 0), 0u) << lines.front();
 }
 
 TEST_F(AllProblems, ManyProblemsAreCutAtTwentyWithACount) {
