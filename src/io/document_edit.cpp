@@ -13,6 +13,8 @@ namespace {
 InputProblem edit_problem(const Assignment& a, std::string problem, std::string expected) {
   InputProblem p;
   p.file = a.value.origin.file;
+  p.line = a.value.origin.line;
+  p.column = a.value.origin.column;
   p.key = a.key;
   p.value = node_text(a.value);
   p.problem = std::move(problem);

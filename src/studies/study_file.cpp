@@ -7,7 +7,9 @@
 #include <cmath>
 #include <fstream>
 #include <set>
+#include <span>
 #include <sstream>
+#include <string_view>
 #include <utility>
 
 #include <fmt/format.h>
@@ -101,6 +103,10 @@ class TableReader {
     return false;
   }
 
+  // Keys an unknown one is compared with before all the others: a
+  // distribution's own, so that `mean` under a lognormal is offered `median`.
+  void prefer(std::span<const std::string_view> keys) { preferred_ = keys; }
+
   // Unknown keys, each with the known key closest to it ("did you mean").
   void finish() {
     for (const auto& [key, value] : table_.members) {
@@ -109,7 +115,9 @@ class TableReader {
       io::InputProblem& p = problems_.back();
       p.value.clear();
       p.problem = "unknown key";
-      if (const auto near = closest_name(key, known_)) p.suggestion = "'" + *near + "'";
+      std::optional<std::string> near = closest_name(key, preferred_);
+      if (!near) near = closest_name(key, known_);
+      if (near) p.suggestion = "'" + *near + "'";
     }
   }
 
@@ -130,6 +138,7 @@ class TableReader {
   std::string path_;
   std::vector<io::InputProblem>& problems_;
   std::set<std::string, std::less<>> known_;
+  std::span<const std::string_view> preferred_;
 };
 
 constexpr Choice<DistributionKind> distributions[] = {
@@ -138,6 +147,14 @@ constexpr Choice<DistributionKind> distributions[] = {
     {"lognormal", DistributionKind::lognormal, "median, sigma (of ln x)"},
     {"triangular", DistributionKind::triangular, "low, mode, high"},
     {"choice", DistributionKind::choice, "values, weights"}};
+// The keys of each distribution, in the order of `distributions`.
+constexpr std::string_view uniform_keys[] = {"low", "high"};
+constexpr std::string_view normal_keys[] = {"mean", "standard_deviation"};
+constexpr std::string_view lognormal_keys[] = {"median", "sigma"};
+constexpr std::string_view triangular_keys[] = {"low", "mode", "high"};
+constexpr std::string_view choice_keys[] = {"values", "weights"};
+constexpr std::span<const std::string_view> distribution_keys[] = {uniform_keys, normal_keys, lognormal_keys,
+                                                                   triangular_keys, choice_keys};
 constexpr Choice<StudyKind> kinds[] = {{"grid", StudyKind::grid, "listed or ranged values"},
                                        {"monte_carlo", StudyKind::monte_carlo, "random samples"},
                                        {"optimisation", StudyKind::optimisation, "best values within bounds"},
@@ -219,6 +236,7 @@ void read_distribution(TableReader& r, StudyVariable& v, std::vector<io::InputPr
   Distribution& d = v.distribution;
   if (!r.choice("distribution", d.kind, distributions)) return;
   const std::string name(distributions[static_cast<std::size_t>(d.kind)].name);
+  r.prefer(distribution_keys[static_cast<std::size_t>(d.kind)]);
   const std::size_t before = problems.size();
   const auto need = [&](std::string_view key) {
     const std::optional<double> x = r.number(key);
@@ -436,6 +454,7 @@ StudyVariable read_variable(const Node& table, const std::string& path, StudyKin
   StudyVariable v;
   if (const auto key = r.text("key")) {
     v.key = *key;
+    v.origin = table.find("key")->origin;
   } else if (!r.has("key")) {
     r.report(nullptr, "key", "the scenario key that varies (e.g. \"environment.adhesion[1].mu0\")");
   }
@@ -685,7 +704,8 @@ StudySpec read_study_text(std::string_view toml, const std::string& source) {
     r.report(nullptr, "kind",
              "\"grid\", \"monte_carlo\", \"optimisation\", \"calibration\", \"sensitivity\" or \"compare\"");
   }
-  r.choice("kind", s.kind, kinds);
+  // Every other key's meaning depends on the kind: a misspelt one is the one problem to report.
+  if (r.has("kind") && !r.choice("kind", s.kind, kinds)) throw io::InputError(std::move(problems));
   // `method` is the optimiser's for an optimisation (read_search).
   if (s.kind == StudyKind::sensitivity) r.choice("method", s.method, sensitivity_methods);
   if (const auto n = r.integer("trajectories", 2)) s.trajectories = static_cast<std::size_t>(*n);

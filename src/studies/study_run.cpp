@@ -56,8 +56,11 @@ std::vector<io::Assignment> run_edits(const StudySpec& spec, std::size_t index, 
       edits.insert(edits.end(), n->set.begin(), n->set.end());
   }
   for (std::size_t j = 0; j < spec.variables.size(); ++j) {
-    edits.push_back({spec.variables[j].key, values[j]});
-    for (const std::string& key : spec.variables[j].also) edits.push_back({key, values[j]});
+    io::Node value = values[j];
+    // A value ranged or drawn is nowhere in the file: its problems are its [[vary]]'s.
+    if (value.origin.file.empty()) value.origin = spec.variables[j].origin;
+    edits.push_back({spec.variables[j].key, value});
+    for (const std::string& key : spec.variables[j].also) edits.push_back({key, value});
   }
   return edits;
 }
@@ -152,7 +155,17 @@ io::LoadedScenario load_run(const StudySpec& spec, const BaseScenario& base, con
     return io::load_scenario_document(doc, base.source);
   } catch (const io::InputError& e) {
     std::vector<io::InputProblem> problems = e.problems();
-    for (io::InputProblem& p : problems) p.problem = "run " + std::to_string(index + 1) + ": " + p.problem;
+    for (io::InputProblem& p : problems) {
+      p.problem = "run " + std::to_string(index + 1) + ": " + p.problem;
+      // A key the base scenario does not know is the study file's mistake, at its [[vary]]'s `key`.
+      for (const StudyVariable& v : spec.variables) {
+        if (p.key == v.key && !v.origin.file.empty()) {
+          p.file = v.origin.file;
+          p.line = v.origin.line;
+          p.column = v.origin.column;
+        }
+      }
+    }
     throw io::InputError(std::move(problems));
   }
 }

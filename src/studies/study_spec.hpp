@@ -49,6 +49,7 @@ struct StudyVariable {
   double lower = 0.0;             // optimisation, calibration: bounds, in `unit`
   double upper = 0.0;
   std::optional<double> start;  // where a local method or the fit starts (default: mid-range)
+  io::Origin origin;            // where the study file writes `key`: problems of the key in a run point there
 };
 
 // One objective of an optimisation: a measure (summary_measures.hpp) to
