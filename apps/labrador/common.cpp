@@ -25,15 +25,20 @@ namespace fs = std::filesystem;
 io::LoadedScenario load_named(const std::string& name, const std::vector<io::Assignment>& edits) {
   if (fs::exists(name)) return io::load_scenario_file(name, edits);
   const io::LibraryEntry* entry = io::find_library_entry(name);
+  if (entry == nullptr) entry = io::find_renamed_library_entry(name);
+  if (entry != nullptr && entry->name != name) {
+    std::cerr << "labrador: '" << name << "' is now called '" << entry->name
+              << "' (labrador list); the old name will be refused in a later release\n";
+  }
   if (entry != nullptr && entry->kind == io::LibraryKind::study) {
-    bad_name(name, "this is a study, not a scenario", "labrador study " + name);
+    bad_name(name, "this is a study, not a scenario", "labrador study " + entry->name);
   }
   if (entry != nullptr && entry->kind != io::LibraryKind::preset) {
     return io::load_scenario_text(entry->text, "scenarios/" + std::string(entry->path) + std::string(builtin), edits);
   }
   if (entry != nullptr) {
     bad_name(name, "this is a train preset, not a scenario",
-             "a scenario that uses it: [train] preset = \"" + name + "\"");
+             "a scenario that uses it: [train] preset = \"" + entry->name + "\"");
   }
   bad_name(name, "no such file, nor a built-in scenario of that name",
            "a scenario file or one of (labrador list): " + io::runnable_names(),
@@ -63,6 +68,14 @@ io::LoadedScenario load(const std::string& path, const std::vector<io::Assignmen
 
 void print_warnings(const io::LoadedScenario& loaded) {
   for (const io::InputProblem& w : loaded.warnings) std::cerr << w.message() << "\n";
+}
+
+CLI::Validator output_directory_name() {
+  return {[](const std::string& name) {
+            return name.empty() ? std::string("an output directory, not an empty name (leave -o out for the default)")
+                                : std::string();
+          },
+          ""};
 }
 
 void hand_over(const char* name, char** argv) {

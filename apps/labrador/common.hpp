@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "io/document_edit.hpp"
 #include "io/scenario_loader.hpp"
 
@@ -29,6 +31,10 @@ io::LoadedScenario load(const std::string& path, const std::vector<io::Assignmen
 
 // Unusual values, before the run; -q leaves them to summary.json.
 void print_warnings(const io::LoadedScenario& loaded);
+
+// The check of -o/--output: an empty name (-o '', a variable unset) would
+// quietly mean the default directory.
+CLI::Validator output_directory_name();
 
 // Runs the program `name` beside this one with `argv` in place of this
 // process; returns only by throwing, when it cannot.

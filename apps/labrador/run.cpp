@@ -254,7 +254,8 @@ Command add_run_command(CLI::App& app) {
                   "Scenario files (TOML or JSON), directories of them, or names of built-in scenarios (labrador list)");
   run->add_option("-o,--output", a->output,
                   "Output directory of one scenario (default results/<name>); with several, the parent of one "
-                  "directory per scenario (default results)");
+                  "directory per scenario (default results)")
+      ->check(output_directory_name());
   run->add_option("-j,--threads", a->threads, "Runs in parallel when several scenarios are given (default: all cores)")
       ->check(CLI::Range(1u, 1024u));
   run->add_flag("--force", a->force, "Replace an existing non-empty output directory");

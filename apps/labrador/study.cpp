@@ -216,7 +216,8 @@ Command add_study_command(CLI::App& app, char** argv) {
                          "base scenario, docs/studies.md) and write runs.csv, statistics.csv and overrun.csv (a "
                          "compare: comparison.csv and verdict.txt)");
   study->add_option("study", o->file, "Study file (TOML), or a built-in study by name (labrador list)")->required();
-  study->add_option("-o,--output", o->output, "Output directory (default results/<study name>)");
+  study->add_option("-o,--output", o->output, "Output directory (default results/<study name>)")
+      ->check(output_directory_name());
   study->add_option("-j,--threads", o->threads, "Runs in parallel (default: all cores)")->check(CLI::Range(1u, 1024u));
   study->add_flag("--force", o->force, "Replace an existing non-empty output directory");
   study->add_flag("-q,--quiet", o->quiet, "Print nothing on success");

@@ -34,7 +34,8 @@ Command add_validate_command(CLI::App& app) {
   CLI::App* validate = app.add_subcommand("validate",
                                           "Re-compute every validation case and write a report "
                                           "(report.md and the data as CSV)");
-  validate->add_option("-o,--output", a->output, "Report directory (default: validation)");
+  validate->add_option("-o,--output", a->output, "Report directory (default: validation)")
+      ->check(output_directory_name());
   validate->add_flag("--force", a->force, "Replace an existing non-empty report directory");
   validate->add_flag("-q,--quiet", a->quiet, "Print only failures");
   validate->add_option("-j,--threads", a->threads, "Runs in parallel (default: all cores)")

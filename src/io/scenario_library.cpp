@@ -85,6 +85,14 @@ const LibraryEntry* find_library_entry(std::string_view name) {
   return it == entries.end() ? nullptr : &*it;
 }
 
+const LibraryEntry* find_renamed_library_entry(std::string_view name) {
+  static const std::vector<LibraryEntry> entries = library_entries();
+  const auto it = std::find_if(entries.begin(), entries.end(), [&](const LibraryEntry& e) {
+    return e.path.size() == name.size() + 5 && e.path.starts_with(name) && e.path.ends_with(".toml") && e.name != name;
+  });
+  return it == entries.end() ? nullptr : &*it;
+}
+
 std::string runnable_names() {
   std::string names;
   for (const LibraryEntry& e : library_entries()) {

@@ -32,6 +32,12 @@ std::vector<LibraryEntry> library_entries();
 // The entry called `name`, or nullptr.
 const LibraryEntry* find_library_entry(std::string_view name);
 
+// The entry once called `name` where that is not its name now: the Python
+// package named scenarios by their path without ".toml"
+// ("library/class158-leaf-patch"). Accepted, with a pointer to the name,
+// for a release; nullptr for any other name.
+const LibraryEntry* find_renamed_library_entry(std::string_view name);
+
 // "default, class158-dry-wet-patch, …": the names of the runnable entries, for messages.
 std::string runnable_names();
 
