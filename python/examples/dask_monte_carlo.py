@@ -3,7 +3,7 @@
 Run from the build tree:
     PYTHONPATH=build/python python3 python/examples/dask_monte_carlo.py [runs]
 
-The Class 158 2-car of library/class158-leaf-patch meets a leaf patch whose
+The Class 158 2-car of class158-leaf-patch meets a leaf patch whose
 μ0 is lognormal about 0.04 and whose length is uniform in 20–400 m. Each stop
 is a task: its inputs (two floats) go to a worker, the worker builds the
 scenario, runs it and returns one row (a dict); only those cross processes.
@@ -20,7 +20,7 @@ import numpy as np
 
 import labrador
 
-BASE = "library/class158-leaf-patch"
+BASE = "class158-leaf-patch"
 _base = None
 # What Summary.adhesion_utilisation needs recorded (simulation/utilisation.hpp), and no more.
 UTILISATION_SIGNALS = ["position", "speed", "ws*.wheel_rail_force", "ws*.adhesion", "ws*.wheel_load"]

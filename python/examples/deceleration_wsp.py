@@ -20,7 +20,7 @@ import json
 
 import labrador
 
-SCENARIO = "library/class158-low-adhesion-wsp"
+SCENARIO = "class158-low-adhesion-wsp"
 
 
 class DecelerationWsp:

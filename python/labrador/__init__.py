@@ -1,26 +1,51 @@
 """labrador — passenger-train braking under low wheel–rail adhesion, from Python.
 
     import labrador
-    result = labrador.run("scenarios/library/class158-leaf-patch.toml")
+    result = labrador.run("class158-leaf-patch")   # or a file: "my-stop.toml"
     result.summary.stopping_distance_m
     result.timeseries["speed"]        # numpy view of the recorded series
     result.to_pandas()                # a DataFrame, units in .attrs["units"]
 
 A scenario is a TOML file (or JSON, for a name ending in .json), TOML text, a
-dict in the JSON form, the name of a built-in scenario (library()), a
-Scenario from load(), or None for the built-in default. See docs/python.md.
+dict in the JSON form, the name of a built-in scenario (library(): the names
+`labrador list` gives), a Scenario from load(), or None for the built-in
+default. The warnings a scenario carries (unusual values, used as given) are
+also issued as ScenarioWarning. See docs/python.md.
 """
 
 import copy
 import io
 import json
 import os
+import warnings
 
 from . import _labrador as _core
 from ._labrador import Result, Scenario, ScenarioError
 
-__all__ = ["Result", "Scenario", "ScenarioError", "Simulation", "StudyResult", "Summary", "load", "run", "run_many", "study",
-           "params", "presets", "library"]
+__all__ = ["Result", "Scenario", "ScenarioError", "ScenarioWarning", "Simulation", "StudyResult", "Summary", "load", "run",
+           "run_many", "study", "params", "presets", "library"]
+
+
+class ScenarioWarning(UserWarning):
+    """A value of a scenario that is possible but unusual, used as given: the
+    warnings `labrador check` prints and summary.json lists. Filter them with
+    warnings.simplefilter("ignore", labrador.ScenarioWarning)."""
+
+
+def _library_name(name):
+    """The name of a built-in scenario; a former one (its path,
+    "library/class158-leaf-patch") is taken for a release, with a FutureWarning."""
+    now = _core.renamed(name)
+    if now is None:
+        return name
+    warnings.warn(f"'{name}' is now called '{now}', as labrador list names it; the old name will be refused in a "
+                  "later release", FutureWarning, stacklevel=4)
+    return now
+
+
+def _looks_like_a_name(text):
+    """One word, not TOML: a misspelt library name is answered as one, not as a TOML syntax error."""
+    return "\n" not in text and "=" not in text and "[" not in text
 
 
 def load(scenario=None, outputs=None):
@@ -41,12 +66,15 @@ def load(scenario=None, outputs=None):
     elif isinstance(scenario, str):
         if "\n" not in scenario and scenario.endswith((".toml", ".json")):
             loaded = _core.load_file(scenario)
-        elif scenario in library():
-            loaded = _core.load_library(scenario)
+        elif _looks_like_a_name(scenario):
+            loaded = _core.load_library(_library_name(scenario))
         else:
             loaded = _core.load_text(scenario, "<string>")
     else:
         raise TypeError(f"a scenario is a path, TOML text, a dict, a library name or a Scenario, not {type(scenario).__name__}")
+    if not isinstance(scenario, Scenario):
+        for message in loaded.warnings:
+            warnings.warn(message, ScenarioWarning, stacklevel=3)
     return loaded if outputs is None else _core.with_outputs(loaded, list(outputs))
 
 
@@ -150,14 +178,14 @@ def presets():
 
 
 def library():
-    """The built-in scenarios, by name ("default", "library/t1107-none", …): run(name) runs one."""
+    """The built-in scenarios, by the names `labrador list` gives ("default", "t1107-none", …): run(name) runs one."""
     return _core.library()
 
 
 class Simulation(_core.Simulation):
     """A run stepped from Python, for a controller written in Python.
 
-        sim = labrador.Simulation("library/class158-low-adhesion-wsp")
+        sim = labrador.Simulation("class158-low-adhesion-wsp")
         while sim.step():                     # one time step; False at the end
             if sim.creepage.max() > 0.1:      # live views of the state
                 sim.set_wsp_release(True)     # inputs hold until changed

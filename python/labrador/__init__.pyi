@@ -13,10 +13,15 @@ class ScenarioError(ValueError):
     """A scenario that cannot be read or compiled; str() is the CLI's message."""
     problems: list[dict[str, Any]]  # file, line, column, key, value, problem, expected, message
 
+class ScenarioWarning(UserWarning):
+    """An unusual value of a scenario, used as given; issued when a scenario is read."""
+
 class Scenario:
     """A scenario read, checked and compiled."""
     @property
     def source(self) -> str: ...
+    @property
+    def warnings(self) -> list[str]: ...
     def resolved_toml(self) -> str: ...
     def resolved_json(self) -> str: ...
 
@@ -26,7 +31,7 @@ class Summary:
     def to_dict(self) -> dict[str, Any]: ...
 
 class Result:
-    """One run: summary, events and the recorded time series."""
+    """One run: summary, events and the recorded time series; it pickles."""
     @property
     def name(self) -> str: ...
     @property

@@ -17,14 +17,13 @@ namespace py = pybind11;
 namespace labrador::python {
 namespace {
 
-// The embedded scenarios a user can run, named by their path under
-// scenarios/ without ".toml"; presets are listed by presets(), and study
-// files are not scenarios (io/scenario_library classifies them).
+// The embedded scenarios a user can run, by the names `labrador list` and
+// the workbench give them; presets are listed by presets(), and study files
+// are not scenarios (io/scenario_library classifies them).
 std::vector<std::string> library_names() {
   std::vector<std::string> names;
   for (const io::LibraryEntry& e : io::library_entries()) {
-    if (e.kind == io::LibraryKind::preset || e.kind == io::LibraryKind::study) continue;
-    names.emplace_back(e.path.substr(0, e.path.size() - std::string_view(".toml").size()));
+    if (e.kind != io::LibraryKind::preset && e.kind != io::LibraryKind::study) names.push_back(e.name);
   }
   return names;
 }
@@ -58,5 +57,5 @@ PYBIND11_MODULE(_labrador, m) {
         "Runs Scenarios on `threads` workers (0: every core), without the GIL; results in input order");
   m.def("parameter_reference_json", &io::parameter_reference_json, "`labrador params --json`");
   m.def("presets", &io::preset_names, "The train presets a scenario can name");
-  m.def("library", &python::library_names, "The built-in scenarios, e.g. 'library/t1107-none'");
+  m.def("library", &python::library_names, "The built-in scenarios, as labrador list names them, e.g. 't1107-none'");
 }

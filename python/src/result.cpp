@@ -1,6 +1,8 @@
 #include "result.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <stdexcept>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -8,6 +10,7 @@
 #include "io/scenario_loader.hpp"
 #include "io/summary_json.hpp"
 #include "json_to_python.hpp"
+#include "simulation/signals.hpp"
 
 namespace py = pybind11;
 
@@ -62,6 +65,47 @@ py::list event_list(const Result& r) {
   return list;
 }
 
+// A Result's fields as Python values: a column by its name, signal and
+// place; an event's kind by its number; the samples as bytes.
+py::tuple result_state(const Result& r) {
+  py::list columns;
+  for (const Column& c : r.columns) columns.append(py::make_tuple(c.name, c.signal->name, c.index));
+  py::list events;
+  for (const RunEvent& e : r.events)
+    events.append(py::make_tuple(e.time, e.position, static_cast<int>(e.kind), e.index, e.vehicle));
+  const py::bytes samples(reinterpret_cast<const char*>(r.samples.data()), r.samples.size() * sizeof(double));
+  return py::make_tuple(r.name, r.source, static_cast<int>(r.end), r.stopping_distance, r.summary.dump(), events,
+                        columns, r.rows, samples);
+}
+
+Result result_from_state(const py::tuple& t) {
+  if (t.size() != 9) throw std::runtime_error("not a pickled labrador.Result");
+  Result r;
+  r.name = t[0].cast<std::string>();
+  r.source = t[1].cast<std::string>();
+  r.end = static_cast<EndReason>(t[2].cast<int>());
+  r.stopping_distance = t[3].cast<double>();
+  r.summary = nlohmann::json::parse(t[4].cast<std::string>());
+  for (const py::handle e : t[5].cast<py::list>()) {
+    const auto f = e.cast<py::tuple>();
+    r.events.push_back({f[0].cast<double>(), f[1].cast<double>(), static_cast<EventKind>(f[2].cast<int>()),
+                        f[3].cast<std::size_t>(), f[4].cast<std::size_t>()});
+  }
+  for (const py::handle c : t[6].cast<py::list>()) {
+    const auto f = c.cast<py::tuple>();
+    const Signal* signal = find_signal(f[1].cast<std::string>());
+    if (signal == nullptr) throw std::runtime_error("a pickled labrador.Result of an unknown signal");
+    r.columns.push_back({f[0].cast<std::string>(), signal, f[2].cast<std::size_t>()});
+  }
+  r.rows = t[7].cast<std::size_t>();
+  const std::string bytes = t[8].cast<std::string>();
+  if (bytes.size() != r.rows * width(r) * sizeof(double))
+    throw std::runtime_error("a pickled labrador.Result cut short");
+  r.samples.resize(r.rows * width(r));
+  std::memcpy(r.samples.data(), bytes.data(), bytes.size());
+  return r;
+}
+
 }  // namespace
 
 Result run_scenario(const io::LoadedScenario& s) { return make_result(s, run(s.model)); }
@@ -70,8 +114,11 @@ Result make_result(const io::LoadedScenario& s, const RunResult& run_result) {
   Result r;
   r.name = s.scenario.name;
   r.source = s.source;
-  r.summary = summarise(s.model, run_result);
-  r.summary.warnings = io::warning_summaries(s);  // as the CLI's summary.json
+  RunSummary summary = summarise(s.model, run_result);
+  summary.warnings = io::warning_summaries(s);  // as the CLI's summary.json
+  r.end = summary.end;
+  r.stopping_distance = summary.stopping_distance;
+  r.summary = io::summary_json(summary);
   r.events = run_result.events;
   const Recorder& rec = *run_result.recording;
   r.columns = rec.columns();
@@ -85,7 +132,7 @@ void bind_result(py::module_& m) {
       .def_readonly("name", &Result::name, "The scenario's name")
       .def_readonly("source", &Result::source, "Where the scenario was read from")
       .def_property_readonly(
-          "summary_dict", [](const Result& r) { return to_python(io::summary_json(r.summary)); },
+          "summary_dict", [](const Result& r) { return to_python(r.summary); },
           "The summary as a dict: summary.json without its scenario and source")
       .def_property_readonly("events", &event_list,
                              "The events in time order, as events.csv: time [s], position [m], event, subject, number, "
@@ -118,11 +165,13 @@ void bind_result(py::module_& m) {
             return d;
           },
           "Each signal by name, time included: read-only strided views of .samples, without a copy")
-      .def("__repr__", [](const Result& r) {
-        return "<labrador.Result " + r.name + ": " + end_reason_name(r.summary.end) + " after " +
-               std::to_string(r.summary.stopping_distance) + " m, " + std::to_string(r.rows) + " samples of " +
-               std::to_string(width(r)) + " signals>";
-      });
+      .def("__repr__",
+           [](const Result& r) {
+             return "<labrador.Result " + r.name + ": " + end_reason_name(r.end) + " after " +
+                    std::to_string(r.stopping_distance) + " m, " + std::to_string(r.rows) + " samples of " +
+                    std::to_string(width(r)) + " signals>";
+           })
+      .def(py::pickle(&result_state, &result_from_state));
 }
 
 }  // namespace labrador::python

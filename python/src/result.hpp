@@ -5,13 +5,15 @@
 // it is made (on the worker thread, without the GIL), into one row-major
 // buffer it owns; every array it hands out is then a read-only view of that
 // buffer whose numpy base is the Result, so reading `.timeseries` copies
-// nothing and an array keeps its Result alive.
+// nothing and an array keeps its Result alive. It pickles as its fields, the
+// samples as bytes, so it crosses processes (multiprocessing, Dask) whole.
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
 
 #include "io/scenario_loader.hpp"
@@ -23,7 +25,9 @@ namespace labrador::python {
 struct Result {
   std::string name;  // scenario.name
   std::string source;
-  RunSummary summary;
+  EndReason end = EndReason::standstill;
+  double stopping_distance = 0.0;
+  nlohmann::json summary;  // summary.json's, less its scenario and source
   std::vector<RunEvent> events;
   std::vector<Column> columns;  // after time, in the order they were recorded
   std::size_t rows = 0;

@@ -1,10 +1,13 @@
 #include "scenario_binding.hpp"
 
+#include <optional>
+
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include "io/embedded_files.hpp"
 #include "io/input_error.hpp"
+#include "io/scenario_library.hpp"
 #include "io/scenario_loader.hpp"
 
 namespace py = pybind11;
@@ -57,25 +60,42 @@ io::LoadedScenario with_outputs(const io::LoadedScenario& s, std::vector<std::st
   try {
     out.model = compile(out.scenario);
   } catch (const ScenarioError& e) {
-    io::InputProblem p;
-    p.file = s.source;
-    p.key = e.path();
-    p.expected = e.what();
-    throw io::InputError({p});
+    std::vector<io::InputProblem> problems;
+    for (const ScenarioProblem& found : e.problems()) {
+      io::InputProblem p;
+      p.file = s.source;
+      p.key = found.path;
+      p.expected = found.message;
+      p.suggestion = found.suggestion;
+      problems.push_back(std::move(p));
+    }
+    throw io::InputError(std::move(problems));
   }
   return out;
 }
 
+// A scenario of the built-in library by the name `labrador list` gives it.
 io::LoadedScenario load_library(const std::string& name) {
-  const auto text = io::find_embedded_file(name + ".toml");
-  if (!text) {
+  const io::LibraryEntry* e = io::find_library_entry(name);
+  if (e == nullptr || e->kind == io::LibraryKind::preset || e->kind == io::LibraryKind::study) {
     io::InputProblem p;
     p.file = name;
-    p.problem = "no such scenario in the built-in library";
+    p.problem = e == nullptr                         ? "no such scenario in the built-in library"
+                : e->kind == io::LibraryKind::preset ? "this is a train preset, not a scenario"
+                                                     : "this is a study, not a scenario: labrador.study()";
+    const auto near = io::closest_library_name(
+        name, {io::LibraryKind::scenario, io::LibraryKind::validation, io::LibraryKind::benchmark});
+    if (e == nullptr && near) p.suggestion = "'" + *near + "'";
     p.expected = "one of labrador.library()";
     throw io::InputError({p});
   }
-  return io::load_scenario_text(*text, "scenarios/" + name + ".toml (built in)");
+  return io::load_scenario_text(e->text, "scenarios/" + std::string(e->path) + " (built in)");
+}
+
+// The name now of a library entry called `name` before, or None.
+std::optional<std::string> renamed(const std::string& name) {
+  const io::LibraryEntry* e = io::find_renamed_library_entry(name);
+  return e ? std::optional<std::string>(e->name) : std::nullopt;
 }
 
 }  // namespace
@@ -86,6 +106,14 @@ void bind_scenario(py::module_& m) {
   py::class_<io::LoadedScenario>(
       m, "Scenario", "A scenario read, checked and compiled; made by labrador.load(), run by labrador.run().")
       .def_readonly("source", &io::LoadedScenario::source, "Where it was read from")
+      .def_property_readonly(
+          "warnings",
+          [](const io::LoadedScenario& s) {
+            std::vector<std::string> messages;
+            for (const io::InputProblem& w : s.warnings) messages.push_back(w.message());
+            return messages;
+          },
+          "Unusual values, used as given, as `labrador check` prints them (io/scenario_warnings.hpp)")
       .def(
           "resolved_toml", [](const io::LoadedScenario& s) { return io::resolved_scenario_toml(s.scenario, s.source); },
           "Every parameter, presets expanded, in SI units: the scenario.resolved.toml `labrador run` writes")
@@ -112,7 +140,9 @@ void bind_scenario(py::module_& m) {
   m.def(
       "load_default", [] { return io::load_default_scenario(); }, "The built-in default scenario");
   m.def("load_library", &load_library, py::arg("name"),
-        "A scenario of the built-in library, e.g. 'library/t1107-none'");
+        "A scenario of the built-in library by the name labrador list gives, e.g. 't1107-none'");
+  m.def("renamed", &renamed, py::arg("name"),
+        "The name now of a built-in scenario once called `name` ('library/t1107-none'), or None");
   m.def("with_outputs", &with_outputs, py::arg("scenario"), py::arg("outputs"),
         "The scenario recording the signals `outputs` select instead");
 }

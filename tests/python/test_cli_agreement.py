@@ -21,7 +21,7 @@ def test_default_scenario_summary_equals_summary_json(cli_outputs):
 def test_library_scenario_stopping_distance_equals_cli(cli_outputs, path):
     cli, name, source = read_summary(cli_outputs / "library" / path.stem)
     by_file = labrador.run(path)
-    by_name = labrador.run("library/" + path.stem)
+    by_name = labrador.run(path.stem)
     assert (by_file.name, by_file.source) == (name, source)
     assert by_file.summary.stopping_distance_m == cli["stopping_distance_m"]
     assert by_file.summary.to_dict() == cli
@@ -39,7 +39,7 @@ def test_time_series_equals_timeseries_csv(cli_outputs):
 
 
 def test_events_equal_events_csv(cli_outputs):
-    result = labrador.run("library/class158-low-adhesion-wsp")
+    result = labrador.run("class158-low-adhesion-wsp")
     with open(cli_outputs / "library" / "class158-low-adhesion-wsp" / "events.csv", encoding="utf-8") as f:
         rows = list(csv.reader(f))[1:]
     assert rows, "the scenario is expected to have WSP events"

@@ -18,7 +18,7 @@ SCENARIO = LIBRARY_DIR / "class158-leaf-patch.toml"
 def test_file_text_dict_and_name_give_the_same_run():
     text = SCENARIO.read_text(encoding="utf-8")
     scenarios = [labrador.load(SCENARIO), labrador.load(str(SCENARIO)), labrador.load(text),
-                 labrador.load(tomllib.loads(text)), labrador.load("library/class158-leaf-patch")]
+                 labrador.load(tomllib.loads(text)), labrador.load("class158-leaf-patch")]
     assert len({s.resolved_json() for s in scenarios}) == 1
     results = [labrador.run(s) for s in scenarios]
     for r in results[1:]:
@@ -79,7 +79,7 @@ def test_wrong_type_is_a_type_error():
 
 def test_unknown_library_name_is_a_scenario_error():
     with pytest.raises(labrador.ScenarioError):
-        labrador._labrador.load_library("library/no-such-scenario")
+        labrador._labrador.load_library("no-such-scenario")
 
 
 def test_warnings_reach_the_summary_as_in_the_cli(cli, tmp_path):
@@ -87,7 +87,17 @@ def test_warnings_reach_the_summary_as_in_the_cli(cli, tmp_path):
     text = '[train]\npreset = "class158-tare"\n[environment]\ninitial_speed = 75\n'
     path = tmp_path / "bare-speed.toml"
     path.write_text(text, encoding="utf-8")
-    warnings = labrador.run(path).summary_dict["warnings"]
+    with pytest.warns(labrador.ScenarioWarning):
+        warnings = labrador.run(path).summary_dict["warnings"]
     assert len(warnings) == 1 and warnings[0]["key"] == "environment.initial_speed"
     subprocess.run([cli, "run", str(path), "-q", "-o", str(tmp_path / "out")], check=True)
     assert json.loads((tmp_path / "out" / "summary.json").read_text())["warnings"] == warnings
+
+
+def test_warnings_are_issued_as_scenario_warnings():
+    text = '[train]\npreset = "class158-tare"\n[environment]\ninitial_speed = 75\n'
+    with pytest.warns(labrador.ScenarioWarning, match="environment.initial_speed") as caught:
+        result = labrador.run(text)
+    assert issubclass(labrador.ScenarioWarning, UserWarning)
+    assert [str(w.message) for w in caught if w.category is labrador.ScenarioWarning] == \
+        [w["message"] for w in result.summary_dict["warnings"]]

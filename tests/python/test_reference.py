@@ -20,7 +20,9 @@ def test_presets_load():
 
 def test_every_library_scenario_loads():
     names = labrador.library()
-    assert "default" in names and "library/t1107-none" in names
+    assert "default" in names and "t1107-none" in names
     assert not any(n.startswith("presets/") for n in names)
     for name in names:
-        assert labrador.load(name).source == f"scenarios/{name}.toml (built in)"
+        # As `labrador run NAME` says: the file under scenarios/ it was built from.
+        source = labrador.load(name).source
+        assert source.startswith("scenarios/") and source.endswith(f"/{name.split('/')[-1]}.toml (built in)")

@@ -9,7 +9,7 @@ import labrador
 
 
 def test_two_threads_equal_serial():
-    names = [n for n in labrador.library() if n.startswith("library/class158")]
+    names = [n for n in labrador.library() if n.startswith("class158")]
     parallel = labrador.run_many(names, threads=2)
     serial = [labrador.run(n) for n in names]
     assert len(parallel) == len(names)
@@ -21,7 +21,7 @@ def test_two_threads_equal_serial():
 
 
 def test_python_threads_equal_serial():
-    names = ["default", "library/class158-leaf-patch", "library/t1107-none"]
+    names = ["default", "class158-leaf-patch", "t1107-none"]
     with ThreadPoolExecutor(max_workers=2) as pool:
         threaded = list(pool.map(labrador.run, names))
     for t, name in zip(threaded, names):

@@ -9,10 +9,10 @@ import pytest
 
 import labrador
 
-WSP = "library/class158-low-adhesion-wsp"
+WSP = "class158-low-adhesion-wsp"
 
 
-@pytest.mark.parametrize("name", ["default", WSP, "library/class158-leaf-patch", "library/t1107-none"])
+@pytest.mark.parametrize("name", ["default", WSP, "class158-leaf-patch", "t1107-none"])
 def test_stepping_equals_run(name):
     sim = labrador.Simulation(name)
     while sim.step():
@@ -110,7 +110,7 @@ def test_sanding_request_override():
     # Sanders that lay sand on the WSP's request alone (sander.control = "wsp",
     # the paper's §3.7): GM/RT2461's control, the default, also sands in any
     # emergency stop, request or not.
-    scenario = json.loads(labrador.load("library/class158-low-adhesion-wsp-sanding").resolved_json())
+    scenario = json.loads(labrador.load("class158-low-adhesion-wsp-sanding").resolved_json())
     for vehicle in scenario["train"]["vehicles"]:
         vehicle["sander"]["control"] = "wsp"
     sim = labrador.Simulation(scenario)

@@ -20,7 +20,7 @@ def test_grid_runs_equal_single_runs():
     result = labrador.study(GRID, threads=2)
     assert list(result.runs["run"]) == [1, 2]
     assert list(result.runs["environment.adhesion[1].mu0"]) == [0.03, 0.08]
-    base = labrador.load("library/class158-leaf-patch")
+    base = labrador.load("class158-leaf-patch")
     for row, mu0 in zip(result.runs.itertuples(), [0.03, 0.08]):
         scenario = json.loads(base.resolved_json())
         scenario["environment"]["adhesion"][1]["mu0"] = mu0
