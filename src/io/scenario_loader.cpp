@@ -123,7 +123,9 @@ LoadedScenario load(const Node& root, const std::string& source) {
   TrainSources sources;
   Scenario sc = expand(spec, problems, &sources);
   require_train(root, problems);
-  if (train_unknown(problems)) throw InputError(std::move(problems));
+  // A file with very many problems (a hostile one) is reported without compiling it.
+  constexpr std::size_t max_problems_before_compile = 50;
+  if (train_unknown(problems) || problems.size() >= max_problems_before_compile) throw InputError(std::move(problems));
 
   // Compiled even when reading found problems, for those only compile finds
   // (segments, names, resource limits), all in one report; but not one that
