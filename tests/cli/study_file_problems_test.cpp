@@ -36,18 +36,19 @@ TEST_F(StudyFileProblems, AKeyOfAnotherDistributionIsOfferedThisOnesKey) {
 
 TEST_F(StudyFileProblems, AMisspeltKindIsTheOneProblemReported) {
   const fs::path file = scenario("kind.toml", std::string(header) +
-                                                  "kind = \"gird\"\n"  // 3
+                                                  "kind = \"monte_carl\"\n"  // 3
+                                                  "samples = 4\n"
                                                   "[[vary]]\n"
                                                   "key = \"environment.adhesion[1].mu0\"\n"
-                                                  "from = 0.02\n"
-                                                  "to = 0.06\n"
-                                                  "step = 0.02\n");
+                                                  "distribution = \"uniform\"\n"
+                                                  "low = 0.02\n"
+                                                  "high = 0.06\n");
   const CommandResult r = labrador("study -q " + quoted(file.string()) + " -o out");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   const auto lines = lines_with(r.err, file.string());
   ASSERT_EQ(lines.size(), 1u) << "a kind's typo must not cascade into the keys of another kind:\n" << r.err;
   EXPECT_EQ(lines.front().rfind(file.string() + ":3:", 0), 0u) << lines.front();
-  EXPECT_NE(lines.front().find("did you mean \"grid\"?"), std::string::npos) << lines.front();
+  EXPECT_NE(lines.front().find("did you mean \"monte_carlo\"?"), std::string::npos) << lines.front();
 }
 
 TEST_F(StudyFileProblems, AKeyTheBaseScenarioLacksIsReportedAtTheStudyFilesLine) {
