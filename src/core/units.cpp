@@ -129,6 +129,14 @@ constexpr Unit linear_density_units[] = {
     {"kg/m", 1.0, 1.0},
     {"g/m", 1.0, 1000.0},
 };
+constexpr Unit volume_units[] = {
+    {"m³", 1.0, 1.0}, {"m3", 1.0, 1.0}, {"L", 1.0, 1000.0}, {"l", 1.0, 1000.0}, {"litre", 1.0, 1000.0},
+};
+constexpr Unit pressure_rate_units[] = {
+    {"Pa/s", 1.0, 1.0},
+    {"kPa/s", 1.0e3, 1.0},
+    {"bar/s", 1.0e5, 1.0},
+};
 constexpr Unit dimensionless_units[] = {
     {"%", 1.0, 100.0},
 };
@@ -156,8 +164,10 @@ constexpr Dimension dimension_list[] = {
     Dimension::thermal_diffusivity,
     Dimension::frequency,
     Dimension::linear_density,
+    Dimension::volume,
+    Dimension::pressure_rate,
 };
-static_assert(std::size(dimension_list) == static_cast<std::size_t>(Dimension::linear_density) + 1);
+static_assert(std::size(dimension_list) == static_cast<std::size_t>(Dimension::pressure_rate) + 1);
 
 // The symbols of a table, for accepted_units().
 template <std::size_t N>
@@ -185,6 +195,8 @@ constexpr auto thermal_conductivity_symbols = symbols_of(thermal_conductivity_un
 constexpr auto thermal_diffusivity_symbols = symbols_of(thermal_diffusivity_units);
 constexpr auto frequency_symbols = symbols_of(frequency_units);
 constexpr auto linear_density_symbols = symbols_of(linear_density_units);
+constexpr auto volume_symbols = symbols_of(volume_units);
+constexpr auto pressure_rate_symbols = symbols_of(pressure_rate_units);
 // "1" stands for a bare number; "1 in N" for the ratio form.
 constexpr std::string_view dimensionless_symbols[] = {"1", "%"};
 constexpr std::string_view gradient_symbols[] = {"1", "%", "‰", "permille", "1 in N"};
@@ -236,6 +248,10 @@ std::span<const Unit> units_of(Dimension dim) noexcept {
       return frequency_units;
     case Dimension::linear_density:
       return linear_density_units;
+    case Dimension::volume:
+      return volume_units;
+    case Dimension::pressure_rate:
+      return pressure_rate_units;
   }
   return {};
 }
@@ -514,6 +530,10 @@ std::string_view si_unit(Dimension dim) noexcept {
       return "Hz";
     case Dimension::linear_density:
       return "kg/m";
+    case Dimension::volume:
+      return "m³";
+    case Dimension::pressure_rate:
+      return "Pa/s";
   }
   return "?";
 }
@@ -560,6 +580,10 @@ std::string_view dimension_name(Dimension dim) noexcept {
       return "frequency";
     case Dimension::linear_density:
       return "mass per length";
+    case Dimension::volume:
+      return "volume";
+    case Dimension::pressure_rate:
+      return "pressure rate";
   }
   return "unknown dimension";
 }
@@ -608,6 +632,10 @@ std::span<const std::string_view> accepted_units(Dimension dim) noexcept {
       return frequency_symbols;
     case Dimension::linear_density:
       return linear_density_symbols;
+    case Dimension::volume:
+      return volume_symbols;
+    case Dimension::pressure_rate:
+      return pressure_rate_symbols;
   }
   return {};
 }

@@ -36,6 +36,8 @@ enum class Dimension {
   thermal_diffusivity,      // m²/s
   frequency,                // Hz
   linear_density,           // kg/m  (sand per metre of track, §2.1 item 4)
+  volume,                   // m³    (brake cylinders and reservoirs, docs/wsp.md)
+  pressure_rate,            // Pa/s  (brake-cylinder fill and exhaust rates, docs/wsp.md)
 };
 
 // A unit string that is not understood, or a number that cannot be read.

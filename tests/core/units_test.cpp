@@ -18,7 +18,7 @@ namespace {
 
 TEST(Units, EveryDimensionIsListedOnce) {
   const auto dims = all_dimensions();
-  ASSERT_EQ(dims.size(), static_cast<std::size_t>(Dimension::linear_density) + 1);
+  ASSERT_EQ(dims.size(), static_cast<std::size_t>(Dimension::pressure_rate) + 1);
   for (std::size_t i = 0; i < dims.size(); ++i) EXPECT_EQ(static_cast<std::size_t>(dims[i]), i);
 }
 
@@ -123,6 +123,9 @@ TEST(Units, OtherDimensions) {
   expect_si("210 GPa", Dimension::pressure, 210e9);
   expect_si("5 bar", Dimension::pressure, 5e5);
   expect_si("1200 N/mm2", Dimension::pressure, 1.2e9);
+  expect_si("100 L", Dimension::volume, 0.1);
+  expect_si("0.25 m3", Dimension::volume, 0.25);
+  expect_si("3 bar/s", Dimension::pressure_rate, 3e5);
   expect_si("1000 °C", Dimension::temperature_difference, 1000.0);
   expect_si("1000 degC", Dimension::temperature_difference, 1000.0);
   // An absolute temperature: °C is offset, a difference is not.
