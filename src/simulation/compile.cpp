@@ -222,6 +222,15 @@ void compile_vehicles(const Scenario& sc, Model& m) {
     vm.wsp_sample_steps = std::max<std::uint64_t>(
         1, static_cast<std::uint64_t>(std::llround(vp.wsp.sample_period / sc.simulation.time_step)));
     m.channel_count += vm.channel_count;
+    if (!vp.wsp.diameter_errors.empty() && vp.wsp.diameter_errors.size() != offsets.size()) {
+      throw ScenarioError(path + ".wsp.diameter_errors", "one error per wheelset of the vehicle (" +
+                                                             std::to_string(offsets.size()) + "), got " +
+                                                             std::to_string(vp.wsp.diameter_errors.size()));
+    }
+    // docs/wsp.md §2: the brake's force per pascal above the threshold.
+    const WspValveParams& valves = vp.wsp.valves;
+    vm.valve_force_per_pressure =
+        vm.brake_mass * valves.max_pressure_deceleration / n / (valves.max_pressure - valves.threshold_pressure);
 
     // §2.3 load transfer: a body on two bogies of two wheelsets.
     vm.load_transfer = vp.load_transfer;
@@ -245,7 +254,11 @@ void compile_vehicles(const Scenario& sc, Model& m) {
       WheelsetModel wm;
       wm.wheel = wheel;
       wm.friction_brake = vp.wheelset.friction_brake;
-      wm.friction_brake_decay = friction_brake_decay(vp.wheelset.friction_brake, sc.simulation.time_step);
+      // With valves as fitted, the cylinder pressure carries the pneumatics: no lag after it.
+      wm.friction_brake_decay = valves.enabled
+                                    ? FrictionBrakeDecay{}
+                                    : friction_brake_decay(vp.wheelset.friction_brake, sc.simulation.time_step);
+      if (!vp.wsp.diameter_errors.empty()) wm.wsp_speed_scale = 1.0 + vp.wsp.diameter_errors[k];
       wm.thermal = vp.wheelset.contact.thermal;
       wm.geometry = geometry;
       wm.shear_modulus = vp.wheelset.contact.shear_modulus;

@@ -37,7 +37,8 @@ struct VehicleModel {
   std::size_t channel_count = 0;
   DynamicBrakeParams dynamic_brake;
   WspParams wsp;
-  std::uint64_t wsp_sample_steps = 1;  // controller sample period in steps
+  std::uint64_t wsp_sample_steps = 1;     // controller sample period in steps
+  double valve_force_per_pressure = 0.0;  // wsp.valves: brake force at the rail per Pa above the threshold [N/Pa]
   LoadTransferParams load_transfer;
   double bogie_spacing = 0.0;  // L of the pitch balance [m]
   double wheelbase = 0.0;      // w of the pitch balance [m]

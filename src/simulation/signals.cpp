@@ -61,6 +61,10 @@ constexpr Signal plain(std::string_view name, std::string_view unit, S scope, st
 double wsp_status(const M& m, const St& s, const O&, I j) {
   return s.wsp[m.wheelsets[j].wsp_channel].releasing ? 1.0 : 0.0;
 }
+double wsp_valve(const M& m, const St& s, const O&, I j) {
+  return static_cast<double>(s.wsp[m.wheelsets[j].wsp_channel].command);
+}
+double reservoir_pressure(const M&, const St& s, const O&, I v) { return s.air[v].reservoir_pressure; }
 double sander_status(const M& m, const St& s, const O&, I j) {
   return m.wheelsets[j].sander >= 0 && s.sanders[static_cast<I>(m.wheelsets[j].sander)].laying ? 1.0 : 0.0;
 }
@@ -101,6 +105,8 @@ constexpr Signal table[] = {
                                              "Train speed as the vehicle's WSP knows it (true or estimated)"),
     plain<place_field<&O::vehicle_demand>>("brake_force_demand", "N", S::vehicle,
                                            "Brake force asked of the vehicle by the train (§2.2 item 3)"),
+    computed<reservoir_pressure>("reservoir_pressure", "Pa", S::vehicle,
+                                 "Gauge pressure of its brake supply reservoir (wsp.valves; else its charged value)"),
     plain<wheelset_field<&WheelsetOutputs::wheel_rail_force>>("wheel_rail_force", "N", S::wheelset,
                                                               "Wheel–rail force F_fb of the wheelset"),
     plain<wheelset_field<&WheelsetState::angular_speed>>("angular_speed", "rad/s", S::wheelset,
@@ -119,6 +125,10 @@ constexpr Signal table[] = {
     plain<place_field<&O::wsp_slide>>("wsp_slide", "1", S::wheelset,
                                       "Wheel slide measured by the WSP against its reference speed"),
     computed<wsp_status>("wsp_status", "1", S::wheelset, "WSP channel releasing the brake (1) or applying (0)"),
+    computed<wsp_valve>("wsp_valve", "1", S::wheelset,
+                        "Its WSP channel's valve command: 0 apply, 1 hold, 2 dump (docs/wsp.md §2)"),
+    plain<place_field<&O::cylinder_pressure>>("cylinder_pressure", "Pa", S::wheelset,
+                                              "Brake-cylinder gauge pressure (wsp.valves; else 0)"),
     computed<sander_status>("sander_status", "1", S::wheelset,
                             "Its sander laying sand (1) or not (0; also when none is fitted)"),
     plain<place_field<&O::sand_boost>>("sand_boost", "1", S::wheelset,

@@ -14,6 +14,10 @@ State initial_state(const Model& m) {
   s.wsp.assign(m.channel_count, WspState{});
   s.reference_speed.assign(m.vehicles.size(), m.initial_speed);
   s.sampled_wheel_speed.assign(m.wheelsets.size(), m.initial_speed);
+  s.sampled_reference_speed.assign(m.vehicles.size(), m.initial_speed);
+  s.cylinder_pressure.assign(m.wheelsets.size(), 0.0);
+  s.air.reserve(m.vehicles.size());
+  for (const VehicleModel& v : m.vehicles) s.air.push_back(initial_air_supply(v.wsp.valves));
   s.sanders.assign(m.sanders.size(), SanderState{});
   s.adhesion_map.origin = m.map_origin;
   s.adhesion_map.cells_per_metre = 1.0 / m.conditioning.resolution;
@@ -40,6 +44,7 @@ StepOutputs make_step_outputs(const Model& m) {
   o.wsp_slide.assign(n, 0.0);
   o.sand_boost.assign(n, 0.0);
   o.vehicle_demand.assign(m.vehicles.size(), 0.0);
+  o.cylinder_pressure.assign(n, 0.0);
   o.wheelsets.assign(n, WheelsetOutputs{});
   return o;
 }

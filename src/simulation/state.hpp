@@ -25,12 +25,15 @@ struct State {
   double acceleration = 0.0;  // ẍ of the last step, for the load transfer [m/s²]
   std::uint64_t step_count = 0;
   std::vector<WheelsetState> wheelsets;
-  std::vector<double> delay_line;           // friction torque demands awaiting their dead time [N·m]
-  std::vector<WspState> wsp;                // per WSP channel
-  std::vector<double> reference_speed;      // per vehicle: the WSP's train speed [m/s]
-  std::vector<double> sampled_wheel_speed;  // per wheelset: ωR at the last WSP sample [m/s]
-  std::vector<SanderState> sanders;         // per fitted sander
-  AdhesionMapState adhesion_map;            // what the wheelsets have left on the rail head
+  std::vector<double> delay_line;               // friction torque demands awaiting their dead time [N·m]
+  std::vector<WspState> wsp;                    // per WSP channel
+  std::vector<double> reference_speed;          // per vehicle: the WSP's train speed [m/s]
+  std::vector<double> sampled_wheel_speed;      // per wheelset: ωR at the last WSP sample [m/s]
+  std::vector<double> sampled_reference_speed;  // per vehicle: the reference at the last WSP sample [m/s]
+  std::vector<double> cylinder_pressure;        // per wheelset, wsp.valves: brake-cylinder gauge pressure [Pa]
+  std::vector<AirSupplyState> air;              // per vehicle, wsp.valves: its supply reservoir
+  std::vector<SanderState> sanders;             // per fitted sander
+  AdhesionMapState adhesion_map;                // what the wheelsets have left on the rail head
 };
 
 struct StepOutputs {
@@ -51,6 +54,7 @@ struct StepOutputs {
   std::vector<double> wsp_slide;              // slide measured by its WSP channel [1]
   std::vector<double> sand_boost;             // its own sander's boost this step [1]
   std::vector<double> vehicle_demand;         // brake force asked of each vehicle [N]
+  std::vector<double> cylinder_pressure;      // per wheelset, wsp.valves: after this step [Pa]
   std::vector<WheelsetOutputs> wheelsets;
 };
 

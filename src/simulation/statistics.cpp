@@ -54,6 +54,10 @@ void statistics_update(const Model& m, const State& s, const StepOutputs& o, dou
     if (creepage > m.slide_creepage) {
       ws.slide_time += h;
       ws.slide_distance += v * h;
+      ws.slide_energy += std::abs(w.wheel_rail_force * (v - omega * m.wheelsets[j].wheel.radius)) * h;
+    }
+    if (m.rail_temperature + w.temperature_rise > m.wheelsets[j].thermal.austenitising_temperature) {
+      ws.austenitising_time += h;
     }
     if (w.locked) {
       ws.locked_time += h;

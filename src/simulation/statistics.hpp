@@ -36,6 +36,8 @@ struct WheelsetStatistics {
   double longest_lock = 0.0;          // longest continuous time held at θ̇ = 0 [s]
   double current_lock = 0.0;          // the lock in progress [s]
   double max_temperature_rise = 0.0;  // max θ_w above the rail [K]
+  double slide_energy = 0.0;          // ∫F·(ẋ − θ̇R) dt while sliding [J]
+  double austenitising_time = 0.0;    // time the contact was above the austenitising temperature [s]
 };
 
 struct RunStatistics {

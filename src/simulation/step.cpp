@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <type_traits>
 
 #include "core/constants.hpp"
@@ -26,6 +27,12 @@ double delayed_demand(const WheelsetModel& wm, double demand, WheelsetState& ws,
   return delayed;
 }
 
+// A wheelset's speed as its WSP measures it: ωR with the error of the
+// diameter it is set up with (EN 15595 §5.1.6; a scale of exactly 1 without).
+double measured_wheel_speed(const WheelsetModel& wm, const WheelsetState& ws) noexcept {
+  return ws.angular_speed * wm.wheel.radius * wm.wsp_speed_scale;
+}
+
 // §3.6: the train speed as each vehicle's WSP knows it — true, or estimated
 // from the wheel speeds of the last step.
 void reference_speed_stage(const Model& m, State& s, double dt) noexcept {
@@ -37,37 +44,55 @@ void reference_speed_stage(const Model& m, State& s, double dt) noexcept {
     }
     double fastest = 0.0;
     for (std::size_t j = vm.first_wheelset; j < vm.first_wheelset + vm.wheelset_count; ++j) {
-      fastest = std::max(fastest, s.wheelsets[j].angular_speed * m.wheelsets[j].wheel.radius);
+      fastest = std::max(fastest, measured_wheel_speed(m.wheelsets[j], s.wheelsets[j]));
     }
     s.reference_speed[vi] = estimated_reference_speed(vm.wsp, s.reference_speed[vi], fastest, dt);
   }
 }
 
 // §2.7, §3.6: each WSP channel samples the largest slide and wheel
-// acceleration of its wheelsets.
+// acceleration of its wheelsets (and, for the library's controllers, the
+// deceleration beyond the reference's and the adhesion force estimated from
+// the last step's brake torques and the wheels' acceleration, docs/wsp.md §3).
 void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
   for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
     const VehicleModel& vm = m.vehicles[vi];
     const std::size_t end = vm.first_wheelset + vm.wheelset_count;
     for (std::size_t j = vm.first_wheelset; j < end; ++j) {
-      out.wsp_slide[j] = wsp_slide(s.reference_speed[vi], s.wheelsets[j].angular_speed * m.wheelsets[j].wheel.radius);
+      out.wsp_slide[j] = wsp_slide(s.reference_speed[vi], measured_wheel_speed(m.wheelsets[j], s.wheelsets[j]));
     }
     if (s.step_count % vm.wsp_sample_steps != 0) continue;
     const double period = static_cast<double>(vm.wsp_sample_steps) * m.time_step;
+    const double reference_acceleration = (s.reference_speed[vi] - s.sampled_reference_speed[vi]) / period;
+    s.sampled_reference_speed[vi] = s.reference_speed[vi];
     // A channel's wheelsets follow one another (one per wheelset or per
     // bogie, compile.cpp), and every channel has some: one pass over them.
     for (std::size_t j = vm.first_wheelset; j < end;) {
       const std::size_t c = m.wheelsets[j].wsp_channel;
-      double slide = -1.0;
-      double acceleration = -1e9;
+      WspSample x{-1.0, -1e9, -1e9, 0.0, s.reference_speed[vi]};
       for (; j < end && m.wheelsets[j].wsp_channel == c; ++j) {
-        const double wheel_speed = s.wheelsets[j].angular_speed * m.wheelsets[j].wheel.radius;
-        slide = std::max(slide, out.wsp_slide[j]);
-        acceleration = std::max(acceleration, (wheel_speed - s.sampled_wheel_speed[j]) / period);
+        const WheelsetModel& wm = m.wheelsets[j];
+        const double wheel_speed = measured_wheel_speed(wm, s.wheelsets[j]);
+        const double acceleration = (wheel_speed - s.sampled_wheel_speed[j]) / period;
+        x.slide = std::max(x.slide, out.wsp_slide[j]);
+        x.wheel_acceleration = std::max(x.wheel_acceleration, acceleration);
+        x.excess_deceleration = std::max(x.excess_deceleration, reference_acceleration - acceleration);
+        // J·ω̇ = F·R − T: the adhesion force the wheel's motion implies.
+        const WheelsetOutputs& w = out.wheelsets[j];
+        const double R = wm.wheel.radius;
+        x.adhesion_force += (w.friction_torque + w.dynamic_torque) / R + wm.wheel.inertia * acceleration / (R * R);
         s.sampled_wheel_speed[j] = wheel_speed;
       }
-      wsp_update(vm.wsp, slide, acceleration, period, s.wsp[c]);
+      wsp_channel_update(vm.wsp, x, period, s.wsp[c]);
     }
+  }
+}
+
+// docs/wsp.md §2: each vehicle's supply reservoir recharges.
+void air_supply_stage(const Model& m, State& s) noexcept {
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    const WspValveParams& valves = m.vehicles[vi].wsp.valves;
+    if (valves.enabled) air_supply_update(valves, m.time_step, s.air[vi]);
   }
 }
 
@@ -93,7 +118,7 @@ void load_stage(const Model& m, const State& s, StepOutputs& out) noexcept {
 
 bool vehicle_releasing(const State& s, const VehicleModel& vm) noexcept {
   for (std::size_t c = vm.first_channel; c < vm.first_channel + vm.channel_count; ++c) {
-    if (s.wsp[c].releasing) return true;
+    if (s.wsp[c].command != WspValve::apply) return true;
   }
   return false;
 }
@@ -224,8 +249,23 @@ template <bool constants = true>
 
   const double R = wm.wheel.radius;
   const double delayed = delayed_demand(wm, out.friction_force_demand[j] * R, s.wheelsets[j], s);
-  const bool releasing = external_input(external.wsp_release, j).value_or(wsp.releasing);
-  const WheelsetInputs in{v, releasing ? 0.0 : delayed, out.dynamic_force_demand[j] * R, &adhesion,
+  const std::optional<bool> release = external_input(external.wsp_release, j);
+  const WspValve command = release ? (*release ? WspValve::dump : WspValve::apply) : wsp.command;
+  double target = command == WspValve::dump   ? 0.0
+                  : command == WspValve::hold ? s.wheelsets[j].friction_torque
+                                              : delayed;
+  const VehicleModel& vm = m.vehicles[static_cast<std::size_t>(wm.vehicle)];
+  if (vm.wsp.valves.enabled) {
+    // docs/wsp.md §2: the valve pair on the cylinder, the cylinder on the brake.
+    const WspValveParams& valves = vm.wsp.valves;
+    const double k = vm.valve_force_per_pressure;
+    double& pressure = s.cylinder_pressure[j];
+    pressure = cylinder_update(valves, command, valve_target_pressure(valves, k, delayed / R), pressure, dt,
+                               s.air[static_cast<std::size_t>(wm.vehicle)]);
+    out.cylinder_pressure[j] = pressure;
+    target = cylinder_force(valves, k, pressure) * R;
+  }
+  const WheelsetInputs in{v, target, out.dynamic_force_demand[j] * R, &adhesion,
                           out.wheel_load[j] / (2.0 * wm.wheel_load)};
   if constexpr (constants) {
     return wheelset_lanes(wm, in, s.wheelsets[j]);
@@ -318,6 +358,7 @@ StepResult step(const Model& m, const ExternalInputs& external, State& s, StepOu
   if (external.brake_demand) out.brake_demand = *external.brake_demand;  // external_inputs.hpp
   reference_speed_stage(m, s, dt);
   wsp_stage(m, s, out);
+  air_supply_stage(m, s);
   load_stage(m, s, out);
   // §2.2 train: demand per vehicle; §2.3/§3.8 vehicles: dynamic and friction per wheelset.
   allocation_stage(m, s, out);

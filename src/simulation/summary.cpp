@@ -77,19 +77,38 @@ RunSummary summarise(const Model& m, const RunResult& r) {
     s.max_temperature_rise = std::max(s.max_temperature_rise, w.max_temperature_rise);
     s.wheelsets.push_back({j, static_cast<std::size_t>(m.wheelsets[j].vehicle), w.max_creepage, w.slide_time,
                            w.slide_distance, w.locked_time, w.longest_lock, m.rail_temperature + w.max_temperature_rise,
-                           w.max_temperature_rise});
+                           w.max_temperature_rise, w.slide_energy, w.austenitising_time});
   }
   s.max_contact_temperature = m.rail_temperature + s.max_temperature_rise;
 
   // §3.6: WSP cycles per channel; isolation only where there is a dynamic brake to isolate.
   for (std::size_t c = 0; c < f.wsp.size(); ++c) {
-    ChannelSummary channel{c, {}, f.wsp[c].releases, f.wsp[c].reapplications, std::nullopt};
+    ChannelSummary channel;
+    channel.channel = c;
+    channel.releases = f.wsp[c].releases;
+    channel.reapplications = f.wsp[c].reapplications;
     for (std::size_t k = 0; k < m.wheelsets.size(); ++k) {
       if (m.wheelsets[k].wsp_channel == c) channel.wheelsets.push_back(k);
     }
     if (channel_has_dynamic_brake(m, c)) channel.dynamic_brake_isolated = f.wsp[c].dynamic_brake_isolated;
+    if (m.vehicles[channel_vehicle(m, c)].wsp.valves.enabled) {
+      const WspState& w = f.wsp[c];
+      channel.longest_release = w.longest_release;
+      channel.dump_time = w.dump_time;
+      channel.safety_trips = w.safety_trips;
+      channel.rotation_alarms = w.rotation_alarms;
+    }
     s.wsp.cycles += channel.releases;
     s.wsp.channels.push_back(std::move(channel));
+  }
+  // docs/wsp.md §2: the air of the vehicles with valves as fitted.
+  for (std::size_t v = 0; v < m.vehicles.size(); ++v) {
+    if (!m.vehicles[v].wsp.valves.enabled) continue;
+    const AirSupplyState& air = f.air[v];
+    s.wsp.air_used = s.wsp.air_used.value_or(0.0) + air.air_used;
+    s.wsp.air_dumped = s.wsp.air_dumped.value_or(0.0) + air.air_dumped;
+    s.wsp.lowest_reservoir_pressure =
+        std::min(s.wsp.lowest_reservoir_pressure.value_or(air.lowest_pressure), air.lowest_pressure);
   }
   // §3.7: sand used per sander, and per metre of each rail while it laid.
   for (std::size_t k = 0; k < f.sanders.size(); ++k) {

@@ -79,6 +79,8 @@ struct WheelsetSummary {
   double longest_lock = 0.0;
   double max_contact_temperature = 0.0;  // rail temperature + the largest rise
   double max_temperature_rise = 0.0;
+  double slide_energy = 0.0;        // [J]
+  double austenitising_time = 0.0;  // [s]
 };
 
 template <class V>
@@ -93,6 +95,10 @@ void visit(V& v, const WheelsetSummary& w) {
   v.number(w.max_contact_temperature,
            {"max_contact_temperature_K", "K", "Largest absolute contact temperature: rail temperature + the rise"});
   v.number(w.max_temperature_rise, {"max_temperature_rise_K", "K", "Largest flash temperature rise θ_w, eq. (14)"});
+  v.number(w.slide_energy, {"slide_energy_J", "J", "Energy dissipated in its contacts while it slid"});
+  v.number(w.austenitising_time,
+           {"austenitising_time_s", "s",
+            "Time its contact was above wheelset.contact.thermal.austenitising_temperature (wheel-flat risk)"});
 }
 
 struct ChannelSummary {
@@ -101,6 +107,11 @@ struct ChannelSummary {
   int releases = 0;
   int reapplications = 0;
   std::optional<bool> dynamic_brake_isolated;  // only where the channel acts on a dynamic brake
+  // With wsp.valves (docs/wsp.md §2) only:
+  std::optional<double> longest_release;  // longest continuous hold or dump [s]
+  std::optional<double> dump_time;        // [s]
+  std::optional<double> safety_trips;     // safety-timer trips (0 or 1: latched until the stop)
+  std::optional<double> rotation_alarms;  // wheel rotation monitoring alarms
 };
 
 template <class V>
@@ -112,16 +123,31 @@ void visit(V& v, const ChannelSummary& c) {
   v.optional_flag(c.dynamic_brake_isolated, {"dynamic_brake_isolated", "",
                                              "It isolated the dynamic brake for the rest of the stop (§2.6); "
                                              "only for a channel on a vehicle with a dynamic brake"});
+  v.optional_number(c.longest_release,
+                    {"longest_release_s", "s", "Longest continuous hold or dump of its valves (wsp.valves)"});
+  v.optional_number(c.dump_time, {"dump_time_s", "s", "Time its dump valve was open (wsp.valves)"});
+  v.optional_number(c.safety_trips,
+                    {"safety_trips", "", "Safety-timer trips, EN 15595 §5.1.4 (wsp.valves; latched until the stop)"});
+  v.optional_number(c.rotation_alarms,
+                    {"rotation_alarms", "", "Wheel rotation monitoring alarms, EN 15595 §5.1.7 (wsp.valves)"});
 }
 
 struct WspSummary {
   int cycles = 0;  // releases over all channels
   std::vector<ChannelSummary> channels;
+  // With wsp.valves on some vehicle (docs/wsp.md §2) only, over those vehicles:
+  std::optional<double> air_used;                   // drawn by the cylinders, free air [m³]
+  std::optional<double> air_dumped;                 // vented by WSP dumps, free air [m³]
+  std::optional<double> lowest_reservoir_pressure;  // gauge [Pa]
 };
 
 template <class V>
 void visit(V& v, const WspSummary& w) {
   v.count(w.cycles, {"cycles", "", "Brake releases over all channels"});
+  v.optional_number(w.air_used, {"air_used_m3", "m^3", "Air drawn by the brake cylinders, as free air (wsp.valves)"});
+  v.optional_number(w.air_dumped, {"air_dumped_m3", "m^3", "Air vented by WSP dumps, as free air (wsp.valves)"});
+  v.optional_number(w.lowest_reservoir_pressure,
+                    {"lowest_reservoir_pressure_Pa", "Pa", "Lowest gauge pressure of a supply reservoir (wsp.valves)"});
   v.table_list(w.channels, {"channels", "", "Per WSP channel"});
 }
 

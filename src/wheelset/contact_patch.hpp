@@ -109,6 +109,7 @@ struct ContactThermalParams {
   double conductivity = 46.0;    // K [W/(m·K)], steel, paper §3.9
   double diffusivity = 0.12e-4;  // α [m²/s], steel, paper §3.9
   double cap = 1000.0;  // upper limit of the rise θ_w [K]; see docs/model.md (eq. 14 exceeds melting in full slide)
+  double austenitising_temperature = 1000.15;  // wheel-damage indicator: contact above this [K] (727 °C)
 };
 
 // eq. (15): P_m = 3N/(2πab) [Pa].

@@ -51,6 +51,12 @@ void visit(V& v, ContactThermalParams& p) {
              {"cap", Dimension::temperature_difference, "Upper limit of the temperature rise of eq. (14)",
               "choice, docs/model.md §3.9"},
              above(0.0, 5000.0, "steel melts ~1500 K above ambient; 5000 K is beyond any contact"));
+  v.quantity(p.austenitising_temperature,
+             {"austenitising_temperature", Dimension::temperature,
+              "Contact temperature above which the wheel steel austenitises (martensite on cooling: the start of a "
+              "wheel flat); the time above it is reported per wheelset",
+              "727 °C, the eutectoid (A1) temperature of the iron–carbon diagram; docs/wsp.md §4"},
+             between(600.0, 1800.0, "steels austenitise at 720-900 °C"));
 }
 
 // Semi-axes of a given contact ellipse [m]; 0 asks for the Hertz ellipse.
@@ -110,6 +116,7 @@ struct WheelsetModel {
   double offset = 0.0;               // distance behind the leading wheelset of the train [m]
   double dynamic_brake_share = 0.0;  // its share of the vehicle's F_max,dynamic [1] (0: not motored)
   std::size_t wsp_channel = 0;       // its WSP channel (train-wide index)
+  double wsp_speed_scale = 1.0;      // its speed as the WSP measures it, per ωR: 1 + diameter error [1]
   int sander = -1;                   // index of its sander in Model::sanders, or −1
   std::size_t delay_begin = 0;       // its slots in the run's dead-time delay line
   std::size_t delay_length = 0;

@@ -22,12 +22,20 @@
 //     latched until the train stops, §2.6).
 // Slide monitoring always runs (it drives the sander and the isolation);
 // `enabled` says whether WSP acts on the friction brake.
+// `controller` picks another controller of the library (wsp_controllers.hpp)
+// and `valves` the valves and air as fitted (wsp_valves.hpp); their defaults
+// are the paper's controller and lags. `diameter_errors` are the errors of
+// the wheel diameters the WSP is set up with (EN 15595 §5.1.6): each
+// wheelset's speed is measured as ωR·(1 + error).
 #pragma once
 
 #include <algorithm>
+#include <vector>
 
 #include "core/fields.hpp"
 #include "core/ranges.hpp"
+#include "wheelset/wsp_controllers.hpp"
+#include "wheelset/wsp_valves.hpp"
 
 namespace labrador {
 
@@ -46,6 +54,7 @@ inline constexpr Choice<WspChannel> wsp_channel_choices[] = {
 struct WspParams {
   bool operator==(const WspParams&) const = default;
   bool enabled = false;
+  WspController controller = WspController::paper;
   WspReference reference = WspReference::true_speed;
   WspChannel channel = WspChannel::wheelset;
   double sample_period = 0.01;          // controller sample period [s]
@@ -61,6 +70,10 @@ struct WspParams {
   double isolation_slide = 0.15;        // [1]
   double isolation_time = 0.3;          // [s]
   double estimator_deceleration = 1.5;  // fastest fall of the estimated reference speed [m/s²]
+  std::vector<double> diameter_errors;  // per wheelset of the vehicle: relative error of the WSP's diameter [1]
+  SlipDecelerationParams slip_deceleration;
+  PeakSeekingParams peak_seeking;
+  WspValveParams valves;
 };
 
 template <class V>
@@ -68,6 +81,8 @@ void visit(V& v, WspParams& p) {
   constexpr std::string_view src = "paper §3.6; values tuned, docs/model.md §3.6";
   v.flag(p.enabled,
          {"enabled", Dimension::dimensionless, "WSP releases and re-applies the friction brake", "paper §2.7"});
+  v.choice(p.controller, {"controller", Dimension::dimensionless, "WSP controller", "docs/wsp.md §3"},
+           std::span<const Choice<WspController>>(wsp_controller_choices));
   v.choice(p.reference, {"reference", Dimension::dimensionless, "Reference train speed for the slide", "paper §3.6"},
            std::span<const Choice<WspReference>>(wsp_reference_choices));
   v.choice(p.channel, {"channel", Dimension::dimensionless, "Controller channels", "UIC 541-05 practice"},
@@ -106,6 +121,24 @@ void visit(V& v, WspParams& p) {
              {"estimator_deceleration", Dimension::acceleration,
               "Fastest fall of the estimated reference speed while all wheels slide", "choice, docs/model.md §3.6"},
              above(0.0, 10.0, "a train decelerates at < 0.3 g; 10 m/s² is a bound on any estimate"));
+  v.quantity_list(p.diameter_errors,
+                  {"diameter_errors", Dimension::dimensionless,
+                   "Per wheelset: relative error of the wheel diameter the WSP measures with (EN 15595 §5.1.6; "
+                   "empty: none)",
+                   "user; docs/wsp.md §2"},
+                  between(-0.05, 0.05, "wheels wear by a few % of their diameter before reprofiling"));
+  v.table(p.slip_deceleration, {"slip_deceleration", Dimension::dimensionless,
+                                "Parameters of controller = \"slip_deceleration\"", "docs/wsp.md §3.2"});
+  v.table(p.peak_seeking, {"peak_seeking", Dimension::dimensionless, "Parameters of controller = \"peak_seeking\"",
+                           "docs/wsp.md §3.3"});
+  v.table(p.valves,
+          {"valves", Dimension::dimensionless, "Valves, brake cylinders and air as fitted", "docs/wsp.md §2"});
+  v.check(!p.valves.enabled || p.slip_deceleration.refill_hold < p.valves.safety_timer, "slip_deceleration.refill_hold",
+          "a re-fill hold shorter than valves.safety_timer");
+  v.check(!p.valves.enabled || p.reapply_time + p.reapply_delay < p.valves.safety_timer, "reapply_delay",
+          "reapply_time + reapply_delay shorter than valves.safety_timer");
+  v.check(!p.valves.enabled || p.peak_seeking.probe_interval < p.valves.safety_timer, "peak_seeking.probe_interval",
+          "a probe interval shorter than valves.safety_timer");
 }
 
 // Discrete state of one controller channel.
@@ -121,6 +154,32 @@ struct WspState {
   double above_isolation = 0.0;
   int releases = 0;  // WSP cycles: brake releases
   int reapplications = 0;
+  // The library's controllers (wsp_controllers.hpp) and the valves as fitted.
+  WspValve command = WspValve::apply;  // of the valve pair, this sample
+  int phase = 0;                       // slip_deceleration: its phase (wsp.cpp)
+  double phase_time = 0.0;             // time in that phase or re-fill step [s]
+  int refill_step = 0;
+  double previous_deceleration = 0.0;  // for the jerk [m/s²]
+  double target_slide = 0.0;           // peak_seeking [1]
+  double previous_slide = 0.0;
+  double previous_force = 0.0;   // estimated adhesion force at the last sample [N]
+  double release_held = 0.0;     // continuous hold or dump [s]
+  double longest_release = 0.0;  // [s]
+  double dump_time = 0.0;        // time dumping [s]
+  bool safety_tripped = false;   // latched until standstill
+  int safety_trips = 0;
+  double not_rotating = 0.0;  // time its slowest wheel has turned under rotation_fraction [s]
+  bool rotation_alarm = false;
+  int rotation_alarms = 0;
+};
+
+// What a channel's controller sees at a sample.
+struct WspSample {
+  double slide = 0.0;                // largest slide of its wheels [1]
+  double wheel_acceleration = 0.0;   // largest surface acceleration of its wheels over the period [m/s²]
+  double excess_deceleration = 0.0;  // largest surface deceleration beyond the reference's [m/s²]
+  double adhesion_force = 0.0;       // estimated from torques and wheel acceleration, summed [N]
+  double reference_speed = 0.0;      // [m/s]
 };
 
 // Wheel slide measured against the reference speed; 0 at standstill.
@@ -129,8 +188,14 @@ struct WspState {
 }
 
 // One controller sample of length `period` with the channel's slide and the
-// largest surface acceleration of its wheels over the last period [m/s²].
+// largest surface acceleration of its wheels over the last period [m/s²]:
+// the paper's controller and the slide monitors.
 void wsp_update(const WspParams& p, double slide, double wheel_acceleration, double period, WspState& s) noexcept;
+
+// One sample of the channel's controller (`controller`), the valves' safety
+// timer and rotation monitoring (where `valves.enabled`) and the slide
+// monitors; sets `s.command`.
+void wsp_channel_update(const WspParams& p, const WspSample& x, double period, WspState& s) noexcept;
 
 // The estimated reference speed of a vehicle: the fastest wheel, but falling
 // no faster than `estimator_deceleration` (when every wheel slides, the

@@ -98,6 +98,20 @@ TEST(NoAllocation, StepAllocatesNothingThroughAFullSlideStop) {
   EXPECT_EQ(status, StepStatus::standstill);
 }
 
+TEST(NoAllocation, StepAllocatesNothingWithEachControllerOnValvesAsFitted) {
+  for (const std::string controller : {"paper", "slip_deceleration", "peak_seeking"}) {
+    const auto s = testing::load(
+        "name = \"no alloc\"\n[train]\npreset = \"class158-tare\"\n"
+        "all_vehicles.wsp = { enabled = true, reference = \"estimated\", valves = { enabled = true }, controller = \"" +
+        controller +
+        "\" }\n[environment]\ninitial_speed = \"90 mph\"\nbrake_demand = { demand = \"emergency\" }\n"
+        "[[environment.adhesion]]\ncondition = \"wet\"\nmu0 = 0.05\n");
+    StepStatus status = StepStatus::running;
+    EXPECT_EQ(steps_allocating(s, status), 0) << controller;
+    EXPECT_EQ(status, StepStatus::standstill) << controller;
+  }
+}
+
 TEST(NoAllocation, TheCounterSeesAllocations) {
   // The check above could not fail if operator new were not replaced.
   allocations = 0;
