@@ -12,6 +12,8 @@ if(KIND STREQUAL "web")
   set(type "io::EmbeddedFile")
 else()
   file(GLOB_RECURSE files RELATIVE ${ROOT} ${ROOT}/*.toml ${ROOT}/studies/*.csv)
+  # The WSP test programme's criteria are read by `labrador wsp-test --criteria`, not a scenario.
+  list(FILTER files EXCLUDE REGEX "^wsp-tests/")
   list(SORT files)
   set(header "io/embedded_files.hpp")
   set(ns "labrador::io")

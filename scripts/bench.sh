@@ -89,6 +89,12 @@ startup=$(process --runs 50 -- "$build_dir/labrador" check scenarios/default.tom
 whole_speed=$(process --runs 20 -- "$build_dir/labrador" run --set 'simulation.outputs=["speed"]' -q --force \
   -o "$tmp/speed")
 
+# The WSP test programme (docs/wsp.md §4) on all cores, unpinned: a whole
+# `labrador wsp-test` of the 2-car Class 158 (exit 4, a failed case, is a result).
+echo "bench.sh: the WSP test programme ..." >&2
+wsp_test=$("$build_dir/labrador_bench_process" --runs 3 -- sh -c \
+  "'$build_dir/labrador' wsp-test -q --force -o '$tmp/wsp-test' >/dev/null || [ \$? -eq 4 ]")
+
 echo "bench.sh: micro-benchmarks ..." >&2
 micro=$("${pin[@]}" "$build_dir/labrador_bench_micro" --benchmark_min_time="$micro_min_time" 2>&1)
 
@@ -179,6 +185,14 @@ check "target: whole process, default with only speed recorded, ≤ 10 ms (CPU)"
   "$(awk -v t="$whole_ms" 'BEGIN { printf "%.1f ms", t }')"
 
 echo
+echo "## The WSP test programme: \`labrador wsp-test\` of the 2-car Class 158, all $(nproc) cores"
+echo
+process_row "\`labrador wsp-test\` (16 cases, 64 runs)" "$wsp_test"
+wsp_wall_s=$(awk -v t="$(json_field "$wsp_test" wall_ms)" 'BEGIN { print t / 1000 }')
+check "target: whole programme for one controller on a 2-car train < 10 s (wall)" \
+  "$(awk -v t="$wsp_wall_s" 'BEGIN { print (t < 10) }')" "$(awk -v t="$wsp_wall_s" 'BEGIN { printf "%.2f s", t }')"
+
+echo
 echo "## Micro-benchmarks"
 echo
 echo '```'
@@ -193,4 +207,5 @@ echo "$outputs"
 echo "$floor"
 echo "$startup"
 echo "$whole_speed"
+echo "$wsp_test"
 echo '```'

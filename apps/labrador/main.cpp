@@ -39,6 +39,7 @@
 #include "io/scenario_loader.hpp"
 #include "simulation/run.hpp"
 #include "simulation/summary.hpp"
+#include "wsp_test_command.hpp"
 #include "studies/batch.hpp"
 #include "studies/compare.hpp"
 #include "studies/model_spread.hpp"
@@ -684,6 +685,8 @@ int main(int argc, char** argv) {
   CLI::App* params = app.add_subcommand("params", "List every parameter with unit, default, meaning and source");
   params->add_flag("--json", json, "As JSON");
 
+  const cli::WspTestCommand wsp_test(app);
+
   // Its options are labrador-serve's, which parses them (`labrador serve --help`).
   CLI::App* serve = app.add_subcommand("serve",
                                        "Start the browser workbench (docs/workbench.md): the page and its "
@@ -704,6 +707,7 @@ int main(int argc, char** argv) {
     if (*check) return check_command(check_file);
     if (*study)
       return study_command({study_file, study_output, study_force, study_quiet, study_resume, study_threads, argv});
+    if (wsp_test.chosen()) return wsp_test.run();
     if (*list) return list_command();
     if (*show) return show_command(show_name);
     if (*validate) return validate_command(validation_output, validation_force, validation_quiet, validation_threads);
