@@ -71,8 +71,8 @@ enum SlipDecelerationPhase : int { apply_phase = 0, hold_phase, dump_phase, refi
 
 // docs/wsp.md §3.2: thresholds on slide, excess deceleration and its rise
 // (jerk) hold, then dump; a dump ends in a hold once the wheel spins up; a
-// recovered wheel is re-filled in steps (apply pulse, hold) before the full
-// demand is let through.
+// recovered wheel, or one held for `max_hold`, is re-filled in steps (apply
+// pulse, hold) before the full demand is let through.
 WspValve slip_deceleration_update(const SlipDecelerationParams& p, const WspSample& x, double period,
                                   WspState& s) noexcept {
   const double jerk = (x.excess_deceleration - s.previous_deceleration) / period;
@@ -95,7 +95,7 @@ WspValve slip_deceleration_update(const SlipDecelerationParams& p, const WspSamp
     case hold_phase:
       if (dump) {
         enter(dump_phase);
-      } else if (x.slide < p.recovery_slide && x.wheel_acceleration <= 0.0) {
+      } else if ((x.slide < p.recovery_slide && x.wheel_acceleration <= 0.0) || s.phase_time > p.max_hold) {
         enter(refill_phase);
         s.refill_step = 0;
       }

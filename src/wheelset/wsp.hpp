@@ -135,6 +135,8 @@ void visit(V& v, WspParams& p) {
           {"valves", Dimension::dimensionless, "Valves, brake cylinders and air as fitted", "docs/wsp.md §2"});
   v.check(!p.valves.enabled || p.slip_deceleration.refill_hold < p.valves.safety_timer, "slip_deceleration.refill_hold",
           "a re-fill hold shorter than valves.safety_timer");
+  v.check(!p.valves.enabled || p.slip_deceleration.max_hold < p.valves.safety_timer, "slip_deceleration.max_hold",
+          "a hold time shorter than valves.safety_timer");
   v.check(!p.valves.enabled || p.reapply_time + p.reapply_delay < p.valves.safety_timer, "reapply_delay",
           "reapply_time + reapply_delay shorter than valves.safety_timer");
   v.check(!p.valves.enabled || p.peak_seeking.probe_interval < p.valves.safety_timer, "peak_seeking.probe_interval",

@@ -37,6 +37,7 @@ struct SlipDecelerationParams {
   double refill_pulse = 0.05;      // each re-fill step applies for this long … [s]
   double refill_hold = 0.15;       // … then holds for this long [s]
   int refill_steps = 6;            // re-fill steps before the full demand is let through
+  double max_hold = 1.0;           // a hold this long tries a re-fill [s]
 };
 
 template <class V>
@@ -66,6 +67,10 @@ void visit(V& v, SlipDecelerationParams& p) {
              between(0.0, 2.0, "re-fill holds last tens to hundreds of ms"));
   v.integer(p.refill_steps,
             {"refill_steps", Dimension::dimensionless, "Re-fill steps before the demand is let through", src}, 0, 100);
+  v.quantity(p.max_hold,
+             {"max_hold", Dimension::time,
+              "A hold this long tries a re-fill (a wheel steady at a held slide is probed for more adhesion)", src},
+             between(0.01, 60.0, "holds last tenths of a second to seconds"));
 }
 
 struct PeakSeekingParams {
