@@ -1,5 +1,6 @@
 #include "simulation/output_selection.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 #include <string_view>
@@ -105,6 +106,12 @@ class Selector {
     mark_at(s, p);
   }
 
+  // Takes signal `name` out of the selection at every place.
+  void drop(std::string_view name) {
+    const Signal* s = find_signal(name);
+    if (s != nullptr) chosen_[static_cast<std::size_t>(s - signals().data())].assign(place_count(m_, s->scope), false);
+  }
+
   [[nodiscard]] std::vector<Column> columns() const {
     std::vector<Column> out;
     const std::span<const Signal> all = signals();
@@ -193,9 +200,21 @@ class Selector {
 
 }  // namespace
 
+// The signals of the valves as fitted (docs/wsp.md §2): in the default
+// selection only where some vehicle has them, so that a train without them
+// records what it always did.
+constexpr std::string_view valve_signals[] = {"wsp_valve", "cylinder_pressure", "reservoir_pressure"};
+
 std::vector<Column> select_outputs(const Model& m, std::span<const std::string> patterns, const std::string& path) {
   Selector selector(m, path);
-  if (patterns.empty()) selector.add(0, "*");
+  if (patterns.empty()) {
+    selector.add(0, "*");
+    const bool fitted =
+        std::any_of(m.vehicles.begin(), m.vehicles.end(), [](const VehicleModel& v) { return v.wsp.valves.enabled; });
+    if (!fitted) {
+      for (const std::string_view name : valve_signals) selector.drop(name);
+    }
+  }
   for (std::size_t i = 0; i < patterns.size(); ++i) selector.add(i, patterns[i]);
   return selector.columns();
 }

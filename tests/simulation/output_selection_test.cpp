@@ -35,13 +35,20 @@ std::size_t count_scope(SignalScope scope) {
   return n;
 }
 
-TEST(OutputSelection, EmptyAndStarSelectEverySignalEverywhere) {
-  const std::vector<std::string> all = selected("[]");
+TEST(OutputSelection, StarSelectsEverySignalEverywhereAndEmptyAllButTheValvesNotFitted) {
+  const std::vector<std::string> all = selected("[\"*\"]");
   const std::size_t expected =
       count_scope(SignalScope::train) + 2 * count_scope(SignalScope::vehicle) + 8 * count_scope(SignalScope::wheelset);
   EXPECT_EQ(all.size(), expected);
-  EXPECT_EQ(selected("[\"*\"]"), all);
   EXPECT_EQ(selected("[\"*\", \"speed\", \"ws*.*\"]"), all) << "each column once";
+  // Without wsp.valves the default leaves out the valve pair, cylinder and reservoir.
+  const std::vector<std::string> default_columns = selected("[]");
+  EXPECT_EQ(default_columns.size(), expected - 2 - 2 * 8);
+  for (const std::string& c : default_columns) {
+    EXPECT_EQ(c.find("cylinder_pressure"), std::string::npos) << c;
+    EXPECT_EQ(c.find("wsp_valve"), std::string::npos) << c;
+    EXPECT_EQ(c.find("reservoir_pressure"), std::string::npos) << c;
+  }
 }
 
 TEST(OutputSelection, FamiliesSelectEveryPlace) {

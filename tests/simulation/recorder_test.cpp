@@ -41,6 +41,7 @@ const std::map<std::string, Slot> plain_fields = {
      [](State&, StepOutputs& o, std::size_t j) -> double& { return o.wheelsets[j].friction_coefficient; }},
     {"creepage", [](State&, StepOutputs& o, std::size_t j) -> double& { return o.wheelsets[j].creepage; }},
     {"wsp_slide", [](State&, StepOutputs& o, std::size_t j) -> double& { return o.wsp_slide[j]; }},
+    {"cylinder_pressure", [](State&, StepOutputs& o, std::size_t j) -> double& { return o.cylinder_pressure[j]; }},
     {"sand_boost", [](State&, StepOutputs& o, std::size_t j) -> double& { return o.sand_boost[j]; }},
     {"temperature_rise",
      [](State&, StepOutputs& o, std::size_t j) -> double& { return o.wheelsets[j].temperature_rise; }},

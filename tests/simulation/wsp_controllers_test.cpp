@@ -147,6 +147,20 @@ TEST(WspControllers, ADiameterErrorShowsAsASlideOfTheSameSizeWhileRolling) {
   EXPECT_NEAR(testing::value(rec, row, testing::ws(5, "wsp_slide")), -0.02, 1e-4);
 }
 
+TEST(WspControllers, TheValveSignalsAreRecordedByDefaultOnlyWithValvesAsFitted) {
+  const auto has = [](const Model& m, const std::string& name) {
+    return std::any_of(m.outputs.begin(), m.outputs.end(), [&](const Column& c) { return c.name == name; });
+  };
+  const auto lagged = testing::load(low_adhesion("enabled = true"));
+  EXPECT_FALSE(has(lagged.model, "ws1.cylinder_pressure"));
+  EXPECT_FALSE(has(lagged.model, "veh1.reservoir_pressure"));
+  EXPECT_TRUE(has(lagged.model, "ws1.wsp_slide"));
+  const auto fitted_model = testing::load(low_adhesion(fitted));
+  EXPECT_TRUE(has(fitted_model.model, "ws1.cylinder_pressure"));
+  EXPECT_TRUE(has(fitted_model.model, "ws8.wsp_valve"));
+  EXPECT_TRUE(has(fitted_model.model, "veh2.reservoir_pressure"));
+}
+
 std::string refusal(const std::string& text) {
   try {
     testing::load(text);
