@@ -23,6 +23,7 @@ Command add_list_command(CLI::App& app);
 Command add_show_command(CLI::App& app);
 Command add_params_command(CLI::App& app);
 Command add_serve_command(CLI::App& app, int argc, char** argv);
+Command add_wsp_test_command(CLI::App& app);
 
 #ifndef LABRADOR_WITH_MPI
 // Started by mpirun or srun, hands over to labrador-mpi (mpi_hand_off.cpp).

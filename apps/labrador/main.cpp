@@ -59,8 +59,9 @@ int main(int argc, char** argv) {
 
   // In the order `labrador --help` lists them.
   const Command commands[] = {
-      add_run_command(app),  add_check_command(app), add_validate_command(app), add_study_command(app, argv),
-      add_list_command(app), add_show_command(app),  add_params_command(app),   add_serve_command(app, argc, argv),
+      add_run_command(app),      add_check_command(app), add_validate_command(app), add_study_command(app, argv),
+      add_list_command(app),     add_show_command(app),  add_params_command(app),   add_serve_command(app, argc, argv),
+      add_wsp_test_command(app),
   };
 
   try {
