@@ -289,34 +289,64 @@ void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, s
   check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush the file");
 }
 
-void write_table_hdf5(std::string_view group_name, const std::vector<Hdf5Column>& columns,
-                      const std::vector<std::pair<std::string, std::string>>& texts,
-                      const std::filesystem::path& path) {
-  const std::lock_guard lock(hdf5_mutex);
-  start_hdf5();
-  const File file(path, H5P_DEFAULT);
-  const Handle string_type = utf8_string_type();
-  Handle scalar(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar dataspace");
-  const Handle group = ordered_group(file, std::string(group_name).c_str());
+struct Hdf5Table::Open {
+  std::lock_guard<std::mutex> lock{hdf5_mutex};
+  bool started = (start_hdf5(), true);
+  File file;
+  Handle string_type = utf8_string_type();
+  Handle scalar{H5Screate(H5S_SCALAR), H5Sclose, "create a scalar dataspace"};
+  Handle space;
+  std::vector<Handle> datasets;
+  hsize_t rows = 0;
+  hsize_t at = 0;  // rows written
+
+  Open(const std::filesystem::path& path, hsize_t n)
+      : file(path, H5P_DEFAULT), space(H5Screate_simple(1, &n, nullptr), H5Sclose, "create a dataspace"), rows(n) {}
+};
+
+Hdf5Table::Hdf5Table(const std::filesystem::path& path, std::string_view group, const std::vector<Hdf5Column>& columns,
+                     std::size_t rows)
+    : open_(std::make_unique<Open>(path, rows)) {
+  Open& o = *open_;
+  const Handle g = ordered_group(o.file, std::string(group).c_str());
   const Handle dcpl = creation_properties(H5P_DATASET_CREATE);
   for (const Hdf5Column& c : columns) {
-    const bool text = !c.texts.empty();
-    const hsize_t dims[1] = {text ? c.texts.size() : c.numbers.size()};
-    Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, "create a dataspace");
-    Handle d(H5Dcreate2(group, c.name.c_str(), text ? hid_t(string_type) : H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl,
-                        H5P_DEFAULT),
-             H5Dclose, "create a dataset");
-    if (text) {
-      std::vector<const char*> data;
-      for (const std::string& t : c.texts) data.push_back(t.c_str());
-      check(H5Dwrite(d, string_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write a dataset");
-    } else {
-      check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.numbers.data()), "write a dataset");
-    }
-    if (!c.unit.empty()) write_attribute(d, "unit", c.unit, string_type, scalar);
+    o.datasets.emplace_back(H5Dcreate2(g, c.name.c_str(), c.text ? hid_t(o.string_type) : H5T_IEEE_F64LE, o.space,
+                                       H5P_DEFAULT, dcpl, H5P_DEFAULT),
+                            H5Dclose, "create a dataset");
+    if (!c.unit.empty()) write_attribute(o.datasets.back(), "unit", c.unit, o.string_type, o.scalar);
   }
-  for (const auto& [name, t] : texts) write_text(file, name.c_str(), t, string_type, scalar);
-  check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush the file");
+}
+
+Hdf5Table::~Hdf5Table() = default;
+
+void Hdf5Table::write(const std::vector<Hdf5Column>& block) {
+  Open& o = *open_;
+  if (block.empty()) return;
+  const hsize_t n = block.front().text ? block.front().texts.size() : block.front().numbers.size();
+  if (n == 0) return;
+  if (o.at + n > o.rows) throw std::logic_error("HDF5: more rows than the table has");
+  // The block as a slab of every dataset, from row `at`.
+  const hsize_t start[1] = {o.at}, count[1] = {n};
+  const Handle memory(H5Screate_simple(1, count, nullptr), H5Sclose, "create a dataspace");
+  check(H5Sselect_hyperslab(o.space, H5S_SELECT_SET, start, nullptr, count, nullptr), "select rows");
+  for (std::size_t k = 0; k < block.size(); ++k) {
+    if (block[k].text) {
+      std::vector<const char*> data;
+      for (const std::string& t : block[k].texts) data.push_back(t.c_str());
+      check(H5Dwrite(o.datasets[k], o.string_type, memory, o.space, H5P_DEFAULT, data.data()), "write a dataset");
+    } else {
+      check(H5Dwrite(o.datasets[k], H5T_NATIVE_DOUBLE, memory, o.space, H5P_DEFAULT, block[k].numbers.data()),
+            "write a dataset");
+    }
+  }
+  o.at += n;
+}
+
+void Hdf5Table::finish(const std::vector<std::pair<std::string, std::string>>& texts) {
+  Open& o = *open_;
+  for (const auto& [name, t] : texts) write_text(o.file, name.c_str(), t, o.string_type, o.scalar);
+  check(H5Fflush(o.file, H5F_SCOPE_GLOBAL), "flush the file");
 }
 
 }  // namespace labrador::io

@@ -26,6 +26,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,19 +43,37 @@ namespace labrador::io {
 void write_timeseries_hdf5(const Recorder& rec, std::string_view summary_json, std::string_view scenario_toml,
                            const std::filesystem::path& path);
 
-// A column of a table (a study's runs.h5): numbers, or text when `texts` is
-// not empty.
+// A column of a table (a study's runs.h5): numbers, or text when `text`.
+// Given to Hdf5Table::write, it holds a block's values.
 struct Hdf5Column {
   std::string name;
   std::string unit;  // attribute "unit"; "1" for a pure number, empty for text
+  bool text = false;
   std::vector<double> numbers;
   std::vector<std::string> texts;
 };
 
-// /<group>/<column> one dataset each, in order, with its unit attribute, and
-// /<name> a text dataset for each of `texts` (name, text). `path` and
-// failures as for write_timeseries_hdf5.
-void write_table_hdf5(std::string_view group, const std::vector<Hdf5Column>& columns,
-                      const std::vector<std::pair<std::string, std::string>>& texts, const std::filesystem::path& path);
+// A table: /<group>/<column> one dataset each of `rows` values, in order,
+// with its unit attribute, written a block of rows at a time, so that a
+// table larger than memory can be; finish() adds /<name>, a text dataset
+// for each of `texts` (name, text). `path` and failures as for
+// write_timeseries_hdf5. Holds HDF5 (one file at a time) while it lives.
+class Hdf5Table {
+ public:
+  Hdf5Table(const std::filesystem::path& path, std::string_view group, const std::vector<Hdf5Column>& columns,
+            std::size_t rows);
+  ~Hdf5Table();
+  Hdf5Table(const Hdf5Table&) = delete;
+  Hdf5Table& operator=(const Hdf5Table&) = delete;
+
+  // The next rows: as many values in each of `block` (the constructor's columns).
+  void write(const std::vector<Hdf5Column>& block);
+  // Once every row is written.
+  void finish(const std::vector<std::pair<std::string, std::string>>& texts);
+
+ private:
+  struct Open;
+  std::unique_ptr<Open> open_;
+};
 
 }  // namespace labrador::io

@@ -50,9 +50,7 @@ void run_study(studies::StudyResults& r, const std::function<void(std::size_t)>&
       std::vector<double> buf(static_cast<std::size_t>(count));
       MPI_Recv(buf.data(), count, MPI_DOUBLE, status.MPI_SOURCE, row, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       const auto i = static_cast<std::size_t>(buf[0]);
-      r.ends[i] = static_cast<EndReason>(static_cast<int>(buf[1]));
-      r.values[i].assign(buf.begin() + 2, buf.end());
-      r.finished[i] = 1;
+      studies::record_run(r, i, {static_cast<EndReason>(static_cast<int>(buf[1])), {buf.begin() + 2, buf.end()}});
       if (done) done(++finished);
     } else {
       int count = 0;
@@ -82,7 +80,7 @@ void run_study(studies::StudyResults& r, const std::function<void(std::size_t)>&
 }
 
 void serve_study(const studies::StudySpec& spec, const studies::BaseScenario& base, std::stop_token stop_signal) {
-  const studies::StudyResults plan = studies::unfinished_results(spec);
+  const studies::StudyResults plan = studies::unfinished_results(spec, false);
   MPI_Send(nullptr, 0, MPI_CHAR, 0, ready, MPI_COMM_WORLD);
   for (;;) {
     unsigned long long i = 0;
@@ -90,7 +88,7 @@ void serve_study(const studies::StudySpec& spec, const studies::BaseScenario& ba
     MPI_Recv(&i, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
     if (status.MPI_TAG == stop) return;
     try {
-      const studies::StudyRow result = studies::run_of_study(spec, base, plan.inputs[i], i, stop_signal);
+      const studies::StudyRow result = studies::run_of_study(spec, base, plan.inputs_of(i), i, stop_signal);
       if (result.end == EndReason::cancelled) {
         MPI_Send(nullptr, 0, MPI_CHAR, 0, stopped, MPI_COMM_WORLD);
         continue;

@@ -10,16 +10,12 @@
 namespace labrador::studies {
 namespace {
 
-std::size_t measure_index(const StudyResults& r, std::string_view name) {
-  return static_cast<std::size_t>(std::find(r.measures.begin(), r.measures.end(), name) - r.measures.begin());
-}
-
-// Measure k of every draw of one configuration under one variant.
+// Kept measure k (StudyResults::kept_index) of every draw of one configuration under one variant.
 std::vector<double> draws_of(const StudySpec& spec, const StudyResults& r, std::size_t k, std::size_t configuration,
                              std::size_t model_variant) {
   std::vector<double> out(spec.samples);
   const std::size_t cell = model_variant * spec.configurations.size() + configuration;
-  for (std::size_t d = 0; d < spec.samples; ++d) out[d] = r.values[d * cells_per_draw(spec) + cell][k];
+  for (std::size_t d = 0; d < spec.samples; ++d) out[d] = r.row(d * cells_per_draw(spec) + cell)[k];
   return out;
 }
 
@@ -116,7 +112,7 @@ void check_compare_study(const StudySpec& spec, const BaseScenario& base) {
 
 Comparison compare_configurations(const StudySpec& spec, const StudyResults& r) {
   Comparison out;
-  const std::size_t stopping = measure_index(r, "stopping_distance_m");
+  const std::size_t stopping = r.kept_index("stopping_distance_m");
   const std::size_t configurations = spec.configurations.size();
   std::vector<std::vector<double>> scores(spec.model_variants.size(), std::vector<double>(configurations));
   for (std::size_t v = 0; v < spec.model_variants.size(); ++v) {
@@ -136,7 +132,7 @@ Comparison compare_configurations(const StudySpec& spec, const StudyResults& r) 
         row.overrun_change = paired_proportion_difference(overruns(baseline, *spec.overrun_limit), over);
       }
       for (const ComparedMeasure& m : compared_measures)
-        row.means.push_back(mean_of(draws_of(spec, r, measure_index(r, m.measure), c, v)));
+        row.means.push_back(mean_of(draws_of(spec, r, r.kept_index(m.measure), c, v)));
       scores[v][c] = row.stopping.mean;
       out.rows.push_back(std::move(row));
     }

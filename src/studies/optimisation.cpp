@@ -66,7 +66,7 @@ class Search {
   Search(const StudySpec& spec, const BaseScenario& base, unsigned threads, const SearchControl& control,
          const SavedRuns& saved)
       : spec_(spec), base_(base), threads_(threads), control_(control), saved_(saved) {
-    result.runs.measures = measure_names();
+    result.runs = in_memory_results();
     for (const Objective& o : spec.optimisation.objectives)
       objective_at_.push_back(measure_index(result.runs.measures, o.measure));
     for (const Constraint& c : spec.optimisation.constraints)
@@ -88,12 +88,10 @@ class Search {
       }
       xs.push_back(std::move(x));
     }
-    StudyResults runs = unfinished_results(batch);
+    StudyResults runs = unfinished_results(batch, false);
     for (std::size_t i = 0; i < xs.size(); ++i) {
       if (const StudyRow* row = saved_.find(xs[i])) {
-        runs.ends[i] = row->end;
-        runs.values[i] = row->values;
-        runs.finished[i] = 1;
+        record_run(runs, i, *row);
       }
     }
     const std::size_t before = result.x.size();
@@ -103,7 +101,7 @@ class Search {
     std::vector<std::vector<double>> penalised;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (!runs.finished[i]) continue;
-      const std::vector<double>& m = runs.values[i];
+      const std::span<const double> m = runs.row(i);
       double excess = 0.0;
       for (std::size_t k = 0; k < constraint_at_.size(); ++k)
         excess += violation(spec_.optimisation.constraints[k], m[constraint_at_[k]]);
@@ -116,10 +114,7 @@ class Search {
       result.x.push_back(xs[i]);
       result.objectives.push_back(std::move(f));
       result.violation.push_back(excess);
-      result.runs.inputs.push_back(runs.inputs[i]);
-      result.runs.ends.push_back(runs.ends[i]);
-      result.runs.finished.push_back(1);
-      result.runs.values.push_back(m);
+      result.runs.append(runs.inputs_of(i), runs.ends[i], m);
     }
     if (penalised.size() < points.size()) throw SearchStopped();
     if (control_.done) control_.done(result.x.size());
@@ -254,7 +249,7 @@ std::string evaluations_csv(const StudySpec& spec, const OptimisationResult& r, 
   for (const std::size_t i : rows) {
     out += std::to_string(i + 1) + point_cells(r.x[i]) + (r.violation[i] == 0.0 ? ",1," : ",0,") +
            number_text(r.violation[i]);
-    for (const std::size_t k : at) out += "," + number_text(r.runs.values[i][k]);
+    for (const std::size_t k : at) out += "," + number_text(r.runs.row(i)[k]);
     out += "\n";
   }
   return out;
@@ -267,7 +262,7 @@ std::string front_csv(const StudySpec& spec, const OptimisationResult& r) {
   const std::size_t b = measure_index(r.runs.measures, o[1].measure);
   std::string out = o[0].measure + "," + o[1].measure + "\n";
   for (const std::size_t i : r.pareto) {
-    out += number_text(r.runs.values[i][a]) + "," + number_text(r.runs.values[i][b]) + "\n";
+    out += number_text(r.runs.row(i)[a]) + "," + number_text(r.runs.row(i)[b]) + "\n";
   }
   return out;
 }
@@ -333,8 +328,7 @@ SavedRuns read_saved_evaluations(const std::filesystem::path& dir, const StudySp
   const std::vector<std::vector<double>> rows = read_number_table(file, evaluations_header(spec));
   // The inputs of runs.csv are those of each evaluation's keys, which the
   // table below checks row by row.
-  StudyResults runs;
-  runs.measures = measure_names();
+  StudyResults runs = in_memory_results();
   std::vector<std::vector<double>> xs;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::size_t p = spec.variables.size();
@@ -348,12 +342,12 @@ SavedRuns read_saved_evaluations(const std::filesystem::path& dir, const StudySp
     runs.inputs.push_back(std::move(inputs));
   }
   runs.ends.resize(xs.size());
-  runs.values.resize(xs.size());
+  runs.values.resize(xs.size() * runs.kept.size());
   runs.finished.resize(xs.size());
   read_runs_table(dir / "runs.csv", spec, runs);
   SavedRuns saved;
   for (std::size_t i = 0; i < xs.size(); ++i) {
-    if (runs.finished[i]) saved.add(xs[i], StudyRow{runs.ends[i], runs.values[i]});
+    if (runs.finished[i]) saved.add(xs[i], StudyRow{runs.ends[i], {runs.row(i).begin(), runs.row(i).end()}});
   }
   return saved;
 }
@@ -414,7 +408,7 @@ std::string optimisation_summary(const StudySpec& spec, const OptimisationResult
   }
   const std::vector<std::string>& names = r.runs.measures;
   for (const Objective& o : spec.optimisation.objectives) {
-    out += fmt::format("; {} = {}", o.measure, r.runs.values[r.best][measure_index(names, o.measure)]);
+    out += fmt::format("; {} = {}", o.measure, r.runs.row(r.best)[measure_index(names, o.measure)]);
   }
   if (!r.pareto.empty()) out += fmt::format("; Pareto front of {}", r.pareto.size());
   return out;

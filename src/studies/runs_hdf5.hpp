@@ -19,7 +19,8 @@
 
 namespace labrador::studies {
 
-// Needs every run finished. Throws std::runtime_error if HDF5 fails.
+// Needs every run finished; reads the rows back from runs.csv (r.table) a
+// block at a time. Throws std::runtime_error if HDF5 fails.
 void write_runs_hdf5(const StudySpec& spec, const StudyResults& r, const std::string& resolved_toml,
                      const std::filesystem::path& path);
 

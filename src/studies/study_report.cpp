@@ -62,12 +62,8 @@ namespace {
 std::string cell(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : ""; }
 
 std::vector<double> column(const StudyResults& r, const std::string& measure) {
-  const auto at = std::find(r.measures.begin(), r.measures.end(), measure);
-  std::vector<double> out;
-  if (at == r.measures.end()) return out;
-  const auto k = static_cast<std::size_t>(at - r.measures.begin());
-  for (const std::vector<double>& row : r.values) out.push_back(row[k]);
-  return out;
+  const std::size_t k = r.kept_index(measure);
+  return k < r.kept.size() ? r.column(k) : std::vector<double>{};
 }
 
 // A varied value as a number, if it is one ("45 mph" is 45), else NaN.
@@ -113,7 +109,7 @@ std::vector<ReportFigure> report_figures(const StudySpec& spec, const StudyResul
   const std::string limit =
       spec.overrun_limit ? fmt::format("; dashed: the overrun limit, {:g} m", *spec.overrun_limit) : "";
   out.push_back({"stopping_distance_histogram", "Stopping distance of the runs" + limit + ".",
-                 svg_histogram(d, std::clamp<std::size_t>(r.values.size() / 5, 5, 40),
+                 svg_histogram(d, std::clamp<std::size_t>(r.size() / 5, 5, 40),
                                {"Stopping distance", "stopping distance [m]", "runs"}, spec.overrun_limit)});
   out.push_back({"stopping_distance_cdf", "Cumulative distribution of the stopping distance" + limit + ".",
                  svg_cdf(d, {"Stopping distance: cumulative distribution", "stopping distance [m]", "fraction of runs"},
@@ -121,7 +117,7 @@ std::vector<ReportFigure> report_figures(const StudySpec& spec, const StudyResul
   if (spec.kind != StudyKind::sensitivity) {
     for (std::size_t j = 0; j < spec.variables.size(); ++j) {
       std::vector<double> x;
-      for (const std::vector<io::Node>& row : r.inputs) x.push_back(input_number(row[j]));
+      for (std::size_t i = 0; i < r.size(); ++i) x.push_back(input_number(r.inputs_of(i)[j]));
       if (std::none_of(x.begin(), x.end(), [](double e) { return std::isfinite(e); })) continue;
       const std::string& key = spec.variables[j].key;
       const std::string unit = spec.variables[j].unit.empty() ? "" : " [" + spec.variables[j].unit + "]";
@@ -176,7 +172,7 @@ std::string report_html(const StudySpec& spec, const StudyResults& r, const std:
   const char* kind = spec.kind == StudyKind::grid          ? "grid"
                      : spec.kind == StudyKind::monte_carlo ? "Monte Carlo"
                                                            : "sensitivity";
-  out += fmt::format("<p>A {} study of {} runs on the base scenario <code>{}</code>; varied: ", kind, r.values.size(),
+  out += fmt::format("<p>A {} study of {} runs on the base scenario <code>{}</code>; varied: ", kind, r.size(),
                      html_text(spec.base));
   for (std::size_t j = 0; j < spec.variables.size(); ++j)
     out += (j ? ", <code>" : "<code>") + html_text(spec.variables[j].key) + "</code>";
@@ -213,16 +209,16 @@ std::string report_html(const StudySpec& spec, const StudyResults& r, const std:
   std::vector<std::vector<double>> shown;
   for (const char* m : main_measures) shown.push_back(column(r, m));
   constexpr std::size_t max_rows = 2000;
-  for (std::size_t i = 0; i < std::min(max_rows, r.values.size()); ++i) {
+  for (std::size_t i = 0; i < std::min(max_rows, r.size()); ++i) {
     out += fmt::format("<tr><td>{}</td>", i + 1);
-    for (const io::Node& x : r.inputs[i]) out += "<td class=\"t\">" + html_text(input_text(x)) + "</td>";
+    for (const io::Node& x : r.inputs_of(i)) out += "<td class=\"t\">" + html_text(input_text(x)) + "</td>";
     out += std::string("<td class=\"t\">") + end_reason_name(r.ends[i]) + "</td>";
     for (const std::vector<double>& c : shown) out += "<td>" + (c.empty() ? std::string() : cell(c[i])) + "</td>";
     out += "</tr>\n";
   }
   out += "</table></div>\n";
-  if (r.values.size() > max_rows)
-    out += fmt::format("<p>The first {} runs of {}; all are in runs.csv.</p>\n", max_rows, r.values.size());
+  if (r.size() > max_rows)
+    out += fmt::format("<p>The first {} runs of {}; all are in runs.csv.</p>\n", max_rows, r.size());
   return out + "</body></html>\n";
 }
 

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "io/input_error.hpp"
 #include "io/results.hpp"
 #include "io/scenario_loader.hpp"
@@ -62,26 +64,6 @@ std::vector<io::Assignment> run_edits(const StudySpec& spec, std::size_t index, 
   return edits;
 }
 
-std::string runs_header(const StudySpec& spec, const StudyResults& r) {
-  std::string out = spec.kind == StudyKind::compare ? "run,configuration,model_variant,draw" : "run";
-  for (const StudyVariable& v : spec.variables) out += "," + csv_field(v.key);
-  out += ",end";
-  for (const std::string& m : r.measures) out += "," + m;
-  return out;
-}
-
-// A row of runs.csv up to and including the comma before the end reason.
-std::string row_start(const StudySpec& spec, const StudyResults& r, std::size_t i) {
-  std::string out = std::to_string(i + 1);
-  if (spec.kind == StudyKind::compare) {
-    const CompareCell cell = compare_cell(spec, i);
-    out += "," + csv_field(spec.configurations[cell.configuration].name) + "," +
-           csv_field(spec.model_variants[cell.model_variant].name) + "," + std::to_string(cell.draw + 1);
-  }
-  for (const io::Node& x : r.inputs[i]) out += "," + csv_field(input_text(x));
-  return out + ",";
-}
-
 std::string file_text(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) resume_error(file, 0, "cannot be read", "the output directory of an interrupted study (--resume)");
@@ -93,7 +75,15 @@ std::string file_text(const std::filesystem::path& file) {
 constexpr std::array all_end_reasons = {EndReason::standstill, EndReason::time_limit, EndReason::distance_limit,
                                         EndReason::non_finite, EndReason::cancelled};
 
-// One row's end reason and values, after its row_start.
+}  // namespace
+
+std::string row_start(const StudyResults& r, std::size_t i) {
+  std::string out = std::to_string(i + 1);
+  if (!r.cells.empty()) out += "," + r.cells[i % r.cells.size()] + "," + std::to_string(i / r.cells.size() + 1);
+  for (const io::Node& x : r.inputs_of(i)) out += "," + csv_field(input_text(x));
+  return out + ",";
+}
+
 StudyRow parse_row(std::string_view rest, std::size_t measures, const std::filesystem::path& file, int line) {
   StudyRow row;
   std::vector<std::string_view> cells;
@@ -126,6 +116,15 @@ StudyRow parse_row(std::string_view rest, std::size_t measures, const std::files
   return row;
 }
 
+namespace {
+
+std::string row_text(const StudyResults& r, std::size_t i, EndReason end, std::span<const double> values) {
+  std::string out = row_start(r, i);
+  out += end_reason_name(end);
+  for (const double x : values) out += "," + number_text(x);
+  return out;
+}
+
 }  // namespace
 
 std::string input_text(const io::Node& n) { return n.kind == io::Node::Kind::string ? n.string : io::node_text(n); }
@@ -134,14 +133,74 @@ std::size_t StudyResults::finished_count() const noexcept {
   return static_cast<std::size_t>(std::count(finished.begin(), finished.end(), 1));
 }
 
-StudyResults unfinished_results(const StudySpec& spec) {
+std::size_t StudyResults::kept_index(std::string_view name) const {
+  std::size_t k = 0;
+  while (k < kept.size() && measures[kept[k]] != name) ++k;
+  return k;
+}
+
+std::vector<double> StudyResults::column(std::size_t k) const {
+  std::vector<double> out(size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = values[i * kept.size() + k];
+  return out;
+}
+
+void StudyResults::append(std::vector<io::Node> run_inputs, EndReason end, std::span<const double> measure_values) {
+  inputs.push_back(std::move(run_inputs));
+  ends.push_back(end);
+  values.insert(values.end(), measure_values.begin(), measure_values.end());
+  finished.push_back(1);
+}
+
+std::string runs_header(const StudySpec& spec) {
+  std::string out = spec.kind == StudyKind::compare ? "run,configuration,model_variant,draw" : "run";
+  for (const StudyVariable& v : spec.variables) out += "," + csv_field(v.key);
+  out += ",end";
+  for (const std::string& m : measure_names()) out += "," + m;
+  return out;
+}
+
+StudyResults in_memory_results() {
   StudyResults r;
   r.measures = measure_names();
-  r.inputs = study_values(spec);
-  r.ends.resize(r.inputs.size());
-  r.values.resize(r.inputs.size());
-  r.finished.resize(r.inputs.size());
+  for (std::size_t k = 0; k < r.measures.size(); ++k) r.kept.push_back(k);
   return r;
+}
+
+StudyResults unfinished_results(const StudySpec& spec, bool streamed) {
+  StudyResults r = in_memory_results();
+  std::vector<std::vector<io::Node>> inputs = study_values(spec);
+  const std::size_t runs = inputs.size();
+  if (spec.kind == StudyKind::compare) {
+    // study_values repeats a draw for each cell; one copy serves them all.
+    r.runs_per_input = cells_per_draw(spec);
+    for (std::size_t d = 0; d < spec.samples; ++d) r.inputs.push_back(std::move(inputs[d * r.runs_per_input]));
+    for (std::size_t c = 0; c < r.runs_per_input; ++c) {
+      const CompareCell cell = compare_cell(spec, c);
+      r.cells.push_back(csv_field(spec.configurations[cell.configuration].name) + "," +
+                        csv_field(spec.model_variants[cell.model_variant].name));
+    }
+    // What compare_configurations reads: the stopping distance and the compared means.
+    const auto index = [&](std::string_view name) {
+      return static_cast<std::size_t>(std::find(r.measures.begin(), r.measures.end(), name) - r.measures.begin());
+    };
+    r.kept = {index("stopping_distance_m")};
+    for (const ComparedMeasure& m : compared_measures) r.kept.push_back(index(m.measure));
+  } else {
+    r.inputs = std::move(inputs);
+  }
+  r.ends.resize(runs);
+  r.values.resize(runs * r.kept.size());
+  r.finished.resize(runs);
+  if (streamed) r.table = std::make_shared<RunsTable>(runs_header(spec), runs);
+  return r;
+}
+
+void record_run(StudyResults& r, std::size_t run, const StudyRow& row) {
+  r.ends[run] = row.end;
+  for (std::size_t k = 0; k < r.kept.size(); ++k) r.values[run * r.kept.size() + k] = row.values[r.kept[k]];
+  if (r.table) r.table->add(run, row_text(r, run, row.end, row.values));
+  r.finished[run] = 1;
 }
 
 io::LoadedScenario load_run(const StudySpec& spec, const BaseScenario& base, const std::vector<io::Node>& inputs,
@@ -179,11 +238,8 @@ void run_study(const StudySpec& spec, const BaseScenario& base, unsigned threads
       [&](std::size_t t) {
         const std::size_t i = todo[t];
         if (stop.stop_requested()) return;
-        StudyRow row = run_of_study(spec, base, r.inputs[i], i, stop);
-        if (row.end == EndReason::cancelled) return;
-        r.ends[i] = row.end;
-        r.values[i] = std::move(row.values);
-        r.finished[i] = 1;
+        const StudyRow row = run_of_study(spec, base, r.inputs_of(i), i, stop);
+        if (row.end != EndReason::cancelled) record_run(r, i, row);
       },
       [&](std::size_t finished) {
         if (done && !stop.stop_requested()) done(before + finished);
@@ -212,25 +268,33 @@ void read_finished_runs(const std::filesystem::path& dir, const StudySpec& spec,
 }
 
 void read_runs_table(const std::filesystem::path& file, const StudySpec& spec, StudyResults& r) {
-  std::istringstream in(file_text(file));
+  std::ifstream in(file, std::ios::binary);
+  if (!in) resume_error(file, 0, "cannot be read", "the output directory of an interrupted study (--resume)");
   std::string line;
   std::getline(in, line);
-  if (line != runs_header(spec, r)) resume_error(file, 1, "header '" + line + "'", "'" + runs_header(spec, r) + "'");
+  const std::string header = runs_header(spec);
+  if (line != header) resume_error(file, 1, "header '" + line + "'", "'" + header + "'");
+  std::vector<unsigned char> from_file(r.size());
+  std::size_t last = 0;
   for (int number = 2; std::getline(in, line); ++number) {
     std::size_t run = 0;
     const auto [end, ec] = std::from_chars(line.data(), line.data() + line.size(), run);
-    if (ec != std::errc{} || run < 1 || run > r.finished.size()) {
+    // In run order, as a study writes them: the rows are copied in that order.
+    if (ec != std::errc{} || run <= last || run > r.size()) {
       resume_error(file, number, "run number '" + line.substr(0, static_cast<std::size_t>(end - line.data())) + "'",
-                   "1 to " + std::to_string(r.finished.size()));
+                   fmt::format("{} to {}, after the row before", last + 1, r.size()));
     }
-    const std::string start = row_start(spec, r, run - 1);
+    last = run;
+    const std::string start = row_start(r, run - 1);
     if (!line.starts_with(start))
       resume_error(file, number, "inputs differ from the study's run " + std::to_string(run), start);
-    StudyRow row = parse_row(std::string_view(line).substr(start.size()), r.measures.size(), file, number);
-    r.ends[run - 1] = row.end;
-    r.values[run - 1] = std::move(row.values);
-    r.finished[run - 1] = 1;
+    const StudyRow row = parse_row(std::string_view(line).substr(start.size()), r.measures.size(), file, number);
+    from_file[run - 1] = 1;
+    const std::shared_ptr<RunsTable> table = std::exchange(r.table, nullptr);
+    record_run(r, run - 1, row);
+    r.table = table;
   }
+  if (r.table) r.table->resume_from(file, std::move(from_file));
 }
 
 std::vector<std::vector<double>> read_number_table(const std::filesystem::path& file, const std::string& header) {
@@ -254,25 +318,26 @@ std::vector<std::vector<double>> read_number_table(const std::filesystem::path& 
   return rows;
 }
 
-std::string runs_csv(const StudySpec& spec, const StudyResults& r) {
-  std::string out = runs_header(spec, r) + "\n";
-  for (std::size_t i = 0; i < r.values.size(); ++i) {
-    if (!r.finished[i]) continue;
-    out += row_start(spec, r, i);
-    out += end_reason_name(r.ends[i]);
-    for (const double x : r.values[i]) out += "," + number_text(x);
-    out += "\n";
+void read_runs_lines(const StudySpec& spec, const StudyResults& r, const std::function<void(std::string_view)>& line) {
+  if (r.table) return r.table->read_lines(line);
+  // A search's runs, every measure in memory.
+  line(runs_header(spec));
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (r.finished[i]) line(row_text(r, i, r.ends[i], r.row(i)));
   }
+}
+
+std::string runs_csv(const StudySpec& spec, const StudyResults& r) {
+  std::string out;
+  read_runs_lines(spec, r, [&](std::string_view line) { (out += line) += '\n'; });
   return out;
 }
 
 std::string statistics_csv(const StudyResults& r) {
   std::string out = "measure,count,mean,standard_deviation,p5,p50,p95,p99\n";
-  std::vector<double> column(r.values.size());
-  for (std::size_t k = 0; k < r.measures.size(); ++k) {
-    for (std::size_t i = 0; i < r.values.size(); ++i) column[i] = r.values[i][k];
-    const MeasureStatistics s = measure_statistics(column);
-    out += r.measures[k] + "," + std::to_string(s.count);
+  for (std::size_t k = 0; k < r.kept.size(); ++k) {
+    const MeasureStatistics s = measure_statistics(r.column(k));
+    out += r.measures[r.kept[k]] + "," + std::to_string(s.count);
     for (const double x : {s.mean, s.standard_deviation, s.p5, s.p50, s.p95, s.p99}) out += "," + number_text(x);
     out += "\n";
   }
@@ -280,10 +345,8 @@ std::string statistics_csv(const StudyResults& r) {
 }
 
 std::string overrun_csv(const StudySpec& spec, const StudyResults& r) {
-  const auto at = std::find(r.measures.begin(), r.measures.end(), "stopping_distance_m");
-  const auto k = static_cast<std::size_t>(at - r.measures.begin());
   std::vector<bool> exceeds;
-  for (const std::vector<double>& row : r.values) exceeds.push_back(row[k] > *spec.overrun_limit);
+  for (const double x : r.column(r.kept_index("stopping_distance_m"))) exceeds.push_back(x > *spec.overrun_limit);
   std::string out = "runs,overruns,probability,wilson95_lower,wilson95_upper,overrun_limit_m\n";
   for (const Proportion& p : convergence(exceeds)) {
     out += std::to_string(p.trials) + "," + std::to_string(p.successes) + "," + number_text(p.estimate) + "," +
@@ -296,14 +359,13 @@ std::string sensitivity_csv(const StudySpec& spec, const StudyResults& r) {
   const SensitivityDesign design = sensitivity_design(spec);
   const bool morris = spec.method == SensitivityMethod::morris;
   std::string out = morris ? "measure,key,mu,mu_star,sigma,effects\n" : "measure,key,low,high,base,swing\n";
-  std::vector<double> y(r.values.size());
-  for (std::size_t k = 0; k < r.measures.size(); ++k) {
-    for (std::size_t i = 0; i < y.size(); ++i) y[i] = r.values[i][k];
+  for (std::size_t k = 0; k < r.kept.size(); ++k) {
+    const std::vector<double> y = r.column(k);
     const std::vector<ElementaryEffects> effects =
         morris ? morris_effects(design, y) : std::vector<ElementaryEffects>{};
     const std::vector<TornadoBar> bars = morris ? std::vector<TornadoBar>{} : tornado(design, y);
     for (std::size_t j = 0; j < spec.variables.size(); ++j) {
-      out += r.measures[k] + "," + csv_field(spec.variables[j].key);
+      out += r.measures[r.kept[k]] + "," + csv_field(spec.variables[j].key);
       if (morris) {
         const ElementaryEffects& e = effects[j];
         out += "," + number_text(e.mu) + "," + number_text(e.mu_star) + "," + number_text(e.sigma) + "," +
@@ -321,7 +383,10 @@ std::string sensitivity_csv(const StudySpec& spec, const StudyResults& r) {
 void write_study(const std::filesystem::path& dir, bool force, const StudySpec& spec, const BaseScenario& base,
                  const StudyResults& r, const std::string& resume) {
   const auto text = [](std::string s) { return [s = std::move(s)](std::ostream& o) { o << s; }; };
-  std::vector<io::OutputFile> files = {{"runs.csv", text(runs_csv(spec, r))},
+  const auto runs = [&spec, &r](std::ostream& o) {
+    read_runs_lines(spec, r, [&](std::string_view line) { o << line << '\n'; });
+  };
+  std::vector<io::OutputFile> files = {{"runs.csv", runs},
                                        {"study.resolved.toml", text(resolved_study_toml(spec, base.source))}};
   if (!r.complete()) {
     files.push_back(

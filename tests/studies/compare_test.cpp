@@ -123,10 +123,14 @@ TEST(CompareStudy, ResumedFromPartOfItsRunsWritesTheSameDirectory) {
   const BaseScenario base = find_base_scenario(s.base, ".");
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "labrador-compare-resume-test";
   std::filesystem::remove_all(dir);
+  const StudyResults whole = run_study(s, base, 2);
   // As a stop after 7 runs leaves it: runs.csv, study.resolved.toml, INCOMPLETE.
-  StudyResults part = run_study(s, base, 2);
-  const StudyResults whole = part;
-  for (std::size_t i = 7; i < part.finished.size(); ++i) part.finished[i] = 0;
+  StudyResults part = unfinished_results(s);
+  std::stop_source stop;
+  run_study(s, base, 1, part, stop.get_token(), [&](std::size_t finished) {
+    if (finished == 7) stop.request_stop();
+  });
+  ASSERT_EQ(part.finished_count(), 7u);
   write_study(dir, false, s, base, part, "resume");
   StudyResults resumed = unfinished_results(s);
   read_finished_runs(dir, s, base, resumed);

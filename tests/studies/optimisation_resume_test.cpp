@@ -162,7 +162,7 @@ TEST_F(SearchResume, SavedEvaluationsAreAnsweredNotRunAgain) {
   runs.replace(cell + 1, runs.find(',', cell + 1) - cell - 1, "12345");
   write_text(dir("part") / "runs.csv", runs);
   const OptimisationResult resumed = optimise(spec, base, 1, {}, read_saved_evaluations(dir("part"), spec, base));
-  EXPECT_EQ(resumed.runs.values[0][at], 12345.0);
+  EXPECT_EQ(resumed.runs.row(0)[at], 12345.0);
   EXPECT_EQ(resumed.x, full.x);  // stopping time is no objective: the search is the same
 }
 

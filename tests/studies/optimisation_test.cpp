@@ -102,7 +102,7 @@ TEST(Optimisation, ParetoFrontIsNonDominatedAndSpansTheTradeOff) {
   const auto distance = static_cast<std::size_t>(
       std::find(r.runs.measures.begin(), r.runs.measures.end(), "stopping_distance_m") - r.runs.measures.begin());
   std::vector<std::pair<double, double>> front;  // (speed, distance)
-  for (const std::size_t i : r.pareto) front.emplace_back(r.x[i][0], r.runs.values[i][distance]);
+  for (const std::size_t i : r.pareto) front.emplace_back(r.x[i][0], r.runs.row(i)[distance]);
   std::sort(front.begin(), front.end());
   for (std::size_t k = 1; k < front.size(); ++k) EXPECT_GT(front[k].second, front[k - 1].second);
   EXPECT_LT(front.front().first, 18.0);

@@ -239,8 +239,9 @@ sigma = 0.5
   EXPECT_EQ(runs_csv(s, one), runs_csv(s, two));
   EXPECT_EQ(statistics_csv(one), statistics_csv(two));
   EXPECT_EQ(overrun_csv(s, one), overrun_csv(s, two));
-  ASSERT_EQ(one.values.size(), 6u);
-  EXPECT_EQ(one.measures.size(), one.values.front().size());
+  ASSERT_EQ(one.size(), 6u);
+  EXPECT_EQ(one.kept.size(), one.measures.size()) << "a Monte Carlo study keeps every measure for statistics.csv";
+  EXPECT_EQ(one.values.size(), 6 * one.measures.size());
   EXPECT_NE(std::find(one.measures.begin(), one.measures.end(), "wheelsets.max.longest_lock_s"), one.measures.end());
 }
 
