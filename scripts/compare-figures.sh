@@ -11,7 +11,7 @@ exe=$(realpath "${1:-build/labrador}")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$exe" study scenarios/studies/class158-autumn-sander-vs-wsp.toml -q -o "$work/out"
-for f in stopping_distance_cdf_1 stopping_distance_cdf_2 paired_difference_cdf_1 paired_difference_cdf_2 \
+for f in stopping_distance_cdf_{1,2,3} paired_difference_cdf_{1,2,3} \
   mean_difference overrun_probability; do
   cp "$work/out/figure-$f.svg" "docs/figures/compare-${f//_/-}.svg"
 done

@@ -212,6 +212,18 @@ std::string verdict_text(const StudySpec& spec, const Comparison& c) {
   out += best.empty()
              ? "Shortest under every model variant: " + configuration_name(spec, rank.order.front().front()) + "\n"
              : "The shortest depends on the model variant.\n";
+  // A configuration's own value of a key a variant sets too is what ran in that cell.
+  std::string kept;
+  for (std::size_t v = 0; v < spec.model_variants.size(); ++v) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::vector<std::string> keys = keys_kept_by_configuration(spec, k, v);
+      if (keys.empty()) continue;
+      std::string list;
+      for (const std::string& key : keys) list += (list.empty() ? "" : ", ") + key;
+      kept += fmt::format("  {} under '{}': {}\n", configuration_name(spec, k), variant_name(spec, v), list);
+    }
+  }
+  if (!kept.empty()) out += "Run with the configuration's own value, not the model variant's:\n" + kept;
   out += "\nAgainst the baseline '" + configuration_name(spec, spec.baseline) +
          "' (paired difference of the mean stopping distance over the same draws):\n";
   for (std::size_t v = 0; v < spec.model_variants.size(); ++v) {

@@ -533,15 +533,10 @@ SettingsEntry read_settings(TableReader& r, bool configuration) {
   return e;
 }
 
-// The keys a setting gives, one problem at each: `a` and `b` are one key
-// when equal or when one is a table or an array holding the other.
-bool same_key(std::string_view a, std::string_view b) {
-  if (a.size() > b.size()) std::swap(a, b);
-  return b.starts_with(a) && (b.size() == a.size() || b[a.size()] == '.' || b[a.size()] == '[');
-}
-
 // What a compare study's configurations and model variants may not be:
-// nameless twins, identical, overlapping the varied keys or each other.
+// nameless twins, identical, or overlapping the varied keys. A key both a
+// configuration and a model variant set is allowed: the configuration's
+// value is run in that cell, and the verdict says so (docs/compare.md).
 void check_compare_entries(const StudySpec& s, const std::vector<SettingsEntry>& configurations,
                            const std::vector<SettingsEntry>& variants, std::vector<io::InputProblem>& problems) {
   const auto at = [&](const SettingsEntry& e, const Node* n, const std::string& key, std::string expected) {
@@ -576,18 +571,6 @@ void check_compare_entries(const StudySpec& s, const std::vector<SettingsEntry>&
               at(e, &a.value, "set." + a.key,
                  "a key no [[vary]] draws: '" + key + "' is varied, the same in every configuration's draw");
             }
-          }
-        }
-      }
-    }
-  }
-  for (const SettingsEntry& c : configurations) {
-    for (const io::Assignment& a : c.settings.set) {
-      for (const SettingsEntry& v : variants) {
-        for (const io::Assignment& b : v.settings.set) {
-          if (same_key(a.key, b.key)) {
-            at(c, &a.value, "set." + a.key,
-               "a key no model variant sets: " + v.path + " sets '" + b.key + "', which would override it unseen");
           }
         }
       }

@@ -1,5 +1,6 @@
 #include "studies/study_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -233,6 +234,22 @@ CompareCell compare_cell(const StudySpec& spec, std::size_t run) {
 }
 
 std::size_t cells_per_draw(const StudySpec& spec) { return spec.configurations.size() * spec.model_variants.size(); }
+
+bool same_key(std::string_view a, std::string_view b) {
+  if (a.size() > b.size()) std::swap(a, b);
+  return b.starts_with(a) && (b.size() == a.size() || b[a.size()] == '.' || b[a.size()] == '[');
+}
+
+std::vector<std::string> keys_kept_by_configuration(const StudySpec& spec, std::size_t configuration,
+                                                    std::size_t model_variant) {
+  std::vector<std::string> out;
+  for (const io::Assignment& b : spec.model_variants[model_variant].set) {
+    for (const io::Assignment& a : spec.configurations[configuration].set) {
+      if (same_key(a.key, b.key) && std::find(out.begin(), out.end(), b.key) == out.end()) out.push_back(b.key);
+    }
+  }
+  return out;
+}
 
 double start_value(const StudyVariable& v) { return v.start.value_or(0.5 * (v.lower + v.upper)); }
 

@@ -138,6 +138,13 @@ struct CompareCell {
 CompareCell compare_cell(const StudySpec& spec, std::size_t run);
 // A compare study's runs of one draw: configurations × model variants.
 std::size_t cells_per_draw(const StudySpec& spec);
+// The keys of model variant `model_variant` that configuration
+// `configuration` sets itself: in that cell the configuration's value is run
+// (it is applied after the variant), as the verdict says (docs/compare.md).
+std::vector<std::string> keys_kept_by_configuration(const StudySpec& spec, std::size_t configuration,
+                                                    std::size_t model_variant);
+// Whether keys `a` and `b` set one value: equal, or one a table or an array holding the other.
+bool same_key(std::string_view a, std::string_view b);
 
 // The base scenario's document and where it came from.
 struct BaseScenario {

@@ -1,6 +1,8 @@
 // `labrador run --set` and `labrador study` through the real executable.
 #include "cli/cli_support.hpp"
 
+#include <map>
+
 #include <nlohmann/json.hpp>
 
 #include "io/embedded_files.hpp"
@@ -144,6 +146,109 @@ TEST_F(Study, ResumeRefusesAnotherStudysDirectoryAndAlteredRows) {
   EXPECT_EQ(altered.exit_code, 2);
   EXPECT_NE(altered.err.find("runs.csv:2"), std::string::npos) << altered.err;
   EXPECT_NE(altered.err.find("stood_still"), std::string::npos) << altered.err;
+}
+
+// A compare study's bad file is refused through the executable with its
+// file:line, exit 2, before any run: no output directory is made.
+TEST_F(Study, CompareRefusalsNameFileAndLineBeforeAnyRun) {
+  leaf_patch();
+  const std::string good = R"(base = "leaf.toml"
+kind = "compare"
+samples = 2
+[set]
+"environment.initial_speed" = "40 mph"
+[[configuration]]
+name = "no sander"
+[[configuration]]
+name = "sander"
+set = { "train.sanded_axles" = [1] }
+[[model_variant]]
+name = "Lawton"
+set = { "environment.conditioning.law" = "sand_only" }
+[[model_variant]]
+name = "layer"
+set = { "environment.conditioning.law" = "sand_layer" }
+[[vary]]
+key = "environment.adhesion[1].mu0"
+distribution = "uniform"
+low = 0.02
+high = 0.1
+)";
+  const auto edit = [](std::string s, const std::string& from, const std::string& to) {
+    return s.replace(s.find(from), from.size(), to);
+  };
+  const auto edited = [&](const std::string& from, const std::string& to) { return edit(good, from, to); };
+  const struct {
+    std::string text, line, says;
+  } cases[] = {
+      {edited("train.sanded_axles", "train.sanded_axels"), "compare.toml:10", "did you mean 'sanded_axles'"},
+      {edited("conditioning.law\" = \"sand_layer", "conditioning.lav\" = \"sand_layer"), "compare.toml:16",
+       "did you mean"},
+      {edited("train.sanded_axles\" = [1]", "environment.adhesion[1].mu0\" = 0.05"), "compare.toml:10", "is varied"},
+      {edited("name = \"sander\"", "name = \"no sander\""), "compare.toml:9", "named that too"},
+      {edited("set = { \"train.sanded_axles\" = [1] }", "set = {}"), "compare.toml:10", "the same keys"},
+      {edited("set = { \"environment.conditioning.law\" = \"sand_layer\" }", ""), "compare.toml:14",
+       "changes something"},
+      {edit(edited("name = \"no sander\"", "name = \"no sander\"\nbaseline = false"), "name = \"sander\"",
+            "name = \"sander\"\nbaseline = false"),
+       "compare.toml:", "a baseline"},
+      {edited("samples = 2", "samples = 300000"), "compare.toml:3", "runs"},
+  };
+  for (const auto& c : cases) {
+    fs::remove(in() / "compare.toml");
+    const fs::path study = scenario("compare.toml", c.text);
+    const CommandResult r = labrador("study " + quoted(study.string()) + " -q -o out");
+    EXPECT_EQ(r.exit_code, 2) << c.text << r.err;
+    EXPECT_NE(r.err.find(c.line), std::string::npos) << c.line << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.says << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(work() / "out")) << "no run before the refusal\n" << c.text;
+  }
+}
+
+// A configuration may set a key a model variant sets: its own value runs
+// there, and the verdict names the cell.
+TEST_F(Study, ConfigurationKeepsItsOwnValueOfAVariantsKey) {
+  leaf_patch();
+  const fs::path study = scenario("compare.toml", R"(base = "leaf.toml"
+kind = "compare"
+samples = 3
+[set]
+"environment.initial_speed" = "40 mph"
+"train.sanded_axles" = [1]
+[[configuration]]
+name = "on request"
+[[configuration]]
+name = "continuous"
+set = { "train.all_vehicles.sander.control" = "continuous" }
+[[model_variant]]
+name = "GM/RT2461"
+set = { "train.all_vehicles.sander.control" = "gm_rt2461" }
+[[model_variant]]
+name = "paper"
+set = { "train.all_vehicles.sander.control" = "wsp" }
+[[vary]]
+key = "environment.adhesion[1].mu0"
+distribution = "uniform"
+low = 0.02
+high = 0.06
+)");
+  const CommandResult r = labrador("study " + quoted(study.string()) + " -q -o out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string verdict = read_text(work() / "out" / "verdict.txt");
+  EXPECT_NE(verdict.find("continuous under 'GM/RT2461': train.all_vehicles.sander.control"), std::string::npos)
+      << verdict;
+  EXPECT_NE(verdict.find("continuous under 'paper': train.all_vehicles.sander.control"), std::string::npos) << verdict;
+  EXPECT_EQ(verdict.find("on request under"), std::string::npos) << verdict;
+  // Continuous sanding sands alike under both variants: the same stops, draw by draw.
+  std::map<std::string, std::string> under;  // "variant,draw" → the row from the varied value on
+  for (const std::string& line : lines_with(read_text(work() / "out" / "runs.csv"), ",continuous,")) {
+    std::vector<std::size_t> commas;
+    for (std::size_t at = line.find(','); commas.size() < 4; at = line.find(',', at + 1)) commas.push_back(at);
+    under[line.substr(commas[1] + 1, commas[3] - commas[1] - 1)] = line.substr(commas[3]);
+  }
+  ASSERT_EQ(under.size(), 6u);
+  for (const char* draw : {"1", "2", "3"})
+    EXPECT_EQ(under[std::string("GM/RT2461,") + draw], under[std::string("paper,") + draw]) << draw;
 }
 
 TEST_F(Study, GridRunsTheProductAndWritesAStatisticsRowPerMeasure) {
