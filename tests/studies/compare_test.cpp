@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
+#include <stop_token>
 
 #include "io/input_error.hpp"
 #include "studies/compare.hpp"
@@ -79,6 +82,9 @@ TEST(CompareStudy, EveryConfigurationAndVariantSeesTheSameDraws) {
   const StudySpec s = read_study_text(study, "compare.toml");
   EXPECT_EQ(s.baseline, 1u);
   const StudyResults r = run_study(s, find_base_scenario(s.base, "."), 2);
+  // In memory, per run: the stopping distance and the compared means only (runs.csv has every measure).
+  EXPECT_EQ(r.values.size(), r.size() * (1 + std::size(compared_measures)));
+  EXPECT_EQ(r.inputs.size(), 6u) << "the varied values once per draw";
   const auto rows = csv_rows(runs_csv(s, r));
   ASSERT_EQ(rows.size(), 1 + 6 * 3 * 2u);
   EXPECT_EQ(
@@ -138,7 +144,21 @@ TEST(CompareStudy, ResumedFromPartOfItsRunsWritesTheSameDirectory) {
   run_study(s, base, 3, resumed);
   EXPECT_EQ(runs_csv(s, resumed), runs_csv(s, whole));
   EXPECT_EQ(comparison_csv(s, compare_configurations(s, resumed)), comparison_csv(s, compare_configurations(s, whole)));
+  // Every file of the directory, runs.h5 to the byte, as --resume writes it over the stopped one.
+  const std::filesystem::path fresh = dir.string() + "-fresh";
+  std::filesystem::remove_all(fresh);
+  write_study(dir, true, s, base, resumed);
+  write_study(fresh, false, s, base, whole);
+  for (const char* name : {"runs.csv", "runs.h5", "comparison.csv", "verdict.txt", "report.html"}) {
+    const auto bytes = [&](const std::filesystem::path& d) {
+      std::ifstream in(d / name, std::ios::binary);
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_FALSE(bytes(fresh).empty()) << name;
+    EXPECT_EQ(bytes(dir), bytes(fresh)) << name;
+  }
   std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(fresh);
 }
 
 TEST(CompareStudy, RefusalsNameTheFileLineAndKey) {
