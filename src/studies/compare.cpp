@@ -73,7 +73,7 @@ std::string resolved_cell(const StudySpec& spec, const BaseScenario& base, const
 }  // namespace
 
 void check_compare_study(const StudySpec& spec, const BaseScenario& base) {
-  const std::vector<io::Node> draw = study_values(spec).front();
+  const std::vector<io::Node> draw = study_points(spec).front();
   std::vector<std::string> configurations;
   for (std::size_t c = 0; c < spec.configurations.size(); ++c) {
     configurations.push_back(resolved_cell(spec, base, draw, c, 0));

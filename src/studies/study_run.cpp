@@ -169,12 +169,9 @@ StudyResults in_memory_results() {
 
 StudyResults unfinished_results(const StudySpec& spec, bool streamed) {
   StudyResults r = in_memory_results();
-  std::vector<std::vector<io::Node>> inputs = study_values(spec);
-  const std::size_t runs = inputs.size();
+  r.inputs = study_points(spec);
   if (spec.kind == StudyKind::compare) {
-    // study_values repeats a draw for each cell; one copy serves them all.
     r.runs_per_input = cells_per_draw(spec);
-    for (std::size_t d = 0; d < spec.samples; ++d) r.inputs.push_back(std::move(inputs[d * r.runs_per_input]));
     for (std::size_t c = 0; c < r.runs_per_input; ++c) {
       const CompareCell cell = compare_cell(spec, c);
       r.cells.push_back(csv_field(spec.configurations[cell.configuration].name) + "," +
@@ -186,9 +183,8 @@ StudyResults unfinished_results(const StudySpec& spec, bool streamed) {
     };
     r.kept = {index("stopping_distance_m")};
     for (const ComparedMeasure& m : compared_measures) r.kept.push_back(index(m.measure));
-  } else {
-    r.inputs = std::move(inputs);
   }
+  const std::size_t runs = r.inputs.size() * r.runs_per_input;
   r.ends.resize(runs);
   r.values.resize(runs * r.kept.size());
   r.finished.resize(runs);

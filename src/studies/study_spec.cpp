@@ -275,6 +275,16 @@ SensitivityDesign sensitivity_design(const StudySpec& spec) {
 }
 
 std::vector<std::vector<Node>> study_values(const StudySpec& spec) {
+  std::vector<std::vector<Node>> points = study_points(spec);
+  if (spec.kind != StudyKind::compare) return points;
+  // A compare study's draw k is the same for every configuration and
+  // model variant: common random numbers, so differences are paired.
+  std::vector<std::vector<Node>> runs;
+  for (std::vector<Node>& draw : points) runs.insert(runs.end(), cells_per_draw(spec), draw);
+  return runs;
+}
+
+std::vector<std::vector<Node>> study_points(const StudySpec& spec) {
   std::vector<std::vector<Node>> runs;
   const std::size_t nv = spec.variables.size();
   if (spec.kind == StudyKind::sensitivity) {
@@ -286,14 +296,11 @@ std::vector<std::vector<Node>> study_values(const StudySpec& spec) {
     return runs;
   }
   if (spec.kind == StudyKind::monte_carlo || spec.kind == StudyKind::compare) {
-    // A compare study's draw k is the same for every configuration and
-    // model variant: common random numbers, so differences are paired.
-    const std::size_t each = spec.kind == StudyKind::compare ? cells_per_draw(spec) : 1;
-    runs.assign(spec.samples * each, std::vector<Node>(nv));
+    runs.assign(spec.samples, std::vector<Node>(nv));
     for (std::size_t j = 0; j < nv; ++j) {
       const StudyVariable& v = spec.variables[j];
       const std::vector<double> x = sample(v.distribution, spec.seed, j, spec.samples, spec.latin_hypercube);
-      for (std::size_t i = 0; i < runs.size(); ++i) runs[i][j] = drawn_value(v, x[i / each]);
+      for (std::size_t i = 0; i < runs.size(); ++i) runs[i][j] = drawn_value(v, x[i]);
     }
     return runs;
   }

@@ -179,6 +179,10 @@ SensitivityDesign sensitivity_design(const StudySpec& spec);
 
 // The varied values of every run: runs[i][j] is variable j's value in run i.
 std::vector<std::vector<io::Node>> study_values(const StudySpec& spec);
+// The same, once per point of the design: a compare study's draw, whose
+// values every configuration and model variant run with (study_values
+// repeats each for its cells_per_draw runs); any other study's run.
+std::vector<std::vector<io::Node>> study_points(const StudySpec& spec);
 
 // The study with every default written out (seed, samples, combine, …): study.resolved.toml.
 std::string resolved_study_toml(const StudySpec& spec, const std::string& base_source);
