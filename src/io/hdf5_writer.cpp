@@ -301,7 +301,26 @@ struct Hdf5Table::Open {
   hsize_t at = 0;  // rows written
 
   Open(const std::filesystem::path& path, hsize_t n)
-      : file(path, H5P_DEFAULT), space(H5Screate_simple(1, &n, nullptr), H5Sclose, "create a dataspace"), rows(n) {}
+      : file(path, small_cache()), space(H5Screate_simple(1, &n, nullptr), H5Sclose, "create a dataspace"), rows(n) {}
+
+  // Memory flat in the table's length (heaptrack, a 19,200-row runs.h5):
+  // the text values live in HDF5's global heap, whose collections stay in
+  // the metadata cache (up to 32 MiB by default), so it is kept to 1 MiB;
+  // each dataset's sieve buffer held a slab of its own, so there is none
+  // (the slabs go straight to the file); and write() empties HDF5's free lists.
+  static Handle small_cache() {
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access properties");
+    check(H5Pset_sieve_buf_size(fapl, 0), "switch off the sieve buffer");
+    H5AC_cache_config_t config;
+    config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+    check(H5Pget_mdc_config(fapl, &config), "read the metadata cache's settings");
+    config.set_initial_size = true;
+    config.initial_size = std::size_t{1} << 20;
+    config.min_size = std::size_t{1} << 18;
+    config.max_size = std::size_t{1} << 20;
+    check(H5Pset_mdc_config(fapl, &config), "size the metadata cache");
+    return fapl;
+  }
 };
 
 Hdf5Table::Hdf5Table(const std::filesystem::path& path, std::string_view group, const std::vector<Hdf5Column>& columns,
@@ -341,6 +360,7 @@ void Hdf5Table::write(const std::vector<Hdf5Column>& block) {
     }
   }
   o.at += n;
+  check(H5garbage_collect(), "free its free lists");
 }
 
 void Hdf5Table::finish(const std::vector<std::pair<std::string, std::string>>& texts) {

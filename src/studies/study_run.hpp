@@ -72,8 +72,8 @@ struct StudyResults {
   // Per run: 1 once run to its end (or read back for --resume). Bytes, not
   // vector<bool>'s shared bits: workers set their own runs' at once.
   std::vector<unsigned char> finished;
-  // runs.csv as the runs finish; null for a search's runs, whose every
-  // measure is kept (runs_csv writes them from memory).
+  // runs.csv as the runs finish, shared by copies; null for a search's
+  // runs, whose every measure is kept (runs_csv writes them from memory).
   std::shared_ptr<RunsTable> table;
 
   [[nodiscard]] std::size_t finished_count() const noexcept;
