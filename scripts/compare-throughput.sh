@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Compare-study throughput (README "Performance"): the shipped worked example,
-# scenarios/studies/class158-autumn-sander-vs-wsp.toml — 6 configurations × 2
-# model variants × 400 draws, 4,800 runs of the 2-car leaf-patch stop —
+# scenarios/studies/class158-autumn-sander-vs-wsp.toml — 6 configurations × 3
+# model variants × 400 draws, 7,200 runs of the 2-car leaf-patch stop —
 # run by `labrador study` on 2 threads, writing the whole output directory
-# (runs.csv, runs.h5, comparison.csv, verdict.txt, report). Target: under 60 s
-# on a 2-core machine.
+# (runs.csv, runs.h5, comparison.csv, verdict.txt, report). Target: 4,800
+# runs (6 × 2 × 400) under 60 s on a 2-core machine, so these 7,200 under 90 s.
 #
 #   bash scripts/compare-throughput.sh [LABRADOR] [THREADS]
 #
