@@ -192,11 +192,20 @@ StudyResults unfinished_results(const StudySpec& spec, bool streamed) {
   return r;
 }
 
-void record_run(StudyResults& r, std::size_t run, const StudyRow& row) {
+namespace {
+
+// Run `run`'s end reason and kept measures, and that it is finished.
+void keep_run(StudyResults& r, std::size_t run, const StudyRow& row) {
   r.ends[run] = row.end;
   for (std::size_t k = 0; k < r.kept.size(); ++k) r.values[run * r.kept.size() + k] = row.values[r.kept[k]];
-  if (r.table) r.table->add(run, row_text(r, run, row.end, row.values));
   r.finished[run] = 1;
+}
+
+}  // namespace
+
+void record_run(StudyResults& r, std::size_t run, const StudyRow& row) {
+  if (r.table) r.table->add(run, row_text(r, run, row.end, row.values));
+  keep_run(r, run, row);
 }
 
 io::LoadedScenario load_run(const StudySpec& spec, const BaseScenario& base, const std::vector<io::Node>& inputs,
@@ -286,9 +295,7 @@ void read_runs_table(const std::filesystem::path& file, const StudySpec& spec, S
       resume_error(file, number, "inputs differ from the study's run " + std::to_string(run), start);
     const StudyRow row = parse_row(std::string_view(line).substr(start.size()), r.measures.size(), file, number);
     from_file[run - 1] = 1;
-    const std::shared_ptr<RunsTable> table = std::exchange(r.table, nullptr);
-    record_run(r, run - 1, row);
-    r.table = table;
+    keep_run(r, run - 1, row);  // its row is copied from `file` (resume_from)
   }
   if (r.table) r.table->resume_from(file, std::move(from_file));
 }
