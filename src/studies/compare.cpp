@@ -10,16 +10,12 @@
 namespace labrador::studies {
 namespace {
 
-std::size_t measure_index(const StudyResults& r, std::string_view name) {
-  return static_cast<std::size_t>(std::find(r.measures.begin(), r.measures.end(), name) - r.measures.begin());
-}
-
-// Measure k of every draw of one configuration under one variant.
+// Kept measure k (StudyResults::kept_index) of every draw of one configuration under one variant.
 std::vector<double> draws_of(const StudySpec& spec, const StudyResults& r, std::size_t k, std::size_t configuration,
                              std::size_t model_variant) {
   std::vector<double> out(spec.samples);
   const std::size_t cell = model_variant * spec.configurations.size() + configuration;
-  for (std::size_t d = 0; d < spec.samples; ++d) out[d] = r.values[d * cells_per_draw(spec) + cell][k];
+  for (std::size_t d = 0; d < spec.samples; ++d) out[d] = r.row(d * cells_per_draw(spec) + cell)[k];
   return out;
 }
 
@@ -77,7 +73,7 @@ std::string resolved_cell(const StudySpec& spec, const BaseScenario& base, const
 }  // namespace
 
 void check_compare_study(const StudySpec& spec, const BaseScenario& base) {
-  const std::vector<io::Node> draw = study_values(spec).front();
+  const std::vector<io::Node> draw = study_points(spec).front();
   std::vector<std::string> configurations;
   for (std::size_t c = 0; c < spec.configurations.size(); ++c) {
     configurations.push_back(resolved_cell(spec, base, draw, c, 0));
@@ -116,7 +112,7 @@ void check_compare_study(const StudySpec& spec, const BaseScenario& base) {
 
 Comparison compare_configurations(const StudySpec& spec, const StudyResults& r) {
   Comparison out;
-  const std::size_t stopping = measure_index(r, "stopping_distance_m");
+  const std::size_t stopping = r.kept_index("stopping_distance_m");
   const std::size_t configurations = spec.configurations.size();
   std::vector<std::vector<double>> scores(spec.model_variants.size(), std::vector<double>(configurations));
   for (std::size_t v = 0; v < spec.model_variants.size(); ++v) {
@@ -136,7 +132,7 @@ Comparison compare_configurations(const StudySpec& spec, const StudyResults& r) 
         row.overrun_change = paired_proportion_difference(overruns(baseline, *spec.overrun_limit), over);
       }
       for (const ComparedMeasure& m : compared_measures)
-        row.means.push_back(mean_of(draws_of(spec, r, measure_index(r, m.measure), c, v)));
+        row.means.push_back(mean_of(draws_of(spec, r, r.kept_index(m.measure), c, v)));
       scores[v][c] = row.stopping.mean;
       out.rows.push_back(std::move(row));
     }
@@ -216,6 +212,18 @@ std::string verdict_text(const StudySpec& spec, const Comparison& c) {
   out += best.empty()
              ? "Shortest under every model variant: " + configuration_name(spec, rank.order.front().front()) + "\n"
              : "The shortest depends on the model variant.\n";
+  // A configuration's own value of a key a variant sets too is what ran in that cell.
+  std::string kept;
+  for (std::size_t v = 0; v < spec.model_variants.size(); ++v) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::vector<std::string> keys = keys_kept_by_configuration(spec, k, v);
+      if (keys.empty()) continue;
+      std::string list;
+      for (const std::string& key : keys) list += (list.empty() ? "" : ", ") + key;
+      kept += fmt::format("  {} under '{}': {}\n", configuration_name(spec, k), variant_name(spec, v), list);
+    }
+  }
+  if (!kept.empty()) out += "Run with the configuration's own value, not the model variant's:\n" + kept;
   out += "\nAgainst the baseline '" + configuration_name(spec, spec.baseline) +
          "' (paired difference of the mean stopping distance over the same draws):\n";
   for (std::size_t v = 0; v < spec.model_variants.size(); ++v) {

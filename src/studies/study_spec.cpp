@@ -1,5 +1,6 @@
 #include "studies/study_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -234,6 +235,22 @@ CompareCell compare_cell(const StudySpec& spec, std::size_t run) {
 
 std::size_t cells_per_draw(const StudySpec& spec) { return spec.configurations.size() * spec.model_variants.size(); }
 
+bool same_key(std::string_view a, std::string_view b) {
+  if (a.size() > b.size()) std::swap(a, b);
+  return b.starts_with(a) && (b.size() == a.size() || b[a.size()] == '.' || b[a.size()] == '[');
+}
+
+std::vector<std::string> keys_kept_by_configuration(const StudySpec& spec, std::size_t configuration,
+                                                    std::size_t model_variant) {
+  std::vector<std::string> out;
+  for (const io::Assignment& b : spec.model_variants[model_variant].set) {
+    for (const io::Assignment& a : spec.configurations[configuration].set) {
+      if (same_key(a.key, b.key) && std::find(out.begin(), out.end(), b.key) == out.end()) out.push_back(b.key);
+    }
+  }
+  return out;
+}
+
 double start_value(const StudyVariable& v) { return v.start.value_or(0.5 * (v.lower + v.upper)); }
 
 double round15(double x) { return std::stod(fmt::format("{:.15g}", x)); }
@@ -258,6 +275,16 @@ SensitivityDesign sensitivity_design(const StudySpec& spec) {
 }
 
 std::vector<std::vector<Node>> study_values(const StudySpec& spec) {
+  std::vector<std::vector<Node>> points = study_points(spec);
+  if (spec.kind != StudyKind::compare) return points;
+  // A compare study's draw k is the same for every configuration and
+  // model variant: common random numbers, so differences are paired.
+  std::vector<std::vector<Node>> runs;
+  for (std::vector<Node>& draw : points) runs.insert(runs.end(), cells_per_draw(spec), draw);
+  return runs;
+}
+
+std::vector<std::vector<Node>> study_points(const StudySpec& spec) {
   std::vector<std::vector<Node>> runs;
   const std::size_t nv = spec.variables.size();
   if (spec.kind == StudyKind::sensitivity) {
@@ -269,14 +296,11 @@ std::vector<std::vector<Node>> study_values(const StudySpec& spec) {
     return runs;
   }
   if (spec.kind == StudyKind::monte_carlo || spec.kind == StudyKind::compare) {
-    // A compare study's draw k is the same for every configuration and
-    // model variant: common random numbers, so differences are paired.
-    const std::size_t each = spec.kind == StudyKind::compare ? cells_per_draw(spec) : 1;
-    runs.assign(spec.samples * each, std::vector<Node>(nv));
+    runs.assign(spec.samples, std::vector<Node>(nv));
     for (std::size_t j = 0; j < nv; ++j) {
       const StudyVariable& v = spec.variables[j];
       const std::vector<double> x = sample(v.distribution, spec.seed, j, spec.samples, spec.latin_hypercube);
-      for (std::size_t i = 0; i < runs.size(); ++i) runs[i][j] = drawn_value(v, x[i / each]);
+      for (std::size_t i = 0; i < runs.size(); ++i) runs[i][j] = drawn_value(v, x[i]);
     }
     return runs;
   }

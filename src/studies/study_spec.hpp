@@ -139,6 +139,13 @@ struct CompareCell {
 CompareCell compare_cell(const StudySpec& spec, std::size_t run);
 // A compare study's runs of one draw: configurations × model variants.
 std::size_t cells_per_draw(const StudySpec& spec);
+// The keys of model variant `model_variant` that configuration
+// `configuration` sets itself: in that cell the configuration's value is run
+// (it is applied after the variant), as the verdict says (docs/compare.md).
+std::vector<std::string> keys_kept_by_configuration(const StudySpec& spec, std::size_t configuration,
+                                                    std::size_t model_variant);
+// Whether keys `a` and `b` set one value: equal, or one a table or an array holding the other.
+bool same_key(std::string_view a, std::string_view b);
 
 // The base scenario's document and where it came from.
 struct BaseScenario {
@@ -173,6 +180,10 @@ SensitivityDesign sensitivity_design(const StudySpec& spec);
 
 // The varied values of every run: runs[i][j] is variable j's value in run i.
 std::vector<std::vector<io::Node>> study_values(const StudySpec& spec);
+// The same, once per point of the design: a compare study's draw, whose
+// values every configuration and model variant run with (study_values
+// repeats each for its cells_per_draw runs); any other study's run.
+std::vector<std::vector<io::Node>> study_points(const StudySpec& spec);
 
 // The study with every default written out (seed, samples, combine, …): study.resolved.toml.
 std::string resolved_study_toml(const StudySpec& spec, const std::string& base_source);
