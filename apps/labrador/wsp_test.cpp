@@ -15,8 +15,8 @@
 
 #include "io/document_reader.hpp"
 #include "io/file_text.hpp"
-#include "io/o.outputdirectory.hpp"
-#include "io/o.scenarioloader.hpp"
+#include "io/output_directory.hpp"
+#include "io/scenario_loader.hpp"
 #include "io/toml_document.hpp"
 #include "simulation/summary.hpp"
 #include "studies/batch.hpp"
@@ -37,7 +37,7 @@ std::string num(double x, const char* format = "%.6g") {
 }
 
 studies::WspTestSpec read_spec(const std::string& path) {
-  const std::string text = io::read_o.scenariofile_text(path);
+  const std::string text = io::read_scenario_file_text(path);
   const io::Node root = io::parse_toml_document(text, path);
   studies::WspTestSpec spec;
   std::vector<io::InputProblem> problems;
@@ -152,7 +152,7 @@ std::string report(const std::string& scenario, const std::vector<WspTestCaseRes
 
 int wsp_test_command(const WspTestOptions& o) {
   const studies::WspTestSpec spec = read_spec(o.criteria);
-  io::check_o.outputdirectory(o.output, o.force);
+  io::check_output_directory(o.output, o.force);
   const io::LoadedScenario base = load(o.scenario);
   const std::size_t wheelsets = base.model.vehicles.front().wheelset_count;
   const std::vector<studies::WspTestCase> cases = studies::wsp_test_cases(spec.programme, base.model.initial_speed);
@@ -181,9 +181,9 @@ int wsp_test_command(const WspTestOptions& o) {
 
   const std::string table = csv(judged, base.model.wheelsets.size());
   const std::string html = report(o.scenario, judged, passed);
-  io::write_directory(
-      o.output, o.force,
-      {{"wsp-test.csv", [&](std::ostream& o) { o << table; }}, {"report.html", [&](std::ostream& o) { o << html; }}});
+  io::write_directory(o.output, o.force,
+                      {{"wsp-test.csv", [&](std::ostream& out) { out << table; }},
+                       {"report.html", [&](std::ostream& out) { out << html; }}});
   if (!o.quiet || !passed) {
     for (const WspTestCaseResult& r : judged) {
       for (const std::string& f : r.failures) std::cout << r.test_case.name << ": " << f << "\n";

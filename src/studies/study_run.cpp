@@ -220,7 +220,7 @@ io::LoadedScenario load_run(const StudySpec& spec, const BaseScenario& base, con
   } catch (const io::InputError& e) {
     std::vector<io::InputProblem> problems = e.problems();
     for (io::InputProblem& p : problems) {
-      p.problem = "run " + std::to_string(index + 1) + ": " + p.problem;
+      p.problem = "run " + std::to_string(index + 1) + (p.problem.empty() ? "" : ": " + p.problem);
       // A key the base scenario does not know is the study file's mistake, at its [[vary]]'s `key`.
       for (const StudyVariable& v : spec.variables) {
         if (p.key == v.key && !v.origin.file.empty()) {

@@ -92,10 +92,10 @@ def main():
         for name, produced in FIGURES.items():
             if not (work / produced).is_file():
                 sys.exit(f"tutorial: the run made no {produced}, shown as figures/{name}")
-            if not (tutorial.parent / "figures" / name).is_file():
-                sys.exit(f"tutorial: docs/figures/{name} is missing (scripts/tutorial-figures.sh makes it)")
             if figures:
                 shutil.copyfile(work / produced, figures / name)
+            if not (tutorial.parent / "figures" / name).is_file():
+                sys.exit(f"tutorial: docs/figures/{name} is missing (scripts/tutorial-figures.sh makes it)")
         print(f"tutorial: {ran} blocks ran")
 
 
