@@ -307,7 +307,6 @@ test('a list-valued key and a second key can be swept', async () => {
   await page.fill('.sweep-values', '40 mph, 60 mph');
   await page.fill('.sweep-key2', 'train.units');
   await page.fill('.sweep-values2', '1, 2');
-  const started = Date.now();
   await page.click('.run-sweep');
   await page.waitForFunction(() => document.querySelector('#sweep').dataset.sweeps === '3' && /^done/.test(document.querySelector('.sweep-status').textContent), null, { timeout: 120000 });
   const labels = await page.locator('.sweep-list li').allTextContents();
@@ -315,8 +314,16 @@ test('a list-valued key and a second key can be swept', async () => {
   assert.match(labels[2], /train\.units = 2/);
   await page.fill('.sweep-key2', '');
   await page.fill('.sweep-values2', '');
-  // Kept with the session.
-  await savedAfter(started);
+  // Kept with the session: the save that has all three, finished (an
+  // earlier save, while the two-key sweep ran, has fewer).
+  const savedSweeps = () => page.evaluate(async () => {
+    const { loadSession } = await import('/assets/session.js');
+    return ((await loadSession())?.sweeps ?? []).filter((w) => w.result.status === 'done').length;
+  });
+  for (const until = Date.now() + 60000; (await savedSweeps()) !== 3;) {
+    assert.ok(Date.now() < until, 'the three sweeps are saved within a minute');
+    await page.waitForTimeout(100);
+  }
   await page.reload();
   await page.waitForSelector('body[data-ready=true]');
   assert.equal(await page.getAttribute('#sweep', 'data-sweeps'), '3');
