@@ -5,6 +5,8 @@
 #include <limits>
 #include <random>
 
+#include "studies/study_run.hpp"
+
 namespace labrador::studies {
 namespace {
 
@@ -13,16 +15,10 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 // The rail as far as any stop of the programme reaches [m].
 constexpr double programme_length = 4000.0;
 
-std::string number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
-
 std::string wet(double mu0, double from, double to) {
-  std::string s = "{condition=\"wet\", mu0=" + number(mu0);
-  if (from > 0.0) s += ", from=\"" + number(from) + " m\"";
-  if (to > 0.0) s += ", to=\"" + number(to) + " m\"";
+  std::string s = "{condition=\"wet\", mu0=" + number_text(mu0);
+  if (from > 0.0) s += ", from=\"" + number_text(from) + " m\"";
+  if (to > 0.0) s += ", to=\"" + number_text(to) + " m\"";
   return s + "}";
 }
 
@@ -102,7 +98,7 @@ std::vector<io::Assignment> wsp_test_edits(const WspTestProgramme& p, const WspT
   const WspTestDraw d = wsp_test_draw(p, c, run, wheelsets_per_vehicle);
   const double low = d.low_mu0;
   std::vector<io::Assignment> edits;
-  edits.push_back(edit("environment.initial_speed", "\"" + number(c.speed) + " m/s\""));
+  edits.push_back(edit("environment.initial_speed", "\"" + number_text(c.speed) + " m/s\""));
   edits.push_back(edit("environment.brake_demand", "{demand=\"" + c.demand + "\"}"));
   edits.push_back(edit("environment.adhesion", adhesion_segments(p, c.adhesion, low)));
   // What adhesion utilisation needs, at a coarse interval.
@@ -113,7 +109,7 @@ std::vector<io::Assignment> wsp_test_edits(const WspTestProgramme& p, const WspT
   if (!d.diameter_errors.empty()) {
     std::string errors = "[";
     for (std::size_t k = 0; k < d.diameter_errors.size(); ++k)
-      errors += (k == 0 ? "" : ", ") + number(d.diameter_errors[k]);
+      errors += (k == 0 ? "" : ", ") + number_text(d.diameter_errors[k]);
     edits.push_back(edit("train.all_vehicles.wsp.diameter_errors", errors + "]"));
   }
   return edits;
