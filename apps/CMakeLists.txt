@@ -33,11 +33,13 @@ target_link_libraries(labrador_serve PRIVATE labrador_server labrador_studies CL
 target_compile_definitions(labrador_serve PRIVATE LABRADOR_VERSION="${PROJECT_VERSION}"
                                                   LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
 # The same CLI with the search studies, which `labrador study` hands
-# optimisation and calibration studies to.
+# optimisation and calibration studies to, and with the WSP plug-in host,
+# which labrador hands any command on a plug-in scenario to (dlopen needs a
+# dynamically linked program).
 add_executable(labrador_study_cli ${app_sources})
 set_target_properties(labrador_study_cli PROPERTIES OUTPUT_NAME labrador-study RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(labrador_study_cli PRIVATE labrador CLI11::CLI11 labrador_warnings)
-target_compile_definitions(labrador_study_cli PRIVATE LABRADOR_WITH_SEARCH LABRADOR_VERSION="${PROJECT_VERSION}"
+target_link_libraries(labrador_study_cli PRIVATE labrador labrador_plugin_host CLI11::CLI11 labrador_warnings)
+target_compile_definitions(labrador_study_cli PRIVATE LABRADOR_WITH_SEARCH LABRADOR_WITH_PLUGINS LABRADOR_VERSION="${PROJECT_VERSION}"
                                                       LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
 # labrador needs them: building labrador builds them too.
 add_dependencies(labrador_cli labrador_serve labrador_study_cli)
@@ -46,7 +48,7 @@ add_dependencies(labrador_cli labrador_serve labrador_study_cli)
 if(LABRADOR_MPI)
   add_executable(labrador_mpi_cli ${app_sources})
   set_target_properties(labrador_mpi_cli PROPERTIES OUTPUT_NAME labrador-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-  target_link_libraries(labrador_mpi_cli PRIVATE labrador labrador_mpi CLI11::CLI11 labrador_warnings)
-  target_compile_definitions(labrador_mpi_cli PRIVATE LABRADOR_WITH_MPI LABRADOR_WITH_SEARCH LABRADOR_VERSION="${PROJECT_VERSION}"
+  target_link_libraries(labrador_mpi_cli PRIVATE labrador labrador_mpi labrador_plugin_host CLI11::CLI11 labrador_warnings)
+  target_compile_definitions(labrador_mpi_cli PRIVATE LABRADOR_WITH_MPI LABRADOR_WITH_SEARCH LABRADOR_WITH_PLUGINS LABRADOR_VERSION="${PROJECT_VERSION}"
                                                      LABRADOR_GIT_DESCRIBE="${LABRADOR_GIT_DESCRIBE}")
 endif()

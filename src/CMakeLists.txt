@@ -25,6 +25,9 @@ labrador_layer(labrador_core core)
 labrador_layer(labrador_environment environment DEPS labrador_core)
 labrador_layer(labrador_driver driver DEPS labrador_core)
 labrador_layer(labrador_wheelset wheelset DEPS labrador_environment)
+# The plug-in WSP controllers' C ABI (include/labrador/wsp_controller.h), for
+# plug-ins as much as for labrador.
+target_include_directories(labrador_wheelset PUBLIC ${PROJECT_SOURCE_DIR}/include)
 labrador_layer(labrador_vehicle vehicle DEPS labrador_wheelset)
 labrador_layer(labrador_train train DEPS labrador_vehicle)
 # All five, for what sits above them.
@@ -56,6 +59,9 @@ target_sources(labrador_io PRIVATE ${embedded_cpp})
 target_link_libraries(labrador_io PRIVATE labrador_hdf5)
 
 find_package(Threads REQUIRED)
+# Loading WSP plug-ins (dlopen) and guarding their calls: only in the
+# dynamically linked programs, labrador-study and the Python module.
+labrador_layer(labrador_plugin_host plugin_host DEPS labrador_wheelset ${CMAKE_DL_LIBS} Threads::Threads)
 # The search studies, optimisation and calibration (docs/studies.md), are a
 # target of their own: NLopt's derivative-free methods and pagmo2's NSGA-II
 # need shared libraries (Debian ships NLopt and TBB no other way), which

@@ -21,8 +21,12 @@
 #include "io/results.hpp"
 #include "studies/batch.hpp"
 #include "stop_signals.hpp"
+#include "wheelset/wsp_plugin.hpp"
 #ifdef LABRADOR_WITH_MPI
 #include "mpi/study_mpi.hpp"
+#endif
+#ifdef LABRADOR_WITH_PLUGINS
+#include "plugin_host/wsp_plugin_host.hpp"
 #endif
 
 namespace {
@@ -49,6 +53,10 @@ int main(int argc, char** argv) {
   exec_mpi_build_under_mpi_launcher(argv);
 #endif
   studies::keep_freed_memory();
+#ifdef LABRADOR_WITH_PLUGINS
+  // A WSP plug-in's failed call, crash or hang ends the run with exit 3 (docs/wsp.md).
+  plugin_host::install_wsp_plugin_guard(run_failed);
+#endif
   CLI::App app{"labrador — passenger-train braking under low wheel–rail adhesion (LABRADOR model)"};
   app.set_version_flag("--version", version_text());
   app.require_subcommand(1);
@@ -81,6 +89,18 @@ int main(int argc, char** argv) {
   } catch (const io::OutputError& e) {
     std::cerr << "labrador: " << e.what() << "\n";
     return bad_input;
+  } catch (const WspPluginHostNeeded& e) {
+    // A WSP plug-in scenario: the same command in labrador-study, which can load it.
+#ifndef LABRADOR_WITH_PLUGINS
+    try {
+      hand_over("labrador-study", argv);
+    } catch (const io::OutputError& failed) {
+      std::cerr << "labrador: " << failed.what() << "\n";
+      return bad_input;
+    }
+#endif
+    std::cerr << "labrador: internal error: " << e.what() << "\n";
+    return internal_error;
   } catch (const std::exception& e) {
     std::cerr << "labrador: internal error: " << e.what() << "\n";
     return internal_error;

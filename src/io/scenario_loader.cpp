@@ -1,6 +1,7 @@
 #include "io/scenario_loader.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <sstream>
 
 #include "io/document_reader.hpp"
@@ -112,6 +113,21 @@ const Node* locate_compiled(const Node& root, const ScenarioSpec& spec, const Tr
   return locate(root, path);
 }
 
+// wsp.plugin is relative to the scenario file (docs/wsp.md "Plug-in
+// controllers"); a scenario not read from a file takes it from the working
+// directory.
+void resolve_plugin_paths(Scenario& sc, const std::string& source) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(source, ec)) return;
+  const fs::path dir = fs::absolute(source, ec).parent_path();
+  for (VehicleParams& v : sc.train.vehicles) {
+    if (!v.wsp.plugin.empty() && fs::path(v.wsp.plugin).is_relative()) {
+      v.wsp.plugin = (dir / v.wsp.plugin).lexically_normal().string();
+    }
+  }
+}
+
 LoadedScenario load(const Node& root, const std::string& source) {
   std::vector<InputProblem> problems;
   if (!root.is_table()) {
@@ -122,6 +138,7 @@ LoadedScenario load(const Node& root, const std::string& source) {
   read_table(root, "", spec, problems);
   TrainSources sources;
   Scenario sc = expand(spec, problems, &sources);
+  resolve_plugin_paths(sc, source);
   require_train(root, problems);
   // A file with very many problems (a hostile one) is reported without compiling it.
   constexpr std::size_t max_problems_before_compile = 50;

@@ -326,6 +326,31 @@ void compile_vehicles(const Scenario& sc, Model& m, Problems& found) {
 
 }  // namespace
 
+// docs/wsp.md "Plug-in controllers": each plug-in vehicle's library through
+// the host's loader (once per file), and its create() tried on the first
+// channel with the options, so that a refusal is bad input, before any run.
+void compile_wsp_plugins(Model& m, Problems& found) {
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    VehicleModel& vm = m.vehicles[vi];
+    if (vm.wsp.controller != WspController::plugin) continue;
+    const std::string path = indexed("train.vehicles", vi) + ".wsp.";
+    try {
+      vm.wsp_plugin = load_wsp_plugin({vm.wsp.plugin});
+    } catch (const WspPluginHostNeeded&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      found.push_back({path + "plugin", e.what(), ""});
+      continue;
+    }
+    WspPluginInstances trial;
+    trial.resize(m.channel_count);
+    std::string error;
+    if (!trial.create(vm.wsp_plugin, wsp_plugin_channel(m, vi, vm.first_channel), vm.wsp.plugin_options, error)) {
+      found.push_back({path + "plugin_options", error, ""});
+    }
+  }
+}
+
 Model compile(const Scenario& sc) {
   Model m;
   Problems found;
@@ -413,6 +438,7 @@ Model compile(const Scenario& sc) {
     const std::vector<ScenarioProblem> limits = resource_limit_problems(m);
     found.insert(found.end(), limits.begin(), limits.end());
   }
+  compile_wsp_plugins(m, found);
   if (!found.empty()) throw ScenarioError(std::move(found));
   // Four wheelsets side by side where the processor has AVX2 (simulation/step.cpp).
   m.lane_width = __builtin_cpu_supports("avx2") ? lanes::lane_width : 1;

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "environment/brake_demand.hpp"
 #include "environment/segment_map.hpp"
 #include "simulation/scenario.hpp"
+#include "wheelset/wsp_plugin.hpp"
 #include "train/train.hpp"
 #include "vehicle/vehicle.hpp"
 #include "wheelset/dynamic_brake.hpp"
@@ -37,8 +39,9 @@ struct VehicleModel {
   std::size_t channel_count = 0;
   DynamicBrakeParams dynamic_brake;
   WspParams wsp;
-  std::uint64_t wsp_sample_steps = 1;     // controller sample period in steps
-  double valve_force_per_pressure = 0.0;  // wsp.valves: brake force at the rail per Pa above the threshold [N/Pa]
+  std::uint64_t wsp_sample_steps = 1;           // controller sample period in steps
+  double valve_force_per_pressure = 0.0;        // wsp.valves: brake force at the rail per Pa above the threshold [N/Pa]
+  std::shared_ptr<const WspPlugin> wsp_plugin;  // wsp.controller = "plugin": the loaded library
   LoadTransferParams load_transfer;
   double bogie_spacing = 0.0;  // L of the pitch balance [m]
   double wheelbase = 0.0;      // w of the pitch balance [m]
@@ -117,6 +120,15 @@ struct Model {
     if (channel >= vm.first_channel && channel < vm.first_channel + vm.channel_count) return v;
   }
   return 0;
+}
+
+// A plug-in channel of `vehicle` as its create() sees it (labrador/wsp_controller.h).
+[[nodiscard]] inline labrador_wsp_channel_info wsp_plugin_channel(const Model& m, std::size_t vehicle,
+                                                                  std::size_t channel) noexcept {
+  const VehicleModel& vm = m.vehicles[vehicle];
+  return {static_cast<std::uint32_t>(channel), static_cast<std::uint32_t>(vehicle),
+          static_cast<std::uint32_t>(vm.wheelset_count / vm.channel_count),
+          static_cast<double>(vm.wsp_sample_steps) * m.time_step, ""};
 }
 
 // Whether a WSP channel acts on a dynamic brake: its vehicle has one and one

@@ -20,7 +20,7 @@ enum class EndReason { standstill, time_limit, distance_limit, non_finite, cance
 
 struct RunResult {
   EndReason reason = EndReason::standstill;
-  std::string failure;  // for non_finite: time, wheelset and quantity
+  std::string failure;  // for non_finite: time, wheelset and quantity; for cancelled: a failed WSP plug-in, if one was
   State final_state;
   RunStatistics statistics;
   std::vector<RunEvent> events;  // in time order

@@ -48,7 +48,9 @@ bool Simulation::step() {
     return false;
   }
   State& s = r_.final_state;
+  if (plugin_failed()) return false;
   const StepResult result = labrador::step(m_, inputs_, s, out_);
+  if (plugin_failed()) return false;
   if (result.status == StepStatus::non_finite) {
     std::ostringstream msg;
     msg << "the run became non-finite at t = " << s.time << " s: " << result.quantity;
@@ -85,6 +87,14 @@ ExternalInputs& Simulation::inputs() {
 void Simulation::run_until(double time, double position) {
   const double half_step = 0.5 * m_.time_step;
   while (r_.final_state.time < time - half_step && r_.final_state.position < position && step()) {}
+}
+
+bool Simulation::plugin_failed() {
+  if (!r_.final_state.wsp_plugins.failed()) return false;
+  r_.reason = EndReason::cancelled;
+  r_.failure = r_.final_state.wsp_plugins.failure();
+  finished_ = true;
+  return true;
 }
 
 void Simulation::cancel() noexcept {

@@ -44,6 +44,9 @@ class Simulation {
 
  private:
   void sample();
+  // A WSP plug-in's call failed (wheelset/wsp_plugin.hpp): the run ends
+  // there, cancelled, with its message as the failure.
+  bool plugin_failed();
 
   const Model& m_;
   RunOptions options_;

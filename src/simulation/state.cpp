@@ -23,6 +23,16 @@ State initial_state(const Model& m) {
   s.adhesion_map.cells_per_metre = 1.0 / m.conditioning.resolution;
   s.adhesion_map.length = m.map_cells;
   s.adhesion_map.cells.reserve(m.map_cells);  // untouched until a wheelset writes there
+  s.wsp_plugins.resize(m.channel_count);
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    const VehicleModel& v = m.vehicles[vi];
+    for (std::size_t c = v.first_channel; v.wsp_plugin && c < v.first_channel + v.channel_count; ++c) {
+      std::string error;
+      if (!s.wsp_plugins.create(v.wsp_plugin, wsp_plugin_channel(m, vi, c), v.wsp.plugin_options, error)) {
+        s.wsp_plugins.fail(error);
+      }
+    }
+  }
   return s;
 }
 

@@ -15,6 +15,7 @@
 #include "wheelset/sander.hpp"
 #include "wheelset/wheelset.hpp"
 #include "wheelset/wsp.hpp"
+#include "wheelset/wsp_plugin.hpp"
 
 namespace labrador {
 
@@ -34,6 +35,7 @@ struct State {
   std::vector<AirSupplyState> air;              // per vehicle, wsp.valves: its supply reservoir
   std::vector<SanderState> sanders;             // per fitted sander
   AdhesionMapState adhesion_map;                // what the wheelsets have left on the rail head
+  WspPluginInstances wsp_plugins;               // per WSP channel, wsp.controller = "plugin": the plug-in's state
 };
 
 struct StepOutputs {
@@ -58,7 +60,8 @@ struct StepOutputs {
   std::vector<WheelsetOutputs> wheelsets;
 };
 
-// Initial conditions of paper §3.1: ẋ(0) = ẋ0, θ̇(0) = ẋ0/R, brakes released.
+// Initial conditions of paper §3.1: ẋ(0) = ẋ0, θ̇(0) = ẋ0/R, brakes released;
+// each plug-in channel's create() (a refusal is a fault: wsp_plugin.hpp).
 State initial_state(const Model& m);
 StepOutputs make_step_outputs(const Model& m);
 

@@ -70,10 +70,17 @@ void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
     for (std::size_t j = vm.first_wheelset; j < end;) {
       const std::size_t c = m.wheelsets[j].wsp_channel;
       WspSample x{-1.0, -1e9, -1e9, 0.0, s.reference_speed[vi]};
-      for (; j < end && m.wheelsets[j].wsp_channel == c; ++j) {
+      labrador_wsp_sample in;  // wsp.controller = "plugin" only
+      std::uint32_t k = 0;
+      for (; j < end && m.wheelsets[j].wsp_channel == c; ++j, ++k) {
         const WheelsetModel& wm = m.wheelsets[j];
         const double wheel_speed = measured_wheel_speed(wm, s.wheelsets[j]);
         const double acceleration = (wheel_speed - s.sampled_wheel_speed[j]) / period;
+        if (vm.wsp_plugin && k < LABRADOR_WSP_MAX_WHEELSETS) {
+          in.wheel_speed[k] = wheel_speed;
+          in.wheel_acceleration[k] = acceleration;
+          in.friction_demand[k] = out.friction_force_demand[j];  // the last step's: allocation comes after
+        }
         x.slide = std::max(x.slide, out.wsp_slide[j]);
         x.wheel_acceleration = std::max(x.wheel_acceleration, acceleration);
         x.excess_deceleration = std::max(x.excess_deceleration, reference_acceleration - acceleration);
@@ -82,6 +89,15 @@ void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
         const double R = wm.wheel.radius;
         x.adhesion_force += (w.friction_torque + w.dynamic_torque) / R + wm.wheel.inertia * acceleration / (R * R);
         s.sampled_wheel_speed[j] = wheel_speed;
+      }
+      if (vm.wsp_plugin && vm.wsp.enabled) {
+        // labrador/wsp_controller.h: the plug-in's sample, through its function pointer.
+        in.time = s.time;
+        in.reference_speed = s.reference_speed[vi];
+        in.reference_acceleration = reference_acceleration;
+        in.brake_demand = out.brake_demand;
+        in.wheelset_count = std::min<std::uint32_t>(k, LABRADOR_WSP_MAX_WHEELSETS);
+        x.plugin_command = wsp_plugin_sample(*vm.wsp_plugin, vm.wsp.plugin_budget, c, in, s.wsp_plugins);
       }
       wsp_channel_update(vm.wsp, x, period, s.wsp[c]);
     }

@@ -194,6 +194,9 @@ void wsp_channel_update(const WspParams& p, const WspSample& x, double period, W
     case WspController::peak_seeking:
       s.command = p.enabled ? peak_seeking_update(p.peak_seeking, x, period, s) : WspValve::apply;
       break;
+    case WspController::plugin:
+      s.command = p.enabled ? x.plugin_command : WspValve::apply;
+      break;
   }
   if (p.valves.enabled) fitted_monitor_update(p.valves, x, period, s);
   if (s.command == WspValve::dump) s.dump_time += period;

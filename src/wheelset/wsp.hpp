@@ -30,6 +30,7 @@
 #pragma once
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "core/fields.hpp"
@@ -74,6 +75,9 @@ struct WspParams {
   SlipDecelerationParams slip_deceleration;
   PeakSeekingParams peak_seeking;
   WspValveParams valves;
+  std::string plugin;          // controller = "plugin": its shared library, relative to the scenario file
+  std::string plugin_options;  // given to its create() for each channel
+  double plugin_budget = 1.0;  // wall time one call may take [s]
 };
 
 template <class V>
@@ -133,6 +137,21 @@ void visit(V& v, WspParams& p) {
                            "docs/wsp.md §3.3"});
   v.table(p.valves,
           {"valves", Dimension::dimensionless, "Valves, brake cylinders and air as fitted", "docs/wsp.md §2"});
+  v.text(p.plugin, {"plugin", Dimension::dimensionless,
+                    "controller = \"plugin\": the shared library, relative to the scenario file",
+                    "user; docs/wsp.md \"Plug-in controllers\""});
+  v.check(p.controller != WspController::plugin || !p.plugin.empty(), "plugin",
+          "a shared library (wsp.plugin = \"path.so\") with controller = \"plugin\"");
+  v.check(p.controller == WspController::plugin || p.plugin.empty(), "plugin",
+          "no plug-in unless controller = \"plugin\"");
+  v.text(p.plugin_options, {"plugin_options", Dimension::dimensionless,
+                            "Options text given to the plug-in's create() for each channel", "user"});
+  v.quantity(p.plugin_budget,
+             {"plugin_budget", Dimension::time,
+              "Wall time one plug-in call may take before the run is abandoned (hang guard; generous for a loaded "
+              "machine: a controller's sample takes microseconds)",
+              "choice, docs/wsp.md \"Plug-in controllers\""},
+             between(1e-4, 60.0, "a sample must end well within seconds"));
   v.check(!p.valves.enabled || p.slip_deceleration.refill_hold < p.valves.safety_timer, "slip_deceleration.refill_hold",
           "a re-fill hold shorter than valves.safety_timer");
   v.check(!p.valves.enabled || p.slip_deceleration.max_hold < p.valves.safety_timer, "slip_deceleration.max_hold",
@@ -177,11 +196,12 @@ struct WspState {
 
 // What a channel's controller sees at a sample.
 struct WspSample {
-  double slide = 0.0;                // largest slide of its wheels [1]
-  double wheel_acceleration = 0.0;   // largest surface acceleration of its wheels over the period [m/s²]
-  double excess_deceleration = 0.0;  // largest surface deceleration beyond the reference's [m/s²]
-  double adhesion_force = 0.0;       // estimated from torques and wheel acceleration, summed [N]
-  double reference_speed = 0.0;      // [m/s]
+  double slide = 0.0;                         // largest slide of its wheels [1]
+  double wheel_acceleration = 0.0;            // largest surface acceleration of its wheels over the period [m/s²]
+  double excess_deceleration = 0.0;           // largest surface deceleration beyond the reference's [m/s²]
+  double adhesion_force = 0.0;                // estimated from torques and wheel acceleration, summed [N]
+  double reference_speed = 0.0;               // [m/s]
+  WspValve plugin_command = WspValve::apply;  // controller = "plugin": its command this sample (step.cpp)
 };
 
 // Wheel slide measured against the reference speed; 0 at standstill.

@@ -9,7 +9,9 @@
 //     microprocessor WSP describe (docs/wsp.md §3.2);
 //   - peak_seeking: tracks a target slide that climbs while the estimated
 //     adhesion force still rises with slide and falls once it drops: the
-//     creep-force-slope idea of the re-adhesion literature (docs/wsp.md §3.3).
+//     creep-force-slope idea of the re-adhesion literature (docs/wsp.md §3.3);
+//   - plugin: a supplier's controller in a shared library (wsp_plugin.hpp),
+//     called through a function pointer from step.cpp.
 #pragma once
 
 #include "core/fields.hpp"
@@ -17,13 +19,14 @@
 
 namespace labrador {
 
-enum class WspController { paper, slip_deceleration, peak_seeking };
+enum class WspController { paper, slip_deceleration, peak_seeking, plugin };
 
 inline constexpr Choice<WspController> wsp_controller_choices[] = {
     {"paper", WspController::paper, "the paper's two-state controller (§3.6)"},
     {"slip_deceleration", WspController::slip_deceleration,
      "slip, deceleration and jerk thresholds with hold, dump and stepped re-fill"},
     {"peak_seeking", WspController::peak_seeking, "tracks the slide at the adhesion peak (creep-force slope)"},
+    {"plugin", WspController::plugin, "a shared library with labrador's C ABI, named by wsp.plugin (docs/wsp.md)"},
 };
 
 struct SlipDecelerationParams {
