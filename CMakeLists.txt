@@ -142,6 +142,8 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(apps)
+# The example WSP plug-in and a scenario that uses it, in build/examples/wsp-plugin/.
+add_subdirectory(examples/wsp-plugin)
 if(LABRADOR_PYTHON)
   add_subdirectory(python)
 endif()
