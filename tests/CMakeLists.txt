@@ -23,6 +23,24 @@ labrador_tests(test_simulation DIRS simulation DEPS labrador_studies)
 labrador_tests(test_io DIRS io cli DEPS labrador_studies labrador_hdf5)
 labrador_tests(test_studies DIRS studies DEPS labrador_search)
 
+# WSP plug-ins that misbehave (plugins/faulty_wsp.c), for cli/wsp_plugin_test.cpp,
+# and the example plug-in, run through labrador (which hands them to labrador-study).
+function(faulty_wsp_plugin name)
+  add_library(${name} MODULE plugins/faulty_wsp.c)
+  set_target_properties(${name} PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  add_dependencies(test_io ${name})
+endfunction()
+faulty_wsp_plugin(faulty_wsp)
+faulty_wsp_plugin(faulty_wsp_abi99 FAULTY_ABI_VERSION=99u)
+faulty_wsp_plugin(faulty_wsp_no_entry FAULTY_NO_ENTRY)
+faulty_wsp_plugin(faulty_wsp_no_sample FAULTY_NO_SAMPLE)
+target_compile_definitions(test_io PRIVATE LABRADOR_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins"
+                                           LABRADOR_EXAMPLE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/examples/wsp-plugin")
+add_dependencies(test_io slip_deceleration_wsp labrador_study_cli)
+
 # labrador-test-non-finite: the CLI built with a fault (cli/non_finite_fault.hpp)
 # that makes every run end non-finite, for the tests of that path (exit 3,
 # nothing written). A test build, beside labrador: the shipped one has no such
