@@ -7,7 +7,7 @@ pybind11_add_module(labrador_python ${python_sources})
 set(labrador_package_dir ${PROJECT_BINARY_DIR}/python/labrador)
 set_target_properties(labrador_python PROPERTIES OUTPUT_NAME _labrador LIBRARY_OUTPUT_DIRECTORY ${labrador_package_dir})
 target_include_directories(labrador_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(labrador_python PRIVATE labrador Python3::NumPy labrador_warnings)
+target_link_libraries(labrador_python PRIVATE labrador labrador_plugin_host Python3::NumPy labrador_warnings)
 # HDF5 as a shared library (the CLI's archive is not position-independent).
 set_target_properties(labrador_python PROPERTIES LABRADOR_SHARED_HDF5 ON)
 

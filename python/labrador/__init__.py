@@ -20,10 +20,10 @@ import os
 import warnings
 
 from . import _labrador as _core
-from ._labrador import Result, Scenario, ScenarioError
+from ._labrador import Result, Scenario, ScenarioError, WspSample
 
 __all__ = ["Result", "Scenario", "ScenarioError", "ScenarioWarning", "Simulation", "StudyResult", "Summary", "load", "run",
-           "run_many", "study", "params", "presets", "library"]
+           "run_many", "study", "params", "presets", "library", "WspSample"]
 
 
 class ScenarioWarning(UserWarning):
@@ -208,14 +208,20 @@ class Simulation(_core.Simulation):
     set_brake_demand(m/s² | None), set_friction_brake_demand(N | list | None),
     set_wsp_release(bool | list | None), set_sanding_request(bool | list | None).
     See docs/python.md "Step by step".
+
+    wsp_controller, a callable(sample) -> "apply" | "hold" | "dump", is the WSP
+    controller of every channel (every vehicle's WSP on), called at each
+    controller sample with a WspSample: the fields a C plug-in gets
+    (docs/wsp.md "Plug-in controllers"). An exception it raises ends the run
+    and is raised by step() or run_until().
     """
 
     _views = ("angular_speed", "friction_torque", "creepage", "wheel_rail_force", "force_per_load", "adhesion",
               "wheel_load", "wsp_slide", "friction_brake_demand", "dynamic_brake_demand", "wsp_releasing",
               "sanding_request", "sander_laying")
 
-    def __init__(self, scenario=None, outputs=None):
-        super().__init__(load(scenario, outputs))
+    def __init__(self, scenario=None, outputs=None, wsp_controller=None):
+        super().__init__(load(scenario, outputs), wsp_controller)
         # Made once: each is a live view, so reading one per step costs an attribute lookup.
         for name in self._views:
             setattr(self, name, self._view(name))

@@ -1,7 +1,7 @@
 # Type stubs for the labrador package (docs/python.md): the public API of
 # __init__.py and the compiled classes it re-exports from _labrador.
 import os
-from typing import Any, Iterable, Optional, Sequence, Union
+from typing import Any, Callable, Iterable, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -53,9 +53,23 @@ class Result:
 FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]
 
+class WspSample:
+    """One WSP controller sample of a channel (labrador/wsp_controller.h's fields); SI units."""
+    channel: int  # 0-based
+    vehicle: int  # 0-based
+    sample_period: float  # [s]
+    time: float  # [s]
+    reference_speed: float  # [m/s]
+    reference_acceleration: float  # [m/s²]
+    brake_demand: float  # [m/s²]
+    wheel_speed: Tuple[float, ...]  # per wheelset of the channel [m/s]
+    wheel_acceleration: Tuple[float, ...]  # [m/s²]
+    friction_demand: Tuple[float, ...]  # [N]
+
 class Simulation:
     """A run stepped from Python; its result equals run()'s when no input is set."""
-    def __init__(self, scenario: ScenarioLike = None, outputs: Optional[Iterable[str]] = None) -> None: ...
+    def __init__(self, scenario: ScenarioLike = None, outputs: Optional[Iterable[str]] = None,
+                 wsp_controller: Optional[Callable[["WspSample"], Union[str, int]]] = None) -> None: ...
     def step(self) -> bool: ...  # one time step; False once the run has ended
     def run_until(self, t: float = ..., x: float = ...) -> bool: ...  # C++ loop, without the GIL
     def cancel(self) -> None: ...

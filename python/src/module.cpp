@@ -6,6 +6,8 @@
 #include "io/param_reference.hpp"
 #include "io/scenario_library.hpp"
 #include "io/scenario_loader.hpp"
+#include "plugin_host/wsp_plugin_host.hpp"
+#include "python_wsp.hpp"
 #include "result.hpp"
 #include "scenario_binding.hpp"
 #include "simulation_binding.hpp"
@@ -51,6 +53,11 @@ PYBIND11_MODULE(_labrador, m) {
   python::bind_scenario(m);
   python::bind_result(m);
   python::bind_simulation(m);
+  python::bind_wsp_controller(m);
+  // Scenarios with wsp.controller = "plugin" load their C plug-in here too; a
+  // failed call ends the run and raises (python_wsp.hpp), with no guard
+  // against a crash or a call that never returns (labrador-study has one).
+  set_wsp_plugin_loader(&plugin_host::load_wsp_plugin_library);
   python::bind_study(m);
   m.def("run", &python::run_one, py::arg("scenario"), "Runs a Scenario to its end, without the GIL");
   m.def("run_many", &python::run_many, py::arg("scenarios"), py::arg("threads") = 0,

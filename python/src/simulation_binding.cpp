@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include "io/scenario_loader.hpp"
+#include "python_wsp.hpp"
 #include "result.hpp"
 #include "simulation/signals.hpp"
 #include "simulation/simulation.hpp"
@@ -19,11 +20,14 @@ namespace {
 
 // The scenario is owned here so that the Model the Simulation refers to lives
 // as long as it; neither moves after construction (pybind11 holds it by pointer).
+// With a Python WSP controller, the scenario's vehicles call it (python_wsp.hpp).
 struct SteppedRun {
-  explicit SteppedRun(const io::LoadedScenario& s) : scenario(s), sim(scenario.model) {}
+  SteppedRun(const io::LoadedScenario& s, py::object wsp_controller)
+      : controller(std::move(wsp_controller)), scenario(controller.installed(s)), sim(scenario.model) {}
   SteppedRun(const SteppedRun&) = delete;
   SteppedRun& operator=(const SteppedRun&) = delete;
 
+  PythonWspController controller;
   io::LoadedScenario scenario;
   Simulation sim;
 };
@@ -106,15 +110,24 @@ void set_overrides(std::vector<std::optional<T>>& slots, const py::object& value
 
 void bind_simulation(py::module_& m) {
   py::class_<SteppedRun>(m, "Simulation", "A run stepped from Python: see labrador.Simulation")
-      .def(py::init<const io::LoadedScenario&>(), py::arg("scenario"))
+      .def(py::init<const io::LoadedScenario&, py::object>(), py::arg("scenario"),
+           py::arg("wsp_controller") = py::none())
       .def(
-          "step", [](SteppedRun& r) { return r.sim.step(); },
+          "step",
+          [](SteppedRun& r) {
+            const bool more = r.sim.step();
+            r.controller.raise_if_failed(r.sim.progress());
+            return more;
+          },
           "Advances one time step; False once the run has ended (standstill, a limit, non-finite)")
       .def(
           "run_until",
           [](SteppedRun& r, double t, double x) {
-            const py::gil_scoped_release no_gil;
-            r.sim.run_until(t, x);
+            {
+              const py::gil_scoped_release no_gil;
+              r.sim.run_until(t, x);
+            }
+            r.controller.raise_if_failed(r.sim.progress());
             return !r.sim.finished();
           },
           py::arg("t") = std::numeric_limits<double>::infinity(),
