@@ -34,6 +34,7 @@ Simulation::Simulation(const Model& m, const RunOptions& options)
     initial_outputs(m, r_.final_state, out_);
   }
   sample();
+  plugin_failed();  // a plug-in channel's create() refused
 }
 
 void Simulation::sample() {
@@ -48,7 +49,6 @@ bool Simulation::step() {
     return false;
   }
   State& s = r_.final_state;
-  if (plugin_failed()) return false;
   const StepResult result = labrador::step(m_, inputs_, s, out_);
   if (plugin_failed()) return false;
   if (result.status == StepStatus::non_finite) {

@@ -50,6 +50,30 @@ void reference_speed_stage(const Model& m, State& s, double dt) noexcept {
   }
 }
 
+// labrador/wsp_controller.h: the sample of the plug-in channel whose first
+// wheelset is `first`, and its command, through the plug-in's function
+// pointer. Apart from wsp_stage, whose loop the built-in controllers run.
+[[gnu::noinline]] WspValve plugin_sample(const Model& m, std::size_t vi, std::size_t first, double period,
+                                         double reference_acceleration, State& s, const StepOutputs& out) noexcept {
+  const VehicleModel& vm = m.vehicles[vi];
+  const std::size_t c = m.wheelsets[first].wsp_channel;
+  const std::size_t end = vm.first_wheelset + vm.wheelset_count;
+  labrador_wsp_sample in{};
+  in.time = s.time;
+  in.reference_speed = s.reference_speed[vi];
+  in.reference_acceleration = reference_acceleration;
+  in.brake_demand = out.brake_demand;
+  for (std::size_t j = first; j < end && m.wheelsets[j].wsp_channel == c && j - first < LABRADOR_WSP_MAX_WHEELSETS;
+       ++j) {
+    const double wheel_speed = measured_wheel_speed(m.wheelsets[j], s.wheelsets[j]);
+    in.wheel_speed[in.wheelset_count] = wheel_speed;
+    in.wheel_acceleration[in.wheelset_count] = (wheel_speed - s.sampled_wheel_speed[j]) / period;
+    in.friction_demand[in.wheelset_count] = out.friction_force_demand[j];  // the last step's: allocation comes after
+    ++in.wheelset_count;
+  }
+  return wsp_plugin_sample(*vm.wsp_plugin, vm.wsp.plugin_budget, c, in, s.wsp_plugins);
+}
+
 // §2.7, §3.6: each WSP channel samples the largest slide and wheel
 // acceleration of its wheelsets (and, for the library's controllers, the
 // deceleration beyond the reference's and the adhesion force estimated from
@@ -67,20 +91,16 @@ void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
     s.sampled_reference_speed[vi] = s.reference_speed[vi];
     // A channel's wheelsets follow one another (one per wheelset or per
     // bogie, compile.cpp), and every channel has some: one pass over them.
+    const bool plugin = vm.wsp_plugin && vm.wsp.enabled;
     for (std::size_t j = vm.first_wheelset; j < end;) {
       const std::size_t c = m.wheelsets[j].wsp_channel;
       WspSample x{-1.0, -1e9, -1e9, 0.0, s.reference_speed[vi]};
-      labrador_wsp_sample in;  // wsp.controller = "plugin" only
-      std::uint32_t k = 0;
-      for (; j < end && m.wheelsets[j].wsp_channel == c; ++j, ++k) {
+      // Before the loop below moves the sampled wheel speeds on.
+      if (plugin) x.plugin_command = plugin_sample(m, vi, j, period, reference_acceleration, s, out);
+      for (; j < end && m.wheelsets[j].wsp_channel == c; ++j) {
         const WheelsetModel& wm = m.wheelsets[j];
         const double wheel_speed = measured_wheel_speed(wm, s.wheelsets[j]);
         const double acceleration = (wheel_speed - s.sampled_wheel_speed[j]) / period;
-        if (vm.wsp_plugin && k < LABRADOR_WSP_MAX_WHEELSETS) {
-          in.wheel_speed[k] = wheel_speed;
-          in.wheel_acceleration[k] = acceleration;
-          in.friction_demand[k] = out.friction_force_demand[j];  // the last step's: allocation comes after
-        }
         x.slide = std::max(x.slide, out.wsp_slide[j]);
         x.wheel_acceleration = std::max(x.wheel_acceleration, acceleration);
         x.excess_deceleration = std::max(x.excess_deceleration, reference_acceleration - acceleration);
@@ -89,15 +109,6 @@ void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
         const double R = wm.wheel.radius;
         x.adhesion_force += (w.friction_torque + w.dynamic_torque) / R + wm.wheel.inertia * acceleration / (R * R);
         s.sampled_wheel_speed[j] = wheel_speed;
-      }
-      if (vm.wsp_plugin && vm.wsp.enabled) {
-        // labrador/wsp_controller.h: the plug-in's sample, through its function pointer.
-        in.time = s.time;
-        in.reference_speed = s.reference_speed[vi];
-        in.reference_acceleration = reference_acceleration;
-        in.brake_demand = out.brake_demand;
-        in.wheelset_count = std::min<std::uint32_t>(k, LABRADOR_WSP_MAX_WHEELSETS);
-        x.plugin_command = wsp_plugin_sample(*vm.wsp_plugin, vm.wsp.plugin_budget, c, in, s.wsp_plugins);
       }
       wsp_channel_update(vm.wsp, x, period, s.wsp[c]);
     }

@@ -132,7 +132,8 @@ void WspPluginInstances::fail(std::string message) {
 WspValve wsp_plugin_sample(const WspPlugin& plugin, double budget, std::size_t channel, const labrador_wsp_sample& in,
                            WspPluginInstances& instances) noexcept {
   if (instances.failed()) return WspValve::apply;
-  std::array<char, 512> error{};
+  std::array<char, 512> error;  // not cleared: 512 bytes a call
+  error[0] = '\0';
   labrador_wsp_output out{LABRADOR_WSP_APPLY};
   WspPluginCall* call = slot.call;
   const std::int64_t budget_ns = static_cast<std::int64_t>(budget * 1e9);
