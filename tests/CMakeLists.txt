@@ -19,7 +19,7 @@ endfunction()
 
 labrador_tests(test_core DIRS core DEPS labrador_core)
 labrador_tests(test_modules DIRS environment train vehicle wheelset driver DEPS labrador_modules)
-labrador_tests(test_simulation DIRS simulation DEPS labrador_studies)
+labrador_tests(test_simulation DIRS simulation DEPS labrador_studies labrador_plugin_host)
 labrador_tests(test_io DIRS io cli DEPS labrador_studies labrador_hdf5)
 labrador_tests(test_studies DIRS studies DEPS labrador_search)
 
@@ -40,6 +40,9 @@ faulty_wsp_plugin(faulty_wsp_no_sample FAULTY_NO_SAMPLE)
 target_compile_definitions(test_io PRIVATE LABRADOR_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins"
                                            LABRADOR_EXAMPLE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/examples/wsp-plugin")
 add_dependencies(test_io slip_deceleration_wsp labrador_study_cli)
+# no_allocation_test.cpp steps the example plug-in's scenario.
+target_compile_definitions(test_simulation PRIVATE LABRADOR_EXAMPLE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/examples/wsp-plugin")
+add_dependencies(test_simulation slip_deceleration_wsp)
 
 # labrador-test-non-finite: the CLI built with a fault (cli/non_finite_fault.hpp)
 # that makes every run end non-finite, for the tests of that path (exit 3,

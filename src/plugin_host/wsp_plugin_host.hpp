@@ -14,8 +14,9 @@
 //
 // The guard (install_wsp_plugin_guard): a call that fails (wsp_plugin.hpp),
 // crashes (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT on the calling thread) or
-// does not return within its budget (a watchdog thread, started with the
-// first plug-in, looks every 10 ms at each thread's call) prints a message
+// does not return within its budget (a watchdog thread looks every 10 ms at
+// each thread's call; it and the signal handlers start with the first
+// plug-in loaded, so a program that loads none is as before) prints a message
 // naming the plug-in, the channel and the time, and ends the process with
 // `exit_code` before any output is written — output directories are swapped
 // into place whole (io/output_directory.hpp), so none is left half-written.

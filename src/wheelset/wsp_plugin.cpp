@@ -91,6 +91,28 @@ WspPluginInstances& WspPluginInstances::operator=(WspPluginInstances&& other) no
   return *this;
 }
 
+WspPluginInstances::WspPluginInstances(const WspPluginInstances& other)
+    : states_(other.states_.size(), nullptr), owners_(other.owners_.size()), failure_(other.failure_) {
+  other.refuse_copy_of_states();
+}
+
+WspPluginInstances& WspPluginInstances::operator=(const WspPluginInstances& other) {
+  if (this != &other) {
+    other.refuse_copy_of_states();
+    destroy_all();
+    states_.assign(other.states_.size(), nullptr);
+    owners_.assign(other.owners_.size(), nullptr);
+    failure_ = other.failure_;
+  }
+  return *this;
+}
+
+void WspPluginInstances::refuse_copy_of_states() const {
+  for (const void* state : states_) {
+    if (state != nullptr) throw std::logic_error("a run with WSP plug-in states cannot be copied");
+  }
+}
+
 WspPluginInstances::~WspPluginInstances() { destroy_all(); }
 
 void WspPluginInstances::destroy_all() noexcept {

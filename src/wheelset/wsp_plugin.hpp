@@ -71,14 +71,17 @@ using WspPluginFaultHandler = void (*)(const std::string& message);
 void set_wsp_plugin_fault_handler(WspPluginFaultHandler handler) noexcept;
 
 // The plug-in states of one run's channels, made by each channel's `create`
-// and given back to its `destroy`; a channel without a plug-in has none.
+// and given back to its `destroy`; a channel without a plug-in has none. A
+// plug-in's state cannot be copied, so a State is copied (a benchmark's
+// restart, without allocating) only while it holds none: else
+// std::logic_error.
 class WspPluginInstances {
  public:
   WspPluginInstances() = default;
   WspPluginInstances(WspPluginInstances&& other) noexcept;
   WspPluginInstances& operator=(WspPluginInstances&& other) noexcept;
-  WspPluginInstances(const WspPluginInstances&) = delete;
-  WspPluginInstances& operator=(const WspPluginInstances&) = delete;
+  WspPluginInstances(const WspPluginInstances& other);
+  WspPluginInstances& operator=(const WspPluginInstances& other);
   ~WspPluginInstances();
 
   // Sized for `channels` channels, none with a plug-in yet.
@@ -97,6 +100,7 @@ class WspPluginInstances {
 
  private:
   void destroy_all() noexcept;
+  void refuse_copy_of_states() const;
 
   std::vector<void*> states_;
   std::vector<std::shared_ptr<const WspPlugin>> owners_;  // per channel, null without a plug-in

@@ -6,6 +6,8 @@
 #include <new>
 
 #include "io/embedded_files.hpp"
+#include "io/scenario_loader.hpp"
+#include "plugin_host/wsp_plugin_host.hpp"
 #include "simulation/step.hpp"
 #include "support/scenarios.hpp"
 
@@ -57,6 +59,17 @@ constexpr const char* every_system =
 
 TEST(NoAllocation, StepAllocatesNothingWithEveryLowAdhesionSystemAtWork) {
   const auto s = testing::load(every_system);
+  StepStatus status = StepStatus::running;
+  EXPECT_EQ(steps_allocating(s, status), 0);
+  EXPECT_EQ(status, StepStatus::standstill);
+}
+
+TEST(NoAllocation, StepAllocatesNothingWithAWspPlugin) {
+  // The example plug-in (examples/wsp-plugin/) on every channel: the call's checks allocate nothing.
+  set_wsp_plugin_loader(&plugin_host::load_wsp_plugin_library);
+  const auto s = io::load_scenario_file(std::string(LABRADOR_EXAMPLE_PLUGIN_DIR) + "/example-wsp-plugin.toml");
+  set_wsp_plugin_loader(nullptr);
+  ASSERT_TRUE(s.model.vehicles.front().wsp_plugin);
   StepStatus status = StepStatus::running;
   EXPECT_EQ(steps_allocating(s, status), 0);
   EXPECT_EQ(status, StepStatus::standstill);
