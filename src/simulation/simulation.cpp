@@ -34,6 +34,7 @@ Simulation::Simulation(const Model& m, const RunOptions& options)
     initial_outputs(m, r_.final_state, out_);
   }
   sample();
+  plugin_failed();  // a plug-in channel's create() refused
 }
 
 void Simulation::sample() {
@@ -49,6 +50,7 @@ bool Simulation::step() {
   }
   State& s = r_.final_state;
   const StepResult result = labrador::step(m_, inputs_, s, out_);
+  if (plugin_failed()) return false;
   if (result.status == StepStatus::non_finite) {
     std::ostringstream msg;
     msg << "the run became non-finite at t = " << s.time << " s: " << result.quantity;
@@ -85,6 +87,14 @@ ExternalInputs& Simulation::inputs() {
 void Simulation::run_until(double time, double position) {
   const double half_step = 0.5 * m_.time_step;
   while (r_.final_state.time < time - half_step && r_.final_state.position < position && step()) {}
+}
+
+bool Simulation::plugin_failed() {
+  if (!r_.final_state.wsp_plugins.failed()) return false;
+  r_.reason = EndReason::cancelled;
+  r_.failure = r_.final_state.wsp_plugins.failure();
+  finished_ = true;
+  return true;
 }
 
 void Simulation::cancel() noexcept {
