@@ -1,6 +1,7 @@
 # Writes a C++ source holding files as (relative path, bytes):
-#   default         every *.toml under ROOT (scenarios/), and the measured runs
-#                   of its studies (studies/*.csv) → io::embedded_files()
+#   default         every *.toml under ROOT (scenarios/: scenarios, studies and
+#                   the WSP test programmes of wsp-tests/), and the measured
+#                   runs of its studies (studies/*.csv) → io::embedded_files()
 #   -DKIND=web      the page's files under ROOT (web/, cmake/web_assets.cmake)
 #                   → server::web_files()
 if(KIND STREQUAL "web")
@@ -12,8 +13,6 @@ if(KIND STREQUAL "web")
   set(type "io::EmbeddedFile")
 else()
   file(GLOB_RECURSE files RELATIVE ${ROOT} ${ROOT}/*.toml ${ROOT}/studies/*.csv)
-  # The WSP test programme's criteria are read by `labrador wsp-test --criteria`, not a scenario.
-  list(FILTER files EXCLUDE REGEX "^wsp-tests/")
   list(SORT files)
   set(header "io/embedded_files.hpp")
   set(ns "labrador::io")

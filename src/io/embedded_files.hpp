@@ -2,8 +2,8 @@
 //
 // Every scenario file under scenarios/ (the built-in default scenario, the
 // train presets, the library and its studies, with the measured runs those
-// calibrate against) is embedded at build time by cmake/embed_files.cmake, so
-// the executable needs no installed data files.
+// calibrate against, and the WSP test programmes) is embedded at build time
+// by cmake/embed_files.cmake, so the executable needs no installed data files.
 #pragma once
 
 #include <optional>

@@ -68,7 +68,8 @@ LibraryEntry entry_of(const EmbeddedFile& f) {
 std::vector<LibraryEntry> library_entries() {
   std::vector<LibraryEntry> entries;
   for (const EmbeddedFile& f : embedded_files()) {
-    if (f.path.ends_with(".toml")) entries.push_back(entry_of(f));
+    // wsp-tests/ holds test programmes (`labrador wsp-test --criteria`), not scenarios.
+    if (f.path.ends_with(".toml") && !f.path.starts_with("wsp-tests/")) entries.push_back(entry_of(f));
   }
   // Presets, scenarios (the default first), validation cases, benchmarks.
   std::sort(entries.begin(), entries.end(), [](const LibraryEntry& a, const LibraryEntry& b) {

@@ -143,6 +143,54 @@ std::string polyline(const Frame& f, const std::vector<double>& x, const std::ve
   return pts;
 }
 
+// A legend's line of `colour` and its label, the text's baseline at y.
+std::string legend_entry(double x, double y, const char* colour, const std::string& label) {
+  return fmt::format(
+      "<line x1=\"{0}\" x2=\"{1}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"{3}\" stroke-width=\"3\"/>"
+      "<text x=\"{4}\" y=\"{5:.1f}\" font-size=\"11\">{6}</text>\n",
+      x, x + 18, y - 4, colour, x + 23, y, escaped(label));
+}
+
+// Where a legend's entries go along the top of the frame, right-aligned,
+// in as many rows as they need: per entry its x and its row.
+struct LegendSlot {
+  double x = 0.0;
+  int row = 0;
+};
+std::vector<LegendSlot> legend_layout(const std::vector<std::string>& labels) {
+  const double room = width - left - right - 12;
+  std::vector<LegendSlot> slots;
+  std::vector<double> row_width{0.0};
+  for (const std::string& l : labels) {
+    const double w = std::round(30 + 6.5 * static_cast<double>(l.size()));
+    if (row_width.back() > 0 && row_width.back() + w > room) row_width.push_back(0.0);
+    slots.push_back({row_width.back(), static_cast<int>(row_width.size()) - 1});
+    row_width.back() += w;
+  }
+  // Right-aligned: each row ends at the frame's right edge.
+  for (LegendSlot& s : slots) s.x += width - right - 4 - row_width[static_cast<std::size_t>(s.row)];
+  return slots;
+}
+int legend_rows(const std::vector<std::string>& labels) {
+  const std::vector<LegendSlot> slots = legend_layout(labels);
+  return slots.empty() ? 0 : slots.back().row + 1;
+}
+
+// A legend along the top of the frame, on a white ground.
+std::string legend_row(const std::vector<std::string>& labels, const std::vector<const char*>& colours) {
+  const std::vector<LegendSlot> slots = legend_layout(labels);
+  if (slots.empty()) return {};
+  double from = width;
+  for (const LegendSlot& s : slots) from = std::min(from, s.x);
+  std::string out =
+      fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\" fill-opacity=\"0.85\"/>\n",
+                  from - 4, top + 2, width - right - from + 2, 4 + 15 * legend_rows(labels));
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    out += legend_entry(slots[k].x, top + 15 + 15 * slots[k].row, colours[k], labels[k]);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string svg_histogram(const std::vector<double>& values, std::size_t bins, const Axes& axes,
@@ -199,13 +247,9 @@ std::string svg_cdfs(const std::vector<Series>& series, const Axes& axes, std::o
     const char* colour = series.size() == 1 ? ink : palette[k % std::size(palette)];
     f.add(fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>\n", polyline(f, sx, sy),
                       colour));
-    if (series[k].label.empty()) continue;
     // The legend, top left inside the frame, one line per series.
-    const double ly = top + 14 + 15 * static_cast<double>(k);
-    f.add(
-        fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"{3}\" stroke-width=\"3\"/>"
-                    "<text x=\"{4}\" y=\"{5:.1f}\" font-size=\"11\">{6}</text>\n",
-                    left + 8, left + 26, ly - 4, colour, left + 31, ly, escaped(series[k].label)));
+    if (!series[k].label.empty())
+      f.add(legend_entry(left + 8, top + 14 + 15 * static_cast<double>(k), colour, series[k].label));
   }
   f.marker(marker);
   return f.done();
@@ -301,6 +345,73 @@ std::string svg_band(const std::vector<double>& x, const std::vector<double>& y,
   for (std::size_t i = 0; i < x.size(); ++i) {
     f.add(fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"{}\"/>\n", f.px(x[i]), f.py(y[i]), ink));
   }
+  return f.done();
+}
+
+std::string svg_lines(const std::vector<double>& x, const std::vector<Series>& lines, const Axes& axes,
+                      std::optional<double> y_floor) {
+  Range rx, ry;
+  for (const double e : x) rx.add(e);
+  for (const Series& s : lines) {
+    for (const double e : s.values) ry.add(e);
+  }
+  // The floor is the axis' bottom, unless the data go clearly below it (a slip a little below 0 stays off).
+  if (y_floor && !(ry.lo < *y_floor - 0.05 * (ry.hi - *y_floor))) ry.lo = *y_floor;
+  if (y_floor) ry.add(*y_floor);
+  std::vector<std::string> labels;
+  std::vector<const char*> colours;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    labels.push_back(lines[k].label);
+    colours.push_back(lines.size() == 1 ? ink : palette[k % std::size(palette)]);
+  }
+  // Head room for the legend's rows.
+  const int rows = lines.size() > 1 ? legend_rows(labels) : 0;
+  if (std::isfinite(ry.hi)) ry.add(ry.hi + 0.1 * rows * (ry.hi - ry.lo));
+  Frame f(rx, ry, axes);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    f.add(fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>\n",
+                      polyline(f, x, lines[k].values), colours[k]));
+  }
+  if (rows > 0) f.add(legend_row(labels, colours));
+  return f.done();
+}
+
+std::string svg_states(const std::vector<double>& x, const std::vector<Series>& rows,
+                       const std::vector<std::string>& states, const Axes& axes) {
+  // State 0 blank; the last red, the one before amber, … (release; hold, dump).
+  constexpr const char* from_last[] = {"#c0392b", "#f0a500", "#7d3c98", "#2e86c1"};
+  const std::size_t n_states = std::min(states.size(), std::size(from_last) + 1);
+  const auto colour = [&](long state) { return from_last[n_states - 1 - static_cast<std::size_t>(state)]; };
+  Range rx;
+  for (const double e : x) rx.add(e);
+  const auto n = static_cast<double>(std::max<std::size_t>(1, rows.size()));
+  // One strip per row and one more for the legend.
+  Frame f(rx, {0.0, n + 1.0}, axes, false);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const double y0 = f.py(n - static_cast<double>(k) - 0.1);
+    const double y1 = f.py(n - static_cast<double>(k) - 0.9);
+    const std::vector<double>& v = rows[k].values;
+    // Each run of one state from x[i] to the next sample's x.
+    for (std::size_t i = 0; i + 1 < x.size() && i < v.size();) {
+      const long state = std::isfinite(v[i]) ? std::lround(v[i]) : 0;
+      std::size_t j = i + 1;
+      while (j + 1 < x.size() && j < v.size() && std::isfinite(v[j]) && std::lround(v[j]) == state) ++j;
+      if (state > 0 && static_cast<std::size_t>(state) < n_states) {
+        f.add(fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\"/>\n",
+                          f.px(x[i]), y0, std::max(0.5, f.px(x[j]) - f.px(x[i])), y1 - y0, colour(state)));
+      }
+      i = j;
+    }
+    f.add(fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\" font-size=\"11\">{}</text>\n", left - 6,
+                      (y0 + y1) / 2 + 4, escaped(rows[k].label)));
+  }
+  std::vector<std::string> labels;
+  std::vector<const char*> swatches;
+  for (std::size_t s = 1; s < n_states; ++s) {
+    labels.push_back(states[s]);
+    swatches.push_back(colour(static_cast<long>(s)));
+  }
+  f.add(legend_row(labels, swatches));
   return f.done();
 }
 

@@ -57,6 +57,18 @@ std::string svg_tornado(const std::vector<Bar>& bars, double base, const Axes& a
 std::string svg_band(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& lower,
                      const std::vector<double>& upper, const Axes& axes);
 
+// Lines y_k(x) over one x (time series), told apart by colour and named in
+// a legend along the top of the frame; `y_floor`, if given, is the y axis'
+// bottom (0 for speeds and pressures) unless the data go clearly below it.
+std::string svg_lines(const std::vector<double>& x, const std::vector<Series>& lines, const Axes& axes,
+                      std::optional<double> y_floor = std::nullopt);
+
+// One strip per row of `rows` (top to bottom in the order given), coloured
+// along x by its integer state (values[i] rounded, 0 ≤ state < states.size()),
+// state 0 left blank; the states named in a legend.
+std::string svg_states(const std::vector<double>& x, const std::vector<Series>& rows,
+                       const std::vector<std::string>& states, const Axes& axes);
+
 // Points (x, y), NaN left out.
 std::string svg_scatter(const std::vector<double>& x, const std::vector<double>& y, const Axes& axes);
 

@@ -2,9 +2,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <random>
 
+#include "io/document_reader.hpp"
+#include "io/embedded_files.hpp"
+#include "io/file_text.hpp"
+#include "io/input_error.hpp"
+#include "io/toml_document.hpp"
 #include "studies/study_run.hpp"
 
 namespace labrador::studies {
@@ -62,6 +68,32 @@ io::Assignment edit(const std::string& key, const std::string& value) {
 }
 
 }  // namespace
+
+WspTestSpec read_wsp_test_spec(const std::string& name_or_path) {
+  const std::string shipped = "wsp-tests/" + name_or_path + ".toml";
+  const std::optional<std::string_view> embedded =
+      std::filesystem::exists(name_or_path) ? std::nullopt : io::find_embedded_file(shipped);
+  if (!embedded && !std::filesystem::exists(name_or_path)) {
+    std::string names;
+    for (const io::EmbeddedFile& f : io::embedded_files()) {
+      if (!f.path.starts_with("wsp-tests/")) continue;
+      names += (names.empty() ? "" : ", ") + std::string(f.path.substr(10, f.path.size() - 15));
+    }
+    io::InputProblem p;
+    p.file = name_or_path;
+    p.problem = "no such file, nor a built-in test programme of that name";
+    p.expected = "a test programme file, or a built-in one: " + names;
+    throw io::InputError({p});
+  }
+  const std::string source = embedded ? "scenarios/" + shipped + " (built in)" : name_or_path;
+  const std::string text = embedded ? std::string(*embedded) : io::read_scenario_file_text(name_or_path);
+  const io::Node root = io::parse_toml_document(text, source);
+  WspTestSpec spec;
+  std::vector<io::InputProblem> problems;
+  io::read_table(root, "", spec, problems);
+  if (!problems.empty()) throw io::InputError(std::move(problems));
+  return spec;
+}
 
 std::vector<WspTestCase> wsp_test_cases(const WspTestProgramme& p, double max_speed) {
   std::vector<WspTestCase> cases;

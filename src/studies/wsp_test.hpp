@@ -106,6 +106,12 @@ void visit(V& v, WspTestSpec& s) {
   v.table(s.criteria, {"criteria", Dimension::dimensionless, "Pass/fail criteria", "EN 15595"});
 }
 
+// The programme and criteria named `name_or_path`: a file, or else a
+// shipped one by name ("en15595", scenarios/wsp-tests/en15595.toml, compiled
+// into the binary), so that the default needs no working directory. Throws
+// io::InputError naming the file, key and value.
+WspTestSpec read_wsp_test_spec(const std::string& name_or_path);
+
 enum class WspTestAdhesion { dry, constant, sudden_change, patches };
 
 struct WspTestCase {

@@ -47,11 +47,13 @@ json to_json(const toml::node& n) {
 json json_of(std::string_view toml_text) { return to_json(toml::parse(toml_text)); }
 
 // Every scenario file of the library (scenarios/, presets included; the
-// study files of scenarios/studies/ are not scenarios).
+// study files of scenarios/studies/ and the WSP test programmes of
+// scenarios/wsp-tests/ are not scenarios).
 std::vector<EmbeddedFile> scenario_files() {
   std::vector<EmbeddedFile> files;
   for (const EmbeddedFile& f : embedded_files()) {
-    if (f.path.ends_with(".toml") && !f.path.starts_with("studies/")) files.push_back(f);
+    if (f.path.ends_with(".toml") && !f.path.starts_with("studies/") && !f.path.starts_with("wsp-tests/"))
+      files.push_back(f);
   }
   return files;
 }
