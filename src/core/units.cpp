@@ -137,6 +137,10 @@ constexpr Unit pressure_rate_units[] = {
     {"kPa/s", 1.0e3, 1.0},
     {"bar/s", 1.0e5, 1.0},
 };
+constexpr Unit jerk_units[] = {
+    {"m/s³", 1.0, 1.0},
+    {"m/s3", 1.0, 1.0},
+};
 constexpr Unit dimensionless_units[] = {
     {"%", 1.0, 100.0},
 };
@@ -166,8 +170,9 @@ constexpr Dimension dimension_list[] = {
     Dimension::linear_density,
     Dimension::volume,
     Dimension::pressure_rate,
+    Dimension::jerk,
 };
-static_assert(std::size(dimension_list) == static_cast<std::size_t>(Dimension::pressure_rate) + 1);
+static_assert(std::size(dimension_list) == static_cast<std::size_t>(Dimension::jerk) + 1);
 
 // The symbols of a table, for accepted_units().
 template <std::size_t N>
@@ -197,6 +202,7 @@ constexpr auto frequency_symbols = symbols_of(frequency_units);
 constexpr auto linear_density_symbols = symbols_of(linear_density_units);
 constexpr auto volume_symbols = symbols_of(volume_units);
 constexpr auto pressure_rate_symbols = symbols_of(pressure_rate_units);
+constexpr auto jerk_symbols = symbols_of(jerk_units);
 // "1" stands for a bare number; "1 in N" for the ratio form.
 constexpr std::string_view dimensionless_symbols[] = {"1", "%"};
 constexpr std::string_view gradient_symbols[] = {"1", "%", "‰", "permille", "1 in N"};
@@ -252,6 +258,8 @@ std::span<const Unit> units_of(Dimension dim) noexcept {
       return volume_units;
     case Dimension::pressure_rate:
       return pressure_rate_units;
+    case Dimension::jerk:
+      return jerk_units;
   }
   return {};
 }
@@ -534,6 +542,8 @@ std::string_view si_unit(Dimension dim) noexcept {
       return "m³";
     case Dimension::pressure_rate:
       return "Pa/s";
+    case Dimension::jerk:
+      return "m/s³";
   }
   return "?";
 }
@@ -584,6 +594,8 @@ std::string_view dimension_name(Dimension dim) noexcept {
       return "volume";
     case Dimension::pressure_rate:
       return "pressure rate";
+    case Dimension::jerk:
+      return "jerk";
   }
   return "unknown dimension";
 }
@@ -636,6 +648,8 @@ std::span<const std::string_view> accepted_units(Dimension dim) noexcept {
       return volume_symbols;
     case Dimension::pressure_rate:
       return pressure_rate_symbols;
+    case Dimension::jerk:
+      return jerk_symbols;
   }
   return {};
 }

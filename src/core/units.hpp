@@ -38,6 +38,7 @@ enum class Dimension {
   linear_density,           // kg/m  (sand per metre of track, §2.1 item 4)
   volume,                   // m³    (brake cylinders and reservoirs, docs/wsp.md)
   pressure_rate,            // Pa/s  (brake-cylinder fill and exhaust rates, docs/wsp.md)
+  jerk,                     // m/s³  (rate of change of a deceleration, docs/wsp.md §3.2)
 };
 
 // A unit string that is not understood, or a number that cannot be read.

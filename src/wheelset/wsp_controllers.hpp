@@ -58,7 +58,7 @@ void visit(V& v, SlipDecelerationParams& p) {
              above(0.0, 100.0, "a sliding wheel decelerates at a few m/s²"));
   v.check(p.hold_deceleration <= p.dump_deceleration, "hold_deceleration", "hold_deceleration ≤ dump_deceleration");
   v.quantity(p.hold_jerk,
-             {"hold_jerk", Dimension::acceleration,
+             {"hold_jerk", Dimension::jerk,
               "Rise of that deceleration per second (m/s³) that holds before the thresholds are reached", src},
              above(0.0, 1e4, "jerk of a wheel starting to slide"));
   v.quantity(p.refill_pulse, {"refill_pulse", Dimension::time, "Each re-fill step applies for this long", src},

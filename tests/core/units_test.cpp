@@ -18,7 +18,7 @@ namespace {
 
 TEST(Units, EveryDimensionIsListedOnce) {
   const auto dims = all_dimensions();
-  ASSERT_EQ(dims.size(), static_cast<std::size_t>(Dimension::pressure_rate) + 1);
+  ASSERT_EQ(dims.size(), static_cast<std::size_t>(Dimension::jerk) + 1);
   for (std::size_t i = 0; i < dims.size(); ++i) EXPECT_EQ(static_cast<std::size_t>(dims[i]), i);
 }
 
@@ -126,6 +126,8 @@ TEST(Units, OtherDimensions) {
   expect_si("100 L", Dimension::volume, 0.1);
   expect_si("0.25 m3", Dimension::volume, 0.25);
   expect_si("3 bar/s", Dimension::pressure_rate, 3e5);
+  expect_si("50 m/s³", Dimension::jerk, 50.0);
+  expect_si("50 m/s3", Dimension::jerk, 50.0);
   expect_si("1000 °C", Dimension::temperature_difference, 1000.0);
   expect_si("1000 degC", Dimension::temperature_difference, 1000.0);
   // An absolute temperature: °C is offset, a difference is not.
