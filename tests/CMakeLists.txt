@@ -92,9 +92,16 @@ if(LABRADOR_MPI)
                    -DLEAF=${PROJECT_SOURCE_DIR}/scenarios/library/class158-leaf-patch.toml
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_signal_mpi.cmake)
   set_tests_properties(study_signal_mpi PROPERTIES LABELS mpi TIMEOUT 300)
+  # The WSP test programme likewise (docs/wsp.md §4).
+  add_test(NAME wsp_test_reproducible
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:labrador_cli> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/wsp_test_reproducible
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/wsp_test_reproducible.cmake)
+  set_tests_properties(wsp_test_reproducible PROPERTIES LABELS mpi TIMEOUT 300)
   # Open MPI keeps allocations past MPI_Finalize, which LeakSanitizer would report as the test's.
   if(LABRADOR_SANITIZE)
-    set_tests_properties(study_reproducible study_signal_mpi PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    set_tests_properties(study_reproducible study_signal_mpi wsp_test_reproducible
+                         PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
 endif()
 

@@ -15,6 +15,11 @@
 #include "studies/wsp_test_programme.hpp"
 #include "studies/wsp_test_report.hpp"
 
+#ifdef LABRADOR_WITH_MPI
+#include "mpi/study_mpi.hpp"
+#include "mpi/wsp_test_mpi.hpp"
+#endif
+
 namespace labrador::cli {
 namespace {
 
@@ -27,13 +32,28 @@ struct WspTestOptions {
   bool quiet = false;
 };
 
+// Every run of the plan on the cores, or on the MPI ranks under mpirun (docs/wsp.md §4).
+std::vector<studies::WspTestOutcome> run_all(const WspTestOptions& o, const studies::WspTestPlan& plan,
+                                             const studies::WspTestLoader& loader) {
+#ifdef LABRADOR_WITH_MPI
+  if (mpi::size() > 1) return mpi::run_wsp_test(plan, loader);
+#endif
+  return studies::run_wsp_test(plan, loader, o.threads > 0 ? o.threads : studies::default_threads());
+}
+
 int wsp_test_command(const WspTestOptions& o) {
   const studies::WspTestSpec spec = studies::read_wsp_test_spec(o.criteria);
-  io::check_output_directory(o.output, o.force);
   const studies::WspTestPlan plan = studies::plan_wsp_test(spec, load(o.scenario));
   const auto loader = [&o](const std::vector<io::Assignment>& edits) { return load(o.scenario, edits); };
-  const studies::WspTestResults r = studies::wsp_test_results(
-      plan, studies::run_wsp_test(plan, loader, o.threads > 0 ? o.threads : studies::default_threads()));
+#ifdef LABRADOR_WITH_MPI
+  // Ranks other than 0 run what rank 0 hands out and write nothing.
+  if (mpi::rank() != 0) {
+    mpi::serve_wsp_test(plan, loader);
+    return ok;
+  }
+#endif
+  io::check_output_directory(o.output, o.force);
+  const studies::WspTestResults r = studies::wsp_test_results(plan, run_all(o, plan, loader));
 
   const std::vector<studies::ReportFigure> figures = studies::wsp_test_figures(r);
   std::vector<io::OutputFile> files = {
@@ -70,7 +90,8 @@ Command add_wsp_test_command(CLI::App& app) {
   c->add_option("--criteria", o->criteria,
                 "Programme and pass/fail criteria: a file, or a built-in one by name (default en15595, "
                 "scenarios/wsp-tests/en15595.toml)");
-  c->add_option("-j,--threads", o->threads, "Runs in parallel (default: all cores)")->check(CLI::Range(1u, 1024u));
+  c->add_option("-j,--threads", o->threads, "Runs in parallel (default: all cores; under mpirun, one per rank)")
+      ->check(CLI::Range(1u, 1024u));
   c->add_flag("--force", o->force, "Replace an existing non-empty output directory");
   c->add_flag("-q,--quiet", o->quiet, "Print nothing but the verdict's failures");
   return {c, [o] { return wsp_test_command(*o); }};
