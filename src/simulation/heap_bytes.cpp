@@ -25,8 +25,8 @@ std::size_t heap_bytes(const Model& m) noexcept {
 
 std::size_t heap_bytes(const State& s) noexcept {
   return heap_bytes(s.wheelsets) + heap_bytes(s.delay_line) + heap_bytes(s.wsp) + heap_bytes(s.reference_speed) +
-         heap_bytes(s.sampled_wheel_speed) + heap_bytes(s.sampled_reference_speed) + heap_bytes(s.cylinder_pressure) +
-         heap_bytes(s.air) + heap_bytes(s.sanders) + heap_bytes(s.adhesion_map);
+         heap_bytes(s.sampled_wheel_speed) + heap_bytes(s.sampled_reference_speed) + heap_bytes(s.radar) +
+         heap_bytes(s.cylinder_pressure) + heap_bytes(s.air) + heap_bytes(s.sanders) + heap_bytes(s.adhesion_map);
 }
 
 std::size_t heap_bytes(const RunResult& r) noexcept {

@@ -16,6 +16,9 @@ State initial_state(const Model& m) {
   s.sampled_wheel_speed.assign(m.wheelsets.size(), m.initial_speed);
   s.sampled_reference_speed.assign(m.vehicles.size(), m.initial_speed);
   s.cylinder_pressure.assign(m.wheelsets.size(), 0.0);
+  for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
+    s.radar.push_back(initial_radar(m.vehicles[vi].wsp.radar, m.initial_speed, vi));
+  }
   s.air.reserve(m.vehicles.size());
   for (const VehicleModel& v : m.vehicles) s.air.push_back(initial_air_supply(v.wsp.valves));
   s.sanders.assign(m.sanders.size(), SanderState{});

@@ -30,6 +30,7 @@ struct State {
   std::vector<double> reference_speed;          // per vehicle: the WSP's train speed [m/s]
   std::vector<double> sampled_wheel_speed;      // per wheelset: ωR at the last WSP sample [m/s]
   std::vector<double> sampled_reference_speed;  // per vehicle: the reference at the last WSP sample [m/s]
+  std::vector<RadarState> radar;                // per vehicle: its WSP's radar (wsp.reference = "radar")
   std::vector<double> cylinder_pressure;        // per wheelset, wsp.valves: brake-cylinder gauge pressure [Pa]
   std::vector<AirSupplyState> air;              // per vehicle, wsp.valves: its supply reservoir
   std::vector<SanderState> sanders;             // per fitted sander

@@ -33,14 +33,22 @@ double measured_wheel_speed(const WheelsetModel& wm, const WheelsetState& ws) no
   return ws.angular_speed * wm.wheel.radius * wm.wsp_speed_scale;
 }
 
-// §3.6: the train speed as each vehicle's WSP knows it — true, or estimated
-// from the wheel speeds of the last step.
+// §3.6: the train speed as each vehicle's WSP knows it — true, estimated
+// from the wheel speeds of the last step, or a radar's reading (docs/wsp.md
+// §2.6), the estimate where the radar has dropped out.
 void reference_speed_stage(const Model& m, State& s, double dt) noexcept {
   for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
     const VehicleModel& vm = m.vehicles[vi];
     if (vm.wsp.reference == WspReference::true_speed) {
       s.reference_speed[vi] = s.speed;
       continue;
+    }
+    if (vm.wsp.reference == WspReference::radar) {
+      radar_update(vm.wsp.radar, s.speed, s.acceleration, dt, s.radar[vi]);
+      if (s.radar[vi].valid) {
+        s.reference_speed[vi] = s.radar[vi].reading;
+        continue;
+      }
     }
     double fastest = 0.0;
     for (std::size_t j = vm.first_wheelset; j < vm.first_wheelset + vm.wheelset_count; ++j) {
@@ -63,7 +71,10 @@ void wsp_stage(const Model& m, State& s, StepOutputs& out) noexcept {
     }
     if (s.step_count % vm.wsp_sample_steps != 0) continue;
     const double period = static_cast<double>(vm.wsp_sample_steps) * m.time_step;
-    const double reference_acceleration = (s.reference_speed[vi] - s.sampled_reference_speed[vi]) / period;
+    // A radar's readings are noisy: their filtered rate (wsp_radar.hpp), not their difference.
+    const bool radar = vm.wsp.reference == WspReference::radar && s.radar[vi].valid;
+    const double reference_acceleration =
+        radar ? s.radar[vi].rate : (s.reference_speed[vi] - s.sampled_reference_speed[vi]) / period;
     s.sampled_reference_speed[vi] = s.reference_speed[vi];
     // A channel's wheelsets follow one another (one per wheelset or per
     // bogie, compile.cpp), and every channel has some: one pass over them.

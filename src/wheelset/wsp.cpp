@@ -29,7 +29,8 @@ void paper_controller_update(const WspParams& p, double slide, double wheel_acce
     }
   } else {
     if (!s.reapply_pending) {
-      const bool spun_up = p.reference == WspReference::true_speed || wheel_acceleration < p.recovery_acceleration;
+      // A reference from the wheels needs the wheel spun up; the true speed or a radar shows re-adhesion by the slide.
+      const bool spun_up = p.reference != WspReference::estimated || wheel_acceleration < p.recovery_acceleration;
       const bool recovered = slide < p.reapply_slide && spun_up;
       s.below_reapply = held_for(recovered, s.below_reapply, period);
       if (longer_than(s.below_reapply, p.reapply_time, period)) {
@@ -155,7 +156,8 @@ WspValve peak_seeking_update(const PeakSeekingParams& p, const WspSample& x, dou
 }
 
 // docs/wsp.md §2: EN 15595 §5.1.4, a hold or dump longer than the safety
-// timer re-applies the brake and inhibits the channel's WSP until the stop;
+// timer re-applies the brake and inhibits the channel's WSP until the stop; a
+// dump longer than dynamic_isolation_time isolates the dynamic brake;
 // §5.1.7, an alarm when the slowest wheel has all but stopped turning.
 void fitted_monitor_update(const WspValveParams& p, const WspSample& x, double period, WspState& s) noexcept {
   if (s.safety_tripped) s.command = WspValve::apply;
@@ -167,6 +169,9 @@ void fitted_monitor_update(const WspValveParams& p, const WspSample& x, double p
     s.command = WspValve::apply;
     s.release_held = 0.0;
   }
+  // A vented cylinder and a wheel still sliding: the dynamic brake holds it there.
+  s.dump_held = held_for(s.command == WspValve::dump, s.dump_held, period);
+  if (longer_than(s.dump_held, p.dynamic_isolation_time, period)) s.dynamic_brake_isolated = true;
   const bool stopped_turning = x.reference_speed > 0.0 && 1.0 - x.slide < p.rotation_fraction;
   s.not_rotating = held_for(stopped_turning, s.not_rotating, period);
   const bool alarm = longer_than(s.not_rotating, p.rotation_time, period);

@@ -4,7 +4,8 @@
 // share a channel and act on the largest slide). Each controller sample it
 //   - measures wheel slide s = (V_ref − ωR)/V_ref from its wheel speed and a
 //     reference train speed: the true speed (the paper's "perfect
-//     knowledge") or an estimate from the vehicle's wheels (estimator below);
+//     knowledge"), an estimate from the vehicle's wheels (estimator below),
+//     or a Doppler radar's ground speed with its errors (wsp_radar.hpp);
 //   - runs the paper's two-state controller: RELEASE when the slide exceeds
 //     `release_slide` for longer than `release_time`; once it is below
 //     `reapply_slide` for longer than `reapply_time`, re-APPLY to the demanded
@@ -35,16 +36,19 @@
 #include "core/fields.hpp"
 #include "core/ranges.hpp"
 #include "wheelset/wsp_controllers.hpp"
+#include "wheelset/wsp_radar.hpp"
 #include "wheelset/wsp_valves.hpp"
 
 namespace labrador {
 
-enum class WspReference { true_speed, estimated };
+enum class WspReference { true_speed, estimated, radar };
 enum class WspChannel { wheelset, bogie };
 
 inline constexpr Choice<WspReference> wsp_reference_choices[] = {
     {"true", WspReference::true_speed, "perfect knowledge of train speed (paper §3.6)"},
     {"estimated", WspReference::estimated, "from the vehicle's wheel speeds (fastest wheel, deceleration-limited)"},
+    {"radar", WspReference::radar,
+     "a Doppler radar's ground speed with its errors (wsp.radar); the wheels' estimate below its minimum speed"},
 };
 inline constexpr Choice<WspChannel> wsp_channel_choices[] = {
     {"wheelset", WspChannel::wheelset, "one channel per wheelset"},
@@ -74,6 +78,7 @@ struct WspParams {
   SlipDecelerationParams slip_deceleration;
   PeakSeekingParams peak_seeking;
   WspValveParams valves;
+  RadarParams radar;
 };
 
 template <class V>
@@ -133,6 +138,8 @@ void visit(V& v, WspParams& p) {
                            "docs/wsp.md §3.3"});
   v.table(p.valves,
           {"valves", Dimension::dimensionless, "Valves, brake cylinders and air as fitted", "docs/wsp.md §2"});
+  v.table(p.radar,
+          {"radar", Dimension::dimensionless, "The radar of reference = \"radar\": its errors", "docs/wsp.md §2.6"});
   v.check(!p.valves.enabled || p.slip_deceleration.refill_hold < p.valves.safety_timer, "slip_deceleration.refill_hold",
           "a re-fill hold shorter than valves.safety_timer");
   v.check(!p.valves.enabled || p.slip_deceleration.max_hold < p.valves.safety_timer, "slip_deceleration.max_hold",
@@ -166,6 +173,7 @@ struct WspState {
   double previous_slide = 0.0;
   double previous_force = 0.0;   // estimated adhesion force at the last sample [N]
   double release_held = 0.0;     // continuous hold or dump [s]
+  double dump_held = 0.0;        // continuous dump [s]
   double longest_release = 0.0;  // [s]
   double dump_time = 0.0;        // time dumping [s]
   bool safety_tripped = false;   // latched until standstill

@@ -19,9 +19,14 @@
 // it, and a reservoir below the target limits the brake.
 // The safety timer (EN 15595 §5.1.4) re-applies a channel whose valves have
 // held or dumped for longer than `safety_timer` and inhibits its WSP until
-// standstill; wheel rotation monitoring (§5.1.7) raises an alarm when a
-// channel's slowest wheel turns at under `rotation_fraction` of the
-// reference for longer than `rotation_time`.
+// standstill. A channel that has dumped for `dynamic_isolation_time` with the
+// wheel still sliding has vented its friction brake: what holds the wheel in
+// slide is its dynamic brake, which is isolated until standstill (without
+// this a motored wheel slides on under the dynamic brake alone, between the
+// controller's recovery slide and the paper's isolation slide, until the
+// safety timer re-applies the friction brake and locks it, docs/wsp.md §2); wheel rotation monitoring (§5.1.7) raises
+// an alarm when a channel's slowest wheel turns at under `rotation_fraction` of the reference for longer than
+// `rotation_time`.
 #pragma once
 
 #include <algorithm>
@@ -49,6 +54,7 @@ struct WspValveParams {
   double reservoir_pressure = 7.0e5;       // its charged gauge pressure [Pa]
   double charging_rate = 0.05e5;           // its recharge from the main reservoir pipe [Pa/s]
   double safety_timer = 7.0;               // longest continuous hold or dump [s]
+  double dynamic_isolation_time = 1.5;     // a dump this long isolates the channel's dynamic brake [s]
   double rotation_fraction = 0.1;          // wheel rotation monitoring: slowest wheel / reference [1]
   double rotation_time = 2.0;              // … for longer than this [s]
 };
@@ -90,6 +96,13 @@ void visit(V& v, WspValveParams& p) {
               "Longest continuous hold or dump before the brake is re-applied (EN 15595 §5.1.4)",
               "7 s: Open Rails (PR #444, 2021); EN 15595's value is not public"},
              between(0.5, 60.0, "safety timers act after seconds, not minutes"));
+  v.quantity(p.dynamic_isolation_time,
+             {"dynamic_isolation_time", Dimension::time,
+              "A continuous dump this long isolates the channel's dynamic brake until standstill",
+              "estimate: a vented cylinder lets a wheel spin up within 1 s on the lowest adhesion; docs/wsp.md §2"},
+             between(0.1, 60.0, "seconds"));
+  v.check(p.dynamic_isolation_time < p.safety_timer, "dynamic_isolation_time",
+          "a dynamic_isolation_time shorter than safety_timer");
   v.quantity(p.rotation_fraction,
              {"rotation_fraction", Dimension::dimensionless,
               "Wheel rotation monitoring: alarm when a wheel turns at under this fraction of the reference", est},

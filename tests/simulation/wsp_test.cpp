@@ -1,5 +1,5 @@
 // WSP on low adhesion (paper §3.6): locking without it, cycling with it, the
-// adhesion it uses, and the estimated reference speed.
+// adhesion it uses, and the estimated and radar reference speeds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -121,6 +121,70 @@ TEST(Wsp, EnergyBalanceClosesOverALowAdhesionStopWithWspAndSanding) {
   EXPECT_GT(r.statistics.energy.work.slip,
             0.01 * r.statistics.energy.initial_kinetic);  // slip work is a real part of it
   EXPECT_LT(std::abs(summarise(s.model, r).energy.relative_residual()), 0.005);
+}
+
+// Over the rows where every wheelset of the leading car slides by more than
+// `sliding`: the mean of true creepage − the slide its WSP measures [1].
+struct Underestimate {
+  int rows = 0;
+  double mean = 0.0;
+};
+Underestimate slide_underestimate(const std::string& wsp, double sliding) {
+  const auto s = testing::load(low_adhesion(0.05, wsp) +
+                               "[simulation]\noutput_interval = \"5 ms\"\noutputs = [\"creepage\", \"wsp_slide\"]\n");
+  const RunResult r = run(s.model);
+  const Recorder& rec = *r.recording;
+  Underestimate u;
+  for (std::size_t row = 0; row < rec.rows(); ++row) {
+    bool all = true;
+    double gap = 0.0;
+    for (std::size_t j = 1; j <= 4; ++j) {
+      all = all && value(rec, row, ws(j, "creepage")) > sliding;
+      gap += value(rec, row, ws(j, "creepage")) - value(rec, row, ws(j, "wsp_slide"));
+    }
+    if (!all) continue;
+    ++u.rows;
+    u.mean += gap / 4.0;
+  }
+  if (u.rows > 0) u.mean /= u.rows;
+  return u;
+}
+
+TEST(Wsp, ARadarSeesTheSlideOfWheelsThatAllSlideTogetherWhichTheWheelsEstimateMisses) {
+  // The wheels' estimate falls with the sliding wheels (at estimator_deceleration), so it
+  // reads their slide short; the radar measures the ground (its default noise and latency).
+  const Underestimate estimated = slide_underestimate("enabled = true, reference = \"estimated\"", 0.05);
+  const Underestimate radar = slide_underestimate("enabled = true, reference = \"radar\"", 0.05);
+  ASSERT_GT(estimated.rows, 50);
+  ASSERT_GT(radar.rows, 50);
+  EXPECT_GT(estimated.mean, 0.02) << estimated.mean;
+  EXPECT_LT(std::abs(radar.mean), 0.005) << radar.mean;
+}
+
+TEST(Wsp, ABiasedRadarShiftsTheMeasuredSlideByItsBias) {
+  // Dry rail, a radar without noise or latency reading 2 % high or low: a
+  // rolling wheel (creepage s) reads (b + s)/(1 + b).
+  for (const double b : {0.02, -0.02}) {
+    const std::string radar =
+        "enabled = true, reference = \"radar\", radar = { bias = " + std::to_string(b) + ", noise = 0, latency = 0 }";
+    const auto s = testing::load("name = \"dry\"\n[train]\npreset = \"class158-tare\"\nall_vehicles.wsp = { " + radar +
+                                 " }\n[environment]\ninitial_speed = \"90 mph\"\n"
+                                 "brake_demand = { demand = \"notch 3\" }\n[simulation]\n"
+                                 "outputs = [\"speed\", \"creepage\", \"wsp_slide\"]\n");
+    const RunResult r = run(s.model);
+    const Recorder& rec = *r.recording;
+    int rows = 0;
+    for (std::size_t row = 0; row < rec.rows(); ++row) {
+      if (value(rec, row, "speed") < 15.0 || rec.time(row) < 1.0) continue;
+      ++rows;
+      for (std::size_t j = 1; j <= 8; ++j) {
+        const double creepage = value(rec, row, ws(j, "creepage"));
+        // Held between readings: the train slows by ẍ·20 ms ≈ 0.02 m/s, 0.15 % at 15 m/s.
+        EXPECT_NEAR(value(rec, row, ws(j, "wsp_slide")), (b + creepage) / (1.0 + b), 2e-3) << "bias " << b;
+      }
+    }
+    EXPECT_GT(rows, 10);
+  }
 }
 
 }  // namespace
