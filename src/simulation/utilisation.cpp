@@ -3,11 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "wheelset/contact_patch.hpp"
-
 namespace labrador {
 
-std::optional<double> adhesion_utilisation(const Model& m, const Recorder& rec, double min_speed) {
+std::optional<double> adhesion_utilisation(const Model& m, const Recorder& rec, double min_speed, PeakSearch search) {
   const auto speed = rec.find_column("speed");
   const auto position = rec.find_column("position");
   if (!speed || !position) return std::nullopt;
@@ -24,6 +22,7 @@ std::optional<double> adhesion_utilisation(const Model& m, const Recorder& rec, 
     mu0.push_back(*a);
     load.push_back(*q);
   }
+  std::vector<PeakTrack> tracks(m.wheelsets.size());
   double used = 0.0;
   double available = 0.0;
   for (std::size_t row = 1; row < rec.rows(); ++row) {
@@ -37,7 +36,9 @@ std::optional<double> adhesion_utilisation(const Model& m, const Recorder& rec, 
       c.mu0 = rec.value(row, mu0[j]);
       const double wheel_load = 0.5 * rec.value(row, load[j]);
       used += rec.value(row, force[j]);
-      available += 2.0 * polach_peak_force(c, wm.geometry, wm.shear_modulus, wheel_load, v).force;
+      available += 2.0 * (search == PeakSearch::full
+                              ? polach_peak_force(c, wm.geometry, wm.shear_modulus, wheel_load, v).force
+                              : tracked_peak_force(c, wm.geometry, wm.shear_modulus, wheel_load, v, tracks[j]));
     }
   }
   return available > 0.0 ? used / available : 0.0;

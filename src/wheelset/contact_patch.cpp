@@ -119,18 +119,27 @@ PeakCreepForce polach_peak_force(const AdhesionCondition& c, const ContactGeomet
   CurvePoint previous = at(std::clamp(0.125 * linear_limit, 1e-6, 0.5));
   while (previous.slope <= 0.0 && previous.s > 1e-6) previous = at(std::max(0.125 * previous.s, 1e-6));
   CurvePoint best = previous;
+  // The two highest maxima found: peaks, and s = 1 where the curve still rises there.
+  double first = 0.0;
+  double second = 0.0;
+  const auto maximum = [&](double force) {
+    second = std::max(second, std::min(first, force));
+    first = std::max(first, force);
+  };
   while (previous.s < 1.0) {
     const CurvePoint next = at(std::min(2.0 * previous.s, 1.0));
     if (previous.slope > 0.0 && next.slope <= 0.0) {
       const CurvePoint peak = refine_peak(at, previous, next);
+      maximum(peak.force);
       if (peak.force > best.force) best = peak;
     } else if (next.force > best.force) {
       best = next;
     }
+    if (next.s == 1.0 && next.slope > 0.0) maximum(next.force);
     if (k.force * next.mu * h_bound <= best.force) break;
     previous = next;
   }
-  return {best.force, best.s};
+  return {best.force, best.s, best.force == first ? second : first};
 }
 
 double max_contact_pressure(double normal_load, double a, double b) noexcept {

@@ -95,10 +95,14 @@ CreepForce polach_creep_force(const AdhesionCondition& c, const ContactGeometry&
 
 // The adhesion the rail can give: the highest peak of F_x over creepage
 // s ∈ [1e-6, 1] at reference speed V, with the creepage at which it occurs
-// (to 1e-9 relative in s); zero for an unloaded wheel.
+// (to 1e-9 relative in s); zero for an unloaded wheel. `rival` is the
+// highest of the other maxima the search found (another peak, or s = 1 where
+// the curve still rises there), 0 if none: how near the answer came to
+// being another point of the curve (simulation/peak_tracking.hpp).
 struct PeakCreepForce {
   double force = 0.0;     // [N]
   double creepage = 0.0;  // [1]
+  double rival = 0.0;     // [N]
 };
 PeakCreepForce polach_peak_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
                                  double normal_load, double reference_speed) noexcept;
