@@ -1,22 +1,39 @@
 #include "simulation/utilisation.hpp"
 
+#include <algorithm>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace labrador {
 
+namespace {
+// What it reads: the train's speed and position, and per wheelset its
+// wheel–rail force, incoming adhesion and wheel load, in this order.
+constexpr std::string_view train_signals[] = {"speed", "position"};
+constexpr std::string_view wheelset_signals[] = {"wheel_rail_force", "adhesion", "wheel_load"};
+}  // namespace
+
+bool read_by_adhesion_utilisation(const Column& c) noexcept {
+  const std::span<const std::string_view> names = c.signal->scope == SignalScope::wheelset
+                                                      ? std::span<const std::string_view>(wheelset_signals)
+                                                      : std::span<const std::string_view>(train_signals);
+  return std::find(names.begin(), names.end(), c.signal->name) != names.end();
+}
+
 std::optional<double> adhesion_utilisation(const Model& m, const Recorder& rec, double min_speed, PeakSearch search) {
-  const auto speed = rec.find_column("speed");
-  const auto position = rec.find_column("position");
+  const auto speed = rec.find_column(train_signals[0]);
+  const auto position = rec.find_column(train_signals[1]);
   if (!speed || !position) return std::nullopt;
   std::vector<std::size_t> force;
   std::vector<std::size_t> mu0;
   std::vector<std::size_t> load;
   for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
     const std::string ws = "ws" + std::to_string(j + 1) + ".";
-    const auto f = rec.find_column(ws + "wheel_rail_force");
-    const auto a = rec.find_column(ws + "adhesion");
-    const auto q = rec.find_column(ws + "wheel_load");
+    const auto f = rec.find_column(ws + std::string(wheelset_signals[0]));
+    const auto a = rec.find_column(ws + std::string(wheelset_signals[1]));
+    const auto q = rec.find_column(ws + std::string(wheelset_signals[2]));
     if (!f || !a || !q) return std::nullopt;
     force.push_back(*f);
     mu0.push_back(*a);

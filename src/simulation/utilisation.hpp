@@ -19,8 +19,11 @@
 
 namespace labrador {
 
-// Empty when the recording lacks a signal it needs: position, speed, and per
-// wheelset wheel_rail_force, adhesion and wheel_load.
+// The signals it reads: position, speed, and per wheelset wheel_rail_force,
+// adhesion and wheel_load.
+[[nodiscard]] bool read_by_adhesion_utilisation(const Column& c) noexcept;
+
+// Empty when the recording lacks a signal it needs (above).
 [[nodiscard]] std::optional<double> adhesion_utilisation(const Model& m, const Recorder& rec, double min_speed = 2.0,
                                                          PeakSearch search = PeakSearch::tracked);
 

@@ -13,6 +13,7 @@
 #include "io/results.hpp"
 #include "io/scenario_loader.hpp"
 #include "simulation/summary.hpp"
+#include "simulation/utilisation.hpp"
 #include "studies/batch.hpp"
 #include "studies/compare.hpp"
 #include "studies/compare_report.hpp"
@@ -236,7 +237,10 @@ io::LoadedScenario load_run(const StudySpec& spec, const BaseScenario& base, con
 
 StudyRow run_of_study(const StudySpec& spec, const BaseScenario& base, const std::vector<io::Node>& inputs,
                       std::size_t index, std::stop_token stop) {
-  const io::LoadedScenario loaded = load_run(spec, base, inputs, index);
+  io::LoadedScenario loaded = load_run(spec, base, inputs, index);
+  // The summary reads the time series only for its adhesion utilisation: a
+  // run records what that reads of the scenario's outputs, and no more.
+  std::erase_if(loaded.model.outputs, [](const Column& c) { return !read_by_adhesion_utilisation(c); });
   RunOptions options;
   options.stop = std::move(stop);
   const RunResult result = labrador::run(loaded.model, options);
