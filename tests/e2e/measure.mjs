@@ -34,6 +34,8 @@ function cpuSeconds(root) {
 const cpuNow = () => { const own = process.cpuUsage(); return cpuSeconds(process.pid) - (own.user + own.system) / 1e6; };
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+// The targets of Run → plots (docs/performance.md, "Workbench: Run → plots").
+const targets = { default: 50, 'benchmark/stop-12car': 150 };
 for (const scenario of only.length ? only : ['default', 'benchmark/stop-12car']) {
   await page.selectOption('#start', scenario);
   await settled(page);
@@ -65,6 +67,10 @@ for (const scenario of only.length ? only : ['default', 'benchmark/stop-12car'])
   console.log(`${scenario}: Run → plots ${median(times).toFixed(0)} ms median (${Math.min(...times).toFixed(0)}–${Math.max(...times).toFixed(0)} ms, ${repeats} runs), ` +
     `CPU of server and browser ${cpu.toFixed(0)} ms a run (server ${serverCpu.toFixed(0)} ms), ` +
     `of which until the run is done ${median(computed).toFixed(0)} ms; ${median(bytes)} bytes received, ${signals} signals recorded, 2 plotted`);
+  if (scenario in targets) {
+    const met = median(times) <= targets[scenario];
+    console.log(`  target Run → plots ≤ ${targets[scenario]} ms: ${met ? 'PASS' : 'MISS'} (${median(times).toFixed(0)} ms)`);
+  }
 }
 console.log(`load average during the measurement: ${loadavg().map((x) => x.toFixed(1)).join(' ')} on ${(await import('node:os')).cpus().length} cores`);
 await browser.close();
