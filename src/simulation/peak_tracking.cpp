@@ -1,6 +1,8 @@
 #include "simulation/peak_tracking.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace labrador {
 namespace {
@@ -43,10 +45,9 @@ double full_search(const AdhesionCondition& c, const ContactGeometry& g, double 
   return peak.force;
 }
 
-}  // namespace
-
-double tracked_peak_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
-                          double normal_load, double reference_speed, PeakTrack& track) noexcept {
+// The peak followed by `track`, or found by the full search where it cannot be.
+double followed_peak_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
+                           double normal_load, double reference_speed, PeakTrack& track) noexcept {
   if (!followable(track, c, normal_load, reference_speed))
     return full_search(c, g, shear_modulus, normal_load, reference_speed, track);
   const PolachTerms<double> terms = polach_terms(c, polach_scale(g, shear_modulus, normal_load));
@@ -81,6 +82,21 @@ double tracked_peak_force(const AdhesionCondition& c, const ContactGeometry& g, 
     f = g_next;
   }
   return full_search(c, g, shear_modulus, normal_load, reference_speed, track);
+}
+
+}  // namespace
+
+double tracked_peak_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
+                          double normal_load, double reference_speed, PeakTracks& tracks) noexcept {
+  std::array<PeakTrack, 2>& recent = tracks.recent;
+  std::size_t k = 0;
+  while (k + 1 < recent.size() && !followable(recent[k], c, normal_load, reference_speed)) ++k;
+  // The one followed, or else the least recent (searched afresh), goes first;
+  // one taken up again drifted over samples it did not see.
+  if (k > 0 && followable(recent[k], c, normal_load, reference_speed)) recent[k].drift = 0.0;
+  std::rotate(recent.begin(), recent.begin() + static_cast<std::ptrdiff_t>(k),
+              recent.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+  return followed_peak_force(c, g, shear_modulus, normal_load, reference_speed, recent.front());
 }
 
 }  // namespace labrador

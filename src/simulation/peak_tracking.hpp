@@ -23,6 +23,8 @@
 // and two peaks changing places, against the full search.
 #pragma once
 
+#include <array>
+
 #include "environment/adhesion_condition.hpp"
 #include "wheelset/contact_patch.hpp"
 
@@ -38,13 +40,20 @@ struct PeakTrack {
   double curvature = 0.0;        // ∂²F/∂s² there [N]; 0: not known
 };
 
+// A wheelset's tracks, the most recently used first: its μ0 often steps
+// between two values (sand laid under it or not), each followed from a full
+// search of its own.
+struct PeakTracks {
+  std::array<PeakTrack, 2> recent{};
+};
+
 // How the peak is found: `tracked` as above, `full` the whole search every time.
 enum class PeakSearch : unsigned char { tracked, full };
 
 // The peak of the curve of `c` for a contact of geometry `g`, shear modulus G
 // [Pa] and normal load Q [N] at reference speed V [m/s], as polach_peak_force
-// gives it to 1e-9 relative; `track` is the wheelset's, updated.
+// gives it to 1e-9 relative; `tracks` are the wheelset's, updated.
 [[nodiscard]] double tracked_peak_force(const AdhesionCondition& c, const ContactGeometry& g, double shear_modulus,
-                                        double normal_load, double reference_speed, PeakTrack& track) noexcept;
+                                        double normal_load, double reference_speed, PeakTracks& tracks) noexcept;
 
 }  // namespace labrador

@@ -39,7 +39,7 @@ std::optional<double> adhesion_utilisation(const Model& m, const Recorder& rec, 
     mu0.push_back(*a);
     load.push_back(*q);
   }
-  std::vector<PeakTrack> tracks(m.wheelsets.size());
+  std::vector<PeakTracks> tracks(m.wheelsets.size());
   double used = 0.0;
   double available = 0.0;
   for (std::size_t row = 1; row < rec.rows(); ++row) {

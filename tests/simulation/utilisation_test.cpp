@@ -44,30 +44,30 @@ TEST(Utilisation, FollowedPeaksGiveTheFullSearchsUtilisationOnEveryScenario) {
 const ContactGeometry geometry{5.8e-3, 4.9e-3, 3.9};
 constexpr double shear_modulus = 8.0e10;
 
-void expect_full_searchs_peak(const AdhesionCondition& c, double load, double speed, PeakTrack& track) {
+void expect_full_searchs_peak(const AdhesionCondition& c, double load, double speed, PeakTracks& tracks) {
   const double full = polach_peak_force(c, geometry, shear_modulus, load, speed).force;
-  const double tracked = tracked_peak_force(c, geometry, shear_modulus, load, speed, track);
+  const double tracked = tracked_peak_force(c, geometry, shear_modulus, load, speed, tracks);
   EXPECT_NEAR(tracked, full, tolerance * full) << "μ0 " << c.mu0 << ", load " << load << " N, " << speed << " m/s";
 }
 
 TEST(Utilisation, AFollowedPeakIsTheFullSearchsAsTheSpeedFalls) {
   const AdhesionCondition wet{0.05, 0.4, 0.6, 1.0, 0.4};
-  PeakTrack track;
-  for (double v = 45.0; v > 2.0; v -= 0.04) expect_full_searchs_peak(wet, 60e3, v, track);
-  EXPECT_GT(track.creepage, 0.0);  // followed to the end
-  EXPECT_LT(track.curvature, 0.0);
+  PeakTracks tracks;
+  for (double v = 45.0; v > 2.0; v -= 0.04) expect_full_searchs_peak(wet, 60e3, v, tracks);
+  EXPECT_GT(tracks.recent[0].creepage, 0.0);  // followed to the end
+  EXPECT_LT(tracks.recent[0].curvature, 0.0);
 }
 
 TEST(Utilisation, AFollowedPeakIsTheFullSearchsWhenTheConditionMoves) {
-  PeakTrack track;
+  PeakTracks tracks;
   AdhesionCondition c{0.05, 0.4, 0.6, 1.0, 0.4};
   for (int k = 0; k < 400; ++k) {
-    // μ0 and load wander within the bands and now and then jump out of them
-    // (sand laid, a new segment); the shape changes half-way.
-    c.mu0 = 0.05 * (1.0 + 0.015 * std::sin(0.3 * k)) * (k % 97 == 0 ? 2.0 : 1.0);
+    // μ0 and load wander within the bands, μ0 steps between two values (sand
+    // laid and not) and now and then jumps out of both; the shape changes half-way.
+    c.mu0 = 0.05 * (1.0 + 0.015 * std::sin(0.3 * k)) * (k % 97 == 0 ? 2.0 : 1.0) * (k % 7 < 3 ? 1.5 : 1.0);
     if (k == 200) c = {0.09, 0.2, 0.3, 0.6, 0.2};
     const double load = 60e3 * (1.0 + 0.03 * std::sin(0.11 * k));
-    expect_full_searchs_peak(c, load, 40.0 - 0.09 * k, track);
+    expect_full_searchs_peak(c, load, 40.0 - 0.09 * k, tracks);
   }
 }
 
@@ -76,18 +76,18 @@ TEST(Utilisation, TheHigherOfTwoPeaksIsTheFullSearchsWhereTheyChangePlaces) {
   // (kS = 0.05): a peak at s ≈ 0.0035 and another at s ≈ 0.057, which
   // overtakes it near 23.8 m/s. Followed, the first would be 3.5 % short.
   const AdhesionCondition two_peaks{0.4, 0.1, 0.6, 1.0, 0.05};
-  PeakTrack track;
-  for (double v = 45.0; v > 2.0; v -= 0.05) expect_full_searchs_peak(two_peaks, 60e3, v, track);
+  PeakTracks tracks;
+  for (double v = 45.0; v > 2.0; v -= 0.05) expect_full_searchs_peak(two_peaks, 60e3, v, tracks);
 }
 
 TEST(Utilisation, APeakAtTheEndOfTheCurveIsSearchedEveryTime) {
   // A curve still rising at s = 1 (μ hardly falls at walking pace, kS < kA):
   // its maximum is the end point, which is not followed.
   const AdhesionCondition rising{0.1, 0.9, 0.01, 1.0, 0.1};
-  PeakTrack track;
+  PeakTracks tracks;
   for (double v = 3.0; v > 2.0; v -= 0.05) {
-    expect_full_searchs_peak(rising, 60e3, v, track);
-    EXPECT_EQ(track.creepage, 0.0);
+    expect_full_searchs_peak(rising, 60e3, v, tracks);
+    EXPECT_EQ(tracks.recent[0].creepage, 0.0);
   }
 }
 
