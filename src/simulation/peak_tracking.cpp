@@ -75,11 +75,11 @@ double followed_peak_force(const AdhesionCondition& c, const ContactGeometry& g,
     }
     const double next = s + step;
     if (evaluation == max_evaluations || !(std::fabs(step) <= max_step * s) || !(next > 1e-6 && next < 1.0)) break;
-    const CreepForce g_next = at(next);
-    curvature = (g_next.dforce_dcreepage - f.dforce_dcreepage) / (next - s);
+    const CreepForce f_next = at(next);
+    curvature = (f_next.dforce_dcreepage - f.dforce_dcreepage) / (next - s);
     if (!(curvature < 0.0)) break;
     s = next;
-    f = g_next;
+    f = f_next;
   }
   return full_search(c, g, shear_modulus, normal_load, reference_speed, track);
 }
