@@ -127,7 +127,8 @@ __attribute__((target("avx2"))) void wheelset_lanes_loop(benchmark::State& state
       batch.friction_torque_demand[i] = k[i] < apply_steps ? apply_torque : 0.0;
       k[i] = k[i] + 1 == cycle_steps ? 0 : k[i] + 1;
     }
-    const BasicWheelsetOutputs<lanes::Lanes> out = wheelset_step(batch, m.polach_kernel, m.time_step);
+    const BasicWheelsetOutputs<lanes::Lanes> out =
+        wheelset_step(batch, m.polach_kernel, m.time_step, m.creepage_tolerance);
     benchmark::DoNotOptimize(out);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<benchmark::IterationCount>(W));
@@ -187,7 +188,8 @@ __attribute__((target("avx2"))) std::vector<LaneFields> stop_lanes(const Model& 
         std::memcpy(f, &lane, sizeof lane);
         f += W;
       });
-      const BasicWheelsetOutputs<lanes::Lanes> results = wheelset_step(batch, m.polach_kernel, m.time_step);
+      const BasicWheelsetOutputs<lanes::Lanes> results =
+          wheelset_step(batch, m.polach_kernel, m.time_step, m.creepage_tolerance);
       for (std::size_t i = 0; first + i < std::min(first + W, n); ++i) {
         const WheelsetState& after = s.wheelsets[first + i];
         if (batch.angular_speed[i] != after.angular_speed || batch.friction_torque[i] != after.friction_torque ||
@@ -213,7 +215,8 @@ __attribute__((target("avx2"))) void wheelset_lanes_along_the_stop(benchmark::St
       lane = lanes::load(f);
       f += W;
     });
-    const BasicWheelsetOutputs<lanes::Lanes> out = wheelset_step(batch, m.polach_kernel, m.time_step);
+    const BasicWheelsetOutputs<lanes::Lanes> out =
+        wheelset_step(batch, m.polach_kernel, m.time_step, m.creepage_tolerance);
     benchmark::DoNotOptimize(out);
     k = k + 1 == batches.size() ? 0 : k + 1;
   }

@@ -384,6 +384,7 @@ Model compile(const Scenario& sc) {
   m.time_limit = sim.time_limit;
   m.distance_limit = sim.distance_limit;
   m.slide_creepage = sim.slide_creepage;
+  m.creepage_tolerance = creepage_tolerance(sim.numerics);
   try {
     m.outputs = select_outputs(m, sim.outputs, "simulation.outputs");
   } catch (const ScenarioError& e) {

@@ -104,11 +104,20 @@ struct Model {
   // the bounded forms, within the accuracy guard of
   // tests/simulation/kernel_guard_test.cpp and faster side by side.
   PolachKernel polach_kernel = PolachKernel::fast;
+  // simulation.numerics: the creepage step that ends the wheel's Newton
+  // iteration (wheelset/wheel.hpp, creepage_tolerance()).
+  double creepage_tolerance = fast_creepage_tolerance;
   // Wheelsets stepped side by side (wheelset/lanes.hpp): 1, or 4 where the
   // processor has AVX2. The results are the same to the last bit.
   std::size_t lane_width = 1;
   std::vector<WheelsetBatch> wheelset_batches;  // of `wheelsets`: wheelset_batches()
 };
+
+// The creepage step that ends the wheel's Newton iteration under the
+// numerics `n` (wheelset/wheel.hpp, docs/model.md §Numerics).
+[[nodiscard]] constexpr double creepage_tolerance(Numerics n) noexcept {
+  return n == Numerics::reference ? reference_creepage_tolerance : fast_creepage_tolerance;
+}
 
 // The vehicle a WSP channel belongs to.
 [[nodiscard]] inline std::size_t channel_vehicle(const Model& m, std::size_t channel) noexcept {

@@ -26,6 +26,19 @@ inline constexpr Choice<OutputFormat> output_format_choices[] = {
     {"hdf5", OutputFormat::hdf5, "timeseries.h5: a dataset per signal, with the summary and the resolved scenario"},
 };
 
+// How the wheel's backward-Euler equation is solved (docs/model.md §Numerics):
+// `reference` as every release before `numerics` existed did, to the last
+// bit; `fast`, the default, whatever the accuracy guard admits that is faster
+// (wheelset/wheel.hpp; today the same as `reference`).
+enum class Numerics { fast, reference };
+
+inline constexpr Choice<Numerics> numerics_choices[] = {
+    {"fast", Numerics::fast,
+     "the default: the fastest numerics within the accuracy guard of docs/model.md §Numerics (in this release "
+     "the same as reference)"},
+    {"reference", Numerics::reference, "stops at 1e-4: the figures of the releases before `numerics`, to the last bit"},
+};
+
 struct SimulationParams {
   double time_step = 5e-3;           // [s]; justified by the convergence study (docs/model.md §numerics)
   double output_interval = 0.05;     // time-series sample interval [s] (20 Hz)
@@ -34,6 +47,7 @@ struct SimulationParams {
   double slide_creepage = 0.10;      // creepage above which a wheelset counts as sliding in the summary [1]
   std::vector<std::string> outputs;  // time-series signals to record, as patterns (empty: all)
   OutputFormat format = OutputFormat::csv;
+  Numerics numerics = Numerics::fast;
 };
 
 template <class V>
@@ -59,6 +73,10 @@ void visit(V& v, SimulationParams& p) {
   v.choice(p.format,
            {"format", Dimension::dimensionless, "File format of the time series (`labrador run --format`)", "user"},
            std::span<const Choice<OutputFormat>>(output_format_choices));
+  v.choice(p.numerics,
+           {"numerics", Dimension::dimensionless, "How the wheel's backward-Euler equation is solved",
+            "choice, docs/model.md §Numerics (the accuracy guard)"},
+           std::span<const Choice<Numerics>>(numerics_choices));
   v.check(p.output_interval >= p.time_step, "output_interval", "output_interval ≥ time_step");
 }
 

@@ -280,7 +280,7 @@ double wheelsets_stage(const Model& m, const ExternalInputs& external, State& s,
   double wheel_rail_force = 0.0;
   for (std::size_t j = 0; j < m.wheelsets.size(); ++j) {
     WheelsetLanes<double> w = wheelset_inputs(m, external, j, s, out);
-    out.wheelsets[j] = wheelset_step(w, m.polach_kernel, m.time_step);
+    out.wheelsets[j] = wheelset_step(w, m.polach_kernel, m.time_step, m.creepage_tolerance);
     store_state(w, out.wheelsets[j], 0, s.wheelsets[j]);
     wheel_rail_force += out.wheelsets[j].wheel_rail_force;
   }
@@ -330,7 +330,8 @@ __attribute__((target("avx2"))) double wheelsets_avx2(const Model& m, const Exte
     WheelsetLanes<lanes::Lanes> batch = m.wheelset_batches[first / W].static_loads
                                             ? batch_inputs<true>(m, external, first, count, s, out)
                                             : batch_inputs<false>(m, external, first, count, s, out);
-    const BasicWheelsetOutputs<lanes::Lanes> results = wheelset_step(batch, m.polach_kernel, m.time_step);
+    const BasicWheelsetOutputs<lanes::Lanes> results =
+        wheelset_step(batch, m.polach_kernel, m.time_step, m.creepage_tolerance);
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t j = first + i;
       store_state(batch, results, i, s.wheelsets[j]);

@@ -83,22 +83,30 @@ struct WheelLanes {
   D creepage_guess{};       // the predictor's creepage [1]
 };
 
+// The Newton iteration stops once a step moves the creepage by less than
+// this: the reference numerics' 1e-4, and the default (fast) numerics' —
+// the same for now: 1e-3 saved 2 % of a step's instructions and moved the
+// slide time of emu4-low-adhesion-blending by 1.3 %, outside the accuracy
+// guard's 1 % (docs/model.md §Numerics, docs/performance.md).
+inline constexpr double reference_creepage_tolerance = 1e-4;
+inline constexpr double fast_creepage_tolerance = 1e-4;
+
 // Advances ω over dt with backward Euler at train speed V (held over the
 // step). The iteration starts where the creepage is `creepage_guess` and
-// stops once a Newton step changes the creepage by less than 1e-4, taking
-// that step with the force corrected to first order. Inline (below): it is
-// the per-wheelset kernel of every step.
+// stops once a Newton step changes the creepage by less than
+// `creepage_tolerance`, taking that step with the force corrected to first
+// order. Inline (below): it is the per-wheelset kernel of every step.
 [[nodiscard]] WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train_speed,
-                                     double angular_speed, double brake_torque, double dt,
-                                     double creepage_guess) noexcept;
+                                     double angular_speed, double brake_torque, double dt, double creepage_guess,
+                                     double creepage_tolerance = reference_creepage_tolerance) noexcept;
 
 // The same for lanes of wheelsets in lockstep (or one, D = double): the
 // iteration goes on while any lane needs it, and a lane that has converged
 // keeps its values, so each lane ends where the scalar form does, to the
 // last bit. `contacts` wheel–rail contacts per wheelset, the same in every lane.
 template <class D>
-[[nodiscard]] BasicWheelStep<D> wheel_update(const WheelLanes<D>& w, int contacts, PolachKernel kernel,
-                                             double dt) noexcept;
+[[nodiscard]] BasicWheelStep<D> wheel_update(const WheelLanes<D>& w, int contacts, PolachKernel kernel, double dt,
+                                             double creepage_tolerance = reference_creepage_tolerance) noexcept;
 
 // The residual of the backward-Euler equation and its slope at one ω.
 template <class D>
@@ -122,7 +130,7 @@ template <class D>
 
 template <class D>
 [[gnu::always_inline]] inline BasicWheelStep<D> wheel_update(const WheelLanes<D>& w, int contacts, PolachKernel kernel,
-                                                             double dt) noexcept {
+                                                             double dt, double creepage_tolerance) noexcept {
   using lanes::any;
   using lanes::broadcast;
   using lanes::invert;
@@ -184,11 +192,12 @@ template <class D>
       const D newton = omega + newton_step;
       const M in_bracket = rising & (newton > lo) & (newton < hi);
       // Converged when the last Newton step moves the creepage by less than
-      // 1e-4: take it, with F corrected to first order — its error ½F''Δs² is
-      // below 1 N (F'' ≲ 2e8 N below the peak) — and the torque balance holds
-      // to that order too. From the predictor one evaluation usually suffices.
+      // the tolerance: take it, with F corrected to first order — at 1e-4 its
+      // error ½F''Δs² is below 1 N (F'' ≲ 2e8 N below the peak) — and the
+      // torque balance holds to that order too. From the predictor one
+      // evaluation usually suffices.
       const D creepage_step = -R * per_v_ref * newton_step;
-      const M converged = active & in_bracket & (lanes::abs(creepage_step) <= 1e-4);
+      const M converged = active & in_bracket & (lanes::abs(creepage_step) <= creepage_tolerance);
       omega = select(converged, newton, omega);
       creepage = select(converged, creepage + creepage_step, creepage);
       force = select(converged, force + r.creep.dforce_dcreepage * creepage_step, force);
@@ -214,10 +223,11 @@ template <class D>
 }
 
 inline WheelStep wheel_update(const WheelParams& p, const WheelContact& c, double train_speed, double angular_speed,
-                              double brake_torque, double dt, double creepage_guess) noexcept {
+                              double brake_torque, double dt, double creepage_guess,
+                              double creepage_tolerance) noexcept {
   const WheelLanes<double> w{p.radius,    p.inertia,     c.min_reference_speed, polach_terms(*c.condition, c.scale),
                              train_speed, angular_speed, brake_torque,          creepage_guess};
-  return wheel_update(w, c.contacts, c.kernel, dt);
+  return wheel_update(w, c.contacts, c.kernel, dt, creepage_tolerance);
 }
 
 }  // namespace labrador

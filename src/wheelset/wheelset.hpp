@@ -269,12 +269,15 @@ void zip_fields(A& a, B& b, F f) requires requires {
 // §2.9 wheel with §2.5 contact patch → §3.9 temperature rise. Inline, with the
 // wheel's solver and the Polach force: the inner loop of every step. D as
 // above: each lane gets what the scalar form gives it, to the last bit.
+// `creepage_tolerance` ends the wheel's Newton iteration (wheel.hpp).
 template <class D>
-[[nodiscard]] BasicWheelsetOutputs<D> wheelset_step(WheelsetLanes<D>& w, PolachKernel kernel, double dt) noexcept;
+[[nodiscard]] BasicWheelsetOutputs<D> wheelset_step(WheelsetLanes<D>& w, PolachKernel kernel, double dt,
+                                                    double creepage_tolerance = reference_creepage_tolerance) noexcept;
 
 // The same for one wheelset and its state.
 [[nodiscard]] WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt,
-                                            WheelsetState& s, PolachKernel kernel = PolachKernel::reference) noexcept;
+                                            WheelsetState& s, PolachKernel kernel = PolachKernel::reference,
+                                            double creepage_tolerance = reference_creepage_tolerance) noexcept;
 
 inline WheelsetLanes<double> wheelset_step_lanes(const WheelsetInputs& in, const WheelsetState& s,
                                                  const PolachScale& scale) noexcept {
@@ -316,8 +319,8 @@ inline WheelsetLanes<double> wheelset_lanes(const WheelsetModel& m, const Wheels
 }
 
 template <class D>
-[[gnu::always_inline]] inline BasicWheelsetOutputs<D> wheelset_step(WheelsetLanes<D>& w, PolachKernel kernel,
-                                                                    double dt) noexcept {
+[[gnu::always_inline]] inline BasicWheelsetOutputs<D> wheelset_step(WheelsetLanes<D>& w, PolachKernel kernel, double dt,
+                                                                    double creepage_tolerance) noexcept {
   using lanes::select;
   // §2.7: brake-cylinder torque follows the (already delayed) demand through the lag.
   w.friction_torque = friction_brake_lag(w.apply_decay, w.release_decay, w.friction_torque, w.friction_torque_demand);
@@ -330,7 +333,7 @@ template <class D>
   const D predicted = 2.0 * w.creepage - w.creepage_before;
   const WheelLanes<D> wheel{w.radius,      w.inertia,       w.min_reference_speed, w.polach,
                             w.train_speed, w.angular_speed, total_torque,          predicted};
-  const BasicWheelStep<D> step = wheel_update(wheel, 2, kernel, dt);
+  const BasicWheelStep<D> step = wheel_update(wheel, 2, kernel, dt, creepage_tolerance);
   w.angular_speed = step.angular_speed;
   w.creepage_before = w.creepage;
   w.creepage = step.creepage;
@@ -369,9 +372,9 @@ template <class D>
 }
 
 inline WheelsetOutputs wheelset_step(const WheelsetModel& m, const WheelsetInputs& in, double dt, WheelsetState& s,
-                                     PolachKernel kernel) noexcept {
+                                     PolachKernel kernel, double creepage_tolerance) noexcept {
   WheelsetLanes<double> w = wheelset_lanes(m, in, s);
-  const WheelsetOutputs out = wheelset_step(w, kernel, dt);
+  const WheelsetOutputs out = wheelset_step(w, kernel, dt, creepage_tolerance);
   store_state(w, out, 0, s);
   return out;
 }
