@@ -20,6 +20,16 @@ endfunction()
 labrador_tests(test_core DIRS core DEPS labrador_core)
 labrador_tests(test_modules DIRS environment train vehicle wheelset driver DEPS labrador_modules)
 labrador_tests(test_simulation DIRS simulation DEPS labrador_studies)
+# The accuracy guard of the default numerics, broken on purpose: its creep
+# force scaled by (1 + 5e-3), a physically small change (μ0 0.05 → 0.05025)
+# that the guard must refuse. One source file beside test_simulation's.
+add_executable(test_numerics_guard_broken ${CMAKE_CURRENT_SOURCE_DIR}/simulation/numerics_guard_test.cpp)
+target_link_libraries(test_numerics_guard_broken PRIVATE labrador_studies GTest::gtest GTest::gtest_main
+                      labrador_warnings)
+target_compile_definitions(test_numerics_guard_broken PRIVATE LABRADOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LABRADOR_GUARD_FORCE_ERROR=5e-3)
+add_test(NAME numerics_guard_broken COMMAND test_numerics_guard_broken)
+set_tests_properties(numerics_guard_broken PROPERTIES WILL_FAIL TRUE TIMEOUT 600)
 labrador_tests(test_io DIRS io cli DEPS labrador_studies labrador_hdf5)
 labrador_tests(test_studies DIRS studies DEPS labrador_search)
 
