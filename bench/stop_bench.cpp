@@ -18,10 +18,18 @@
 //   page_faults_per_stop                  minor page faults per timed run (first touch of
 //                                         fresh memory; costly on some virtual machines)
 //   steps, recorded_rows, repeats, record
+//   ns_per_polach_evaluation              one Polach force evaluation (eqs. 8–10, the fast
+//                                         kernel, scalar) on the case's first wheelset and
+//                                         rail condition over a creepage sweep, as
+//                                         labrador_bench_micro's BM_PolachCreepForce/fast:1
+//                                         times it, median of 5 rounds of 2^22 [ns]
+//   wheelset_step_per_polach              ns_per_wheelset_step / ns_per_polach_evaluation:
+//                                         the step's cost in force evaluations
 // Model loading is not timed: one Model serves every run of a study.
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -99,6 +107,32 @@ TimedRun timed_run(const Model& m, bool record) {
   return {std::chrono::duration<double>(end - start).count(), std::move(r)};
 }
 
+// One Polach evaluation [ns]: the floor of a wheelset-step, measured in the
+// same process as the stop so that the ratio of the two is of one machine state.
+double polach_evaluation_ns(const Model& m) {
+  const WheelsetModel& wm = m.wheelsets.front();
+  const AdhesionCondition& wet = m.adhesion.value(0);
+  // Creepages 0 to 0.3 on a quadratic grid, as bench/micro_bench.cpp sweeps them.
+  std::array<double, 256> creepage{};
+  for (std::size_t i = 0; i < creepage.size(); ++i) {
+    const double f = static_cast<double>(i) / static_cast<double>(creepage.size() - 1);
+    creepage[i] = 0.3 * f * f;
+  }
+  const double speed = 30.0;  // [m/s]
+  constexpr std::size_t evaluations = std::size_t{1} << 22;
+  std::vector<double> rounds;
+  for (int round = 0; round < 5; ++round) {
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < evaluations; ++i) {
+      CreepForce f = polach_creep_force(wet, wm.polach, creepage[i % creepage.size()], speed, PolachKernel::fast);
+      asm volatile("" : : "r,m"(f.force), "r,m"(f.dforce_dcreepage), "r,m"(f.friction_coefficient) : "memory");
+    }
+    const auto end = std::chrono::steady_clock::now();
+    rounds.push_back(std::chrono::duration<double>(end - start).count() * 1e9 / static_cast<double>(evaluations));
+  }
+  return median(rounds);
+}
+
 int bench(const Options& o) {
   const io::LoadedScenario loaded = load_case(o.scenario_case);
   const Model& m = loaded.model;
@@ -151,6 +185,9 @@ int bench(const Options& o) {
   j["recorded_rows"] = rows;
   j["repeats"] = repeats;
   j["record"] = o.record;
+  const double polach_ns = polach_evaluation_ns(m);
+  j["ns_per_polach_evaluation"] = polach_ns;
+  j["wheelset_step_per_polach"] = wall_s * 1e9 / (static_cast<double>(steps) * wheelsets) / polach_ns;
   std::cout << j.dump() << "\n";
   return 0;
 }

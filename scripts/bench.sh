@@ -134,6 +134,11 @@ ns1=$(json_field "${result[1]}" ns_per_wheelset_step)
 ns12=$(json_field "${result[12]}" ns_per_wheelset_step)
 check "target: 4-car real-time factor ≥ 10,000" "$(awk -v r="$rtf4" 'BEGIN { print (r >= 10000) }')" \
   "$(awk -v r="$rtf4" 'BEGIN { printf "%.0f×", r }')"
+ratio4=$(json_field "${result[4]}" wheelset_step_per_polach)
+check "target: 4-car wheelset-step ≤ 1.4 × one Polach evaluation (same binary, same run)" \
+  "$(awk -v r="$ratio4" 'BEGIN { print (r <= 1.4) }')" \
+  "$(awk -v r="$ratio4" -v p="$(json_field "${result[4]}" ns_per_polach_evaluation)" \
+    'BEGIN { printf "%.2f× of %.1f ns", r, p }')"
 check "target: cost per wheelset-step flat from 1 to 12 cars within 10 %" \
   "$(awk -v a="$ns1" -v b="$ns12" 'BEGIN { r = a / b; print (r <= 1.1 && r >= 1 / 1.1) }')" \
   "$(awk -v a="$ns1" -v b="$ns12" 'BEGIN { printf "1 car %.0f ns, 12 cars %.0f ns", a, b }')"
