@@ -80,9 +80,13 @@ if(LABRADOR_SANITIZE)
   # float-cast-overflow stays recoverable so that .ci/ubsan.supp can silence it
   # in toml++'s formatter alone (its width estimate casts log10 of a float below
   # 1 to size_t); halt_on_error=1 in .ci/run still stops on any other report.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize-recover=float-cast-overflow
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # C++ only: the C of the WSP plug-ins (examples/, tests/plugins/) is a
+  # supplier's code built by the C compiler, which may be another compiler
+  # than the sanitized executables' with an ASan runtime of its own.
+  add_compile_options(
+    "$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=address,undefined;-fno-sanitize-recover=all;-fsanitize-recover=float-cast-overflow;-fno-omit-frame-pointer>"
+  )
+  add_link_options("$<$<LINK_LANGUAGE:CXX>:-fsanitize=address,undefined>")
 endif()
 
 find_package(tomlplusplus REQUIRED)
