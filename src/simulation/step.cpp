@@ -33,10 +33,21 @@ double measured_wheel_speed(const WheelsetModel& wm, const WheelsetState& ws) no
   return ws.angular_speed * wm.wheel.radius * wm.wsp_speed_scale;
 }
 
+// The fastest wheel of wheelsets [first, first + count) as the WSP measures it.
+double fastest_wheel(const Model& m, const State& s, std::size_t first, std::size_t count) noexcept {
+  double fastest = 0.0;
+  for (std::size_t j = first; j < first + count; ++j) {
+    fastest = std::max(fastest, measured_wheel_speed(m.wheelsets[j], s.wheelsets[j]));
+  }
+  return fastest;
+}
+
 // §3.6: the train speed as each vehicle's WSP knows it — true, estimated
-// from the wheel speeds of the last step, or a radar's reading (docs/wsp.md
-// §2.6), the estimate where the radar has dropped out.
+// from the wheel speeds of the last step (its own vehicle's, or the whole
+// train's), or a radar's reading (docs/wsp.md §2.6), the vehicle's estimate
+// where the radar has dropped out.
 void reference_speed_stage(const Model& m, State& s, double dt) noexcept {
+  double train_fastest = -1.0;  // computed once, for the first vehicle that needs it
   for (std::size_t vi = 0; vi < m.vehicles.size(); ++vi) {
     const VehicleModel& vm = m.vehicles[vi];
     if (vm.wsp.reference == WspReference::true_speed) {
@@ -51,8 +62,11 @@ void reference_speed_stage(const Model& m, State& s, double dt) noexcept {
       }
     }
     double fastest = 0.0;
-    for (std::size_t j = vm.first_wheelset; j < vm.first_wheelset + vm.wheelset_count; ++j) {
-      fastest = std::max(fastest, measured_wheel_speed(m.wheelsets[j], s.wheelsets[j]));
+    if (vm.wsp.reference == WspReference::train) {
+      if (train_fastest < 0.0) train_fastest = fastest_wheel(m, s, 0, m.wheelsets.size());
+      fastest = train_fastest;
+    } else {
+      fastest = fastest_wheel(m, s, vm.first_wheelset, vm.wheelset_count);
     }
     s.reference_speed[vi] = estimated_reference_speed(vm.wsp, s.reference_speed[vi], fastest, dt);
   }

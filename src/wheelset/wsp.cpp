@@ -30,7 +30,8 @@ void paper_controller_update(const WspParams& p, double slide, double wheel_acce
   } else {
     if (!s.reapply_pending) {
       // A reference from the wheels needs the wheel spun up; the true speed or a radar shows re-adhesion by the slide.
-      const bool spun_up = p.reference != WspReference::estimated || wheel_acceleration < p.recovery_acceleration;
+      const bool from_wheels = p.reference == WspReference::estimated || p.reference == WspReference::train;
+      const bool spun_up = !from_wheels || wheel_acceleration < p.recovery_acceleration;
       const bool recovered = slide < p.reapply_slide && spun_up;
       s.below_reapply = held_for(recovered, s.below_reapply, period);
       if (longer_than(s.below_reapply, p.reapply_time, period)) {

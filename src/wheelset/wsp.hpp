@@ -42,12 +42,14 @@
 
 namespace labrador {
 
-enum class WspReference { true_speed, estimated, radar };
+enum class WspReference { true_speed, estimated, train, radar };
 enum class WspChannel { wheelset, bogie };
 
 inline constexpr Choice<WspReference> wsp_reference_choices[] = {
     {"true", WspReference::true_speed, "perfect knowledge of train speed (paper §3.6)"},
     {"estimated", WspReference::estimated, "from the vehicle's wheel speeds (fastest wheel, deceleration-limited)"},
+    {"train", WspReference::train,
+     "from every wheel of the train (fastest wheel, deceleration-limited), as a train-wide WSP shares them"},
     {"radar", WspReference::radar,
      "a Doppler radar's ground speed with its errors (wsp.radar); the wheels' estimate below its minimum speed"},
 };

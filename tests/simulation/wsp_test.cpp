@@ -161,6 +161,17 @@ TEST(Wsp, ARadarSeesTheSlideOfWheelsThatAllSlideTogetherWhichTheWheelsEstimateMi
   EXPECT_LT(std::abs(radar.mean), 0.005) << radar.mean;
 }
 
+TEST(Wsp, ATrainReferenceReadsTheLeadingCarsSlideBetterThanItsOwnWheels) {
+  // The leading car's wheels all slide together; the trailing car's run on rail its
+  // wheels conditioned and slide less, so the fastest wheel of the train is nearer the
+  // ground speed than the fastest of the leading car.
+  const Underestimate estimated = slide_underestimate("enabled = true, reference = \"estimated\"", 0.05);
+  const Underestimate train = slide_underestimate("enabled = true, reference = \"train\"", 0.05);
+  ASSERT_GT(estimated.rows, 50);
+  ASSERT_GT(train.rows, 50);
+  EXPECT_LT(train.mean, 0.5 * estimated.mean) << train.mean << " against " << estimated.mean;
+}
+
 TEST(Wsp, ABiasedRadarShiftsTheMeasuredSlideByItsBias) {
   // Dry rail, a radar without noise or latency reading 2 % high or low: a
   // rolling wheel (creepage s) reads (b + s)/(1 + b).
