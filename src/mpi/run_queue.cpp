@@ -5,6 +5,7 @@
 #include <string>
 
 #include "io/input_error.hpp"
+#include "mpi/study_mpi.hpp"
 
 namespace labrador::mpi {
 namespace {
@@ -12,12 +13,6 @@ namespace {
 // Worker → rank 0: ready for a first run, a finished run, an input error, or
 // its run stopped by a signal. Rank 0 → worker: a run index, or stop.
 enum Tag : int { ready = 1, result = 2, failure = 3, work = 4, stop = 5, stopped = 6 };
-
-int world_size() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
 
 }  // namespace
 
@@ -28,7 +23,7 @@ void hand_out_runs(std::span<const unsigned long long> todo,
   std::string failed;  // the first worker's error, if any, and its rank
   int failed_rank = 0;
   bool stopping = false;  // a rank was stopped by a signal
-  for (int active = world_size() - 1; active > 0;) {
+  for (int active = size() - 1; active > 0;) {
     MPI_Status status;
     MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
     if (status.MPI_TAG == result) {
